@@ -1,0 +1,39 @@
+# The two commands of the README, and a few more. Each works on a fresh clone:
+# the first run creates .venv and installs triune into it.
+PYTHON ?= python3
+VENV ?= .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed-dev
+
+.PHONY: demo reproduce test lint bench clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[dev]'
+	touch $@
+
+## The main job: run the demo mind and print its trace.
+demo: $(STAMP)
+	$(BIN)/triune demo
+
+## Regenerate every registered result of the thesis into report/.
+reproduce: $(STAMP)
+	$(BIN)/triune reproduce
+
+## The whole test suite: lint, formatting, types, then the tests.
+test: lint
+	$(BIN)/python -m pytest
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+	$(BIN)/mypy
+
+## Benchmarks, in their own environment (it also holds cst-python, for comparison).
+bench:
+	$(PYTHON) -m venv .venv-bench
+	.venv-bench/bin/python -m pip install --quiet --disable-pip-version-check -e . -r benchmarks/requirements.txt
+	.venv-bench/bin/python benchmarks/core_throughput.py
+
+clean:
+	rm -rf $(VENV) .venv-bench .mypy_cache .ruff_cache .pytest_cache .hypothesis report
