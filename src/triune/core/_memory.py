@@ -1,0 +1,83 @@
+"""The interface every memory of a mind offers to codelets."""
+
+from __future__ import annotations
+
+import math
+import numbers
+from abc import ABC, abstractmethod
+from collections.abc import Callable
+from typing import Any
+
+from triune.errors import ValidationError
+
+Observer = Callable[["Memory"], None]
+"""Called with the memory after each write to it, in the writer's thread."""
+
+
+class Memory(ABC):
+    """What codelets read and write: a memory object or a memory container.
+
+    Codelets only use this interface, so the storage behind a memory (in
+    process, or a distributed store) can change without changing codelet code.
+    """
+
+    __slots__ = ()
+
+    kind: str = "memory"
+
+    @property
+    @abstractmethod
+    def name(self) -> str:
+        """The memory's name, unique within a mind (the thesis' type T)."""
+
+    @property
+    @abstractmethod
+    def info(self) -> Any:
+        """The information held (the thesis' I)."""
+
+    @property
+    @abstractmethod
+    def evaluation(self) -> float:
+        """A number codelets use as an appraisal or to discriminate between memories."""
+
+    @property
+    @abstractmethod
+    def version(self) -> int:
+        """How many writes this memory has seen; 0 until the first write."""
+
+    @property
+    @abstractmethod
+    def timestamp(self) -> float:
+        """When the memory was last written, in its clock's units."""
+
+    @abstractmethod
+    def add_observer(self, observer: Observer) -> None:
+        """Call ``observer(memory)`` after every write, in the writing thread."""
+
+    @abstractmethod
+    def remove_observer(self, observer: Observer) -> None:
+        """Stop calling ``observer``; a missing observer is ignored."""
+
+    def __repr__(self) -> str:
+        return f"<{type(self).__name__} {self.name!r} v{self.version} info={self.info!r}>"
+
+
+def check_name(name: object, what: str) -> str:
+    """Return ``name`` if it is a non-empty string, else raise naming ``what``."""
+    if not isinstance(name, str) or not name.strip():
+        raise ValidationError(f"{what}: a name must be a non-empty string, got {name!r}")
+    return name
+
+
+def check_evaluation(value: object, owner: str) -> float:
+    """Return ``value`` as a finite float, else raise naming the memory ``owner``."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValidationError(
+            f"memory {owner!r}: evaluation must be a finite number, got {value!r}"
+        )
+    number = float(value)
+    if not math.isfinite(number):
+        raise ValidationError(
+            f"memory {owner!r}: evaluation must be a finite number, got {value!r}"
+        )
+    return number

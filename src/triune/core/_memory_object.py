@@ -1,0 +1,152 @@
+"""MemoryObject: a single named unit of data in a mind (thesis Figure 3.5)."""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable
+from typing import Any, NamedTuple
+
+from triune.core._memory import Memory, Observer, check_evaluation, check_name
+
+Clock = Callable[[], float]
+"""Returns the current time for timestamps: a cycle number in stepped mode, seconds otherwise."""
+
+
+class Reading(NamedTuple):
+    """A consistent view of a memory object: all four fields from the same write."""
+
+    info: Any
+    evaluation: float
+    version: int
+    timestamp: float
+
+
+class MemoryObject(Memory):
+    """A named unit of data: info, evaluation, timestamp and a version.
+
+    Reads and writes are thread-safe; every write increments :attr:`version`,
+    stamps :attr:`timestamp` with the object's clock and then calls each observer
+    once, in the writer's thread.
+
+    Args:
+        name: The memory's name (the thesis' type T).
+        info: The initial information (the thesis' I). Creating is not a write:
+            the version starts at 0.
+        evaluation: The initial evaluation, a finite number.
+        clock: What timestamps come from; a mind passes its own clock
+            (cycle numbers in stepped mode). Defaults to :func:`time.time`.
+
+    Example:
+        >>> mo = MemoryObject("temperature", info=20.0)
+        >>> mo.set(21.5, evaluation=0.3)
+        >>> mo.info, mo.evaluation, mo.version
+        (21.5, 0.3, 1)
+    """
+
+    __slots__ = (
+        "_clock",
+        "_evaluation",
+        "_info",
+        "_lock",
+        "_name",
+        "_observers",
+        "_timestamp",
+        "_version",
+    )
+
+    kind = "object"
+
+    def __init__(
+        self,
+        name: str,
+        info: Any = None,
+        evaluation: float = 0.0,
+        *,
+        clock: Clock = time.time,
+    ) -> None:
+        self._name = check_name(name, "memory object")
+        self._info = info
+        self._evaluation = check_evaluation(evaluation, self._name)
+        self._version = 0
+        self._clock = clock
+        self._timestamp = clock()
+        self._lock = threading.Lock()
+        self._observers: tuple[Observer, ...] = ()
+
+    @property
+    def name(self) -> str:
+        """The memory's name."""
+        return self._name
+
+    @property
+    def info(self) -> Any:
+        """The information held; assigning to it is a write (see :meth:`set`)."""
+        return self._info
+
+    @info.setter
+    def info(self, value: Any) -> None:
+        self.set(value)
+
+    @property
+    def evaluation(self) -> float:
+        """The evaluation; assigning to it is a write that keeps the info."""
+        return self._evaluation
+
+    @evaluation.setter
+    def evaluation(self, value: float) -> None:
+        checked = check_evaluation(value, self._name)
+        now = self._clock()
+        with self._lock:
+            self._evaluation = checked
+            self._version += 1
+            self._timestamp = now
+        self._notify()
+
+    @property
+    def version(self) -> int:
+        """The number of writes so far."""
+        return self._version
+
+    @property
+    def timestamp(self) -> float:
+        """The clock's time at the last write (at creation before any write)."""
+        return self._timestamp
+
+    def set(self, info: Any, evaluation: float | None = None) -> None:
+        """Write ``info`` (and ``evaluation`` when given), then notify the observers.
+
+        Raises:
+            ValidationError: ``evaluation`` is not a finite number; nothing is written.
+        """
+        checked = None if evaluation is None else check_evaluation(evaluation, self._name)
+        # The clock is read before taking the lock: a thread switch inside the locked
+        # region would make every other writer queue behind it (a lock convoy).
+        now = self._clock()
+        with self._lock:
+            self._info = info
+            if checked is not None:
+                self._evaluation = checked
+            self._version += 1
+            self._timestamp = now
+        if self._observers:
+            self._notify()
+
+    def read(self) -> Reading:
+        """Return info, evaluation, version and timestamp from one and the same write."""
+        with self._lock:
+            return Reading(self._info, self._evaluation, self._version, self._timestamp)
+
+    def add_observer(self, observer: Observer) -> None:
+        """Call ``observer(self)`` after every write, in the writing thread."""
+        with self._lock:
+            self._observers = (*self._observers, observer)
+
+    def remove_observer(self, observer: Observer) -> None:
+        """Stop calling ``observer`` (every registration of it); a missing one is ignored."""
+        with self._lock:
+            self._observers = tuple(o for o in self._observers if o != observer)
+
+    def _notify(self) -> None:
+        for observer in self._observers:
+            observer(self)
