@@ -1,0 +1,47 @@
+"""The codelet runtime: memories, codelets, coalitions, the global workspace and the mind.
+
+This is the core of the architecture of the thesis' chapter 3 (Figures 3.4 and
+3.5). Everything else in triune is built from these pieces.
+"""
+
+from triune.core._coalition import Coalition, find_coalitions
+from triune.core._codelet import Codelet, CodeletFailure, MemorySpec
+from triune.core._function_codelet import FunctionCodelet, codelet
+from triune.core._groups import Group, GroupContents
+from triune.core._memory import Memory, Observer
+from triune.core._memory_container import MemoryContainer
+from triune.core._memory_object import Clock, MemoryObject, Reading
+from triune.core._mind import Mind
+from triune.core._policy import Policy, choose
+from triune.core._store import InProcessStore, MemoryStore
+from triune.core._trace import CycleRecord, Tracer, Write, format_cycle
+from triune.core._workspace import GlobalWorkspace, Spotlight
+
+__all__ = [
+    "Clock",
+    "Coalition",
+    "Codelet",
+    "CodeletFailure",
+    "CycleRecord",
+    "FunctionCodelet",
+    "GlobalWorkspace",
+    "Group",
+    "GroupContents",
+    "InProcessStore",
+    "Memory",
+    "MemoryContainer",
+    "MemoryObject",
+    "MemorySpec",
+    "MemoryStore",
+    "Mind",
+    "Observer",
+    "Policy",
+    "Reading",
+    "Spotlight",
+    "Tracer",
+    "Write",
+    "choose",
+    "codelet",
+    "find_coalitions",
+    "format_cycle",
+]

@@ -1,0 +1,330 @@
+"""Codelet: a small piece of code that reads and writes memories (thesis Figure 3.5)."""
+
+from __future__ import annotations
+
+import math
+import numbers
+import threading
+from abc import ABC, abstractmethod
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Literal
+
+import numpy as np
+
+from triune._seeding import derive_rng
+from triune.core._memory import Memory, check_name
+from triune.core._memory_container import MemoryContainer
+from triune.core._memory_object import MemoryObject
+from triune.errors import ValidationError, WiringError
+
+if TYPE_CHECKING:
+    from triune.core._mind import Mind
+
+MemorySpec = str | Memory
+"""A memory named by its name, or the memory itself."""
+
+Phase = Literal["calculate_activation", "proc"]
+
+
+@dataclass(frozen=True)
+class CodeletFailure:
+    """What a codelet raised: kept by the codelet and the mind, never swallowed.
+
+    Attributes:
+        codelet: The codelet's name.
+        phase: ``"proc"`` or ``"calculate_activation"``, where it was raised.
+        type: The exception's class name.
+        message: ``str(exception)``.
+        traceback: The formatted traceback.
+        step: The cognitive cycle it happened in (stepped mode), else ``None``.
+        time: Seconds since the epoch when it happened (real-time mode), else ``None``.
+    """
+
+    codelet: str
+    phase: Phase
+    type: str
+    message: str
+    traceback: str
+    step: int | None
+    time: float | None
+
+    def __str__(self) -> str:
+        when = f"step {self.step}" if self.step is not None else f"time {self.time:.3f}"
+        where = f"codelet {self.codelet!r} raised in {self.phase}() at {when}"
+        return f"{where}: {self.type}: {self.message}"
+
+
+def check_unit_interval(value: object, codelet: str, field: str) -> float:
+    """Return ``value`` as a float in [0, 1], else raise naming the codelet, field and value."""
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, numbers.Real)
+        or not math.isfinite(float(value))
+        or not 0.0 <= float(value) <= 1.0
+    ):
+        raise ValidationError(
+            f"codelet {codelet!r}: {field} must be a number in [0, 1], got {value!r}"
+        )
+    return float(value)
+
+
+def check_period(value: object, codelet: str) -> float:
+    """Return ``value`` as a finite, non-negative number of seconds."""
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, numbers.Real)
+        or not math.isfinite(float(value))
+        or float(value) < 0.0
+    ):
+        raise ValidationError(
+            f"codelet {codelet!r}: period must be a finite number of seconds >= 0, got {value!r}"
+        )
+    return float(value)
+
+
+class Codelet(ABC):
+    """Base class of every codelet: subclass it and implement :meth:`proc`.
+
+    A codelet has lists of input, output and broadcast memories, an activation
+    and a threshold in [0, 1]. In each cognitive cycle (stepped mode) or at each
+    tick of its period (real-time mode) the mind calls
+    :meth:`calculate_activation` and then :meth:`proc`, but only when the
+    activation is at or above the threshold. With ``on_change=True`` it runs only
+    when one of its inputs was written since it last ran (and on its first turn).
+
+    Inputs and outputs are given by name (or as memories of the mind); they are
+    resolved when the codelet is inserted into a mind, and a name the mind does
+    not have fails there, naming the codelet and the memory.
+
+    If :meth:`proc` raises, the mind records a :class:`CodeletFailure` (see
+    :attr:`last_error`, :attr:`error_count` and ``Mind.errors``) and keeps
+    running; the codelet stays in the coderack and is tried again next time.
+
+    Args:
+        name: Unique within a mind; defaults to the class name.
+        inputs: Memories the codelet reads.
+        outputs: Memories the codelet writes.
+        activation: Initial activation, in [0, 1].
+        threshold: :meth:`proc` runs only when activation >= threshold; in [0, 1].
+        period: Seconds between runs in real-time mode (0 runs continuously).
+        on_change: Run only when an input changed since the last run.
+        group: The mind group it belongs to when inserted without one.
+
+    Example:
+        >>> class Doubler(Codelet):
+        ...     def proc(self) -> None:
+        ...         self.write("y", 2 * self.read("x"))
+        >>> doubler = Doubler(inputs=["x"], outputs=["y"])
+    """
+
+    default_group: str | None = None
+    """The group a codelet of this class joins when inserted without one."""
+
+    def __init__(
+        self,
+        name: str | None = None,
+        *,
+        inputs: Sequence[MemorySpec] = (),
+        outputs: Sequence[MemorySpec] = (),
+        activation: float = 0.0,
+        threshold: float = 0.0,
+        period: float = 0.1,
+        on_change: bool = False,
+        group: str | None = None,
+    ) -> None:
+        self._name = check_name(type(self).__name__ if name is None else name, "codelet")
+        self._activation = check_unit_interval(activation, self._name, "activation")
+        self._threshold = check_unit_interval(threshold, self._name, "threshold")
+        self._period = check_period(period, self._name)
+        self._on_change = bool(on_change)
+        self._input_specs: tuple[MemorySpec, ...] = tuple(inputs)
+        self._output_specs: tuple[MemorySpec, ...] = tuple(outputs)
+        self.group: str | None = group if group is not None else self.default_group
+        self._inputs: tuple[Memory, ...] = ()
+        self._outputs: tuple[Memory, ...] = ()
+        self._input_map: dict[str, Memory] = {}
+        self._output_map: dict[str, Memory] = {}
+        self._broadcast: tuple[Memory, ...] = ()
+        self._changed = threading.Event()
+        self._changed.set()
+        self._mind: Mind | None = None
+        self._rng: np.random.Generator | None = None
+        self._calc = type(self).calculate_activation is not Codelet.calculate_activation
+        self.proc_count = 0
+        """How many times :meth:`proc` was called (failed calls included)."""
+        self.error_count = 0
+        """How many times the codelet raised."""
+        self.last_error: CodeletFailure | None = None
+        """The latest failure, or ``None`` if it never raised."""
+
+    # -- what the user implements -------------------------------------------------------
+
+    @abstractmethod
+    def proc(self) -> None:
+        """Do the codelet's work: read inputs, write outputs."""
+
+    def calculate_activation(self) -> float:
+        """Return the activation for this run; called before the threshold check.
+
+        The default keeps the current activation. A value outside [0, 1] is
+        recorded as a failure of this codelet and :meth:`proc` does not run.
+        """
+        return self._activation
+
+    # -- identity and parameters ----------------------------------------------------------
+
+    @property
+    def name(self) -> str:
+        """The codelet's name, unique within its mind."""
+        return self._name
+
+    @property
+    def activation(self) -> float:
+        """The activation level, in [0, 1]."""
+        return self._activation
+
+    @activation.setter
+    def activation(self, value: float) -> None:
+        self._activation = check_unit_interval(value, self._name, "activation")
+
+    @property
+    def threshold(self) -> float:
+        """:meth:`proc` runs only when activation >= threshold; in [0, 1]."""
+        return self._threshold
+
+    @threshold.setter
+    def threshold(self, value: float) -> None:
+        self._threshold = check_unit_interval(value, self._name, "threshold")
+
+    @property
+    def period(self) -> float:
+        """Seconds between runs in real-time mode; 0 runs continuously."""
+        return self._period
+
+    @period.setter
+    def period(self, value: float) -> None:
+        self._period = check_period(value, self._name)
+
+    @property
+    def on_change(self) -> bool:
+        """Whether the codelet runs only when an input changed since its last run."""
+        return self._on_change
+
+    # -- memories ---------------------------------------------------------------------------
+
+    @property
+    def inputs(self) -> tuple[Memory, ...]:
+        """The memories it reads (resolved when inserted into a mind)."""
+        return self._inputs
+
+    @property
+    def outputs(self) -> tuple[Memory, ...]:
+        """The memories it writes (resolved when inserted into a mind)."""
+        return self._outputs
+
+    @property
+    def broadcast(self) -> tuple[Memory, ...]:
+        """The memories the global workspace broadcast last (empty until then)."""
+        return self._broadcast
+
+    def input(self, name: str) -> Memory:
+        """Return the input called ``name``.
+
+        Raises:
+            WiringError: the codelet has no such input; the message lists its inputs.
+        """
+        try:
+            return self._input_map[name]
+        except KeyError:
+            raise self._missing("input", name, self._input_map) from None
+
+    def output(self, name: str) -> Memory:
+        """Return the output called ``name``.
+
+        Raises:
+            WiringError: the codelet has no such output; the message lists its outputs.
+        """
+        try:
+            return self._output_map[name]
+        except KeyError:
+            raise self._missing("output", name, self._output_map) from None
+
+    def read(self, name: str) -> Any:
+        """Return the info of the input (or, failing that, the output) called ``name``.
+
+        Raises:
+            WiringError: the codelet has no such input or output.
+        """
+        memory = self._input_map.get(name) or self._output_map.get(name)
+        if memory is None:
+            raise self._missing("input", name, self._input_map)
+        return memory.info
+
+    def write(self, name: str, info: Any, evaluation: float | None = None) -> None:
+        """Write ``info`` (and ``evaluation``) to the output called ``name``.
+
+        A memory object is set; in a memory container the codelet writes its own
+        member, named after the codelet (created on its first write), so that
+        several codelets can propose into one container.
+
+        Raises:
+            WiringError: the codelet has no such output, or it is neither a memory
+                object nor a container.
+            ValidationError: ``evaluation`` is not a finite number.
+        """
+        try:
+            memory = self._output_map[name]
+        except KeyError:
+            raise self._missing("output", name, self._output_map) from None
+        if isinstance(memory, MemoryObject):
+            memory.set(info, evaluation)
+        elif isinstance(memory, MemoryContainer):
+            memory.set(self._name, info, evaluation)
+        else:
+            raise WiringError(
+                f"codelet {self._name!r}: output {name!r} is a {memory.kind}, which write() "
+                "does not know; use output(name) and its own methods"
+            )
+
+    def broadcast_memory(self, name: str) -> Memory | None:
+        """Return the broadcast memory called ``name``; ``None`` if it is not in the spotlight."""
+        for memory in self._broadcast:
+            if memory.name == name:
+                return memory
+        return None
+
+    # -- runtime ------------------------------------------------------------------------------
+
+    @property
+    def mind(self) -> Mind | None:
+        """The mind the codelet is inserted in, or ``None``."""
+        return self._mind
+
+    @property
+    def rng(self) -> np.random.Generator:
+        """This codelet's random generator, seeded from its mind's seed and its own name.
+
+        Outside a mind it is seeded from 0 and the name, so it is reproducible too.
+        """
+        if self._rng is None:
+            self._rng = derive_rng(0, "codelet", self._name)
+        return self._rng
+
+    def __repr__(self) -> str:
+        return (
+            f"<{type(self).__name__} {self._name!r} activation={self._activation:g} "
+            f"threshold={self._threshold:g}>"
+        )
+
+    def _missing(self, kind: str, name: str, available: dict[str, Memory]) -> WiringError:
+        if self._mind is None:
+            return WiringError(
+                f"codelet {self._name!r} is not inserted in a mind, "
+                f"so its {kind}s are not wired yet"
+            )
+        names = ", ".join(available) or "none"
+        return WiringError(f"codelet {self._name!r} has no {kind} {name!r}; its {kind}s: {names}")
+
+    def _mark_changed(self, _memory: Memory) -> None:
+        self._changed.set()

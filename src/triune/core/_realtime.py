@@ -1,0 +1,102 @@
+"""Real-time mode: every codelet in a thread of its own, at its own period."""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable, Iterable
+
+from triune.core._codelet import Codelet
+from triune.errors import StopTimeoutError
+
+Execute = Callable[[Codelet, "int | None"], None]
+
+_CHANGE_POLL = 0.25
+"""Longest wait of an on-change codelet before it looks at its stop signal again (seconds)."""
+
+
+class RealTimeRunner:
+    """Runs codelets concurrently, each at its own period, like CST's timers.
+
+    A codelet with period ``p`` runs at times ``t0, t0 + p, t0 + 2p, ...``; when
+    a run overruns, the schedule restarts from the end of that run instead of
+    bursting to catch up. Period 0 runs continuously. An on-change codelet
+    waits for a write to one of its inputs. Waits are on events, so
+    :meth:`stop` wakes every thread at once.
+    """
+
+    def __init__(self, execute: Execute) -> None:
+        self._execute = execute
+        self._threads: dict[Codelet, tuple[threading.Thread, threading.Event]] = {}
+        self._lock = threading.Lock()
+
+    def start(self, codelets: Iterable[Codelet]) -> None:
+        """Start a thread for each codelet."""
+        for c in codelets:
+            self.add(c)
+
+    def add(self, codelet: Codelet) -> None:
+        """Start running ``codelet`` in a thread of its own."""
+        stop = threading.Event()
+        thread = threading.Thread(
+            target=self._loop, args=(codelet, stop), name=f"triune:{codelet.name}", daemon=True
+        )
+        with self._lock:
+            self._threads[codelet] = (thread, stop)
+        thread.start()
+
+    def remove(self, codelet: Codelet, timeout: float = 1.0) -> None:
+        """Stop ``codelet``'s thread and wait for it (unless called from that very thread)."""
+        with self._lock:
+            entry = self._threads.pop(codelet, None)
+        if entry is None:
+            return
+        thread, stop = entry
+        stop.set()
+        codelet._changed.set()
+        if thread is not threading.current_thread():
+            thread.join(timeout)
+
+    def stop(self, timeout: float = 1.0) -> None:
+        """Signal every thread, then join them all within ``timeout`` seconds in total.
+
+        Raises:
+            StopTimeoutError: some codelets were still inside a run when the time
+                was up; they stop as soon as that run returns.
+        """
+        with self._lock:
+            entries = list(self._threads.items())
+            self._threads.clear()
+        for c, (_, stop) in entries:
+            stop.set()
+            c._changed.set()
+        deadline = time.monotonic() + timeout
+        current = threading.current_thread()
+        for _, (thread, _) in entries:
+            if thread is not current:
+                thread.join(max(0.0, deadline - time.monotonic()))
+        stuck = [
+            c.name for c, (thread, _) in entries if thread.is_alive() and thread is not current
+        ]
+        if stuck:
+            raise StopTimeoutError(
+                f"real-time mode: after {timeout:g} s these codelets were still inside a run: "
+                f"{', '.join(stuck)}; each stops when its current run returns"
+            )
+
+    def _loop(self, codelet: Codelet, stop: threading.Event) -> None:
+        execute = self._execute
+        due = time.monotonic()
+        while not stop.is_set():
+            if codelet.on_change and not codelet._changed.is_set():
+                codelet._changed.wait(_CHANGE_POLL)
+                continue
+            execute(codelet, None)
+            period = codelet.period
+            if period > 0.0:
+                due += period
+                delay = due - time.monotonic()
+                if delay > 0.0:
+                    stop.wait(delay)
+                else:
+                    due = time.monotonic()

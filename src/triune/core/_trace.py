@@ -1,0 +1,160 @@
+"""Tracing stepped runs: which codelets ran, what they wrote, what was broadcast."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from triune._jsonable import to_jsonable
+from triune.core._codelet import CodeletFailure
+from triune.core._memory import Memory
+from triune.core._memory_container import MemoryContainer
+from triune.core._mind import Mind
+from triune.core._workspace import GlobalWorkspace, Spotlight
+
+
+@dataclass(frozen=True)
+class Write:
+    """A memory that changed during a cycle, as it was at the end of the cycle.
+
+    Attributes:
+        memory: Its name.
+        version: Its version after the cycle.
+        info: Its info as JSON data (a container: each member's info, by name).
+        evaluation: Its evaluation (``None`` for a container).
+    """
+
+    memory: str
+    version: int
+    info: Any
+    evaluation: float | None
+
+
+@dataclass(frozen=True)
+class CycleRecord:
+    """What happened in one cognitive cycle.
+
+    Attributes:
+        step: The cycle's number.
+        ran: Codelets whose ``proc()`` was called, in the order they ran.
+        skipped: Codelets below their threshold, or on-change with no change.
+        failures: What codelets raised during the cycle.
+        writes: The memories that changed, in creation order.
+        spotlights: The global workspaces' decisions made in the cycle.
+    """
+
+    step: int
+    ran: tuple[str, ...]
+    skipped: tuple[str, ...]
+    failures: tuple[CodeletFailure, ...]
+    writes: tuple[Write, ...]
+    spotlights: tuple[Spotlight, ...]
+
+    def to_json(self) -> dict[str, Any]:
+        """The record as JSON data."""
+        return {
+            "step": self.step,
+            "ran": list(self.ran),
+            "skipped": list(self.skipped),
+            "failures": [
+                {k: to_jsonable(v) for k, v in vars(f).items() if k != "traceback"}
+                for f in self.failures
+            ],
+            "writes": [to_jsonable(w) for w in self.writes],
+            "spotlights": [to_jsonable(s) for s in self.spotlights],
+        }
+
+
+class Tracer:
+    """Steps a mind and records each cycle; reading the mind does not change it.
+
+    Example:
+        >>> from triune import Mind
+        >>> tracer = Tracer(Mind())
+        >>> [r.step for r in tracer.run(2)]
+        [1, 2]
+    """
+
+    def __init__(self, mind: Mind) -> None:
+        self.mind = mind
+        self.records: list[CycleRecord] = []
+        """Every cycle recorded so far."""
+
+    def step(self) -> CycleRecord:
+        """Run one cycle of the mind and return (and keep) its record."""
+        mind = self.mind
+        counts = {c.name: c.proc_count for c in mind.codelets}
+        versions = {m.name: m.version for m in mind.memories}
+        failures_before = mind.failure_count
+        step = mind.step()
+        codelets = mind.codelets
+        ran = tuple(c.name for c in codelets if c.proc_count != counts.get(c.name, 0))
+        skipped = tuple(c.name for c in codelets if c.name in counts and c.name not in ran)
+        new_failures = mind.failure_count - failures_before
+        failures = mind.errors[-new_failures:] if new_failures else ()
+        writes = tuple(_write(m) for m in mind.memories if m.version != versions.get(m.name, -1))
+        spotlights = tuple(
+            c.spotlight
+            for c in codelets
+            if isinstance(c, GlobalWorkspace)
+            and c.spotlight is not None
+            and c.spotlight.step == step
+        )
+        record = CycleRecord(step, ran, skipped, tuple(failures), writes, spotlights)
+        self.records.append(record)
+        return record
+
+    def run(self, steps: int) -> list[CycleRecord]:
+        """Run ``steps`` cycles and return their records."""
+        return [self.step() for _ in range(steps)]
+
+
+def _write(m: Memory) -> Write:
+    if isinstance(m, MemoryContainer):
+        members = {
+            member.name: to_jsonable(member.info)
+            for member in m.members
+            if not isinstance(member, MemoryContainer)
+        }
+        return Write(m.name, m.version, members, None)
+    return Write(m.name, m.version, to_jsonable(m.info), m.evaluation)
+
+
+def show(value: Any) -> str:
+    """A short, deterministic rendering of a value: floats to 4 significant digits."""
+    if isinstance(value, bool) or value is None:
+        return repr(value)
+    if isinstance(value, float):
+        return f"{value:.4g}"
+    if isinstance(value, Mapping):
+        return "{" + ", ".join(f"{k}: {show(v)}" for k, v in value.items()) + "}"
+    if isinstance(value, list | tuple):
+        return "[" + ", ".join(show(v) for v in value) + "]"
+    return repr(value)
+
+
+def format_cycle(record: CycleRecord) -> str:
+    """A readable, deterministic text of one cycle (no wall-clock times in it)."""
+    lines = [f"cycle {record.step}"]
+    lines.append("  ran        " + (", ".join(record.ran) or "-"))
+    if record.skipped:
+        lines.append("  skipped    " + ", ".join(record.skipped))
+    for i, w in enumerate(record.writes):
+        head = "  wrote      " if i == 0 else "             "
+        evaluation = f", evaluation {show(w.evaluation)}" if w.evaluation else ""
+        lines.append(f"{head}{w.memory} = {show(w.info)}  (v{w.version}{evaluation})")
+    if not record.writes:
+        lines.append("  wrote      -")
+    for s in record.spotlights:
+        if s.coalition:
+            lines.append(
+                f"  spotlight  coalition [{', '.join(s.coalition)}] at activation "
+                f"{show(s.activation)}"
+            )
+            lines.append("  broadcast  " + ", ".join(s.contents))
+        else:
+            lines.append("  spotlight  no coalition competes; nothing broadcast")
+    for f in record.failures:
+        lines.append(f"  FAILED     {f.codelet} in {f.phase}(): {f.type}: {f.message}")
+    return "\n".join(lines)

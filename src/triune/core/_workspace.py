@@ -1,0 +1,102 @@
+"""The global workspace: consciousness as a spotlight and a broadcast (thesis 3.3.1)."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+from triune.core._codelet import Codelet
+from triune.core._groups import Group
+from triune.core._policy import Policy, choose
+from triune.errors import StateError
+
+
+@dataclass(frozen=True)
+class Spotlight:
+    """One decision of the global workspace.
+
+    Attributes:
+        step: The cycle it was made in (stepped mode), else ``None``.
+        time: Seconds since the epoch (real-time mode), else ``None``.
+        coalition: Names of the winning coalition's codelets (empty if no coalition competed).
+        activation: The winning coalition's activation (its most activated codelet).
+        contents: Names of the memories broadcast: the winner's outputs.
+    """
+
+    step: int | None
+    time: float | None
+    coalition: tuple[str, ...]
+    activation: float
+    contents: tuple[str, ...]
+
+
+class GlobalWorkspace(Codelet):
+    """The spotlight codelet: picks a coalition and broadcasts its outputs to every codelet.
+
+    Each run it computes the mind's coalitions, leaves out the ones that hold
+    a global workspace or write nothing, scores each by its most activated
+    codelet and picks one with ``policy`` (:attr:`Policy.MAX` by default; ties
+    and random policies use this codelet's seeded generator). The winner's
+    output memories become every codelet's :attr:`Codelet.broadcast`. The
+    decision is kept in :attr:`spotlight` and :attr:`history`.
+
+    Args:
+        name: The codelet's name.
+        policy: How the winning coalition is picked.
+        history: How many past decisions :attr:`history` keeps.
+        **options: Other :class:`Codelet` options (period, activation, ...).
+    """
+
+    default_group = Group.CONSCIOUSNESS
+
+    def __init__(
+        self,
+        name: str = "global_workspace",
+        *,
+        policy: Policy | str = Policy.MAX,
+        history: int = 1000,
+        **options: object,
+    ) -> None:
+        super().__init__(name, **options)  # type: ignore[arg-type]
+        self.policy = Policy.parse(policy, f"codelet {name!r}")
+        self.spotlight: Spotlight | None = None
+        """The latest decision, or ``None`` before the first run."""
+        self._history_size = history
+        self.history: list[Spotlight] = []
+        """The latest decisions, oldest first."""
+        self._cursor = 0
+
+    def proc(self) -> None:
+        """Pick a coalition and broadcast its outputs."""
+        mind = self.mind
+        if mind is None:
+            raise StateError(f"codelet {self.name!r} must be inserted in a mind to broadcast")
+        candidates = [
+            co
+            for co in mind.coalitions()
+            if co.outputs and not any(isinstance(c, GlobalWorkspace) for c in co.codelets)
+        ]
+        if candidates:
+            if self.policy is Policy.ITERATE:
+                index = self._cursor % len(candidates)
+                self._cursor = index + 1
+            else:
+                index = choose([co.activation for co in candidates], self.policy, self.rng)
+            winner = candidates[index]
+            contents = winner.outputs
+            names, activation = winner.names, winner.activation
+        else:
+            contents, names, activation = (), (), 0.0
+        for c in mind.codelets:
+            c._broadcast = contents
+        running = mind.is_running
+        self.spotlight = Spotlight(
+            step=None if running else mind.step_count,
+            time=time.time() if running else None,
+            coalition=names,
+            activation=activation,
+            contents=tuple(m.name for m in contents),
+        )
+        self.history.append(self.spotlight)
+        if len(self.history) > self._history_size:
+            del self.history[: len(self.history) - self._history_size]
