@@ -1,0 +1,237 @@
+"""The ``triune`` command."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import importlib.util
+import inspect
+import json
+import logging
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from triune import __version__
+from triune.core import Mind, Tracer, format_cycle
+from triune.errors import TriuneError
+
+EXIT_OK = 0
+EXIT_FAILED = 1
+EXIT_USAGE = 2
+
+Handler = Callable[[argparse.Namespace], int]
+
+
+def _non_negative(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a number >= 0, got {value}")
+    return value
+
+
+def _cmd_version(_args: argparse.Namespace) -> int:
+    print(f"triune {__version__}")
+    return EXIT_OK
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    from triune.demo import Demo, demo_text
+
+    if args.json:
+        demo = Demo(args.seed, fail_at=args.fail_at)
+        for record in demo.trace(args.steps):
+            line = record.to_json()
+            line["room"] = {
+                "temperature": round(demo.room.temperature, 4),
+                "heater": demo.room.heater,
+            }
+            print(json.dumps(line))
+        return EXIT_OK
+    print(demo_text(args.seed, args.steps, fail_at=args.fail_at))
+    return EXIT_OK
+
+
+def _cmd_reproduce(args: argparse.Namespace) -> int:
+    from triune.experiments import REGISTRY, Progress, reproduce
+
+    if args.list:
+        for experiment in REGISTRY:
+            print(f"{experiment.name:<20} {experiment.title}  [{experiment.reproduces}]")
+        return EXIT_OK
+    report = reproduce(
+        args.names,
+        args.output,
+        seed=args.seed,
+        quick=args.quick,
+        progress=Progress(enabled=not args.quiet),
+    )
+    for entry in report.entries:
+        status = "ok" if entry.ok else "FAILED"
+        print(f"{entry.experiment.name:<20} {status:<7} {entry.seconds:7.1f} s")
+    print(f"report written to {report.directory / 'report.md'}")
+    if report.failed:
+        names = ", ".join(e.experiment.name for e in report.failed)
+        print(f"triune: {len(report.failed)} experiment(s) failed: {names}", file=sys.stderr)
+        return EXIT_FAILED
+    return EXIT_OK
+
+
+def load_mind(target: str, seed: int) -> Mind:
+    """Build a mind from ``module:function`` or ``path/to/file.py:function``.
+
+    The function is called with ``seed=seed`` if it takes a ``seed`` argument,
+    else with no arguments, and must return a :class:`Mind`.
+
+    Raises:
+        TriuneError: the target is malformed, cannot be imported, or does not
+            return a mind.
+    """
+    source, _, attribute = target.rpartition(":")
+    if not source or not attribute:
+        raise TriuneError(
+            f"run target {target!r} must look like module:function or file.py:function"
+        )
+    try:
+        if source.endswith(".py"):
+            path = Path(source)
+            if not path.is_file():
+                raise TriuneError(f"run target {target!r}: there is no file {source}")
+            spec = importlib.util.spec_from_file_location(path.stem, path)
+            if spec is None or spec.loader is None:
+                raise TriuneError(f"run target {target!r}: cannot load {source}")
+            module = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(module)
+        else:
+            module = importlib.import_module(source)
+    except ImportError as exc:
+        raise TriuneError(f"run target {target!r}: cannot import {source}: {exc}") from exc
+    factory = getattr(module, attribute, None)
+    if not callable(factory):
+        raise TriuneError(f"run target {target!r}: {source} has no function {attribute!r}")
+    takes_seed = "seed" in inspect.signature(factory).parameters
+    mind = factory(seed=seed) if takes_seed else factory()
+    if not isinstance(mind, Mind):
+        raise TriuneError(
+            f"run target {target!r}: {attribute}() returned {type(mind).__name__}, not a Mind"
+        )
+    return mind
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    mind = load_mind(args.target, args.seed)
+    tracer = Tracer(mind)
+    for _ in range(args.steps):
+        record = tracer.step()
+        print(json.dumps(record.to_json()) if args.json else format_cycle(record))
+    if args.snapshot:
+        print(mind.snapshot_json(indent=2))
+    errors = mind.errors
+    if not args.json:
+        print("")
+        if errors:
+            print(f"failures: {mind.failure_count}")
+            for failure in errors:
+                print(f"  {failure}")
+        else:
+            print("failures: none")
+    if errors and args.fail_on_error:
+        return EXIT_FAILED
+    return EXIT_OK
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``triune`` command."""
+    parser = argparse.ArgumentParser(
+        prog="triune",
+        description="Cognitive agents on a codelet-based architecture (Raizer, 2015).",
+    )
+    parser.add_argument("--version", action="version", version=f"triune {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    p = sub.add_parser("version", help="print the version", description="Print triune's version.")
+    p.set_defaults(handler=_cmd_version)
+
+    p = sub.add_parser(
+        "demo",
+        help="run a small reactive mind and print a trace of each cycle",
+        description=(
+            "Run the demo mind (a sensor, a perception codelet, the global workspace and a "
+            "behavior codelet keeping a room warm) and print what happened in each cognitive "
+            "cycle. The same arguments always print the same text."
+        ),
+    )
+    p.add_argument(
+        "--seed", type=_non_negative, default=0, help="seed of the mind and the room (default 0)"
+    )
+    p.add_argument("--steps", type=_non_negative, default=10, help="cycles to run (default 10)")
+    p.add_argument(
+        "--fail-at",
+        type=_non_negative,
+        default=None,
+        metavar="STEP",
+        help="make the perception codelet raise at STEP, to see a failure reported",
+    )
+    p.add_argument("--json", action="store_true", help="print one JSON object per cycle")
+    p.set_defaults(handler=_cmd_demo)
+
+    p = sub.add_parser(
+        "reproduce",
+        help="regenerate the thesis' results into a report folder",
+        description=(
+            "Run every registered experiment (or the named ones) and write a report folder: "
+            "report.md with the figures, and results.json with every number."
+        ),
+    )
+    p.add_argument("names", nargs="*", metavar="NAME", help="experiments to run (default: all)")
+    p.add_argument("-o", "--output", default="report", help="report folder (default: report)")
+    p.add_argument("--seed", type=_non_negative, default=0, help="base seed (default 0)")
+    p.add_argument("--quick", action="store_true", help="run reduced configurations (smoke test)")
+    p.add_argument("--list", action="store_true", help="list the registered experiments and exit")
+    p.add_argument("--quiet", action="store_true", help="no progress display")
+    p.set_defaults(handler=_cmd_reproduce)
+
+    p = sub.add_parser(
+        "run",
+        help="step a mind built by your own function and print a trace",
+        description=(
+            "Build a mind with TARGET (module:function or file.py:function; the function may "
+            "take a seed argument and must return a Mind), run it in stepped mode and print "
+            "each cycle, then the failures recorded."
+        ),
+    )
+    p.add_argument("target", metavar="TARGET", help="module:function or file.py:function")
+    p.add_argument("--steps", type=_non_negative, default=10, help="cycles to run (default 10)")
+    p.add_argument("--seed", type=_non_negative, default=0, help="seed passed to the function")
+    p.add_argument("--json", action="store_true", help="print one JSON object per cycle")
+    p.add_argument("--snapshot", action="store_true", help="print the final snapshot as JSON")
+    p.add_argument(
+        "--fail-on-error", action="store_true", help="exit with status 1 if any codelet raised"
+    )
+    p.set_defaults(handler=_cmd_run)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the ``triune`` command; return its exit status."""
+    logging.basicConfig(
+        format="triune: %(levelname)s: %(message)s", level=logging.WARNING, stream=sys.stderr
+    )
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    handler: Handler | None = getattr(args, "handler", None)
+    if handler is None:
+        parser.print_help()
+        return EXIT_USAGE
+    try:
+        return handler(args)
+    except TriuneError as exc:
+        print(f"triune: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+
+
+if __name__ == "__main__":
+    sys.exit(main())

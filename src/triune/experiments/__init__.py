@@ -1,0 +1,39 @@
+"""Experiments that regenerate the thesis' results, and the report they are written to.
+
+Each experiment is one module with a ``run(context) -> Outcome`` function
+registered under a name with :func:`register`; ``triune reproduce`` runs them
+and writes a report folder (``report.md``, ``results.json``, ``figures/``).
+"""
+
+# Importing an experiment's module registers it, in this order.
+from triune.experiments import cognitive_cycle
+from triune.experiments._progress import Progress, Task
+from triune.experiments._registry import (
+    REGISTRY,
+    Check,
+    Context,
+    Experiment,
+    ExperimentRegistry,
+    Figure,
+    Outcome,
+    register,
+)
+from triune.experiments._report import Entry, Report, render_markdown, reproduce
+
+__all__ = [
+    "REGISTRY",
+    "Check",
+    "Context",
+    "Entry",
+    "Experiment",
+    "ExperimentRegistry",
+    "Figure",
+    "Outcome",
+    "Progress",
+    "Report",
+    "Task",
+    "cognitive_cycle",
+    "register",
+    "render_markdown",
+    "reproduce",
+]

@@ -1,0 +1,238 @@
+"""Running experiments and writing their report folder (Markdown, figures, JSON)."""
+
+from __future__ import annotations
+
+import datetime
+import json
+import os
+import platform
+import shutil
+import sys
+import tempfile
+import time
+import traceback
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from triune import __version__
+from triune._jsonable import to_jsonable
+from triune.errors import ExperimentError
+from triune.experiments._progress import Progress
+from triune.experiments._registry import (
+    REGISTRY,
+    Context,
+    Experiment,
+    ExperimentRegistry,
+    Outcome,
+)
+
+REPORT_FILE = "report.md"
+RESULTS_FILE = "results.json"
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One experiment's run: its outcome, or the error that stopped it."""
+
+    experiment: Experiment
+    outcome: Outcome | None
+    error: str | None
+    seconds: float
+
+    @property
+    def ok(self) -> bool:
+        """Whether the experiment ran to the end."""
+        return self.outcome is not None
+
+
+@dataclass(frozen=True)
+class Report:
+    """A written report folder."""
+
+    directory: Path
+    entries: tuple[Entry, ...]
+
+    @property
+    def failed(self) -> tuple[Entry, ...]:
+        """The experiments that raised."""
+        return tuple(e for e in self.entries if not e.ok)
+
+
+def reproduce(
+    names: Sequence[str] = (),
+    directory: Path | str = "report",
+    *,
+    seed: int = 0,
+    quick: bool = False,
+    progress: Progress | None = None,
+    registry: ExperimentRegistry = REGISTRY,
+) -> Report:
+    """Run the named experiments (all when none is named) and write the report folder.
+
+    The folder is written beside its destination and moved into place when
+    complete, so an interrupted run leaves any previous report intact. An
+    experiment that raises is reported as failed; the others still run.
+
+    Args:
+        names: Experiments to run, in this order.
+        directory: The report folder; an existing one is replaced only if it is
+            empty or a report written by triune.
+        seed: Base seed handed to every experiment.
+        quick: Run the reduced configurations (the report says so).
+        progress: Where to show progress; standard error by default.
+        registry: Where to look experiments up.
+
+    Raises:
+        ExperimentError: an unknown name, or a destination triune must not replace.
+    """
+    experiments = registry.select(names)
+    target = Path(directory)
+    _check_replaceable(target)
+    progress = progress if progress is not None else Progress()
+    target.parent.mkdir(parents=True, exist_ok=True)
+    scratch = Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=target.parent))
+    try:
+        entries = []
+        for experiment in experiments:
+            context = Context(seed=seed, quick=quick, directory=scratch, progress=progress)
+            entries.append(_run_one(experiment, context, progress))
+        meta = _meta(seed, quick)
+        (scratch / RESULTS_FILE).write_text(
+            json.dumps(_results(entries, meta), indent=2) + "\n", encoding="utf-8"
+        )
+        (scratch / REPORT_FILE).write_text(render_markdown(entries, meta), encoding="utf-8")
+        if target.exists():
+            shutil.rmtree(target)
+        os.replace(scratch, target)
+    except BaseException:
+        shutil.rmtree(scratch, ignore_errors=True)
+        raise
+    return Report(target, tuple(entries))
+
+
+def _run_one(experiment: Experiment, context: Context, progress: Progress) -> Entry:
+    start = time.perf_counter()
+    progress.write(f"reproducing {experiment.name}: {experiment.title}")
+    try:
+        outcome = experiment.run(context)
+    except Exception:
+        error = traceback.format_exc()
+        progress.write(f"{experiment.name} FAILED:\n{error}")
+        return Entry(experiment, None, error, time.perf_counter() - start)
+    return Entry(experiment, outcome, None, time.perf_counter() - start)
+
+
+def _check_replaceable(target: Path) -> None:
+    if not target.exists():
+        return
+    if not target.is_dir():
+        raise ExperimentError(f"cannot write the report to {target}: it is a file, not a folder")
+    if not any(target.iterdir()):
+        return
+    results = target / RESULTS_FILE
+    try:
+        written_by_triune = "triune" in json.loads(results.read_text(encoding="utf-8"))
+    except (OSError, ValueError, TypeError):
+        written_by_triune = False
+    if not written_by_triune:
+        raise ExperimentError(
+            f"refusing to replace {target}: it is not empty and holds no {RESULTS_FILE} written "
+            "by triune; choose another --output folder"
+        )
+
+
+def _meta(seed: int, quick: bool) -> dict[str, Any]:
+    return {
+        "triune": __version__,
+        "generated": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+        "seed": seed,
+        "quick": quick,
+        "python": platform.python_version(),
+        "platform": f"{platform.system()} {platform.machine()}",
+        "command": " ".join(["triune", *sys.argv[1:]]) if sys.argv else "triune",
+    }
+
+
+def _results(entries: Sequence[Entry], meta: dict[str, Any]) -> dict[str, Any]:
+    experiments: dict[str, Any] = {}
+    for e in entries:
+        item: dict[str, Any] = {
+            "title": e.experiment.title,
+            "reproduces": e.experiment.reproduces,
+            "status": "ok" if e.ok else "failed",
+            "seconds": round(e.seconds, 3),
+        }
+        if e.outcome is not None:
+            item["numbers"] = to_jsonable(e.outcome.numbers)
+            item["checks"] = to_jsonable(e.outcome.checks)
+            item["figures"] = to_jsonable(e.outcome.figures)
+        else:
+            item["error"] = e.error
+        experiments[e.experiment.name] = item
+    return {**meta, "experiments": experiments}
+
+
+def _cell(value: Any) -> str:
+    if value is None:
+        return "—"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return str(value).replace("|", "\\|")
+
+
+def render_markdown(entries: Sequence[Entry], meta: dict[str, Any]) -> str:
+    """The report's Markdown text."""
+    configuration = (
+        "the quick (reduced) configuration" if meta["quick"] else "the full configuration"
+    )
+    lines = [
+        "# triune: reproduction report",
+        "",
+        f"Generated {meta['generated']} by triune {meta['triune']} (Python {meta['python']}, "
+        f"{meta['platform']}) with seed {meta['seed']} and {configuration}. "
+        f"The numbers are in `{RESULTS_FILE}`.",
+        "",
+    ]
+    if not entries:
+        lines += ["No experiment is registered yet.", ""]
+        return "\n".join(lines)
+    lines += ["| experiment | reproduces | status | time |", "|---|---|---|---|"]
+    for e in entries:
+        status = "ok" if e.ok else "**failed**"
+        lines.append(
+            f"| [{e.experiment.name}](#{e.experiment.name}) | {_cell(e.experiment.reproduces)} "
+            f"| {status} | {e.seconds:.1f} s |"
+        )
+    lines.append("")
+    for e in entries:
+        lines += [
+            f'<a id="{e.experiment.name}"></a>',
+            f"## {e.experiment.title} (`{e.experiment.name}`)",
+            "",
+            f"Reproduces: {e.experiment.reproduces}.",
+            "",
+        ]
+        if e.outcome is None:
+            lines += ["**This experiment failed:**", "", "```", (e.error or "").rstrip(), "```", ""]
+            continue
+        lines += [e.outcome.summary.strip(), ""]
+        if e.outcome.checks:
+            lines += ["| quantity | thesis | ours | agrees | note |", "|---|---|---|---|---|"]
+            for c in e.outcome.checks:
+                lines.append(
+                    f"| {_cell(c.quantity)} | {_cell(c.thesis)} | {_cell(c.ours)} "
+                    f"| {_cell(c.agrees)} | {_cell(c.note)} |"
+                )
+            lines.append("")
+        for f in e.outcome.figures:
+            lines += [
+                f"![{f.caption}]({f.file})",
+                "",
+                f"*{f.caption}* Reproduces {f.reproduces}. {f.closeness}",
+                "",
+            ]
+    return "\n".join(lines)

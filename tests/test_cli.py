@@ -1,0 +1,175 @@
+"""The triune command."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from triune import __version__
+from triune.cli import build_parser, main
+
+
+def run(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    code = main(list(args))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_version(capsys: pytest.CaptureFixture[str]) -> None:
+    assert run(capsys, "version") == (0, f"triune {__version__}\n", "")
+
+
+@pytest.mark.parametrize("command", [[], ["version"], ["demo"], ["reproduce"], ["run"]])
+def test_every_command_has_help(command: list[str], capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as exit_info:
+        build_parser().parse_args([*command, "--help"])
+    assert exit_info.value.code == 0
+    assert "usage: triune" in capsys.readouterr().out
+
+
+def test_no_command_prints_help_and_fails(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(capsys)
+    assert code == 2 and "demo" in out and "reproduce" in out
+
+
+def test_demo_prints_the_same_text_for_the_same_arguments(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    first = run(capsys, "demo", "--seed", "3", "--steps", "15")
+    second = run(capsys, "demo", "--seed", "3", "--steps", "15")
+    assert first == second and first[0] == 0
+    out = first[1]
+    assert out.count("\ncycle ") == 15 and "cycle 15\n" in out
+    assert "  ran        sensor, perception, global_workspace, behavior" in out
+    assert "  wrote      temperature = " in out and "  broadcast  " in out
+    assert out.rstrip().endswith("failures: none")
+    assert run(capsys, "demo", "--seed", "4", "--steps", "15")[1] != out
+
+
+def test_demo_shows_an_injected_failure_and_keeps_going(
+    capsys: pytest.CaptureFixture[str], caplog: pytest.LogCaptureFixture
+) -> None:
+    code, out, _ = run(capsys, "demo", "--steps", "6", "--fail-at", "3")
+    assert code == 0
+    assert "  FAILED     perception in proc(): RuntimeError: injected fault (--fail-at 3)" in out
+    assert "cycle 6" in out and "failures: 1" in out
+    assert "codelet 'perception' raised in proc() at step 3" in caplog.text
+
+
+def test_demo_json_is_one_object_per_cycle(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(capsys, "demo", "--steps", "4", "--json")
+    lines = [json.loads(line) for line in out.splitlines()]
+    assert code == 0 and [line["step"] for line in lines] == [1, 2, 3, 4]
+    assert lines[0]["ran"] == ["sensor", "perception", "global_workspace", "behavior"]
+    assert {"temperature", "heater"} == set(lines[0]["room"])
+
+
+def test_bad_arguments_exit_with_status_2(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as exit_info:
+        main(["demo", "--steps", "-3"])
+    assert exit_info.value.code == 2
+    assert "expected a number >= 0, got -3" in capsys.readouterr().err
+
+
+MIND_FILE = """
+from triune import Codelet, Mind, codelet
+
+class Broken(Codelet):
+    def proc(self):
+        raise ZeroDivisionError("division by zero")
+
+def build(seed):
+    mind = Mind(seed=seed)
+    mind.create_memory_object("x", 0)
+    mind.insert_codelet(codelet(inputs=["x"], outputs=["x"], name="inc")(lambda v: v + 1))
+    mind.insert_codelet(Broken("broken"))
+    return mind
+
+def not_a_mind():
+    return 42
+"""
+
+
+@pytest.fixture
+def mind_file(tmp_path: Path) -> Path:
+    path = tmp_path / "my_mind.py"
+    path.write_text(MIND_FILE)
+    return path
+
+
+def test_run_traces_a_user_mind_and_reports_its_failures(
+    mind_file: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code, out, _ = run(capsys, "run", f"{mind_file}:build", "--steps", "2")
+    assert code == 0
+    assert "  wrote      x = 2  (v2)" in out
+    assert "  FAILED     broken in proc(): ZeroDivisionError: division by zero" in out
+    assert "failures: 2" in out
+    assert (
+        "  codelet 'broken' raised in proc() at step 2: ZeroDivisionError: division by zero" in out
+    )
+    assert run(capsys, "run", f"{mind_file}:build", "--steps", "1", "--fail-on-error")[0] == 1
+
+
+def test_run_can_print_json_and_the_snapshot(
+    mind_file: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code, out, _ = run(capsys, "run", f"{mind_file}:build", "--steps", "1", "--json", "--snapshot")
+    assert code == 0
+    first, snapshot = out.split("\n", 1)
+    assert json.loads(first)["step"] == 1
+    assert json.loads(snapshot)["codelets"][1]["last_error"]["type"] == "ZeroDivisionError"
+
+
+@pytest.mark.parametrize(
+    ("target", "message"),
+    [
+        ("nocolon", "must look like module:function"),
+        ("missing.py:build", "there is no file missing.py"),
+        ("triune_no_such_module:build", "cannot import triune_no_such_module"),
+        ("{file}:nothing", "has no function 'nothing'"),
+        ("{file}:not_a_mind", "not_a_mind() returned int, not a Mind"),
+    ],
+)
+def test_run_explains_bad_targets(
+    target: str, message: str, mind_file: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code, _, err = run(capsys, "run", target.format(file=mind_file))
+    assert code == 2 and message in err
+
+
+def test_reproduce_lists_and_writes_a_report(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code, out, _ = run(capsys, "reproduce", "--list")
+    assert code == 0 and "cognitive-cycle" in out
+    target = tmp_path / "report"
+    code, out, _ = run(
+        capsys, "reproduce", "cognitive-cycle", "--quick", "--quiet", "-o", str(target)
+    )
+    assert code == 0 and "cognitive-cycle" in out and "ok" in out
+    results = json.loads((target / "results.json").read_text())
+    assert results["experiments"]["cognitive-cycle"]["status"] == "ok"
+    assert results["quick"] is True
+
+
+def test_reproduce_rejects_unknown_names(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    code, _, err = run(capsys, "reproduce", "nope", "-o", str(tmp_path / "r"))
+    assert code == 2 and "no experiment called 'nope'; registered: cognitive-cycle" in err
+    assert not (tmp_path / "r").exists()
+
+
+def test_the_console_script_runs() -> None:
+    result = subprocess.run(
+        [sys.executable, "-m", "triune.cli", "demo", "--steps", "2"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert "cycle 2" in result.stdout
