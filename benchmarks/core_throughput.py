@@ -1,0 +1,192 @@
+"""Proc calls per second of a three-codelet pipeline: triune (stepped, real time) and cst-python.
+
+Each codelet reads the previous one's output and writes its own:
+``a -> [s0] -> b -> [s1] -> c -> [s2] -> d``. The three measurements are
+interleaved, ``--repeats`` times, in one run, and the medians and their ratios
+are reported, since the machine is shared and noisy.
+
+cst-python (the Python port of CST) is measured only if it is installed, as it
+is in the benchmark environment (``make bench``): ``pip install -r
+benchmarks/requirements.txt``.
+
+Usage: ``python benchmarks/core_throughput.py [--repeats 5] [--seconds 2] [--json]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import os
+import platform
+import statistics
+import time
+from collections.abc import Callable
+from typing import Any
+
+from triune import Codelet, Mind
+
+NAMES = "abcd"
+
+
+class Stage(Codelet):
+    """Reads its input, writes input + 1 to its output."""
+
+    def __init__(self, index: int, period: float) -> None:
+        super().__init__(
+            f"s{index}", inputs=[NAMES[index]], outputs=[NAMES[index + 1]], period=period
+        )
+        self.source, self.target = NAMES[index], NAMES[index + 1]
+
+    def proc(self) -> None:
+        self.write(self.target, self.read(self.source) + 1)
+
+
+def triune_pipeline(period: float) -> Mind:
+    mind = Mind(seed=0)
+    for name in NAMES:
+        mind.create_memory_object(name, 0)
+    for index in range(3):
+        mind.insert_codelet(Stage(index, period))
+    return mind
+
+
+def triune_stepped(seconds: float) -> float:
+    """Proc calls per second over ``seconds`` of ``mind.step()``."""
+    mind = triune_pipeline(period=0.0)
+    batch = 10_000
+    start = time.perf_counter()
+    elapsed = 0.0
+    while elapsed < seconds:
+        mind.run(batch)
+        elapsed = time.perf_counter() - start
+    return sum(c.proc_count for c in mind.codelets) / elapsed
+
+
+def triune_real_time(seconds: float) -> float:
+    """Proc calls per second with every codelet in its own thread at period 0."""
+    mind = triune_pipeline(period=0.0)
+    start = time.perf_counter()
+    mind.start()
+    time.sleep(seconds)
+    count = sum(c.proc_count for c in mind.codelets)
+    elapsed = time.perf_counter() - start
+    mind.stop()
+    return count / elapsed
+
+
+def cst_python_real_time(seconds: float) -> float:
+    """Proc calls per second of the same pipeline in cst-python with ``time_step = 0``."""
+    from cst_python.core.entities import Codelet as CstCodelet
+    from cst_python.core.entities import Mind as CstMind
+
+    class CstStage(CstCodelet):  # type: ignore[misc]
+        def __init__(self, source: str, target: str) -> None:
+            super().__init__()
+            self.source_name, self.target_name = source, target
+            self.count = 0
+
+        def access_memory_objects(self) -> None:
+            self.source = self.get_input(name=self.source_name)
+            self.target = self.get_output(name=self.target_name)
+
+        def calculate_activation(self) -> None:
+            pass
+
+        def proc(self) -> None:
+            self.target.set_info(self.source.get_info() + 1)
+            self.count += 1
+
+    mind = CstMind()
+    memories = [mind.create_memory_object(name, 0) for name in NAMES]
+    stages = []
+    for index in range(3):
+        stage = CstStage(NAMES[index], NAMES[index + 1])
+        stage.add_input(memories[index])
+        stage.add_output(memories[index + 1])
+        stage.time_step = 0
+        mind.insert_codelet(stage)
+        stages.append(stage)
+    start = time.perf_counter()
+    mind.start()
+    time.sleep(seconds)
+    count = sum(s.count for s in stages)
+    elapsed = time.perf_counter() - start
+    mind.shutdown()
+    return count / elapsed
+
+
+def cst_python_version() -> str | None:
+    try:
+        from importlib.metadata import version
+
+        return version("cst_python")
+    except Exception:
+        return None
+
+
+def machine() -> str:
+    model = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as cpuinfo:
+            for line in cpuinfo:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return f"{model}, {os.cpu_count()} cores, {platform.system()} {platform.machine()}"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
+    parser.add_argument("--repeats", type=int, default=5, help="interleaved rounds (default 5)")
+    parser.add_argument("--seconds", type=float, default=2.0, help="seconds per measurement")
+    parser.add_argument("--json", action="store_true", help="print the result as JSON")
+    args = parser.parse_args()
+
+    cst_version = cst_python_version()
+    contenders: dict[str, Callable[[float], float]] = {
+        "triune stepped": triune_stepped,
+        "triune real time (period 0)": triune_real_time,
+    }
+    if cst_version is not None:
+        contenders[f"cst-python {cst_version} (time_step 0)"] = cst_python_real_time
+    samples: dict[str, list[float]] = {name: [] for name in contenders}
+    for _ in range(args.repeats):
+        for name, measure in contenders.items():
+            samples[name].append(measure(args.seconds))
+
+    medians = {name: statistics.median(values) for name, values in samples.items()}
+    result: dict[str, Any] = {
+        "date": datetime.date.today().isoformat(),
+        "machine": machine(),
+        "python": platform.python_version(),
+        "repeats": args.repeats,
+        "seconds": args.seconds,
+        "proc_calls_per_second": medians,
+        "samples": samples,
+    }
+    cst_name = next((n for n in medians if n.startswith("cst-python")), None)
+    if cst_name is not None:
+        result["ratios_to_cst_python"] = {
+            name: medians[name] / medians[cst_name] for name in medians if name != cst_name
+        }
+    if args.json:
+        print(json.dumps(result, indent=2))
+        return
+    print(f"{result['date']}  {result['machine']}  Python {result['python']}")
+    print(f"median of {args.repeats} interleaved rounds of {args.seconds:g} s each")
+    print()
+    print("| pipeline | proc calls / s | ratio to cst-python |")
+    print("|---|---:|---:|")
+    for name, value in medians.items():
+        ratio = result.get("ratios_to_cst_python", {}).get(name)
+        shown = "1" if name == cst_name else ("—" if ratio is None else f"{ratio:.1f}")
+        print(f"| {name} | {value:,.0f} | {shown} |")
+    if cst_name is None:
+        print("\ncst-python is not installed: pip install -r benchmarks/requirements.txt")
+
+
+if __name__ == "__main__":
+    main()

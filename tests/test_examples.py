@@ -1,0 +1,67 @@
+"""The examples run and print what they promise."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+
+
+def run_example(name: str) -> str:
+    result = subprocess.run(
+        [sys.executable, str(EXAMPLES / name)], capture_output=True, text=True, check=True
+    )
+    return result.stdout
+
+
+def test_quickstart() -> None:
+    assert run_example("quickstart.py").splitlines() == [
+        "1 19.5 True",
+        "2 21.0 False",
+        "3 22.5 False",
+    ]
+
+
+def test_global_workspace() -> None:
+    out = run_example("global_workspace.py")
+    assert "spotlight  coalition [eye, see] at activation 0.4" in out
+    assert "spotlight  coalition [ear, hear] at activation 0.6" in out
+    assert "speech     sound=60, alarm=False" in out
+
+
+def test_real_time() -> None:
+    out = run_example("real_time.py")
+    assert "ticks in 0.5 s" in out and out.rstrip().endswith("failures: none")
+
+
+def test_my_mind_runs_under_triune_run() -> None:
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "triune.cli",
+            "run",
+            f"{EXAMPLES / 'my_mind.py'}:build",
+            "--steps",
+            "3",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert "cycle 3" in result.stdout and result.stdout.rstrip().endswith("failures: none")
+
+
+def test_the_readme_quick_start_runs_and_prints_what_it_says(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    readme = (EXAMPLES.parent / "README.md").read_text(encoding="utf-8")
+    section = readme.split("## Quick start", 1)[1]
+    code = section.split("```python\n", 1)[1].split("```", 1)[0]
+    assert len([line for line in code.splitlines() if line.strip()]) <= 15
+    exec(compile(code, "README.md", "exec"), {})
+    assert capsys.readouterr().out == "False\n"
