@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import threading
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from typing import Any
@@ -19,16 +20,23 @@ class Memory(ABC):
 
     Codelets only use this interface, so the storage behind a memory (in
     process, or a distributed store) can change without changing codelet code.
+    Subclasses set ``_name``, ``_version``, ``_timestamp``, ``_lock`` and
+    ``_observers`` and implement :attr:`info` and :attr:`evaluation`.
     """
 
-    __slots__ = ()
+    __slots__ = ("_lock", "_name", "_observers", "_timestamp", "_version")
 
     kind: str = "memory"
+    _name: str
+    _version: int
+    _timestamp: float
+    _lock: threading.Lock | threading.RLock
+    _observers: tuple[Observer, ...]
 
     @property
-    @abstractmethod
     def name(self) -> str:
         """The memory's name, unique within a mind (the thesis' type T)."""
+        return self._name
 
     @property
     @abstractmethod
@@ -41,22 +49,28 @@ class Memory(ABC):
         """A number codelets use as an appraisal or to discriminate between memories."""
 
     @property
-    @abstractmethod
     def version(self) -> int:
         """How many writes this memory has seen; 0 until the first write."""
+        return self._version
 
     @property
-    @abstractmethod
     def timestamp(self) -> float:
         """When the memory was last written, in its clock's units."""
+        return self._timestamp
 
-    @abstractmethod
     def add_observer(self, observer: Observer) -> None:
         """Call ``observer(memory)`` after every write, in the writing thread."""
+        with self._lock:
+            self._observers = (*self._observers, observer)
 
-    @abstractmethod
     def remove_observer(self, observer: Observer) -> None:
-        """Stop calling ``observer``; a missing observer is ignored."""
+        """Stop calling ``observer`` (every registration of it); a missing one is ignored."""
+        with self._lock:
+            self._observers = tuple(o for o in self._observers if o != observer)
+
+    def _notify(self) -> None:
+        for observer in self._observers:
+            observer(self)
 
     def __repr__(self) -> str:
         return f"<{type(self).__name__} {self.name!r} v{self.version} info={self.info!r}>"

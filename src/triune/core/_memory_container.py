@@ -53,14 +53,9 @@ class MemoryContainer(Memory):
         "_clock",
         "_cursor",
         "_last",
-        "_lock",
         "_members",
-        "_name",
-        "_observers",
         "_policy",
         "_rng",
-        "_timestamp",
-        "_version",
     )
 
     kind = "container"
@@ -89,11 +84,6 @@ class MemoryContainer(Memory):
         self._last: Memory | None = None
 
     @property
-    def name(self) -> str:
-        """The container's name."""
-        return self._name
-
-    @property
     def policy(self) -> Policy:
         """How a member is picked."""
         return self._policy
@@ -102,16 +92,6 @@ class MemoryContainer(Memory):
     def members(self) -> tuple[Memory, ...]:
         """The members, in insertion order."""
         return tuple(self._members)
-
-    @property
-    def version(self) -> int:
-        """Writes to members plus membership changes so far."""
-        return self._version
-
-    @property
-    def timestamp(self) -> float:
-        """Time of the latest member write or membership change."""
-        return self._timestamp
 
     @property
     def info(self) -> Any:
@@ -220,16 +200,6 @@ class MemoryContainer(Memory):
             target.remove_observer(self._on_member_write)
             self._touch()
         self._notify()
-
-    def add_observer(self, observer: Observer) -> None:
-        """Call ``observer(self)`` after every member write or membership change."""
-        with self._lock:
-            self._observers = (*self._observers, observer)
-
-    def remove_observer(self, observer: Observer) -> None:
-        """Stop calling ``observer``; a missing one is ignored."""
-        with self._lock:
-            self._observers = tuple(o for o in self._observers if o != observer)
 
     def _add_locked(self, memory: Memory) -> None:
         if any(m.name == memory.name for m in self._members):

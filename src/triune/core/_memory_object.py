@@ -44,16 +44,7 @@ class MemoryObject(Memory):
         (21.5, 0.3, 1)
     """
 
-    __slots__ = (
-        "_clock",
-        "_evaluation",
-        "_info",
-        "_lock",
-        "_name",
-        "_observers",
-        "_timestamp",
-        "_version",
-    )
+    __slots__ = ("_clock", "_evaluation", "_info")
 
     kind = "object"
 
@@ -73,11 +64,6 @@ class MemoryObject(Memory):
         self._timestamp = clock()
         self._lock = threading.Lock()
         self._observers: tuple[Observer, ...] = ()
-
-    @property
-    def name(self) -> str:
-        """The memory's name."""
-        return self._name
 
     @property
     def info(self) -> Any:
@@ -103,16 +89,6 @@ class MemoryObject(Memory):
             self._timestamp = now
         self._notify()
 
-    @property
-    def version(self) -> int:
-        """The number of writes so far."""
-        return self._version
-
-    @property
-    def timestamp(self) -> float:
-        """The clock's time at the last write (at creation before any write)."""
-        return self._timestamp
-
     def set(self, info: Any, evaluation: float | None = None) -> None:
         """Write ``info`` (and ``evaluation`` when given), then notify the observers.
 
@@ -136,17 +112,3 @@ class MemoryObject(Memory):
         """Return info, evaluation, version and timestamp from one and the same write."""
         with self._lock:
             return Reading(self._info, self._evaluation, self._version, self._timestamp)
-
-    def add_observer(self, observer: Observer) -> None:
-        """Call ``observer(self)`` after every write, in the writing thread."""
-        with self._lock:
-            self._observers = (*self._observers, observer)
-
-    def remove_observer(self, observer: Observer) -> None:
-        """Stop calling ``observer`` (every registration of it); a missing one is ignored."""
-        with self._lock:
-            self._observers = tuple(o for o in self._observers if o != observer)
-
-    def _notify(self) -> None:
-        for observer in self._observers:
-            observer(self)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from typing import Any
 
 from triune.core._codelet import Codelet
 from triune.core._groups import Group
@@ -55,9 +56,9 @@ class GlobalWorkspace(Codelet):
         *,
         policy: Policy | str = Policy.MAX,
         history: int = 1000,
-        **options: object,
+        **options: Any,
     ) -> None:
-        super().__init__(name, **options)  # type: ignore[arg-type]
+        super().__init__(name, **options)
         self.policy = Policy.parse(policy, f"codelet {name!r}")
         self.spotlight: Spotlight | None = None
         """The latest decision, or ``None`` before the first run."""
