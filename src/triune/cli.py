@@ -212,6 +212,10 @@ def build_parser() -> argparse.ArgumentParser:
         "--fail-on-error", action="store_true", help="exit with status 1 if any codelet raised"
     )
     p.set_defaults(handler=_cmd_run)
+
+    from triune.bn._cli import add_parser as add_bn
+
+    add_bn(sub)
     return parser
 
 

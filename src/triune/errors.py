@@ -29,3 +29,7 @@ class StopTimeoutError(TriuneError, TimeoutError):
 
 class ExperimentError(TriuneError):
     """An experiment is unknown, registered twice, or failed while reproducing."""
+
+
+class FileFormatError(ValidationError):
+    """A file does not follow its format; the message names the file, the entry and the field."""

@@ -1,0 +1,59 @@
+"""The soft-preconditions behavior network: deliberative decision-making (thesis chapter 4).
+
+:class:`BehaviorNetwork` is the engine of SPEC section 3; the codelet binding
+puts a network into a :class:`~triune.Mind`, one codelet per behavior.
+"""
+
+from triune.bn._behavior import Behavior
+from triune.bn._codelets import BehaviorCodelet, NetworkBinding, SelectionCodelet
+from triune.bn._explain import Contribution, Explanation, explain
+from triune.bn._files import Scenario, TimelineEvent, load_network, parse_network, save_network
+from triune.bn._goals import Goals
+from triune.bn._links import (
+    Links,
+    Selection,
+    Terms,
+    behavior_terms,
+    compile_links,
+    normalize,
+    select,
+    step_terms,
+)
+from triune.bn._network import BehaviorNetwork, StepResult
+from triune.bn._parameters import THETA_DECAY, Parameters
+from triune.bn._recorder import Recorder
+from triune.bn._render import Link, Rendered, network_links, render, to_dot
+
+__all__ = [
+    "THETA_DECAY",
+    "Behavior",
+    "BehaviorCodelet",
+    "BehaviorNetwork",
+    "Contribution",
+    "Explanation",
+    "Goals",
+    "Link",
+    "Links",
+    "NetworkBinding",
+    "Parameters",
+    "Recorder",
+    "Rendered",
+    "Scenario",
+    "Selection",
+    "SelectionCodelet",
+    "StepResult",
+    "Terms",
+    "TimelineEvent",
+    "behavior_terms",
+    "compile_links",
+    "explain",
+    "load_network",
+    "network_links",
+    "normalize",
+    "parse_network",
+    "render",
+    "save_network",
+    "select",
+    "step_terms",
+    "to_dot",
+]

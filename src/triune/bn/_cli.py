@@ -1,0 +1,177 @@
+"""``triune bn``: run, render, explain and plot behavior network files."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any
+
+import numpy as np
+
+from triune.bn._files import Scenario, load_network
+from triune.bn._recorder import Recorder
+from triune.bn._render import render, to_dot
+from triune.errors import TriuneError
+
+WIDE = 8
+"""Networks with more behaviors than this get a compact table."""
+
+
+def _steps(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a number >= 0, got {value}")
+    return value
+
+
+def add_parser(sub: Any) -> None:
+    """Add ``bn`` and its subcommands to the ``triune`` command's subparsers."""
+    bn = sub.add_parser(
+        "bn",
+        help="behavior networks: run, render, explain, plot",
+        description="Run, draw and question soft-preconditions behavior networks "
+        "described in YAML or JSON files.",
+    )
+    bn.set_defaults(handler=lambda _args: _help(bn))
+    commands = bn.add_subparsers(dest="bn_command", metavar="COMMAND")
+
+    p = commands.add_parser(
+        "run",
+        help="run a network and print each step",
+        description="Run the network of FILE (applying its timeline) and print each step: a "
+        "table, or with --json one object per line: step (from 0), activation (every behavior "
+        "at the end of the step, the winner reset to 0), theta (θ_now after the step), "
+        "selected, selected_activation, state.",
+    )
+    p.add_argument("file", metavar="FILE", help="network file (.yaml, .yml or .json)")
+    p.add_argument("--steps", type=_steps, default=20, help="steps to run (default 20)")
+    p.add_argument("--json", action="store_true", help="one JSON object per step")
+    p.set_defaults(handler=_run)
+
+    p = commands.add_parser(
+        "render",
+        help="draw the network (Graphviz)",
+        description="Draw the network of FILE: behaviors as nodes, successor links as arrows, "
+        "conflicter links in red ending in a box, links through soft preconditions dashed. "
+        "Without -o the DOT text is printed. Drawing .svg, .png or .pdf needs Graphviz's dot; "
+        "without it the DOT text is written instead, and the command says so.",
+    )
+    p.add_argument("file", metavar="FILE", help="network file")
+    p.add_argument("-o", "--output", help="output file: .dot, .svg, .png or .pdf")
+    p.set_defaults(handler=_render)
+
+    p = commands.add_parser(
+        "explain",
+        help="why a behavior was or was not selected at a step",
+        description="Run FILE up to step T and explain behavior NAME there: its activation, "
+        "each term and each link's contribution, whether it was executable (and which "
+        "precondition was missing), θ_now, and why it was or was not selected.",
+    )
+    p.add_argument("file", metavar="FILE", help="network file")
+    p.add_argument("--step", type=_steps, required=True, metavar="T", help="step index (from 0)")
+    p.add_argument("--behavior", required=True, metavar="NAME", help="the behavior")
+    p.add_argument("--json", action="store_true", help="print the explanation as JSON")
+    p.set_defaults(handler=_explain)
+
+    p = commands.add_parser(
+        "plot",
+        help="plot activations over time",
+        description="Run FILE and plot every behavior's activation over time, selections "
+        "marked and θ_now dotted (needs matplotlib: pip install 'triune[plot]').",
+    )
+    p.add_argument("file", metavar="FILE", help="network file")
+    p.add_argument("--steps", type=_steps, default=50, help="steps to run (default 50)")
+    p.add_argument("-o", "--output", required=True, help="image file (.png, .svg, .pdf)")
+    p.add_argument("--behaviors", nargs="+", metavar="NAME", help="only these behaviors")
+    p.set_defaults(handler=_plot)
+
+
+def _help(parser: argparse.ArgumentParser) -> int:
+    parser.print_help()
+    return 2
+
+
+def _record(scenario: Scenario, steps: int) -> Recorder:
+    recorder = Recorder(scenario.network)
+    for result in scenario.run(steps):
+        recorder.append(result)
+    return recorder
+
+
+def _run(args: argparse.Namespace) -> int:
+    scenario = load_network(args.file)
+    names = scenario.network.names
+    if not args.json:
+        print(_header(names))
+    for result in scenario.run(args.steps):
+        if args.json:
+            print(json.dumps(result.to_json()))
+            continue
+        won = (
+            "-"
+            if result.selected is None
+            else f"{result.selected} ({result.selected_activation:.4f})"
+        )
+        if len(names) <= WIDE:
+            cells = "".join(
+                f"{v:>{max(10, len(n) + 2)}.4f}"
+                for n, v in zip(names, result.activation, strict=True)
+            )
+        else:
+            top = np.argsort(-result.activation, kind="stable")[:3]
+            cells = "  " + ", ".join(f"{names[i]} {result.activation[i]:.4f}" for i in top)
+        print(f"{result.step:>5}  {result.theta:>8.4f}  {won:<28}{cells}")
+    return 0
+
+
+def _header(names: tuple[str, ...]) -> str:
+    head = f"{'step':>5}  {'θ after':>8}  {'selected (activation)':<28}"
+    if len(names) <= WIDE:
+        return head + "".join(f"{n:>{max(10, len(n) + 2)}}" for n in names)
+    return head + "  highest activations"
+
+
+def _render(args: argparse.Namespace) -> int:
+    scenario = load_network(args.file)
+    params = scenario.network.parameters
+    dot = to_dot(scenario.network.behaviors, soft=params.soft, title=scenario.name)
+    if args.output is None:
+        sys.stdout.write(dot)
+        return 0
+    rendered = render(dot, args.output)
+    print(
+        rendered.message,
+        file=sys.stderr
+        if not rendered.drawn
+        and rendered.path.suffix == ".dot"
+        and not str(args.output).endswith(".dot")
+        else sys.stdout,
+    )
+    return 0
+
+
+def _explain(args: argparse.Namespace) -> int:
+    scenario = load_network(args.file)
+    scenario.network.behavior(args.behavior)
+    recorder = _record(scenario, args.step + 1)
+    explanation = recorder.explain(args.step, args.behavior)
+    if args.json:
+        print(json.dumps(explanation.to_json(), indent=2))
+    else:
+        print(explanation.text())
+    return 0
+
+
+def _plot(args: argparse.Namespace) -> int:
+    scenario = load_network(args.file)
+    recorder = _record(scenario, args.steps)
+    try:
+        recorder.plot(args.output, behaviors=args.behaviors, title=scenario.name)
+    except ImportError as exc:
+        raise TriuneError(str(exc)) from exc
+    print(f"wrote {args.output}")
+    return 0

@@ -1,0 +1,205 @@
+"""A behavior network inside a mind: each behavior a codelet (thesis sections 3.3.1 and 4.5).
+
+The binding creates, with a common prefix (``bn`` by default), the memory
+objects
+
+- ``bn.state``: the world state S(t), a set of propositions (written by you);
+- ``bn.goals``: the :class:`~triune.bn.Goals` (yours to change; achieved
+  once-only goals are dropped from it);
+- ``bn.activation``: every behavior's activation at the end of the last step;
+- ``bn.selected``: the behavior selected at the last step, or ``None``;
+- ``bn.theta``: θ_now after the last step;
+
+a memory container ``bn.proposals``, into which each behavior codelet writes
+its new activation before normalization, and the codelets
+
+- one :class:`BehaviorCodelet` per behavior, in declaration order: reads the
+  state, the goals and the previous activations and computes its own terms of
+  Expressions 4.3-4.8;
+- a :class:`SelectionCodelet`: clamps and scales the proposals (4.9), selects
+  (4.10), drops achieved once-only goals and writes the activations, the
+  selection and θ_now.
+
+In stepped mode one cycle of the mind is one step of the network, and the
+activations and selections are exactly those of :class:`BehaviorNetwork` for
+the same inputs (to the last bit: each behavior adds the same links in the
+same order as the engine).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+import numpy as np
+
+from triune.bn._goals import Goals
+from triune.bn._links import Bools, Links, behavior_terms, normalize, select
+from triune.bn._network import BehaviorNetwork
+from triune.core import Codelet, Group, MemoryContainer, MemoryObject, Mind
+
+
+class _Inputs:
+    """S(t), G(t), R(t) and executability as vectors, computed once per cycle for every codelet."""
+
+    def __init__(self, links: Links) -> None:
+        self.links = links
+        self._key: tuple[int, int] | None = None
+        self._value: tuple[Bools, Bools, Bools, Bools] | None = None
+
+    def vectors(
+        self, state: Iterable[str], goals: Goals, key: tuple[int, int]
+    ) -> tuple[Bools, Bools, Bools, Bools]:
+        if self._key != key or self._value is None:
+            index = self.links.proposition_index
+            state_set = set(state)
+            current = goals.permanent | (goals.once_only - state_set)
+            s = _vector(len(index), (index[p] for p in state_set if p in index))
+            g = _vector(len(index), (index[p] for p in current if p in index))
+            r = s & _vector(len(index), (index[p] for p in goals.protected if p in index))
+            self._value = (s, g, r, self.links.executable(s))
+            self._key = key
+        return self._value
+
+
+def _vector(size: int, positions: Iterable[int]) -> Bools:
+    vector = np.zeros(size, dtype=bool)
+    vector[list(positions)] = True
+    return vector
+
+
+class BehaviorCodelet(Codelet):
+    """One behavior: computes its activation for this step from the previous ones."""
+
+    default_group = Group.CENTRAL_EXECUTIVE
+
+    def __init__(self, binding: NetworkBinding, index: int) -> None:
+        prefix = binding.prefix
+        super().__init__(
+            f"{prefix}:{binding.links.names[index]}",
+            inputs=[f"{prefix}.state", f"{prefix}.goals", f"{prefix}.activation"],
+            outputs=[f"{prefix}.proposals"],
+        )
+        self.behavior = binding.links.names[index]
+        self._binding = binding
+        self._index = index
+
+    def proc(self) -> None:
+        """Write α_y + state + goals − protect + Σ backward + Σ forward − Σ take."""
+        b = self._binding
+        s, g, r, executable = b.inputs()
+        alpha = b.previous()
+        y = self._index
+        state, goals, protect, backward, forward, take = behavior_terms(
+            b.links, y, alpha, s, g, r, executable
+        )
+        raw = float(alpha[y]) + state + goals - protect + backward + forward - take
+        self.write(f"{b.prefix}.proposals", raw, evaluation=raw)
+
+
+class SelectionCodelet(Codelet):
+    """Normalizes the proposals, selects at most one behavior, and publishes the step."""
+
+    default_group = Group.CENTRAL_EXECUTIVE
+
+    def __init__(self, binding: NetworkBinding) -> None:
+        prefix = binding.prefix
+        super().__init__(
+            f"{prefix}:selection",
+            inputs=[f"{prefix}.proposals", f"{prefix}.state", f"{prefix}.goals"],
+            outputs=[f"{prefix}.activation", f"{prefix}.selected", f"{prefix}.theta"],
+        )
+        self._binding = binding
+
+    def proc(self) -> None:
+        """Expressions 4.9 and 4.10, then the bookkeeping of the step."""
+        b = self._binding
+        proposals = b.proposals
+        raw = np.asarray(
+            [proposals.member(f"{b.prefix}:{name}").info for name in b.links.names],
+            dtype=np.float64,
+        )
+        _, _, scaled = normalize(raw, b.parameters.pi)
+        _, _, _, executable = b.inputs()
+        theta_now = float(self.read(f"{b.prefix}.theta"))
+        selection = select(scaled, executable, theta_now, b.parameters.theta)
+        b.goals.info.drop_achieved(b.state.info)
+        names = b.links.names
+        self.write(
+            f"{b.prefix}.activation",
+            dict(zip(names, selection.activation.tolist(), strict=True)),
+        )
+        winner = None if selection.selected is None else names[selection.selected]
+        self.write(f"{b.prefix}.selected", winner, evaluation=selection.selected_activation or 0.0)
+        self.write(f"{b.prefix}.theta", selection.theta_after)
+        b.history.append((winner, selection.selected_activation))
+
+
+class NetworkBinding:
+    """Puts ``network`` into ``mind``: memory objects and codelets (see the module's documentation).
+
+    The binding takes the network's behaviors, parameters, state, goals and
+    activations as they are; later changes to ``network`` do not reach it.
+
+    Args:
+        mind: The mind to insert into (stepped or real time).
+        network: The behavior network.
+        prefix: Prefix of the memory and codelet names.
+        group: The group of the codelets and memories.
+    """
+
+    def __init__(
+        self,
+        mind: Mind,
+        network: BehaviorNetwork,
+        *,
+        prefix: str = "bn",
+        group: str = Group.CENTRAL_EXECUTIVE,
+    ) -> None:
+        self.prefix = prefix
+        self.links = network.links
+        self.parameters = network.parameters
+        self.history: list[tuple[str | None, float | None]] = []
+        """(selected behavior, its activation) of every step, in order."""
+        self.state: MemoryObject = mind.create_memory_object(
+            f"{prefix}.state", frozenset(network.state), group=group
+        )
+        self.goals: MemoryObject = mind.create_memory_object(
+            f"{prefix}.goals", network.goals.copy(), group=group
+        )
+        self.activation: MemoryObject = mind.create_memory_object(
+            f"{prefix}.activation", network.activations, group=group
+        )
+        self.selected: MemoryObject = mind.create_memory_object(
+            f"{prefix}.selected", None, group=group
+        )
+        self.theta: MemoryObject = mind.create_memory_object(
+            f"{prefix}.theta", network.theta_now, group=group
+        )
+        self.proposals: MemoryContainer = mind.create_memory_container(
+            f"{prefix}.proposals", "max", group=group
+        )
+        self._inputs = _Inputs(self.links)
+        self._previous: tuple[int, np.ndarray[Any, np.dtype[np.float64]]] | None = None
+        self.codelets: list[Codelet] = [
+            mind.insert_codelet(BehaviorCodelet(self, i), group=group) for i in range(self.links.n)
+        ]
+        self.codelets.append(mind.insert_codelet(SelectionCodelet(self), group=group))
+
+    def set_state(self, propositions: Iterable[str]) -> None:
+        """Write the world state (a convenience for ``binding.state.set(frozenset(...))``)."""
+        self.state.set(frozenset(propositions))
+
+    def inputs(self) -> tuple[Bools, Bools, Bools, Bools]:
+        """S(t), G(t), R(t) and executability, as vectors over the network's propositions."""
+        key = (self.state.version, self.activation.version)
+        return self._inputs.vectors(self.state.info, self.goals.info, key)
+
+    def previous(self) -> np.ndarray[Any, np.dtype[np.float64]]:
+        """The activations at the end of the last step, in declaration order."""
+        version = self.activation.version
+        if self._previous is None or self._previous[0] != version:
+            values = self.activation.info
+            vector = np.asarray([values[name] for name in self.links.names], dtype=np.float64)
+            self._previous = (version, vector)
+        return self._previous[1]

@@ -1,0 +1,350 @@
+"""Behavior network files (YAML or JSON) and the scenarios they describe.
+
+A file holds a network, its initial world state and goals, and optionally a
+timeline of changes::
+
+    name: explorer                     # optional
+    description: Table 4.2             # optional
+    parameters: {phi: 0.1, gamma: 0.01, delta: 0.02, pi: 0.5, theta: 1.0, soft: true}
+    behaviors:
+      - {name: EAT, preconditions: [foundFood], soft_preconditions: [hungry],
+         add: [not_hungry], delete: [hungry]}
+    state: [foundFood]
+    goals: {permanent: [exploring, not_hungry], once_only: [], protected: []}
+    timeline:                          # applied before the step of that index (from 0)
+      - {step: 20, set: [hungry], unset: [not_hungry]}
+      - {step: 30, goals: {once_only: [rested]}, remove_goals: [exploring]}
+
+Every field but ``behaviors`` is optional. A file is checked whole before
+anything is built: an error names the file, the entry and the field, and
+nothing is half-loaded.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from triune.bn._behavior import Behavior
+from triune.bn._goals import Goals
+from triune.bn._network import BehaviorNetwork, StepResult
+from triune.bn._parameters import Parameters
+from triune.errors import FileFormatError, ValidationError
+
+TOP_KEYS = ("name", "description", "parameters", "behaviors", "state", "goals", "timeline")
+PARAMETER_KEYS = ("phi", "gamma", "delta", "pi", "theta", "soft")
+BEHAVIOR_KEYS = ("name", "preconditions", "soft_preconditions", "add", "delete", "description")
+GOAL_KEYS = ("permanent", "once_only", "protected")
+EVENT_KEYS = ("step", "set", "unset", "goals", "remove_goals")
+
+
+@dataclass(frozen=True)
+class TimelineEvent:
+    """A change applied before the step with index ``step`` runs.
+
+    Attributes:
+        step: The step index (from 0).
+        set: Propositions that become true.
+        unset: Propositions that become false.
+        goals: Goals added, by kind (``permanent``, ``once_only``, ``protected``).
+        remove_goals: Goals removed from every kind.
+    """
+
+    step: int
+    set: tuple[str, ...] = ()
+    unset: tuple[str, ...] = ()
+    goals: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    remove_goals: tuple[str, ...] = ()
+
+    def apply(self, network: BehaviorNetwork) -> None:
+        """Apply the change to ``network``."""
+        if self.set or self.unset:
+            network.update_state(set=self.set, unset=self.unset)
+        if self.goals:
+            network.goals.add(**self.goals)
+        if self.remove_goals:
+            network.goals.remove(self.remove_goals)
+
+    def to_json(self) -> dict[str, Any]:
+        """The event as it is written in a file (empty fields left out)."""
+        out: dict[str, Any] = {"step": self.step}
+        for key in ("set", "unset", "remove_goals"):
+            if getattr(self, key):
+                out[key] = list(getattr(self, key))
+        if self.goals:
+            out["goals"] = {k: list(v) for k, v in self.goals.items()}
+        return out
+
+
+class Scenario:
+    """A network with its world's timeline: what a network file describes.
+
+    :meth:`step` applies the timeline events due at the next step, then steps
+    the network.
+    """
+
+    def __init__(
+        self,
+        network: BehaviorNetwork,
+        timeline: Sequence[TimelineEvent] = (),
+        *,
+        name: str | None = None,
+        description: str | None = None,
+        source: str | None = None,
+    ) -> None:
+        self.network = network
+        self.timeline = tuple(sorted(timeline, key=lambda e: e.step))
+        self.name = name
+        self.description = description
+        self.source = source
+
+    def step(self) -> StepResult:
+        """Apply the events of the next step, then run it."""
+        now = self.network.step_count
+        for event in self.timeline:
+            if event.step == now:
+                event.apply(self.network)
+        return self.network.step()
+
+    def run(self, steps: int) -> Iterator[StepResult]:
+        """Run ``steps`` steps, yielding each result."""
+        if isinstance(steps, bool) or not isinstance(steps, int) or steps < 0:
+            raise ValidationError(f"scenario: steps must be an integer >= 0, got {steps!r}")
+        for _ in range(steps):
+            yield self.step()
+
+    def to_json(self) -> dict[str, Any]:
+        """The scenario in the file format (the network as it is now)."""
+        net = self.network
+        p = net.parameters
+        out: dict[str, Any] = {}
+        if self.name is not None:
+            out["name"] = self.name
+        if self.description is not None:
+            out["description"] = self.description
+        out["parameters"] = {k: getattr(p, k) for k in PARAMETER_KEYS}
+        out["behaviors"] = [
+            {
+                "name": b.name,
+                "preconditions": list(b.preconditions),
+                "soft_preconditions": list(b.soft_preconditions),
+                "add": list(b.add),
+                "delete": list(b.delete),
+            }
+            for b in net.behaviors
+        ]
+        out["state"] = sorted(net.state)
+        out["goals"] = {k: sorted(getattr(net.goals, k)) for k in GOAL_KEYS}
+        if self.timeline:
+            out["timeline"] = [e.to_json() for e in self.timeline]
+        return out
+
+
+def load_network(path: str | Path) -> Scenario:
+    """Load a network file (``.yaml``, ``.yml`` or ``.json``).
+
+    Raises:
+        FileFormatError: the file cannot be read or parsed, or does not follow
+            the format; the message names the file, the entry and the field.
+    """
+    source = str(path)
+    file = Path(path)
+    suffix = file.suffix.lower()
+    if suffix not in (".json", ".yaml", ".yml"):
+        raise FileFormatError(
+            f"{source}: unknown kind of file {suffix or '(no suffix)'!r}; use .yaml, .yml or .json"
+        )
+    try:
+        text = file.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise FileFormatError(f"{source}: cannot read the file: {exc.strerror or exc}") from exc
+    return parse_network(_parse(text, suffix, source), source)
+
+
+def _parse(text: str, suffix: str, source: str) -> Any:
+    if suffix == ".json":
+        try:
+            return json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise FileFormatError(
+                f"{source}: not valid JSON (line {exc.lineno}, column {exc.colno}): {exc.msg}"
+            ) from exc
+    try:
+        import yaml
+    except ImportError:
+        raise FileFormatError(
+            f"{source}: reading YAML needs PyYAML: pip install 'triune[yaml]' (or use .json)"
+        ) from None
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise FileFormatError(f"{source}: not valid YAML{where}: {problem}") from exc
+
+
+def parse_network(data: Any, source: str = "<network>") -> Scenario:
+    """Build a scenario from already parsed file data (see the module's documentation).
+
+    Raises:
+        FileFormatError: the data does not follow the format.
+    """
+    fail = _Failer(source)
+    top = fail.mapping(data, "the file", TOP_KEYS)
+    if "behaviors" not in top:
+        raise fail.error("the file", "has no 'behaviors' list")
+    name = fail.optional_text(top.get("name"), "name")
+    description = fail.optional_text(top.get("description"), "description")
+    parameters = _parameters(fail, top.get("parameters", {}))
+    behaviors = _behaviors(fail, top["behaviors"])
+    state = fail.names(top.get("state", []), "state")
+    goals = _goals(fail, top.get("goals", {}), "goals")
+    timeline = _timeline(fail, top.get("timeline", []))
+    network = BehaviorNetwork(behaviors, parameters, state=state, goals=goals)
+    return Scenario(network, timeline, name=name, description=description, source=source)
+
+
+class _Failer:
+    """Builds messages that name the file, the entry and the field."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def error(self, where: str, problem: str) -> FileFormatError:
+        return FileFormatError(f"{self.source}: {where}: {problem}")
+
+    def mapping(self, value: Any, where: str, allowed: Sequence[str]) -> dict[str, Any]:
+        if not isinstance(value, Mapping):
+            raise self.error(where, f"must be a mapping, got {_kind(value)}")
+        for key in value:
+            if key not in allowed:
+                raise self.error(where, f"unknown key {key!r}; allowed: {', '.join(allowed)}")
+        return dict(value)
+
+    def names(self, value: Any, where: str) -> list[str]:
+        if not isinstance(value, list):
+            raise self.error(where, f"must be a list of proposition names, got {_kind(value)}")
+        for item in value:
+            if not isinstance(item, str) or not item.strip():
+                raise self.error(where, f"must hold non-empty proposition names, got {item!r}")
+        return list(value)
+
+    def optional_text(self, value: Any, where: str) -> str | None:
+        if value is not None and not isinstance(value, str):
+            raise self.error(where, f"must be text, got {_kind(value)}")
+        return value
+
+
+def _kind(value: Any) -> str:
+    if value is None:
+        return "nothing"
+    if isinstance(value, bool):
+        return f"the boolean {value!r}"
+    if isinstance(value, str):
+        return f"the text {value!r}"
+    if isinstance(value, int | float):
+        return f"the number {value!r}"
+    return f"a {type(value).__name__}"
+
+
+def _parameters(fail: _Failer, value: Any) -> Parameters:
+    raw = fail.mapping(value, "parameters", PARAMETER_KEYS)
+    for key, item in raw.items():
+        if key == "soft":
+            if not isinstance(item, bool):
+                raise fail.error(
+                    "parameters: field 'soft'", f"must be true or false, got {_kind(item)}"
+                )
+        elif isinstance(item, bool) or not isinstance(item, int | float):
+            raise fail.error(f"parameters: field {key!r}", f"must be a number, got {_kind(item)}")
+    try:
+        return Parameters(**raw)
+    except ValidationError as exc:
+        raise fail.error("parameters", str(exc).removeprefix("parameters: ")) from None
+
+
+def _behaviors(fail: _Failer, value: Any) -> list[Behavior]:
+    if not isinstance(value, list):
+        raise fail.error("behaviors", f"must be a list, got {_kind(value)}")
+    out: list[Behavior] = []
+    first_at: dict[str, int] = {}
+    for i, entry in enumerate(value):
+        where = f"behaviors[{i}]"
+        if (
+            isinstance(entry, Mapping)
+            and isinstance(entry.get("name"), str)
+            and entry["name"].strip()
+        ):
+            where = f"behaviors[{i}] ({entry['name']})"
+        raw = fail.mapping(entry, where, BEHAVIOR_KEYS)
+        name = raw.get("name")
+        if not isinstance(name, str) or not name.strip():
+            raise fail.error(where, f"field 'name' must be a non-empty text, got {_kind(name)}")
+        if name in first_at:
+            raise fail.error(
+                where, f"duplicate behavior name {name!r} (first at behaviors[{first_at[name]}])"
+            )
+        first_at[name] = i
+        lists = {
+            key: fail.names(raw.get(key, []), f"{where}: field {key!r}")
+            for key in ("preconditions", "soft_preconditions", "add", "delete")
+        }
+        fail.optional_text(raw.get("description"), f"{where}: field 'description'")
+        try:
+            out.append(Behavior(name, **lists))
+        except ValidationError as exc:
+            raise fail.error(where, str(exc).removeprefix(f"behavior {name!r}: ")) from None
+    return out
+
+
+def _goals(fail: _Failer, value: Any, where: str) -> Goals:
+    raw = fail.mapping(value, where, GOAL_KEYS)
+    lists = {key: fail.names(raw.get(key, []), f"{where}: field {key!r}") for key in GOAL_KEYS}
+    return Goals(**lists)
+
+
+def _timeline(fail: _Failer, value: Any) -> list[TimelineEvent]:
+    if not isinstance(value, list):
+        raise fail.error("timeline", f"must be a list of events, got {_kind(value)}")
+    events = []
+    for i, entry in enumerate(value):
+        where = f"timeline[{i}]"
+        raw = fail.mapping(entry, where, EVENT_KEYS)
+        step = raw.get("step")
+        if isinstance(step, bool) or not isinstance(step, int) or step < 0:
+            raise fail.error(where, f"field 'step' must be an integer >= 0, got {_kind(step)}")
+        goals = _goals(fail, raw.get("goals", {}), f"{where}: field 'goals'")
+        events.append(
+            TimelineEvent(
+                step=step,
+                set=tuple(fail.names(raw.get("set", []), f"{where}: field 'set'")),
+                unset=tuple(fail.names(raw.get("unset", []), f"{where}: field 'unset'")),
+                goals={k: tuple(sorted(getattr(goals, k))) for k in GOAL_KEYS if getattr(goals, k)},
+                remove_goals=tuple(
+                    fail.names(raw.get("remove_goals", []), f"{where}: field 'remove_goals'")
+                ),
+            )
+        )
+    return events
+
+
+def save_network(scenario: Scenario, path: str | Path) -> None:
+    """Write ``scenario`` to ``path`` (YAML or JSON by suffix), whole or not at all."""
+    file = Path(path)
+    suffix = file.suffix.lower()
+    data = scenario.to_json()
+    if suffix == ".json":
+        text = json.dumps(data, indent=2) + "\n"
+    elif suffix in (".yaml", ".yml"):
+        import yaml
+
+        text = yaml.safe_dump(data, sort_keys=False)
+    else:
+        raise FileFormatError(f"{path}: unknown kind of file {suffix!r}; use .yaml, .yml or .json")
+    partial = file.with_name(file.name + ".partial")
+    partial.write_text(text, encoding="utf-8")
+    partial.replace(file)

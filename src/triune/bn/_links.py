@@ -1,0 +1,436 @@
+"""The link structure of a behavior network, indexed by proposition, and one step's dynamics.
+
+Every term of SPEC section 3 (thesis Expressions 4.3-4.8) is a sum over links
+between a behavior and a proposition, or between two behaviors through a
+proposition. The links are compiled once per network change into flat arrays
+(one entry per link, in declaration order), so that a step is a few
+``numpy.bincount`` scatters: time proportional to the number of links.
+
+The same links, filtered by target behavior, give each behavior's terms one by
+one (:func:`behavior_terms`), adding the same values in the same order as the
+vectorized step: the codelet binding relies on this to match the engine bit for
+bit.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from triune.bn._behavior import Behavior
+from triune.bn._parameters import THETA_DECAY, Parameters
+
+Floats = NDArray[np.float64]
+Ints = NDArray[np.intp]
+Bools = NDArray[np.bool_]
+
+
+def _scatter(index: Ints, weights: NDArray[np.float64] | Bools, size: int) -> Floats:
+    """``out[index[k]] += weights[k]`` in order of k: one ``numpy.bincount``."""
+    result: Floats = np.bincount(index, weights=weights, minlength=size).astype(
+        np.float64, copy=False
+    )
+    return result
+
+
+def _ints(values: list[int]) -> Ints:
+    return np.asarray(values, dtype=np.intp)
+
+
+def _floats(values: list[float]) -> Floats:
+    return np.asarray(values, dtype=np.float64)
+
+
+@dataclass(frozen=True, eq=False)
+class Links:
+    """The compiled network: propositions and links as arrays.
+
+    Behaviors and propositions are numbered in order of first mention. A
+    behavior's preconditions for energy (its "matching" list) are c_x ∪ s_x, or
+    c_x alone when soft preconditions are off.
+    """
+
+    names: tuple[str, ...]
+    propositions: tuple[str, ...]
+    proposition_index: dict[str, int]
+    parameters: Parameters
+    # matching links x–j, j ∈ c_x ∪ s_x, with the weight φ / |M(j)| / (|c_x| + |s_x|)
+    pre_b: Ints
+    pre_p: Ints
+    pre_hard: Bools
+    w_state: Floats
+    # hard preconditions, for executability
+    hard_b: Ints
+    hard_p: Ints
+    n_hard: Floats
+    # add links x–j with γ / |A(j)| / |a_x|; delete links with δ / |U(j)| / |d_x|
+    add_b: Ints
+    add_p: Ints
+    w_goal: Floats
+    del_b: Ints
+    del_p: Ints
+    w_protect: Floats
+    # backward links x→y through j ∈ c_x ∩ a_y, weight 1 / |A(j)| / |a_y|
+    bw_x: Ints
+    bw_y: Ints
+    bw_j: Ints
+    bw_w: Floats
+    # forward links x→y through j ∈ a_x ∩ (c_y ∪ s_y), weight (φ/γ) / |M(j)| / (|c_y| + |s_y|)
+    fw_x: Ints
+    fw_y: Ints
+    fw_j: Ints
+    fw_w: Floats
+    # conflicter links x→y through j ∈ (c_x ∪ s_x) ∩ d_y, x ≠ y, weight (δ/γ) / |U(j)| / |d_y|,
+    # grouped into pairs (x, y); pair_rev is the pair (y, x), or -1
+    tk_pair: Ints
+    tk_j: Ints
+    tk_w: Floats
+    pair_x: Ints
+    pair_y: Ints
+    pair_rev: Ints
+    _incoming: dict[str, dict[int, Ints]] = field(default_factory=dict, repr=False)
+    _pair_members: dict[int, list[int]] = field(default_factory=dict, repr=False)
+
+    @property
+    def n(self) -> int:
+        """The number of behaviors."""
+        return len(self.names)
+
+    def link_count(self) -> int:
+        """How many links a step goes through."""
+        return int(
+            self.pre_b.size
+            + self.add_b.size
+            + self.del_b.size
+            + self.bw_x.size
+            + self.fw_x.size
+            + self.tk_pair.size
+        )
+
+    def executable(self, s: Bools) -> Bools:
+        """Which behaviors have every hard precondition true in the truth vector ``s``."""
+        satisfied = _scatter(self.hard_b, s[self.hard_p], self.n)
+        result: Bools = satisfied == self.n_hard
+        return result
+
+    def incoming(self, kind: str, y: int) -> Ints:
+        """Positions, in order, of the links of ``kind`` that end at behavior ``y``."""
+        table = self._incoming.get(kind)
+        if table is None:
+            targets = {
+                "pre": self.pre_b,
+                "add": self.add_b,
+                "del": self.del_b,
+                "bw": self.bw_y,
+                "fw": self.fw_y,
+                "pair": self.pair_y,
+            }[kind]
+            order = np.argsort(targets, kind="stable")
+            bounds = np.searchsorted(targets[order], np.arange(self.n + 1))
+            table = {b: order[bounds[b] : bounds[b + 1]] for b in range(self.n)}
+            self._incoming[kind] = table
+        return table[y]
+
+
+def compile_links(behaviors: Sequence[Behavior], parameters: Parameters) -> Links:
+    """Build the link arrays of ``behaviors`` under ``parameters``."""
+    names = tuple(b.name for b in behaviors)
+    index: dict[str, int] = {}
+    for b in behaviors:
+        for p in (*b.preconditions, *b.soft_preconditions, *b.add, *b.delete):
+            index.setdefault(p, len(index))
+
+    def matching(b: Behavior) -> tuple[str, ...]:
+        return (*b.preconditions, *b.soft_preconditions) if parameters.soft else b.preconditions
+
+    size = len(index)
+    m_count = np.zeros(size)
+    a_count = np.zeros(size)
+    u_count = np.zeros(size)
+    by_pre: list[list[int]] = [[] for _ in range(size)]
+    by_add: list[list[int]] = [[] for _ in range(size)]
+    by_del: list[list[int]] = [[] for _ in range(size)]
+    for x, b in enumerate(behaviors):
+        for p in matching(b):
+            m_count[index[p]] += 1
+            by_pre[index[p]].append(x)
+        for p in b.add:
+            a_count[index[p]] += 1
+            by_add[index[p]].append(x)
+        for p in b.delete:
+            u_count[index[p]] += 1
+            by_del[index[p]].append(x)
+
+    phi, gamma, delta = parameters.phi, parameters.gamma, parameters.delta
+    n_pre = [len(matching(b)) for b in behaviors]
+    n_add = [len(b.add) for b in behaviors]
+    n_del = [len(b.delete) for b in behaviors]
+
+    pre_b, pre_p, pre_hard, w_state = [], [], [], []
+    hard_b, hard_p = [], []
+    add_b, add_p, w_goal = [], [], []
+    del_b, del_p, w_protect = [], [], []
+    for x, b in enumerate(behaviors):
+        hard = set(b.preconditions)
+        for p in matching(b):
+            j = index[p]
+            pre_b.append(x)
+            pre_p.append(j)
+            pre_hard.append(p in hard)
+            w_state.append(phi / m_count[j] / n_pre[x])
+        for p in b.preconditions:
+            hard_b.append(x)
+            hard_p.append(index[p])
+        for p in b.add:
+            j = index[p]
+            add_b.append(x)
+            add_p.append(j)
+            w_goal.append(gamma / a_count[j] / n_add[x])
+        for p in b.delete:
+            j = index[p]
+            del_b.append(x)
+            del_p.append(j)
+            w_protect.append(delta / u_count[j] / n_del[x])
+
+    bw_x, bw_y, bw_j, bw_w = [], [], [], []
+    fw_x, fw_y, fw_j, fw_w = [], [], [], []
+    tk_pair, tk_j, tk_w = [], [], []
+    pairs: dict[tuple[int, int], int] = {}
+    for x, b in enumerate(behaviors):
+        for p in b.preconditions:
+            j = index[p]
+            for y in by_add[j]:
+                bw_x.append(x)
+                bw_y.append(y)
+                bw_j.append(j)
+                bw_w.append(1.0 / a_count[j] / n_add[y])
+        for p in b.add:
+            j = index[p]
+            for y in by_pre[j]:
+                fw_x.append(x)
+                fw_y.append(y)
+                fw_j.append(j)
+                fw_w.append((phi / gamma) / m_count[j] / n_pre[y])
+        for p in matching(b):
+            j = index[p]
+            for y in by_del[j]:
+                if y == x:
+                    continue
+                tk_pair.append(pairs.setdefault((x, y), len(pairs)))
+                tk_j.append(j)
+                tk_w.append((delta / gamma) / u_count[j] / n_del[y])
+    pair_x = [x for x, _ in pairs]
+    pair_y = [y for _, y in pairs]
+    pair_rev = [pairs.get((y, x), -1) for x, y in pairs]
+
+    n_hard = np.asarray([len(b.preconditions) for b in behaviors], dtype=np.float64)
+    return Links(
+        names=names,
+        propositions=tuple(index),
+        proposition_index=index,
+        parameters=parameters,
+        pre_b=_ints(pre_b),
+        pre_p=_ints(pre_p),
+        pre_hard=np.asarray(pre_hard, dtype=bool),
+        w_state=_floats(w_state),
+        hard_b=_ints(hard_b),
+        hard_p=_ints(hard_p),
+        n_hard=n_hard,
+        add_b=_ints(add_b),
+        add_p=_ints(add_p),
+        w_goal=_floats(w_goal),
+        del_b=_ints(del_b),
+        del_p=_ints(del_p),
+        w_protect=_floats(w_protect),
+        bw_x=_ints(bw_x),
+        bw_y=_ints(bw_y),
+        bw_j=_ints(bw_j),
+        bw_w=_floats(bw_w),
+        fw_x=_ints(fw_x),
+        fw_y=_ints(fw_y),
+        fw_j=_ints(fw_j),
+        fw_w=_floats(fw_w),
+        tk_pair=_ints(tk_pair),
+        tk_j=_ints(tk_j),
+        tk_w=_floats(tk_w),
+        pair_x=_ints(pair_x),
+        pair_y=_ints(pair_y),
+        pair_rev=_ints(pair_rev),
+    )
+
+
+@dataclass(frozen=True)
+class Terms:
+    """Every term of one step, per behavior (arrays in declaration order).
+
+    ``raw = previous + state + goals − protect + backward + forward − take``;
+    ``clamped = max(raw, 0)``; ``scaled = clamped · scale``, where ``scale`` is
+    ``n·π / Σ clamped`` when that sum exceeds n·π, else 1.
+    """
+
+    previous: Floats
+    executable: Bools
+    state: Floats
+    goals: Floats
+    protect: Floats
+    backward: Floats
+    forward: Floats
+    take: Floats
+    raw: Floats
+    clamped: Floats
+    scale: float
+    scaled: Floats
+
+
+def step_terms(links: Links, alpha: Floats, s: Bools, g: Bools, r: Bools) -> Terms:
+    """Compute every term of a step from the previous activations ``alpha``.
+
+    Args:
+        links: The compiled network.
+        alpha: Activations at t−1.
+        s: Truth vector of S(t) over ``links.propositions``.
+        g: G(t), the current goals, as a vector.
+        r: R(t) = P ∩ S(t), as a vector.
+    """
+    n = links.n
+    executable = links.executable(s)
+    sf = s.astype(np.float64)
+    state = _scatter(links.pre_b, links.w_state * sf[links.pre_p], n)
+    goals = _scatter(links.add_b, links.w_goal * g[links.add_p], n)
+    protect = _scatter(links.del_b, links.w_protect * r[links.del_p], n)
+    bw_on = ~executable[links.bw_x] & ~s[links.bw_j]
+    backward = _scatter(links.bw_y, alpha[links.bw_x] * links.bw_w * bw_on, n)
+    fw_on = executable[links.fw_x] & ~s[links.fw_j]
+    forward = _scatter(links.fw_y, alpha[links.fw_x] * links.fw_w * fw_on, n)
+    take = _take(links, alpha, s, sf)
+    raw = alpha + state + goals - protect + backward + forward - take
+    clamped, scale, scaled = normalize(raw, links.parameters.pi)
+    return Terms(
+        alpha,
+        executable,
+        state,
+        goals,
+        protect,
+        backward,
+        forward,
+        take,
+        raw,
+        clamped,
+        scale,
+        scaled,
+    )
+
+
+def normalize(raw: Floats, pi: float) -> tuple[Floats, float, Floats]:
+    """Clamp at zero, then scale down so that the total is at most n·π (Expression 4.9).
+
+    Returns the clamped activations, the scale factor (1 when no scaling was
+    needed) and the scaled activations.
+    """
+    clamped = np.maximum(raw, 0.0)
+    total = float(clamped.sum())
+    ceiling = raw.size * pi
+    scale = ceiling / total if total > ceiling else 1.0
+    scaled = clamped * scale if scale != 1.0 else clamped.copy()
+    return clamped, scale, scaled
+
+
+def _take(links: Links, alpha: Floats, s: Bools, sf: Floats) -> Floats:
+    n, pairs = links.n, links.pair_x.size
+    if pairs == 0:
+        return np.zeros(n)
+    link_value = alpha[links.pair_x[links.tk_pair]] * links.tk_w * sf[links.tk_j]
+    pair_sum = _scatter(links.tk_pair, link_value, pairs)
+    pair_on = _scatter(links.tk_pair, sf[links.tk_j], pairs) > 0
+    rev = links.pair_rev
+    rev_on = np.where(rev >= 0, pair_on[np.maximum(rev, 0)], False)
+    spared = (alpha[links.pair_x] < alpha[links.pair_y]) & rev_on
+    taken = np.where(spared, 0.0, np.minimum(pair_sum, alpha[links.pair_y]))
+    return _scatter(links.pair_y, taken, n)
+
+
+def behavior_terms(
+    links: Links, y: int, alpha: Floats, s: Bools, g: Bools, r: Bools, executable: Bools
+) -> tuple[float, float, float, float, float, float]:
+    """Behavior ``y``'s state, goals, protect, backward, forward and take terms, one by one.
+
+    The same values as :func:`step_terms` gives for ``y``, to the last bit: the
+    same links are added in the same order.
+    """
+    state = 0.0
+    for k in links.incoming("pre", y):
+        state += float(links.w_state[k]) * float(s[links.pre_p[k]])
+    goals = 0.0
+    for k in links.incoming("add", y):
+        goals += float(links.w_goal[k]) * float(g[links.add_p[k]])
+    protect = 0.0
+    for k in links.incoming("del", y):
+        protect += float(links.w_protect[k]) * float(r[links.del_p[k]])
+    backward = 0.0
+    for k in links.incoming("bw", y):
+        x, j = links.bw_x[k], links.bw_j[k]
+        on = (not executable[x]) and not s[j]
+        backward += float(alpha[x]) * float(links.bw_w[k]) * float(on)
+    forward = 0.0
+    for k in links.incoming("fw", y):
+        x, j = links.fw_x[k], links.fw_j[k]
+        on = bool(executable[x]) and not s[j]
+        forward += float(alpha[x]) * float(links.fw_w[k]) * float(on)
+    take = 0.0
+    pair_ids = links.incoming("pair", y)
+    if pair_ids.size:
+        members = _pair_members(links)
+        for pair in pair_ids:
+            x = links.pair_x[pair]
+            total, on = 0.0, False
+            for k in members[int(pair)]:
+                j = links.tk_j[k]
+                total += float(alpha[x]) * float(links.tk_w[k]) * float(s[j])
+                on = on or bool(s[j])
+            rev = links.pair_rev[pair]
+            rev_on = rev >= 0 and _pair_on(links, int(rev), s)
+            spared = float(alpha[x]) < float(alpha[y]) and rev_on
+            take += 0.0 if spared else min(total, float(alpha[y]))
+    return state, goals, protect, backward, forward, take
+
+
+def _pair_members(links: Links) -> dict[int, list[int]]:
+    members = links._pair_members
+    if not members and links.tk_pair.size:
+        for k, pair in enumerate(links.tk_pair.tolist()):
+            members.setdefault(pair, []).append(k)
+    return members
+
+
+def _pair_on(links: Links, pair: int, s: Bools) -> bool:
+    return any(bool(s[links.tk_j[k]]) for k in _pair_members(links)[pair])
+
+
+@dataclass(frozen=True)
+class Selection:
+    """The outcome of Expression 4.10 for one step."""
+
+    activation: Floats
+    selected: int | None
+    selected_activation: float | None
+    theta_before: float
+    theta_after: float
+
+
+def select(scaled: Floats, executable: Bools, theta_now: float, theta: float) -> Selection:
+    """Pick the active behavior (Expression 4.10): executable, at or above θ_now, the highest.
+
+    Ties go to the first declared. The winner's activation is reset to 0 and
+    θ_now to θ; with no winner θ_now decays by 10%.
+    """
+    eligible = executable & (scaled >= theta_now)
+    activation = scaled.copy()
+    if not eligible.any():
+        return Selection(activation, None, None, theta_now, theta_now * THETA_DECAY)
+    winner = int(np.argmax(np.where(eligible, scaled, -np.inf)))
+    won = float(scaled[winner])
+    activation[winner] = 0.0
+    return Selection(activation, winner, won, theta_now, theta)

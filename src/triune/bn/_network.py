@@ -1,0 +1,325 @@
+"""BehaviorNetwork: the soft-preconditions behavior network engine (SPEC section 3)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from triune.bn._behavior import Behavior
+from triune.bn._goals import Goals
+from triune.bn._links import Bools, Floats, Links, Terms, compile_links, select, step_terms
+from triune.bn._parameters import Parameters
+from triune.errors import ValidationError, WiringError
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """What one step of a behavior network computed.
+
+    Attributes:
+        step: The step's index, counting from 0.
+        names: The behaviors, in declaration order (the order of every array).
+        terms: Every term of every behavior (see :class:`~triune.bn.Terms`).
+        activation: Activations at the end of the step (the winner already reset to 0).
+        selected: The active behavior, or ``None``.
+        selected_activation: The winner's activation when it won, or ``None``.
+        theta_before: θ_now the selection was made against.
+        theta: θ_now after the step's reset or decay.
+        state: S(t).
+        goals: G(t), after dropping the once-only goals true in S(t).
+        protected: R(t) = P ∩ S(t).
+        achieved: Once-only goals dropped at this step.
+    """
+
+    step: int
+    names: tuple[str, ...]
+    terms: Terms
+    activation: Floats
+    selected: str | None
+    selected_activation: float | None
+    theta_before: float
+    theta: float
+    state: frozenset[str]
+    goals: frozenset[str]
+    protected: frozenset[str]
+    achieved: tuple[str, ...]
+
+    def activation_of(self, name: str) -> float:
+        """The activation of behavior ``name`` at the end of the step."""
+        try:
+            return float(self.activation[self.names.index(name)])
+        except ValueError:
+            raise WiringError(f"there is no behavior {name!r}") from None
+
+    def activations(self) -> dict[str, float]:
+        """Every behavior's activation at the end of the step, by name."""
+        return dict(zip(self.names, self.activation.tolist(), strict=True))
+
+    def to_json(self) -> dict[str, Any]:
+        """The step as ``triune bn run --json`` prints it."""
+        return {
+            "step": self.step,
+            "activation": self.activations(),
+            "theta": self.theta,
+            "selected": self.selected,
+            "selected_activation": self.selected_activation,
+            "state": sorted(self.state),
+        }
+
+
+class BehaviorNetwork:
+    """A soft-preconditions behavior network: behaviors, parameters, world state and goals.
+
+    Each :meth:`step` applies SPEC section 3: every behavior's activation is
+    updated synchronously from the previous step's activations (Expressions
+    4.3-4.8), clamped at zero and scaled down when the total exceeds n·π; then
+    at most one executable behavior at or above θ_now becomes active
+    (Expression 4.10), its activation reset to zero. The link structure is
+    compiled when the network changes, so a step costs time proportional to the
+    number of links.
+
+    Args:
+        behaviors: The behaviors, in declaration order (ties in selection go to
+            the earliest).
+        parameters: φ, γ, δ, π, θ and ``soft``; or pass them as keywords.
+        state: The propositions true in the world, S(t).
+        goals: The goals; none by default.
+        **parameter_values: Fields of :class:`Parameters`, when ``parameters`` is
+            not given.
+
+    Raises:
+        ValidationError: two behaviors share a name, or a parameter is invalid.
+
+    Example:
+        >>> net = BehaviorNetwork(
+        ...     [Behavior("EAT", ["foundFood"], ["hungry"], ["not_hungry"], ["hungry"])],
+        ...     state=["foundFood"], goals=Goals(permanent=["not_hungry"]))
+        >>> round(net.step().activation_of("EAT"), 6)
+        0.06
+    """
+
+    def __init__(
+        self,
+        behaviors: Iterable[Behavior] = (),
+        parameters: Parameters | None = None,
+        *,
+        state: Iterable[str] = (),
+        goals: Goals | None = None,
+        **parameter_values: Any,
+    ) -> None:
+        if parameters is not None and parameter_values:
+            raise ValidationError("behavior network: give parameters or keyword values, not both")
+        self._parameters = parameters if parameters is not None else Parameters(**parameter_values)
+        self._behaviors: list[Behavior] = []
+        self._activation: dict[str, float] = {}
+        for b in behaviors:
+            self.add_behavior(b)
+        self._state: set[str] = _state_set(state)
+        self.goals = goals if goals is not None else Goals()
+        self._theta_now = self._parameters.theta
+        self._step = 0
+        self._links: Links | None = None
+        self._state_version = 0
+        self._vectors: tuple[Any, ...] | None = None
+
+    # -- structure -----------------------------------------------------------------------
+
+    @property
+    def behaviors(self) -> tuple[Behavior, ...]:
+        """The behaviors, in declaration order."""
+        return tuple(self._behaviors)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """The behaviors' names, in declaration order."""
+        return tuple(b.name for b in self._behaviors)
+
+    def behavior(self, name: str) -> Behavior:
+        """Return the behavior called ``name``.
+
+        Raises:
+            WiringError: there is none; the message lists the behaviors.
+        """
+        for b in self._behaviors:
+            if b.name == name:
+                return b
+        known = ", ".join(self.names) or "none"
+        raise WiringError(f"there is no behavior {name!r}; behaviors: {known}")
+
+    def add_behavior(self, behavior: Behavior) -> None:
+        """Add a behavior (activation 0); the links are recompiled before the next step.
+
+        Raises:
+            ValidationError: a behavior with that name exists.
+        """
+        if not isinstance(behavior, Behavior):
+            raise ValidationError(f"behavior network: expected a Behavior, got {behavior!r}")
+        if behavior.name in self._activation:
+            raise ValidationError(f"behavior network: duplicate behavior name {behavior.name!r}")
+        self._behaviors.append(behavior)
+        self._activation[behavior.name] = 0.0
+        self._links = None
+
+    def remove_behavior(self, name: str) -> Behavior:
+        """Remove the behavior called ``name`` and return it."""
+        behavior = self.behavior(name)
+        self._behaviors.remove(behavior)
+        del self._activation[name]
+        self._links = None
+        return behavior
+
+    @property
+    def parameters(self) -> Parameters:
+        """φ, γ, δ, π, θ and ``soft``."""
+        return self._parameters
+
+    @parameters.setter
+    def parameters(self, value: Parameters) -> None:
+        self._parameters = value
+        self._links = None
+
+    @property
+    def links(self) -> Links:
+        """The compiled link structure (compiled now if the network changed)."""
+        if self._links is None:
+            self._links = compile_links(self._behaviors, self._parameters)
+            self._vectors = None
+        return self._links
+
+    # -- world state ---------------------------------------------------------------------
+
+    @property
+    def state(self) -> frozenset[str]:
+        """S(t): the propositions true in the world."""
+        return frozenset(self._state)
+
+    def set_state(self, propositions: Iterable[str]) -> None:
+        """Replace the world state."""
+        self._state = _state_set(propositions)
+        self._state_version += 1
+
+    def update_state(self, set: Iterable[str] = (), unset: Iterable[str] = ()) -> None:
+        """Make ``set`` true and ``unset`` false (``unset`` wins when a name is in both)."""
+        self._state |= _state_set(set)
+        self._state -= _state_set(unset)
+        self._state_version += 1
+
+    def executable(self, name: str) -> bool:
+        """Whether behavior ``name`` has all its preconditions true now."""
+        return set(self.behavior(name).preconditions) <= self._state
+
+    def missing_preconditions(self, name: str) -> list[str]:
+        """The preconditions of ``name`` that are false now, in declaration order."""
+        return [p for p in self.behavior(name).preconditions if p not in self._state]
+
+    # -- dynamics ------------------------------------------------------------------------
+
+    @property
+    def step_count(self) -> int:
+        """How many steps have run: the index the next step will have."""
+        return self._step
+
+    @property
+    def theta_now(self) -> float:
+        """The current selection threshold."""
+        return self._theta_now
+
+    @property
+    def activations(self) -> dict[str, float]:
+        """Every behavior's current activation, by name."""
+        return dict(self._activation)
+
+    def activation(self, name: str) -> float:
+        """The current activation of behavior ``name``."""
+        self.behavior(name)
+        return self._activation[name]
+
+    def set_activation(self, name: str, value: float) -> None:
+        """Set a behavior's activation (for experiments that start from a given state)."""
+        self.behavior(name)
+        if not np.isfinite(value) or value < 0:
+            raise ValidationError(
+                f"behavior {name!r}: activation must be a finite number >= 0, got {value!r}"
+            )
+        self._activation[name] = float(value)
+
+    def reset(self) -> None:
+        """Set every activation to 0, θ_now to θ and the step count to 0 (state and goals stay)."""
+        self._activation = dict.fromkeys(self._activation, 0.0)
+        self._theta_now = self._parameters.theta
+        self._step = 0
+
+    def step(self) -> StepResult:
+        """Run one step of SPEC section 3 and return everything it computed."""
+        links = self.links
+        achieved = tuple(self.goals.drop_achieved(self._state))
+        s, g, r = self._truth_vectors(links)
+        alpha = np.fromiter((self._activation[n] for n in links.names), np.float64, links.n)
+        terms = step_terms(links, alpha, s, g, r)
+        selection = select(terms.scaled, terms.executable, self._theta_now, self._parameters.theta)
+        self._activation = dict(zip(links.names, selection.activation.tolist(), strict=True))
+        self._theta_now = selection.theta_after
+        result = StepResult(
+            step=self._step,
+            names=links.names,
+            terms=terms,
+            activation=selection.activation,
+            selected=None if selection.selected is None else links.names[selection.selected],
+            selected_activation=selection.selected_activation,
+            theta_before=selection.theta_before,
+            theta=selection.theta_after,
+            state=frozenset(self._state),
+            goals=self.goals.current(),
+            protected=frozenset(self.goals.protected & self._state),
+            achieved=achieved,
+        )
+        self._step += 1
+        return result
+
+    def run(self, steps: int) -> list[StepResult]:
+        """Run ``steps`` steps and return their results."""
+        if isinstance(steps, bool) or not isinstance(steps, int) or steps < 0:
+            raise ValidationError(f"behavior network: steps must be an integer >= 0, got {steps!r}")
+        return [self.step() for _ in range(steps)]
+
+    def truth_vectors(self) -> tuple[Bools, Bools, Bools]:
+        """S(t), G(t) and R(t) as boolean vectors over ``links.propositions``."""
+        return self._truth_vectors(self.links)
+
+    def _truth_vectors(self, links: Links) -> tuple[Bools, Bools, Bools]:
+        key = (id(links), self._state_version)
+        if self._vectors is None or self._vectors[0] != key:
+            self._vectors = (key, _vector(links, self._state))
+        s: Bools = self._vectors[1]
+        g = _vector(links, self.goals.current())
+        r = _vector(links, self.goals.protected) & s
+        return s, g, r
+
+    def __repr__(self) -> str:
+        return (
+            f"<BehaviorNetwork {len(self._behaviors)} behaviors, step {self._step}, "
+            f"theta_now={self._theta_now:.4g}>"
+        )
+
+
+def _state_set(propositions: Iterable[str]) -> set[str]:
+    if isinstance(propositions, str):
+        raise ValidationError(
+            f"world state must be a collection of propositions, got the string {propositions!r}"
+        )
+    out = set(propositions)
+    for p in out:
+        if not isinstance(p, str) or not p.strip():
+            raise ValidationError(f"world state: propositions are non-empty strings, got {p!r}")
+    return out
+
+
+def _vector(links: Links, names: Iterable[str]) -> Bools:
+    vector = np.zeros(len(links.propositions), dtype=bool)
+    index = links.proposition_index
+    positions = [index[p] for p in names if p in index]
+    vector[positions] = True
+    return vector

@@ -1,0 +1,79 @@
+"""The global parameters of a behavior network."""
+
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import dataclass
+from typing import Any
+
+from triune.errors import ValidationError
+
+THETA_DECAY = 0.9
+"""θ_now is lowered by 10% in each step where no behavior is selected (thesis 4.3.1)."""
+
+
+@dataclass(frozen=True)
+class Parameters:
+    """φ, γ, δ, π and θ of thesis section 4.3.1, and the soft-preconditions switch.
+
+    The defaults of φ, γ and δ are the values the thesis used (footnote of
+    section 4.6). The thesis does not give π and θ; ours are chosen so that:
+
+    - ``theta = 1.0``: a behavior is never selected on the first step of a fresh
+      network (its activation after one step is at most φ + γ + the spreading of
+      zero activations, far below 1), so selection always follows deliberation:
+      θ_now decays by 10% a step until it meets the strongest executable
+      behavior. In the assistive network with the user at HALL1 and no goals
+      (the thesis' Figure 4.8) the first suggestion is made at step 21 (counting
+      from 0), the next ones about every 13 steps.
+    - ``pi = 0.5``: the ceiling n·π on the total activation is what keeps forward
+      spreading (which multiplies by φ/γ = 10) from growing without bound; with
+      π = 0.5 and θ = 1.0 a behavior can still reach θ by drawing on the share of
+      the others, which is what deliberation is about, while the scaled
+      activations stay of the order of θ.
+
+    Attributes:
+        phi: Energy from each true (soft) precondition, φ >= 0.
+        gamma: Energy from each goal the behavior achieves, γ > 0.
+        delta: Energy taken by each protected goal the behavior undoes, δ >= 0.
+        pi: Mean activation: the total is scaled down whenever it exceeds n·π; π > 0.
+        theta: Selection threshold θ (the value θ_now is reset to), θ >= 0.
+        soft: Whether soft preconditions count; ``False`` ignores them entirely,
+            which is Maes' 1989 network.
+    """
+
+    phi: float = 0.1
+    gamma: float = 0.01
+    delta: float = 0.02
+    pi: float = 0.5
+    theta: float = 1.0
+    soft: bool = True
+
+    def __post_init__(self) -> None:
+        rules = {
+            "phi": (0.0, True),
+            "gamma": (0.0, False),
+            "delta": (0.0, True),
+            "pi": (0.0, False),
+            "theta": (0.0, True),
+        }
+        for name, (low, inclusive) in rules.items():
+            value: Any = getattr(self, name)
+            ok = (
+                _is_number(value)
+                and math.isfinite(float(value))
+                and (float(value) >= low if inclusive else float(value) > low)
+            )
+            if not ok:
+                relation = ">=" if inclusive else ">"
+                raise ValidationError(
+                    f"parameters: {name} must be a finite number {relation} {low:g}, got {value!r}"
+                )
+            object.__setattr__(self, name, float(value))
+        if not isinstance(self.soft, bool):
+            raise ValidationError(f"parameters: soft must be true or false, got {self.soft!r}")
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)

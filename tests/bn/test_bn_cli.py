@@ -1,0 +1,102 @@
+"""triune bn run, render, explain and plot."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+from triune.cli import main
+
+EXAMPLE = str(Path(__file__).resolve().parents[2] / "examples" / "networks" / "explorer.yaml")
+
+
+def run(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    code = main(list(args))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_run_json_is_the_documented_contract(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(capsys, "bn", "run", EXAMPLE, "--steps", "12", "--json")
+    lines = [json.loads(line) for line in out.splitlines()]
+    assert code == 0 and [line["step"] for line in lines] == list(range(12))
+    assert set(lines[0]) == {
+        "step",
+        "activation",
+        "theta",
+        "selected",
+        "selected_activation",
+        "state",
+    }
+    assert lines[0]["activation"] == {
+        "EXPLORE": pytest.approx(0.105),
+        "FORAGE": 0.0,
+        "EAT": pytest.approx(0.01),
+    }
+    assert lines[0]["theta"] == pytest.approx(0.27) and lines[0]["selected"] is None
+    winner = next(line for line in lines if line["selected"])
+    assert winner["activation"][winner["selected"]] == 0.0 and winner["selected_activation"] > 0
+    assert winner["theta"] == 0.3
+    assert lines[5]["state"] == ["foundFood", "not_hungry"]  # the timeline's step-5 event
+
+
+def test_run_prints_a_table(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(capsys, "bn", "run", EXAMPLE, "--steps", "3")
+    lines = out.splitlines()
+    assert code == 0 and lines[0].split() == [
+        "step",
+        "θ",
+        "after",
+        "selected",
+        "(activation)",
+        "EXPLORE",
+        "FORAGE",
+        "EAT",
+    ]
+    assert lines[1].split() == ["0", "0.2700", "-", "0.1050", "0.0000", "0.0100"]
+    assert "EXPLORE (0.2674)" in lines[3]
+
+
+def test_explain(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(capsys, "bn", "explain", EXAMPLE, "--step", "10", "--behavior", "EAT")
+    assert (
+        code == 0 and out.startswith("EAT at step 10") and "selected: the highest executable" in out
+    )
+    code, out, _ = run(
+        capsys, "bn", "explain", EXAMPLE, "--step", "1", "--behavior", "FORAGE", "--json"
+    )
+    data = json.loads(out)
+    assert data["missing_preconditions"] == ["hungry"] and data["executable"] is False
+
+
+def test_errors_are_reported_with_status_2(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    code, _, err = run(capsys, "bn", "explain", EXAMPLE, "--step", "1", "--behavior", "SLEEP")
+    assert code == 2 and "there is no behavior 'SLEEP'; behaviors: EXPLORE, FORAGE, EAT" in err
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"behaviors": [{"name": "A", "add": "x"}]}')
+    code, _, err = run(capsys, "bn", "run", str(bad))
+    assert code == 2 and f"{bad}: behaviors[0] (A): field 'add'" in err
+    assert run(capsys, "bn")[0] == 2
+
+
+def test_render_prints_dot_or_writes_a_file(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    code, out, _ = run(capsys, "bn", "render", EXAMPLE)
+    assert code == 0 and out.startswith("digraph behavior_network")
+    monkeypatch.setattr(shutil, "which", lambda _name: None)
+    code, _, err = run(capsys, "bn", "render", EXAMPLE, "-o", str(tmp_path / "net.png"))
+    assert code == 0 and "wrote the DOT text" in err and (tmp_path / "net.dot").exists()
+
+
+def test_plot(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    target = tmp_path / "plot.png"
+    code, out, _ = run(
+        capsys, "bn", "plot", EXAMPLE, "--steps", "20", "-o", str(target), "--behaviors", "EAT"
+    )
+    assert code == 0 and target.stat().st_size > 5000 and "wrote" in out
