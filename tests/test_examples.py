@@ -65,3 +65,9 @@ def test_the_readme_quick_start_runs_and_prints_what_it_says(
     assert len([line for line in code.splitlines() if line.strip()]) <= 15
     exec(compile(code, "README.md", "exec"), {})
     assert capsys.readouterr().out == "False\n"
+
+
+def test_behavior_network() -> None:
+    out = run_example("behavior_network.py")
+    assert "step 1: EAT selected at activation 0.3825" in out
+    assert "in a mind, the selections were: [None, 'EAT', 'EAT']" in out

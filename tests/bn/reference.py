@@ -50,14 +50,25 @@ class ReferenceNetwork:
         goals = permanent | self.once_only_left
         r = protected & state
 
-        def m(j: str) -> int:
-            return sum(1 for x in bs if j in self.pre(x))
+        m_count: dict[str, int] = {}
+        a_count: dict[str, int] = {}
+        u_count: dict[str, int] = {}
+        for x in bs:
+            for j in self.pre(x):
+                m_count[j] = m_count.get(j, 0) + 1
+            for j in x.add:
+                a_count[j] = a_count.get(j, 0) + 1
+            for j in x.delete:
+                u_count[j] = u_count.get(j, 0) + 1
 
-        def a(j: str) -> int:
-            return sum(1 for x in bs if j in x.add)
+        def m(j: str) -> int:  # |M(j)|
+            return m_count[j]
 
-        def u(j: str) -> int:
-            return sum(1 for x in bs if j in x.delete)
+        def a(j: str) -> int:  # |A(j)|
+            return a_count[j]
+
+        def u(j: str) -> int:  # |U(j)|
+            return u_count[j]
 
         def executable(x: Behavior) -> bool:
             return set(x.preconditions) <= state

@@ -196,15 +196,13 @@ def explain(network: BehaviorNetwork, result: StepResult, behavior: str) -> Expl
             )
     for pair in links.incoming("pair", y):
         x = int(links.pair_x[pair])
-        members = [k for k in range(links.tk_pair.size) if links.tk_pair[k] == pair]
+        members = links.pair_members(int(pair))
         true_props = [props[int(links.tk_j[k])] for k in members if s[int(links.tk_j[k])]]
         if not true_props:
             continue
         amount = sum(float(previous[x] * links.tk_w[k]) for k in members if s[int(links.tk_j[k])])
         rev = int(links.pair_rev[pair])
-        rev_on = rev >= 0 and any(
-            s[int(links.tk_j[k])] for k in range(links.tk_pair.size) if links.tk_pair[k] == rev
-        )
+        rev_on = rev >= 0 and any(s[int(links.tk_j[k])] for k in links.pair_members(rev))
         if previous[x] < previous[y] and rev_on:
             cont.append(
                 Contribution(

@@ -116,6 +116,14 @@ class Links:
         result: Bools = satisfied == self.n_hard
         return result
 
+    def pair_members(self, pair: int) -> list[int]:
+        """Positions, in order, of the conflicter links of ``pair``."""
+        members = self._pair_members
+        if not members and self.tk_pair.size:
+            for k, p in enumerate(self.tk_pair.tolist()):
+                members.setdefault(p, []).append(k)
+        return members.get(pair, [])
+
     def incoming(self, kind: str, y: int) -> Ints:
         """Positions, in order, of the links of ``kind`` that end at behavior ``y``."""
         table = self._incoming.get(kind)
@@ -380,33 +388,20 @@ def behavior_terms(
         on = bool(executable[x]) and not s[j]
         forward += float(alpha[x]) * float(links.fw_w[k]) * float(on)
     take = 0.0
-    pair_ids = links.incoming("pair", y)
-    if pair_ids.size:
-        members = _pair_members(links)
-        for pair in pair_ids:
-            x = links.pair_x[pair]
-            total, on = 0.0, False
-            for k in members[int(pair)]:
-                j = links.tk_j[k]
-                total += float(alpha[x]) * float(links.tk_w[k]) * float(s[j])
-                on = on or bool(s[j])
-            rev = links.pair_rev[pair]
-            rev_on = rev >= 0 and _pair_on(links, int(rev), s)
-            spared = float(alpha[x]) < float(alpha[y]) and rev_on
-            take += 0.0 if spared else min(total, float(alpha[y]))
+    for pair in links.incoming("pair", y):
+        x = links.pair_x[pair]
+        total = 0.0
+        for k in links.pair_members(int(pair)):
+            total += float(alpha[x]) * float(links.tk_w[k]) * float(s[links.tk_j[k]])
+        rev = links.pair_rev[pair]
+        rev_on = rev >= 0 and _pair_on(links, int(rev), s)
+        spared = float(alpha[x]) < float(alpha[y]) and rev_on
+        take += 0.0 if spared else min(total, float(alpha[y]))
     return state, goals, protect, backward, forward, take
 
 
-def _pair_members(links: Links) -> dict[int, list[int]]:
-    members = links._pair_members
-    if not members and links.tk_pair.size:
-        for k, pair in enumerate(links.tk_pair.tolist()):
-            members.setdefault(pair, []).append(k)
-    return members
-
-
 def _pair_on(links: Links, pair: int, s: Bools) -> bool:
-    return any(bool(s[links.tk_j[k]]) for k in _pair_members(links)[pair])
+    return any(bool(s[links.tk_j[k]]) for k in links.pair_members(pair))
 
 
 @dataclass(frozen=True)

@@ -6,7 +6,7 @@ and writes a report folder (``report.md``, ``results.json``, ``figures/``).
 """
 
 # Importing an experiment's module registers it, in this order.
-from triune.experiments import cognitive_cycle
+from triune.experiments import cognitive_cycle, explorer
 from triune.experiments._progress import Progress, Task
 from triune.experiments._registry import (
     REGISTRY,
@@ -33,6 +33,7 @@ __all__ = [
     "Report",
     "Task",
     "cognitive_cycle",
+    "explorer",
     "register",
     "render_markdown",
     "reproduce",

@@ -1,0 +1,252 @@
+"""The explorer (thesis Tables 4.1 and 4.2, SPEC section 7): Maes' network against the spBN.
+
+Both networks drive the same seeded :class:`~triune.envs.ExplorerWorld`: each
+tick the world's propositions become the network's state, the network steps,
+and the selected behavior (if any) acts. The world draws its chance every tick,
+so both agents meet the same luck at the same tick.
+
+θ = 0.3 here: the world's hunger grows to ``hungry`` in ten ticks, and with the
+default θ = 1 a network deliberates about as long before each selection, so
+that neither agent acts often enough to meet food before it is hungry (the
+sweep over θ in the report shows it).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from triune.bn import BehaviorNetwork, Parameters
+from triune.bn.explorer import table_4_1, table_4_2
+from triune.envs import ExplorerWorld
+from triune.experiments._registry import Check, Context, Figure, Outcome, register
+
+THETA = 0.3
+AGENTS = {"maes": ("Maes (Table 4.1)", table_4_1), "spbn": ("spBN (Table 4.2)", table_4_2)}
+
+
+def run_agent(agent: str, seed: int, ticks: int, theta: float = THETA) -> dict[str, Any]:
+    """Run one agent in the world of ``seed`` for ``ticks`` ticks; return its series and counts."""
+    network: BehaviorNetwork = AGENTS[agent][1](Parameters(theta=theta))
+    world = ExplorerWorld(seed=seed)
+    hunger, food, actions, hungry = [], [], [], 0
+    for _ in range(ticks):
+        network.set_state(world.propositions())
+        result = network.step()
+        hunger.append(world.hunger)
+        food.append(world.food)
+        hungry += int(world.hungry)
+        actions.append(result.selected)
+        world.act(result.selected)
+    early = [m.tick for m in world.meals if not m.hungry]
+    return {
+        "agent": agent,
+        "seed": seed,
+        "ticks": ticks,
+        "meals": len(world.meals),
+        "meals_before_hungry": len(early),
+        "share_hungry": hungry / ticks,
+        "selections": sum(a is not None for a in actions),
+        "hunger": hunger,
+        "food": food,
+        "actions": actions,
+        "meal_ticks": [m.tick for m in world.meals],
+        "early_meal_ticks": early,
+    }
+
+
+def _summary(runs: list[dict[str, Any]]) -> dict[str, Any]:
+    keys = ("meals", "meals_before_hungry", "share_hungry", "selections")
+    return {
+        f"{k}_{stat}": float(fn([r[k] for r in runs]))
+        for k in keys
+        for stat, fn in (("mean", np.mean), ("std", np.std))
+    }
+
+
+@register(
+    "explorer",
+    title="The explorer: Maes' network against the soft-preconditions network",
+    reproduces="Tables 4.1 and 4.2, section 4.3 (SPEC section 7; no numbers in the thesis)",
+)
+def run(context: Context) -> Outcome:
+    """Run both agents over several seeds, and sweep θ."""
+    seeds = [context.seed + i for i in range(3 if context.quick else 10)]
+    ticks = 200 if context.quick else 500
+    thetas = [0.1, 0.3, 1.0] if context.quick else [0.1, 0.2, 0.3, 0.5, 1.0]
+    runs: dict[str, list[dict[str, Any]]] = {agent: [] for agent in AGENTS}
+    sweep: list[dict[str, Any]] = []
+    with context.progress.task(
+        "explorer", total=len(seeds) * len(AGENTS) * (1 + len(thetas))
+    ) as task:
+        for agent in AGENTS:
+            for seed in seeds:
+                runs[agent].append(run_agent(agent, seed, ticks))
+                task.advance()
+        for theta in thetas:
+            for agent in AGENTS:
+                batch = []
+                for seed in seeds:
+                    batch.append(run_agent(agent, seed, ticks, theta))
+                    task.advance()
+                sweep.append({"theta": theta, "agent": agent, **_summary(batch)})
+
+    per_seed = {
+        agent: [{k: v for k, v in r.items() if not isinstance(v, list)} for r in agent_runs]
+        for agent, agent_runs in runs.items()
+    }
+    summary = {agent: _summary(agent_runs) for agent, agent_runs in runs.items()}
+    maes_early = [r["meals_before_hungry"] for r in runs["maes"]]
+    spbn_early = [r["meals_before_hungry"] for r in runs["spbn"]]
+    numbers = {
+        "theta": THETA,
+        "seeds": seeds,
+        "ticks": ticks,
+        "summary": summary,
+        "per_seed": per_seed,
+        "theta_sweep": sweep,
+    }
+    s, m = summary["spbn"], summary["maes"]
+    checks = [
+        Check(
+            "meals the Maes agent eats before it is hungry",
+            "none: hungry is a precondition of EAT (section 4.2)",
+            f"{sum(maes_early)} over {len(seeds)} seeds",
+            sum(maes_early) == 0,
+        ),
+        Check(
+            "seeds in which the spBN agent eats food it finds before it is hungry",
+            "it can (section 4.3)",
+            f"{sum(e > 0 for e in spbn_early)} of {len(seeds)}",
+            all(e > 0 for e in spbn_early),
+            f"{s['meals_before_hungry_mean']:.1f} such meals per run on average",
+        ),
+        Check(
+            "share of time hungry, spBN against Maes",
+            "less: eating early 'avoids the need to go hungry' (section 4.2)",
+            f"{s['share_hungry_mean']:.1%} against {m['share_hungry_mean']:.1%}",
+            s["share_hungry_mean"] < m["share_hungry_mean"],
+        ),
+    ]
+    figures = _plot(context, runs, sweep, seeds)
+    text = (
+        f"Both explorers ran {ticks} ticks in the same seeded worlds ({len(seeds)} seeds, "
+        f"θ = {THETA:g}, the thesis' φ, γ, δ, π = 0.5). Hunger grows by 0.05 a tick (hungry from "
+        "0.5); exploring finds food with probability 0.15, foraging with 0.5. "
+        f"The Maes agent ate {m['meals_mean']:.1f} meals a run, none before it was hungry, and "
+        f"was hungry {m['share_hungry_mean']:.1%} of the time; the spBN agent ate "
+        f"{s['meals_mean']:.1f}, {s['meals_before_hungry_mean']:.1f} of them before it was "
+        f"hungry, and was hungry {s['share_hungry_mean']:.1%} of the time.\n\n"
+        "| θ | agent | meals | meals before hungry | time hungry | selections |\n"
+        "|---:|---|---:|---:|---:|---:|\n"
+        + "\n".join(
+            f"| {row['theta']:g} | {AGENTS[row['agent']][0]} | {row['meals_mean']:.1f} | "
+            f"{row['meals_before_hungry_mean']:.1f} | {row['share_hungry_mean']:.1%} | "
+            f"{row['selections_mean']:.0f} |"
+            for row in sweep
+        )
+        + "\n\n"
+        + _theta_note(sweep)
+    )
+    return Outcome(summary=text, numbers=numbers, figures=figures, checks=checks)
+
+
+def _theta_note(sweep: list[dict[str, Any]]) -> str:
+    top = max(row["theta"] for row in sweep)
+    maes, spbn = ({row["agent"]: row for row in sweep if row["theta"] == top}[a] for a in AGENTS)
+    return (
+        f"At θ = {top:g} a network deliberates about as long as hunger takes to grow: the agents "
+        f"made {maes['selections_mean']:.0f} and {spbn['selections_mean']:.0f} selections a run, "
+        f"and the spBN agent ate {spbn['meals_before_hungry_mean']:.1f} meals before it was hungry."
+    )
+
+
+def _plot(
+    context: Context,
+    runs: dict[str, list[dict[str, Any]]],
+    sweep: list[dict[str, Any]],
+    seeds: list[int],
+) -> list[Figure]:
+    plt = context.pyplot()
+    if plt is None:
+        return []
+    path, relative = context.figure_path("explorer")
+    fig = plt.figure(figsize=(10, 7.5))
+    grid = fig.add_gridspec(2, 3, width_ratios=[3, 3, 2])
+    shown = 150
+    marks = {
+        "EXPLORE": ("tab:blue", 1.08),
+        "FORAGE": ("tab:orange", 1.14),
+        "EAT": ("tab:green", 1.2),
+    }
+    for panel, agent in enumerate(AGENTS):
+        ax = fig.add_subplot(grid[panel, :2])
+        series = runs[agent][0]
+        ticks = np.arange(min(shown, series["ticks"]))
+        ax.plot(ticks, series["hunger"][: ticks.size], color="black", linewidth=1.2, label="hunger")
+        ax.axhline(0.5, color="grey", linestyle="--", linewidth=0.8, label="hungry from here")
+        food = np.asarray(series["food"][: ticks.size], dtype=bool)
+        ax.fill_between(
+            ticks,
+            0,
+            1,
+            where=food,
+            step="mid",
+            transform=ax.get_xaxis_transform(),
+            color="tab:green",
+            alpha=0.12,
+            label="food in hand",
+        )
+        for action, (color, height) in marks.items():
+            at = [t for t in ticks if series["actions"][t] == action]
+            ax.scatter(at, [height] * len(at), color=color, marker="|", s=60, label=action)
+        early = [t for t in series["early_meal_ticks"] if t < shown]
+        ax.scatter(
+            early,
+            [1.28] * len(early),
+            color="tab:green",
+            marker="*",
+            s=80,
+            label="ate before hungry",
+        )
+        ax.set_ylim(-0.02, 1.35)
+        ax.set_title(f"{AGENTS[agent][0]}, seed {series['seed']}", fontsize=10)
+        ax.set_ylabel("hunger")
+        if panel == 1:
+            ax.set_xlabel("tick")
+            ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=4)
+    bars = fig.add_subplot(grid[:, 2])
+    at_theta = {row["agent"]: row for row in sweep if row["theta"] == THETA}
+    labels = ["meals before\nhungry", "meals", "% time\nhungry"]
+    x = np.arange(len(labels))
+    for offset, agent in ((-0.2, "maes"), (0.2, "spbn")):
+        means = at_theta[agent]
+        values = [
+            means["meals_before_hungry_mean"],
+            means["meals_mean"],
+            100 * means["share_hungry_mean"],
+        ]
+        errors = [
+            means["meals_before_hungry_std"],
+            means["meals_std"],
+            100 * means["share_hungry_std"],
+        ]
+        bars.bar(x + offset, values, width=0.4, yerr=errors, capsize=3, label=AGENTS[agent][0])
+    bars.set_xticks(x, labels, fontsize=8)
+    bars.set_title(f"mean over {len(seeds)} seeds (θ = {THETA:g})", fontsize=10)
+    bars.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    maes, spbn = at_theta["maes"], at_theta["spbn"]
+    return [
+        Figure(
+            relative,
+            "Hunger and actions of both explorers in the same world, and their means over seeds.",
+            "Tables 4.1 and 4.2 (the behavior the thesis describes in section 4.3)",
+            f"Qualitative, as in the thesis: the spBN agent ate "
+            f"{spbn['meals_before_hungry_mean']:.1f} meals per run before it was hungry, the Maes "
+            f"agent {maes['meals_before_hungry_mean']:.1f}.",
+        )
+    ]
