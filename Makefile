@@ -12,13 +12,13 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[dev]'
 	touch $@
 
-## The main job: run the demo mind and print its trace.
-demo: $(STAMP)
-	$(BIN)/triune demo
-
-## Regenerate every registered result of the thesis into report/.
+## The main job: regenerate every registered result of the thesis into report/.
 reproduce: $(STAMP)
 	$(BIN)/triune reproduce
+
+## Run the demo mind and print its trace.
+demo: $(STAMP)
+	$(BIN)/triune demo
 
 ## The whole test suite: lint, formatting, types, then the tests.
 test: lint
@@ -33,7 +33,10 @@ lint: $(STAMP)
 bench:
 	$(PYTHON) -m venv .venv-bench
 	.venv-bench/bin/python -m pip install --quiet --disable-pip-version-check -e . -r benchmarks/requirements.txt
+	.venv-bench/bin/python -m pip install --quiet --disable-pip-version-check -e '.[plot,yaml,gym]'
 	.venv-bench/bin/python benchmarks/core_throughput.py
+	.venv-bench/bin/python benchmarks/bn_scaling.py
+	.venv-bench/bin/python benchmarks/glas_learning.py
 
 clean:
 	rm -rf $(VENV) .venv-bench .mypy_cache .ruff_cache .pytest_cache .hypothesis report

@@ -161,7 +161,10 @@ def test_reproduce_rejects_unknown_names(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     code, _, err = run(capsys, "reproduce", "nope", "-o", str(tmp_path / "r"))
-    assert code == 2 and "no experiment called 'nope'; registered: cognitive-cycle, explorer" in err
+    assert (
+        code == 2
+        and "no experiment called 'nope'; registered: cognitive-cycle, explorer, glas-batch" in err
+    )
     assert not (tmp_path / "r").exists()
 
 

@@ -214,8 +214,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(handler=_cmd_run)
 
     from triune.bn._cli import add_parser as add_bn
+    from triune.glas._cli import add_parser as add_glas
 
     add_bn(sub)
+    add_glas(sub)
     return parser
 
 

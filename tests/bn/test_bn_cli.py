@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import shutil
 from pathlib import Path
 
 import pytest
@@ -89,7 +88,7 @@ def test_render_prints_dot_or_writes_a_file(
 ) -> None:
     code, out, _ = run(capsys, "bn", "render", EXAMPLE)
     assert code == 0 and out.startswith("digraph behavior_network")
-    monkeypatch.setattr(shutil, "which", lambda _name: None)
+    monkeypatch.setattr("triune._graphviz.shutil.which", lambda _name: None)
     code, _, err = run(capsys, "bn", "render", EXAMPLE, "-o", str(tmp_path / "net.png"))
     assert code == 0 and "wrote the DOT text" in err and (tmp_path / "net.dot").exists()
 

@@ -46,7 +46,7 @@ def test_dot_styles_links_by_kind() -> None:
 def test_without_graphviz_the_dot_text_is_written_and_said(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    monkeypatch.setattr(shutil, "which", lambda _name: None)
+    monkeypatch.setattr("triune._graphviz.shutil.which", lambda _name: None)
     rendered = render(to_dot([Behavior("A")]), tmp_path / "net.svg")
     assert not rendered.drawn and rendered.path == tmp_path / "net.dot"
     assert (

@@ -6,7 +6,7 @@ and writes a report folder (``report.md``, ``results.json``, ``figures/``).
 """
 
 # Importing an experiment's module registers it, in this order.
-from triune.experiments import cognitive_cycle, explorer
+from triune.experiments import cognitive_cycle, explorer, glas_batch
 from triune.experiments._progress import Progress, Task
 from triune.experiments._registry import (
     REGISTRY,
@@ -34,6 +34,7 @@ __all__ = [
     "Task",
     "cognitive_cycle",
     "explorer",
+    "glas_batch",
     "register",
     "render_markdown",
     "reproduce",

@@ -1,0 +1,61 @@
+"""Drawing DOT text with Graphviz's ``dot``, or writing the text when Graphviz is missing."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+
+from triune.errors import TriuneError
+
+FORMATS = (".dot", ".svg", ".png", ".pdf")
+
+
+@dataclass(frozen=True)
+class Rendered:
+    """Where a drawing went: the file written, and whether Graphviz drew it."""
+
+    path: Path
+    drawn: bool
+    message: str
+
+
+def render(dot_text: str, output: str | Path, *, dot_command: str | None = None) -> Rendered:
+    """Write ``dot_text`` to ``output`` (``.dot``) or draw it with Graphviz (``.svg``, ...).
+
+    Without Graphviz's ``dot`` on the PATH the DOT text is written next to the
+    requested file (same name, ``.dot``), and the message says so.
+
+    Raises:
+        TriuneError: an unknown suffix, or ``dot`` failed.
+    """
+    path = Path(output)
+    suffix = path.suffix.lower()
+    if suffix not in FORMATS:
+        raise TriuneError(
+            f"{path}: cannot draw a {suffix or 'suffix-less'} file; use {', '.join(FORMATS)}"
+        )
+    if suffix == ".dot":
+        path.write_text(dot_text, encoding="utf-8")
+        return Rendered(path, False, f"wrote {path}")
+    command = dot_command or shutil.which("dot")
+    if command is None:
+        fallback = path.with_suffix(".dot")
+        fallback.write_text(dot_text, encoding="utf-8")
+        return Rendered(
+            fallback,
+            False,
+            f"Graphviz's 'dot' is not installed, so {path} was not drawn; wrote the DOT text "
+            f"to {fallback} instead (install the Debian package graphviz to draw it)",
+        )
+    result = subprocess.run(
+        [command, f"-T{suffix[1:]}", "-o", str(path)],
+        input=dot_text,
+        text=True,
+        capture_output=True,
+        check=False,
+    )
+    if result.returncode != 0:
+        raise TriuneError(f"dot failed drawing {path}: {result.stderr.strip()}")
+    return Rendered(path, True, f"drew {path}")

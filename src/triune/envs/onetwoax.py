@@ -1,0 +1,183 @@
+"""The 1-2-AX working-memory task as a Gymnasium environment (``triune/OneTwoAX-v0``).
+
+Each observation is a stimulus code; the agent answers it with an action (I,
+L or R) and receives the reward of SPEC section 5; the next observation is the
+next stimulus. Needs the ``gym`` extra (``pip install 'triune[gym]'``).
+
+Generators:
+
+- ``thesis`` (default): stimuli drawn uniformly from {1, 2, A, B, X, Y}
+  (observation codes 0..6); an episode is ``episode_length`` stimuli, then it
+  is truncated.
+- ``standard``: the outer-loop/inner-pair stream of the PBWM literature, with
+  the cue C and the probe Z (codes 7 and 8, observation codes 0..8); an epoch
+  is ``outer_loops`` outer loops (25 by default) and an episode is ``epochs``
+  epochs (1 by default), then it terminates.
+
+``reset(options={"stimuli": [...]})`` replays a given sequence instead (the
+episode ends with it), which is how the rewards of Table 5.3 are checked.
+
+Every ``step`` returns in ``info``: ``stimulus`` (the stimulus answered),
+``correct_action`` (its correct action), ``target`` (whether that is R),
+``outer_loop`` (its outer loop in the episode, from 0; in the thesis stream a
+digit begins an outer loop) and ``epoch`` (``outer_loop // outer_loops``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from triune.envs._onetwoax_rules import (
+    ACTIONS,
+    RIGHT,
+    STIMULI,
+    Stimulus,
+    replay_stream,
+    reward,
+    standard_stream,
+    thesis_stream,
+)
+from triune.errors import ValidationError
+
+GENERATORS = ("thesis", "standard")
+ENV_ID = "triune/OneTwoAX-v0"
+
+
+class OneTwoAXEnv(gym.Env[np.int64, np.int64]):
+    """The 1-2-AX task (see the module's documentation).
+
+    Args:
+        generator: ``thesis`` or ``standard``.
+        episode_length: Stimuli per episode of the thesis stream.
+        outer_loops: Outer loops per epoch.
+        epochs: Epochs per episode of the standard stream.
+        render_mode: ``"ansi"`` renders the last step as text, or ``None``.
+    """
+
+    metadata = {"render_modes": ["ansi"], "render_fps": 4}  # noqa: RUF012  # Gymnasium's own
+
+    def __init__(
+        self,
+        generator: str = "thesis",
+        episode_length: int = 100,
+        outer_loops: int = 25,
+        epochs: int = 1,
+        render_mode: str | None = None,
+    ) -> None:
+        if generator not in GENERATORS:
+            raise ValidationError(
+                f"1-2-AX: unknown generator {generator!r}; generators: {', '.join(GENERATORS)}"
+            )
+        if min(episode_length, outer_loops, epochs) < 1:
+            raise ValidationError(
+                f"1-2-AX: episode_length, outer_loops and epochs must be >= 1, got "
+                f"{episode_length}, {outer_loops} and {epochs}"
+            )
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValidationError(f"1-2-AX: unknown render mode {render_mode!r}; modes: ansi")
+        self.generator = generator
+        self.episode_length = episode_length
+        self.outer_loops = outer_loops
+        self.epochs = epochs
+        self.render_mode = render_mode
+        self.n_stimuli = 7 if generator == "thesis" else 9
+        self.observation_space = spaces.Discrete(self.n_stimuli)
+        self.action_space = spaces.Discrete(3)
+        self.stimulus_names = STIMULI[: self.n_stimuli]
+        self.action_names = ACTIONS
+        self._stream: Iterator[Stimulus] | None = None
+        self._current: Stimulus | None = None
+        self._upcoming: Stimulus | None = None
+        self._steps = 0
+        self._last: dict[str, Any] | None = None
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.int64, dict[str, Any]]:
+        """Start an episode; returns the first stimulus and ``{"outer_loop": 0, "epoch": 0}``.
+
+        Options:
+            stimuli: Replay this sequence of stimulus codes instead of generating one.
+        """
+        super().reset(seed=seed)
+        self._steps = 0
+        self._last = None
+        replay = (options or {}).get("stimuli")
+        if replay is not None:
+            codes = [int(c) for c in replay]
+            if not codes or any(not 0 <= c < self.n_stimuli for c in codes):
+                raise ValidationError(
+                    f"1-2-AX: replayed stimuli must be codes 0..{self.n_stimuli - 1}"
+                )
+            self._stream = replay_stream(codes)
+        elif self.generator == "thesis":
+            self._stream = thesis_stream(self.np_random)
+        else:
+            self._stream = standard_stream(self.np_random)
+        self._current = next(self._stream)
+        self._upcoming = next(self._stream, None)
+        loop = self._current.outer_loop
+        return np.int64(self._current.code), {"outer_loop": loop, "epoch": loop // self.outer_loops}
+
+    def step(self, action: np.int64 | int) -> tuple[np.int64, float, bool, bool, dict[str, Any]]:
+        """Answer the current stimulus; returns the next one, the reward, and the step's info."""
+        if self._current is None or self._stream is None:
+            raise ValidationError("1-2-AX: call reset() before step()")
+        if not self.action_space.contains(np.int64(action)):
+            raise ValidationError(f"1-2-AX: action must be 0 (I), 1 (L) or 2 (R), got {action!r}")
+        answered = self._current
+        chosen = int(action)
+        value = reward(answered.code, chosen, answered.correct)
+        self._steps += 1
+        info = {
+            "stimulus": answered.code,
+            "correct_action": answered.correct,
+            "target": answered.correct == RIGHT,
+            "outer_loop": answered.outer_loop,
+            "epoch": answered.outer_loop // self.outer_loops,
+        }
+        self._last = {**info, "action": chosen, "reward": value}
+        upcoming = self._upcoming
+        terminated = upcoming is None
+        truncated = False
+        last_loop = self.outer_loops * self.epochs
+        if (
+            upcoming is not None
+            and self.generator == "standard"
+            and upcoming.outer_loop >= last_loop
+        ):
+            terminated = True
+        if (
+            self.generator == "thesis"
+            and self._steps >= self.episode_length
+            and upcoming is not None
+        ):
+            truncated = True
+        if upcoming is not None and not terminated:
+            self._current = upcoming
+            self._upcoming = next(self._stream, None)
+        next_code = np.int64(self._current.code)
+        return next_code, value, terminated, truncated, info
+
+    def render(self) -> str | None:
+        """The last step as text (``render_mode="ansi"``)."""
+        if self.render_mode != "ansi":
+            return None
+        if self._last is None:
+            return "1-2-AX: no step yet"
+        last = self._last
+        return (
+            f"stimulus {STIMULI[last['stimulus']]} -> {ACTIONS[last['action']]} "
+            f"(correct {ACTIONS[last['correct_action']]}), reward {last['reward']:+g}"
+        )
+
+
+def register() -> None:
+    """Register ``triune/OneTwoAX-v0`` with Gymnasium (done when :mod:`triune.envs` is imported)."""
+    if ENV_ID not in gym.envs.registry:
+        gym.register(id=ENV_ID, entry_point="triune.envs.onetwoax:OneTwoAXEnv")

@@ -1,0 +1,331 @@
+"""``triune glas``: fitness, learn, run, render and exhaustive search of solution trees."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any
+
+from triune._graphviz import render
+from triune.envs._onetwoax_rules import ACTIONS, STIMULI
+from triune.errors import ValidationError
+from triune.glas._events import Events, load_events
+from triune.glas._exhaustive import exhaustive, tree_count
+from triune.glas._learn import NodeResult, learn, parse_nodes
+from triune.glas._optimizers import METHODS
+from triune.glas._render import tree_dot, tree_text
+from triune.glas._tree import SolutionTree
+from triune.glas._walk import PROFILES, fitness, walk
+
+ALPHABETS: dict[str, tuple[tuple[str, ...], tuple[str, ...]] | None] = {
+    "1-2-AX": (STIMULI[:7], ACTIONS),
+    "standard": (STIMULI, ACTIONS),
+    "codes": None,
+}
+"""Stimulus and action names: the thesis' Table 5.2, the standard generator's (with C and Z),
+or plain codes."""
+
+
+def add_parser(sub: Any) -> None:
+    """Add ``glas`` and its subcommands to the ``triune`` command's subparsers."""
+    glas = sub.add_parser(
+        "glas",
+        help="GLAS solution trees: fitness, learn, run, render",
+        description="Evaluate, learn, run and draw GLAS solution trees (thesis chapter 5).",
+    )
+    glas.set_defaults(handler=lambda _args: _help(glas))
+    commands = glas.add_subparsers(dest="glas_command", metavar="COMMAND")
+
+    def profile(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--profile",
+            choices=PROFILES,
+            default="published",
+            help="walk and fitness semantics (default: published)",
+        )
+
+    def alphabet(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--alphabet",
+            choices=list(ALPHABETS),
+            default="1-2-AX",
+            help="stimulus and action names: 1-2-AX (U 1 2 A B X Y; I L R, the "
+            "default), standard (adds C and Z) or codes",
+        )
+
+    p = commands.add_parser(
+        "fitness",
+        help="the fitness of a tree on events",
+        description="Walk TREE over the events and print its fitness; with --json: "
+        '{"fitness": f, "reward": ρ, "actions": [...], "nodes": [... 1-based]}.',
+    )
+    p.add_argument("--tree", required=True, help="tree JSON file")
+    p.add_argument("--events", required=True, help="events CSV file")
+    profile(p)
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(handler=_fitness)
+
+    p = commands.add_parser(
+        "learn",
+        help="learn the best tree for each N from events",
+        description="Search the best tree of each N for the events and print the results; "
+        'with --json: {"results": [{"nodes": N, "fitness": f, "tree": {...}}, ...], '
+        '"best": {...}}. Optimizers: '
+        + "; ".join(f"{m.name}: {m.summary}" for m in METHODS.values()),
+    )
+    p.add_argument("events", metavar="EVENTS", help="events CSV file")
+    p.add_argument("--nodes", default="2-9", help="N to search: 7, 2-9 or 3,5,7 (default 2-9)")
+    p.add_argument(
+        "--optimizer",
+        choices=list(METHODS),
+        default="default",
+        help="learning method (default: default)",
+    )
+    profile(p)
+    alphabet(p)
+    p.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    p.add_argument("--jobs", type=int, default=1, help="processes searching N in parallel")
+    p.add_argument("-o", "--output", help="write the best tree's JSON there")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--quiet", action="store_true", help="no progress display")
+    p.set_defaults(handler=_learn)
+
+    p = commands.add_parser(
+        "run",
+        help="the action a tree chooses for each stimulus",
+        description="Walk TREE over a sequence of stimuli (names or codes) and print the "
+        "answering node and the action for each.",
+    )
+    p.add_argument("tree", metavar="TREE", help="tree JSON file")
+    p.add_argument("--stimuli", required=True, help="comma-separated stimuli, e.g. 1,B,A,X")
+    profile(p)
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(handler=_run)
+
+    p = commands.add_parser(
+        "render",
+        help="draw a tree (text, or Graphviz as in Figure 5.9)",
+        description="Print TREE as text, or draw it: -o out.svg, .png, .pdf (Graphviz's dot) "
+        "or .dot. Without Graphviz the DOT text is written instead, and the command says so.",
+    )
+    p.add_argument("tree", metavar="TREE", help="tree JSON file")
+    p.add_argument("-o", "--output", help=".svg, .png, .pdf, .dot or .txt")
+    p.add_argument("--title", help="a title")
+    p.set_defaults(handler=_render)
+
+    p = commands.add_parser(
+        "exhaustive",
+        help="the optimum over every tree of N nodes (small N)",
+        description="Evaluate every tree of N nodes (with the best actions) and print the "
+        "optimum: the oracle the learners are checked against. (N−1)!·S^(N−1) trees.",
+    )
+    p.add_argument("events", metavar="EVENTS", help="events CSV file")
+    p.add_argument("--nodes", type=int, required=True, help="N")
+    profile(p)
+    alphabet(p)
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--quiet", action="store_true", help="no progress display")
+    p.set_defaults(handler=_exhaustive)
+
+
+def _help(parser: argparse.ArgumentParser) -> int:
+    parser.print_help()
+    return 2
+
+
+def _names(
+    alphabet: str, events: Events
+) -> tuple[tuple[str, ...] | None, tuple[str, ...] | None, int, int]:
+    names = ALPHABETS[alphabet]
+    if names is None:
+        return (
+            None,
+            None,
+            int(events.stimuli.max(initial=0)) + 1,
+            int(events.actions.max(initial=0)) + 1,
+        )
+    stimuli, actions = names
+    if events.stimuli.size and int(events.stimuli.max()) >= len(stimuli):
+        raise ValidationError(
+            f"the events have stimulus code {int(events.stimuli.max())}, beyond the {alphabet} "
+            f"alphabet ({len(stimuli)} codes); use --alphabet standard or codes"
+        )
+    if events.actions.size and int(events.actions.max()) >= len(actions):
+        raise ValidationError(
+            f"the events have action code {int(events.actions.max())}, beyond I, L, R; "
+            "use --alphabet codes"
+        )
+    return stimuli, actions, len(stimuli), len(actions)
+
+
+def _fitness(args: argparse.Namespace) -> int:
+    tree = SolutionTree.load(args.tree)
+    events = load_events(args.events)
+    if (
+        events.stimuli.size
+        and tree.n_stimuli is not None
+        and events.stimuli.max() >= tree.n_stimuli
+    ):
+        raise ValidationError(f"{args.events}: stimulus codes beyond the tree's {tree.n_stimuli}")
+    result = fitness(tree, events, args.profile)
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "fitness": result.fitness,
+                    "reward": result.reward,
+                    "actions": result.actions,
+                    "nodes": result.nodes,
+                }
+            )
+        )
+        return 0
+    print(f"fitness {result.fitness:.4f} ({args.profile} profile)")
+    print(
+        f"reward ρ {result.reward:g} over {len(events)} events; {result.n_start} start nodes; "
+        f"{result.n_intermediate_events} events answered by intermediate nodes"
+    )
+    print("actions " + " ".join(tree.action_name(a) for a in result.actions))
+    print("nodes   " + " ".join(str(n) for n in result.nodes))
+    return 0
+
+
+def _learn(args: argparse.Namespace) -> int:
+    from triune.experiments import Progress
+
+    events = load_events(args.events)
+    nodes = parse_nodes(args.nodes)
+    stimulus_names, action_names, n_stimuli, n_actions = _names(args.alphabet, events)
+    if args.jobs < 1:
+        raise ValidationError(f"--jobs must be >= 1, got {args.jobs}")
+    progress = Progress(enabled=not args.quiet)
+    task = progress.task(f"learning N={args.nodes}", total=len(nodes))
+
+    def report(result: NodeResult) -> None:
+        task.advance()
+
+    kwargs: dict[str, Any] = {
+        "optimizer": args.optimizer,
+        "profile": args.profile,
+        "seed": args.seed,
+        "n_stimuli": n_stimuli,
+        "n_actions": n_actions,
+        "stimulus_names": stimulus_names,
+        "action_names": action_names,
+        "progress": report,
+    }
+    with task:
+        if args.jobs > 1:
+            with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+                result = learn(events, nodes, map=pool.map, **kwargs)
+        else:
+            result = learn(events, nodes, **kwargs)
+    if args.output:
+        result.best.tree.save(args.output)
+    if args.json:
+        print(json.dumps(result.to_json()))
+        return 0
+    print(f"{'N':>3}  {'fitness':>9}  {'seconds':>8}  {'evaluations':>11}")
+    for r in result.results:
+        print(f"{r.nodes:>3}  {r.fitness:>9.4f}  {r.seconds:>8.3f}  {r.evaluations:>11,}")
+    best = result.best
+    print()
+    print(
+        tree_text(
+            best.tree,
+            f"best: N = {best.nodes}, fitness {best.fitness:.4f} "
+            f"({args.optimizer}, {args.profile} profile, seed {args.seed})",
+        )
+    )
+    if args.output:
+        print(f"\nwrote {args.output}")
+    return 0
+
+
+def _parse_stimuli(text: str, tree: SolutionTree) -> list[int]:
+    codes = []
+    names = tree.stimulus_names or ()
+    for item in (x.strip() for x in text.split(",") if x.strip()):
+        if item in names:
+            codes.append(names.index(item))
+        elif item.isdigit() and (not names or item not in names):
+            code = int(item)
+            if tree.n_stimuli is not None and code >= tree.n_stimuli:
+                raise ValidationError(
+                    f"stimulus code {code} is beyond the tree's {tree.n_stimuli} codes"
+                )
+            codes.append(code)
+        else:
+            known = ", ".join(names) if names else "codes"
+            raise ValidationError(f"unknown stimulus {item!r}; the tree knows {known}")
+    return codes
+
+
+def _run(args: argparse.Namespace) -> int:
+    tree = SolutionTree.load(args.tree)
+    stimuli = _parse_stimuli(args.stimuli, tree)
+    result = walk(tree, stimuli, args.profile)
+    if args.json:
+        print(json.dumps({"stimuli": stimuli, "actions": result.actions, "nodes": result.nodes}))
+        return 0
+    for s, node, action in zip(stimuli, result.nodes, result.actions, strict=True):
+        print(f"{tree.stimulus_name(s):>4}  node {node:>2}  {tree.action_name(action)}")
+    return 0
+
+
+def _render(args: argparse.Namespace) -> int:
+    tree = SolutionTree.load(args.tree)
+    if args.output is None:
+        print(tree_text(tree, args.title))
+        return 0
+    if Path(args.output).suffix.lower() == ".txt":
+        Path(args.output).write_text(tree_text(tree, args.title) + "\n", encoding="utf-8")
+        print(f"wrote {args.output}")
+        return 0
+    rendered = render(tree_dot(tree, args.title), args.output)
+    print(
+        rendered.message,
+        file=sys.stdout if rendered.drawn or args.output.endswith(".dot") else sys.stderr,
+    )
+    return 0
+
+
+def _exhaustive(args: argparse.Namespace) -> int:
+    from triune.experiments import Progress
+
+    events = load_events(args.events)
+    stimulus_names, action_names, n_stimuli, n_actions = _names(args.alphabet, events)
+    total = tree_count(args.nodes, n_stimuli)
+    task = Progress(enabled=not args.quiet).task(f"exhaustive N={args.nodes}", total=total)
+    with task:
+        result = exhaustive(
+            events,
+            args.nodes,
+            n_stimuli=n_stimuli,
+            n_actions=n_actions,
+            profile=args.profile,
+            progress=lambda done: task.advance(done - task.done),
+        )
+    tree = result.tree.with_names(stimulus_names, action_names) if stimulus_names else result.tree
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "nodes": args.nodes,
+                    "fitness": result.fitness,
+                    "optimal_trees": result.count,
+                    "searched": result.searched,
+                    "tree": tree.to_json(),
+                }
+            )
+        )
+        return 0
+    print(
+        f"N = {args.nodes}: optimum {result.fitness:.4f} ({args.profile} profile), reached by "
+        f"{result.count:,} of {result.searched:,} trees"
+    )
+    print(tree_text(tree, "the first optimal tree"))
+    return 0

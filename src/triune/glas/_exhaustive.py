@@ -1,0 +1,194 @@
+"""Exhaustive search over every tree of N nodes: the oracle of optimality for small N.
+
+Actions need no enumeration: for given parents and stimuli the best action of
+each node is known exactly (see :func:`~triune.glas.evaluate`), so the search
+runs over the (N−1)! parent vectors times S^(N−1) stimulus vectors, a batch of
+stimulus vectors at a time.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from triune.errors import ValidationError
+from triune.glas._events import Events
+from triune.glas._tree import END, INTERMEDIATE, START, SolutionTree
+from triune.glas._walk import Floats, Ints, Profile, check_profile
+
+BATCH = 20_000
+"""Trees evaluated at once."""
+
+
+@dataclass(frozen=True)
+class ExhaustiveResult:
+    """The optimum over every tree of N nodes.
+
+    Attributes:
+        fitness: The best fitness.
+        tree: The first tree reaching it (parent vectors in lexicographic order,
+            then stimulus vectors), with its best actions.
+        count: How many trees reach it.
+        searched: How many trees were evaluated.
+    """
+
+    fitness: float
+    tree: SolutionTree
+    count: int
+    searched: int
+
+
+def tree_count(n: int, n_stimuli: int) -> int:
+    """How many parent and stimulus vectors of N nodes there are: (N−1)! · S^(N−1)."""
+    return math.factorial(n - 1) * math.prod([n_stimuli] * (n - 1))
+
+
+def exhaustive(
+    events: Events,
+    n: int,
+    *,
+    n_stimuli: int,
+    n_actions: int,
+    profile: Profile = "published",
+    tolerance: float = 1e-9,
+    progress: Callable[[int], None] | None = None,
+) -> ExhaustiveResult:
+    """Evaluate every tree of ``n`` nodes and return the best.
+
+    Args:
+        events: The sequence to learn from.
+        n: Number of nodes (at least 1).
+        n_stimuli: Stimulus codes S.
+        n_actions: Action codes.
+        profile: ``published`` or ``thesis``.
+        tolerance: Fitnesses within this of the best count as reaching it.
+        progress: Called with the number of trees done after each batch.
+    """
+    check_profile(profile)
+    if n < 1:
+        raise ValidationError(f"GLAS exhaustive search: N must be at least 1, got {n}")
+    stimulus_grid = np.asarray(
+        list(itertools.product(range(n_stimuli), repeat=n - 1)), dtype=np.intp
+    ).reshape(-1, n - 1)
+    stimuli_all = np.concatenate(
+        [np.zeros((stimulus_grid.shape[0], 1), dtype=np.intp), stimulus_grid], axis=1
+    )
+    best = -np.inf
+    best_tree: SolutionTree | None = None
+    count = 0
+    searched = 0
+    for tail in itertools.product(*[range(1, k + 1) for k in range(1, n)]):
+        parent_vector = (0, *tail)
+        structure = _Structure(parent_vector)
+        for start in range(0, stimuli_all.shape[0], BATCH):
+            stimuli = stimuli_all[start : start + BATCH]
+            fitness, actions = structure.evaluate(stimuli, events, n_stimuli, n_actions, profile)
+            top = float(fitness.max())
+            if top > best + tolerance:
+                best = top
+                count = 0
+                index = int(fitness.argmax())
+                best_tree = SolutionTree(
+                    list(parent_vector),
+                    stimuli[index].tolist(),
+                    actions[index].tolist(),
+                    n_stimuli=n_stimuli,
+                    n_actions=n_actions,
+                )
+            count += int((fitness >= best - tolerance).sum())
+            searched += stimuli.shape[0]
+            if progress is not None:
+                progress(searched)
+    assert best_tree is not None
+    return ExhaustiveResult(best, best_tree, count, searched)
+
+
+class _Structure:
+    """One parent vector, shared by a batch of stimulus vectors: the walk's tables are built
+    node by node over the batch instead of for each tree (the same tables as
+    :func:`~triune.glas.compile_tables`, cheaper when the parents are fixed)."""
+
+    def __init__(self, parent_vector: tuple[int, ...]) -> None:
+        tree = SolutionTree(parent_vector, [0] * len(parent_vector), [0] * len(parent_vector))
+        self.n = tree.n
+        self.kinds = tree.kinds()
+        self.starts = [k for k in range(self.n) if self.kinds[k] == START]
+        self.children = [[c - 1 for c in tree.children(k + 1)] for k in range(self.n)]
+        self.start_of = [tree.start_of(k + 1) - 1 for k in range(self.n)]
+        self.n_start = len(self.starts)
+        self.intermediate = np.asarray([k == INTERMEDIATE for k in self.kinds])
+
+    def evaluate(
+        self, stimuli: Ints, events: Events, n_stimuli: int, n_actions: int, profile: Profile
+    ) -> tuple[Floats, Ints]:
+        count, n = stimuli.shape
+        holds = stimuli[:, :, None] == np.arange(n_stimuli)[None, None, :]
+        none = np.full((count, n_stimuli), -1, dtype=np.int8)
+        first_start = none.copy()
+        for k in reversed(self.starts):
+            first_start = np.where(holds[:, k, :], np.int8(k), first_start)
+        has_start = first_start >= 0
+        first_child = []
+        for c in range(n):
+            fc = none
+            for k in reversed(self.children[c]):
+                fc = np.where(holds[:, k, :], np.int8(k), fc)
+            first_child.append(fc)
+        held = holds.any(axis=1)
+        nxt = np.empty((count, n, n_stimuli), dtype=np.int8)
+        answer = np.empty_like(nxt)
+        for c in range(n):
+            here = np.int8(c)
+            kind = self.kinds[c]
+            if profile == "published":
+                if kind in (START, INTERMEDIATE):
+                    ch = first_child[c]
+                    base = np.where((ch >= 0) & ~holds[:, c, :], ch, here)
+                elif kind == END:
+                    st = self.start_of[c]
+                    ch = first_child[st]
+                    base = np.where((ch >= 0) & ~holds[:, st, :], ch, np.int8(st))
+                else:
+                    base = np.zeros_like(first_start)
+                moved = np.where(has_start, first_start, base)
+                nxt[:, c, :] = np.where(held, moved, here)
+                answer[:, c, :] = np.where(held, nxt[:, c, :], np.int8(0))
+            else:
+                if kind in (START, INTERMEDIATE):
+                    ch = first_child[c]
+                    base = np.where(ch >= 0, ch, here)
+                elif kind == END:
+                    base = np.full_like(first_start, self.start_of[c])
+                else:
+                    base = np.zeros_like(first_start)
+                nxt[:, c, :] = np.where(has_start, first_start, base)
+                answer[:, c, :] = nxt[:, c, :]
+        flat_next = nxt.reshape(-1)
+        flat_answer = answer.reshape(-1)
+        offset = np.arange(count, dtype=np.intp) * (n * n_stimuli)
+        current = np.zeros(count, dtype=np.intp)
+        nodes = np.empty((count, len(events)), dtype=np.intp)
+        for e, s in enumerate(events.stimuli.tolist()):
+            index = offset + current * n_stimuli + s
+            nodes[:, e] = flat_answer[index]
+            current = flat_next[index].astype(np.intp)
+        rows = np.arange(count, dtype=np.intp)[:, None]
+        key = ((rows * n + nodes) * n_actions + events.actions[None, :]).reshape(-1)
+        weights = np.broadcast_to(events.rewards[None, :], nodes.shape).reshape(-1)
+        sums = np.bincount(key, weights=weights, minlength=count * n * n_actions).reshape(
+            count, n, n_actions
+        )
+        best = sums[:, 1:, :].argmax(axis=2)
+        reward = sums[:, 0, 0] + sums[:, 1:, :].max(axis=2).sum(axis=1)
+        actions = np.concatenate([np.zeros((count, 1), dtype=np.intp), best], axis=1)
+        if profile == "published":
+            value = reward - (n + 1) + self.n_start / (n + 1)
+        else:
+            n_inter = self.intermediate[nodes].sum(axis=1)
+            iota = 1.0 - (n_inter / len(events) if len(events) else 0.0)
+            value = reward + iota - n
+        return value.astype(np.float64), actions

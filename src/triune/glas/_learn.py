@@ -1,0 +1,182 @@
+"""Learning solution trees from events: one N, or a sweep over N keeping the best (Figure 5.8)."""
+
+from __future__ import annotations
+
+import builtins
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from triune._seeding import derive_rng
+from triune.errors import ValidationError
+from triune.glas._events import Events
+from triune.glas._optimizers import Problem, method
+from triune.glas._tree import SolutionTree
+from triune.glas._walk import Profile, check_profile
+
+Mapper = Callable[[Callable[[Any], Any], Iterable[Any]], Iterator[Any]]
+"""A ``map``: the builtin (serial) or, for example, ``ProcessPoolExecutor().map``."""
+
+
+@dataclass(frozen=True)
+class NodeResult:
+    """The best tree found for one N.
+
+    Attributes:
+        nodes: N.
+        fitness: The tree's fitness.
+        tree: The tree.
+        evaluations: Trees evaluated to find it.
+        seconds: Wall time of the search.
+    """
+
+    nodes: int
+    fitness: float
+    tree: SolutionTree
+    evaluations: int
+    seconds: float
+
+    def to_json(self) -> dict[str, Any]:
+        """As printed by ``triune glas learn --json``."""
+        return {"nodes": self.nodes, "fitness": self.fitness, "tree": self.tree.to_json()}
+
+
+@dataclass(frozen=True)
+class LearnResult:
+    """The results for every N searched, and the best of them.
+
+    The best is the highest fitness; between equal fitnesses, the smaller N.
+    """
+
+    results: tuple[NodeResult, ...]
+    method: str
+    profile: Profile
+    seed: int
+
+    @property
+    def best(self) -> NodeResult:
+        """The result with the highest fitness (the smaller N on ties)."""
+        return max(self.results, key=lambda r: (r.fitness, -r.nodes))
+
+    def to_json(self) -> dict[str, Any]:
+        """As printed by ``triune glas learn --json``."""
+        return {
+            "results": [r.to_json() for r in self.results],
+            "best": self.best.to_json(),
+        }
+
+
+@dataclass(frozen=True)
+class Job:
+    """One N to search (picklable, for process pools)."""
+
+    problem: Problem
+    nodes: int
+    method: str
+    seed: int
+
+
+def run_job(job: Job) -> NodeResult:
+    """Search one N. Its generator derives from the seed, the method and N only, so results
+    do not depend on the order or the process the jobs run in."""
+    chosen = method(job.method)
+    problem = job.problem
+    if problem.exact_actions != chosen.exact_actions:
+        problem = Problem(
+            problem.events,
+            problem.n_stimuli,
+            problem.n_actions,
+            problem.profile,
+            chosen.exact_actions,
+            problem.stimulus_names,
+            problem.action_names,
+        )
+    rng = derive_rng(job.seed, "glas", job.method, str(job.nodes))
+    result = chosen.optimizer.optimize(problem, job.nodes, rng)
+    return NodeResult(job.nodes, result.fitness, result.tree, result.evaluations, result.seconds)
+
+
+def parse_nodes(text: str) -> list[int]:
+    """``"2-9"``, ``"7"`` or ``"3,5,7"`` as a list of node counts.
+
+    Raises:
+        ValidationError: not that shape, or a count below 1.
+    """
+    out: list[int] = []
+    for part in text.split(","):
+        part = part.strip()
+        try:
+            if "-" in part:
+                low, high = (int(x) for x in part.split("-", 1))
+                out.extend(range(low, high + 1))
+            else:
+                out.append(int(part))
+        except ValueError:
+            raise ValidationError(
+                f"GLAS: node counts look like 7, 2-9 or 3,5,7; got {text!r}"
+            ) from None
+    if not out or min(out) < 1:
+        raise ValidationError(f"GLAS: node counts must be >= 1, got {text!r}")
+    return list(dict.fromkeys(out))
+
+
+def learn(
+    events: Events,
+    nodes: int | Sequence[int] = tuple(range(2, 10)),
+    *,
+    optimizer: str = "default",
+    profile: Profile = "published",
+    seed: int = 0,
+    n_stimuli: int | None = None,
+    n_actions: int | None = None,
+    stimulus_names: Sequence[str] | None = None,
+    action_names: Sequence[str] | None = None,
+    map: Mapper = builtins.map,
+    progress: Callable[[NodeResult], None] | None = None,
+) -> LearnResult:
+    """Learn the best tree of each N in ``nodes`` from ``events``.
+
+    Args:
+        events: The sequence to learn from.
+        nodes: One N, or several (a sweep, as in the thesis' Figure 5.8).
+        optimizer: A name of :data:`~triune.glas.METHODS`.
+        profile: ``published`` or ``thesis``.
+        seed: Seeds every search (each N gets its own generator from it).
+        n_stimuli: Stimulus codes; default the names' count, else the largest code seen + 1.
+        n_actions: Action codes; likewise.
+        stimulus_names: Names for the trees.
+        action_names: Names for the trees.
+        map: How to run the searches: the builtin ``map`` (serial) or a pool's.
+        progress: Called with each N's result as it arrives.
+
+    Raises:
+        ValidationError: an unknown optimizer or profile, bad node counts, or codes
+            beyond the alphabets.
+    """
+    check_profile(profile)
+    method(optimizer)
+    counts = [nodes] if isinstance(nodes, int) else list(nodes)
+    if not counts or any(isinstance(n, bool) or not isinstance(n, int) or n < 1 for n in counts):
+        raise ValidationError(f"GLAS: node counts must be integers >= 1, got {nodes!r}")
+    s_count = n_stimuli or (
+        len(stimulus_names) if stimulus_names else int(events.stimuli.max(initial=0)) + 1
+    )
+    a_count = n_actions or (
+        len(action_names) if action_names else int(events.actions.max(initial=0)) + 1
+    )
+    problem = Problem(
+        events,
+        s_count,
+        a_count,
+        profile,
+        False,
+        tuple(stimulus_names) if stimulus_names else None,
+        tuple(action_names) if action_names else None,
+    )
+    jobs = [Job(problem, n, optimizer, seed) for n in counts]
+    results = []
+    for result in map(run_job, jobs):
+        results.append(result)
+        if progress is not None:
+            progress(result)
+    return LearnResult(tuple(results), optimizer, profile, seed)

@@ -1,0 +1,74 @@
+"""Solution trees as readable text and as Graphviz DOT, in the style of the thesis' Figure 5.9."""
+
+from __future__ import annotations
+
+from triune.glas._tree import SolutionTree
+
+
+def tree_text(tree: SolutionTree, title: str | None = None) -> str:
+    """One line per node: its number, its place in the tree, its kind, stimulus and action.
+
+    Example:
+        >>> t = SolutionTree([0, 1, 2], [0, 1, 3], [0, 1, 2], stimulus_names="U 1 2 A".split(),
+        ...                  action_names=["I", "L", "R"])
+        >>> print(tree_text(t))
+        node  tree        kind          stimulus  action
+           1  root        root          U         I
+           2  └─ 2        start         1         L
+           3     └─ 3     end           A         R
+    """
+    kinds = tree.kinds()
+    lines = [] if title is None else [title]
+    lines.append(f"{'node':>4}  {'tree':<10}  {'kind':<12}  {'stimulus':<8}  action")
+
+    def visit(node: int, prefix: str, last: bool) -> None:
+        if node == 1:
+            shape = "root"
+            child_prefix = ""
+        else:
+            shape = f"{prefix}{'└─' if last else '├─'} {node}"
+            child_prefix = prefix + ("   " if last else "│  ")
+        k = node - 1
+        lines.append(
+            f"{node:>4}  {shape:<10}  {kinds[k]:<12}  {tree.stimulus_name(tree.stimuli[k]):<8}  "
+            f"{tree.action_name(tree.actions[k])}"
+        )
+        children = tree.children(node)
+        for i, child in enumerate(children):
+            visit(child, child_prefix, i == len(children) - 1)
+
+    visit(1, "", True)
+    return "\n".join(lines)
+
+
+def tree_dot(tree: SolutionTree, title: str | None = None) -> str:
+    """The tree as Graphviz DOT: grey circles with the stimulus to the left, the action to the
+    right and the node's number below, as in the thesis' Figure 5.9."""
+    lines = [
+        "digraph solution_tree {",
+        "  graph [rankdir=TB, fontname=Helvetica, labelloc=t"
+        + (f', label="{_escape(title)}"' if title else "")
+        + "];",
+        '  node [shape=circle, style=filled, fillcolor="#d9d9d9", fontname=Helvetica, '
+        "width=0.9, fixedsize=true];",
+        "  edge [arrowhead=none];",
+    ]
+    for k in range(tree.n):
+        stimulus = _escape(tree.stimulus_name(tree.stimuli[k]))
+        action = _escape(tree.action_name(tree.actions[k]))
+        label = (
+            f'<<TABLE BORDER="0" CELLSPACING="0"><TR><TD>{stimulus}</TD><TD>  </TD>'
+            f'<TD><B>{action}</B></TD></TR><TR><TD COLSPAN="3"><FONT POINT-SIZE="9">{k + 1}'
+            "</FONT></TD></TR></TABLE>>"
+        )
+        lines.append(f"  n{k + 1} [label={label}];")
+    for k in range(1, tree.n):
+        lines.append(f"  n{tree.parents[k]} -> n{k + 1};")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def _escape(text: str) -> str:
+    return (
+        text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace('"', "&quot;")
+    )

@@ -1,0 +1,321 @@
+"""GLAS action selection: the walk of a solution tree over a stimulus sequence, and its fitness.
+
+Two profiles (SPEC section 4):
+
+- ``published`` (the default): the semantics of the implementation that
+  produced the thesis' Figure 5.9 and its numbers;
+- ``thesis``: Algorithm 2 and Expressions 5.1/5.2 as written.
+
+:func:`walk` follows the rules one stimulus at a time, as SPEC section 4 states
+them; it is the reference. :func:`compile_tables` turns a whole population of
+trees into transition tables (node × stimulus → next node, and the node that
+answers), so that :func:`evaluate` walks every tree at once with numpy.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from triune.errors import ValidationError
+from triune.glas._events import Events
+from triune.glas._tree import END, INTERMEDIATE, ROOT, START, SolutionTree
+
+Profile = Literal["published", "thesis"]
+PROFILES: tuple[Profile, ...] = ("published", "thesis")
+
+Ints = NDArray[np.intp]
+Floats = NDArray[np.float64]
+Bools = NDArray[np.bool_]
+
+
+def check_profile(profile: str) -> Profile:
+    """Return ``profile`` if it is ``published`` or ``thesis``, else raise naming both."""
+    for known in PROFILES:
+        if profile == known:
+            return known
+    raise ValidationError(f"GLAS: unknown profile {profile!r}; profiles: published, thesis")
+
+
+@dataclass(frozen=True)
+class WalkResult:
+    """What a tree did on a stimulus sequence.
+
+    Attributes:
+        nodes: The node that answered each stimulus (1-based).
+        actions: The action chosen for each stimulus.
+    """
+
+    nodes: list[int]
+    actions: list[int]
+
+
+def walk(tree: SolutionTree, stimuli: Sequence[int], profile: Profile = "published") -> WalkResult:
+    """Run the action selection of ``tree`` over ``stimuli`` (SPEC section 4, rule by rule)."""
+    check_profile(profile)
+    kinds = tree.kinds()
+    stim = tree.stimuli
+    starts = [k + 1 for k in range(tree.n) if kinds[k] == START]
+
+    def first_start(s: int) -> int | None:
+        return next((k for k in starts if stim[k - 1] == s), None)
+
+    def first_child(node: int, s: int) -> int | None:
+        return next((k for k in tree.children(node) if stim[k - 1] == s), None)
+
+    held = set(stim)
+    current = 1
+    nodes, actions = [], []
+    for s in stimuli:
+        kind = kinds[current - 1]
+        answer: int
+        if profile == "published":
+            if s not in held:
+                answer = 1  # nothing knows s: stay, and the root answers
+            else:
+                start = first_start(s)
+                if start is not None:
+                    current = start
+                elif kind in (START, INTERMEDIATE):
+                    child = first_child(current, s)
+                    if child is not None and s != stim[current - 1]:
+                        current = child
+                elif kind == END:
+                    current = tree.start_of(current)
+                    child = first_child(current, s)
+                    if child is not None and s != stim[current - 1]:
+                        current = child
+                answer = current
+        else:
+            start = first_start(s)
+            if kind == ROOT:
+                if start is not None:
+                    current = start
+            elif kind in (START, INTERMEDIATE):
+                child = first_child(current, s)
+                if start is not None:
+                    current = start
+                elif child is not None:
+                    current = child
+            else:
+                current = start if start is not None else tree.start_of(current)
+            answer = current
+        nodes.append(answer)
+        actions.append(tree.actions[answer - 1])
+    return WalkResult(nodes, actions)
+
+
+@dataclass(frozen=True)
+class Fitness:
+    """A tree's fitness on a sequence of events, and its parts.
+
+    Attributes:
+        fitness: f, by the profile's formula.
+        reward: ρ, the sum of the rewards of the events whose logged action is the
+            action the tree chose.
+        n_start: Start nodes.
+        n_intermediate_events: Events answered by an intermediate node (n_i).
+        actions: The action chosen per event.
+        nodes: The answering node per event (1-based).
+    """
+
+    fitness: float
+    reward: float
+    n_start: int
+    n_intermediate_events: int
+    actions: list[int]
+    nodes: list[int]
+
+
+def fitness_value(
+    profile: Profile, reward: float, n: int, n_start: int, n_intermediate: int, n_events: int
+) -> float:
+    """The fitness formula of a profile.
+
+    ``published``: ρ − (N + 1) + n_start / (N + 1).
+    ``thesis``: ρ + ι − N, with ι = 1 − n_i / n_e (Expressions 5.1 and 5.2).
+    """
+    if profile == "published":
+        return reward - (n + 1) + n_start / (n + 1)
+    iota = 1.0 - (n_intermediate / n_events if n_events else 0.0)
+    return reward + iota - n
+
+
+def fitness(tree: SolutionTree, events: Events, profile: Profile = "published") -> Fitness:
+    """The fitness of ``tree`` on ``events`` (one tree, by :func:`walk`)."""
+    result = walk(tree, events.stimuli.tolist(), profile)
+    logged = events.actions.tolist()
+    rewards = events.rewards.tolist()
+    reward = sum(r for r, a, c in zip(rewards, logged, result.actions, strict=True) if a == c)
+    kinds = tree.kinds()
+    n_start = kinds.count(START)
+    n_inter = sum(1 for node in result.nodes if kinds[node - 1] == INTERMEDIATE)
+    value = fitness_value(profile, reward, tree.n, n_start, n_inter, len(events))
+    return Fitness(value, reward, n_start, n_inter, result.actions, result.nodes)
+
+
+@dataclass(frozen=True, eq=False)
+class Tables:
+    """Transition tables of a population of P trees of N nodes over S stimulus codes.
+
+    Attributes:
+        next: ``next[p, c, s]``: the current node after stimulus s at node c (0-based).
+        answer: ``answer[p, c, s]``: the node whose action answers (0-based).
+        start: ``start[p, k]``: node k is a start node.
+        intermediate: ``intermediate[p, k]``: node k is an intermediate node.
+    """
+
+    next: NDArray[np.int8]
+    answer: NDArray[np.int8]
+    start: Bools
+    intermediate: Bools
+
+
+def compile_tables(
+    parents: Ints, stimuli: Ints, n_stimuli: int, profile: Profile = "published"
+) -> Tables:
+    """Compile the walk of every tree into transition tables.
+
+    Work is proportional to P·N·S: the "first child holding s" and "first start
+    node holding s" tables are filled one node at a time, from the last node to
+    the first, so that the earliest node wins.
+
+    Args:
+        parents: P×N, 1-based parents (0 for the root).
+        stimuli: P×N stimulus codes.
+        n_stimuli: S, the number of stimulus codes.
+        profile: ``published`` or ``thesis``.
+    """
+    p_count, n = parents.shape
+    rows = np.arange(p_count)
+    parent0 = parents - 1  # 0-based; the root's is -1
+    holds = stimuli[:, :, None] == np.arange(n_stimuli)[None, None, :]  # [p, k, s]
+    start = parents == 1
+    child_count = np.zeros((p_count, n), dtype=np.intp)
+    first_child = np.full((p_count * n, n_stimuli), -1, dtype=np.int8)  # row p·N + c
+    first_start = np.full((p_count, n_stimuli), -1, dtype=np.int8)
+    for k in range(n - 1, 0, -1):
+        at = rows * n + parent0[:, k]
+        child_count[rows, parent0[:, k]] += 1
+        first_child[at] = np.where(holds[:, k, :], np.int8(k), first_child[at])
+        first_start = np.where(start[:, k, None] & holds[:, k, :], np.int8(k), first_start)
+    start_of = np.zeros((p_count, n), dtype=np.intp)
+    for k in range(1, n):
+        start_of[:, k] = np.where(start[:, k], k, start_of[rows, parent0[:, k]])
+    has_children = child_count > 0
+    not_root = np.arange(n)[None, :] > 0
+    intermediate = ~start & has_children & not_root
+    end = ~start & ~has_children & not_root
+
+    here = np.broadcast_to(np.arange(n, dtype=np.int8)[None, :, None], (p_count, n, n_stimuli))
+    first_child_3 = first_child.reshape(p_count, n, n_stimuli)
+    fs = first_start[:, None, :]
+    has_fs = fs >= 0
+    start_rows = (rows[:, None] * n + start_of).reshape(-1)
+    child_of_start = first_child[start_rows].reshape(p_count, n, n_stimuli)
+    st = start_of.astype(np.int8)[:, :, None]
+    start_or_inter = (start | intermediate)[:, :, None]
+    is_end = end[:, :, None]
+    if profile == "published":
+        # a child holds s, and s is not the node's own stimulus
+        may_move = (first_child_3 >= 0) & ~holds
+        move = np.where(may_move, first_child_3, here)
+        start_may_move = may_move.reshape(p_count * n, n_stimuli)[start_rows].reshape(move.shape)
+        from_end = np.where(start_may_move, child_of_start, st)
+        base = np.where(start_or_inter, move, np.where(is_end, from_end, here))
+        held = holds.any(axis=1)[:, None, :]
+        nxt = np.where(held, np.where(has_fs, fs, base), here)
+        answer = np.where(held, nxt, np.int8(0))
+    else:
+        move = np.where(first_child_3 >= 0, first_child_3, here)
+        base = np.where(start_or_inter, move, np.where(is_end, st, here))
+        nxt = np.where(has_fs, fs, base)
+        answer = nxt
+    return Tables(nxt, answer, start, intermediate)
+
+
+def walk_tables(tables: Tables, stimuli: Ints) -> Ints:
+    """The answering node (0-based) of every tree for every stimulus: P×E."""
+    p_count, n, s_count = tables.next.shape
+    nxt = tables.next.reshape(-1)
+    answer = tables.answer.reshape(-1)
+    base = np.arange(p_count) * (n * s_count)
+    current = np.zeros(p_count, dtype=np.intp)
+    out = np.empty((p_count, stimuli.size), dtype=np.intp)
+    for e, s in enumerate(stimuli.tolist()):
+        index = base + current * s_count + s
+        out[:, e] = answer[index]
+        current = nxt[index].astype(np.intp)
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class Evaluation:
+    """Fitness of every tree of a population (arrays of length P).
+
+    Attributes:
+        fitness: f per tree.
+        reward: ρ per tree.
+        actions: P×N actions: the given ones, or the best ones when they were assigned.
+        nodes: P×E answering nodes, 0-based.
+    """
+
+    fitness: Floats
+    reward: Floats
+    actions: Ints
+    nodes: Ints
+
+
+def evaluate(
+    parents: Ints,
+    stimuli: Ints,
+    actions: Ints | None,
+    events: Events,
+    *,
+    n_stimuli: int,
+    n_actions: int,
+    profile: Profile = "published",
+) -> Evaluation:
+    """Evaluate a population at once.
+
+    With ``actions=None`` each node gets its best action (SPEC section 4 hint):
+    the walk does not depend on actions, so the action with the largest reward
+    sum among the events a node answers is optimal for that node. The root keeps
+    action 0.
+    """
+    if events.stimuli.size and int(events.stimuli.max()) >= n_stimuli:
+        raise ValidationError(
+            f"GLAS: an event has stimulus {int(events.stimuli.max())}, beyond the "
+            f"{n_stimuli} stimulus codes"
+        )
+    if events.actions.size and int(events.actions.max()) >= n_actions:
+        raise ValidationError(
+            f"GLAS: an event has action {int(events.actions.max())}, beyond the "
+            f"{n_actions} action codes"
+        )
+    p_count, n = parents.shape
+    tables = compile_tables(parents, stimuli, n_stimuli, profile)
+    nodes = walk_tables(tables, events.stimuli)
+    rows = np.arange(p_count)[:, None]
+    if actions is None:
+        key = ((rows * n + nodes) * n_actions + events.actions[None, :]).reshape(-1)
+        weights = np.broadcast_to(events.rewards[None, :], nodes.shape).reshape(-1)
+        sums = np.bincount(key, weights=weights, minlength=p_count * n * n_actions).reshape(
+            p_count, n, n_actions
+        )
+        best = sums[:, 1:, :].argmax(axis=2)
+        actions = np.concatenate([np.zeros((p_count, 1), dtype=np.intp), best], axis=1)
+    chosen = np.take_along_axis(actions, nodes, axis=1)
+    reward = ((chosen == events.actions[None, :]) * events.rewards[None, :]).sum(axis=1)
+    n_start = tables.start.sum(axis=1)
+    if profile == "published":
+        value = reward - (n + 1) + n_start / (n + 1)
+    else:
+        n_inter = np.take_along_axis(tables.intermediate, nodes, axis=1).sum(axis=1)
+        iota = 1.0 - (n_inter / len(events) if len(events) else 0.0)
+        value = reward + iota - n
+    return Evaluation(value.astype(np.float64), reward.astype(np.float64), actions, nodes)

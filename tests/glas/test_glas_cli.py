@@ -1,0 +1,129 @@
+"""triune glas fitness, learn, run, render and exhaustive."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from triune.cli import main
+
+TABLE_5_3 = str(
+    Path(__file__).resolve().parents[2] / "src" / "triune" / "data" / "table-5.3-events.csv"
+)
+TREE = {
+    "parents": [0, 1, 1, 2, 3, 4, 5],
+    "stimuli": [0, 1, 2, 3, 4, 5, 6],
+    "actions": [0, 1, 1, 1, 1, 2, 2],
+}
+
+
+def run(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    code = main(list(args))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+@pytest.fixture
+def tree(tmp_path: Path) -> str:
+    path = tmp_path / "tree.json"
+    path.write_text(
+        json.dumps({**TREE, "stimulus_names": list("U12ABXY"), "action_names": ["I", "L", "R"]})
+    )
+    return str(path)
+
+
+def test_fitness_json_contract(capsys: pytest.CaptureFixture[str], tree: str) -> None:
+    code, out, _ = run(capsys, "glas", "fitness", "--tree", tree, "--events", TABLE_5_3, "--json")
+    data = json.loads(out)
+    assert code == 0 and set(data) == {"fitness", "reward", "actions", "nodes"}
+    assert (data["fitness"], data["reward"]) == (43.25, 51.0)
+    assert data["actions"][:4] == [1, 1, 1, 2] and data["nodes"][:4] == [2, 2, 4, 6]
+    code, out, _ = run(
+        capsys,
+        "glas",
+        "fitness",
+        "--tree",
+        tree,
+        "--events",
+        TABLE_5_3,
+        "--profile",
+        "thesis",
+        "--json",
+    )
+    assert json.loads(out)["fitness"] == 44.75
+    code, out, _ = run(capsys, "glas", "fitness", "--tree", tree, "--events", TABLE_5_3)
+    assert out.startswith("fitness 43.2500 (published profile)")
+
+
+def test_learn_json_contract(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    best = tmp_path / "best.json"
+    code, out, err = run(
+        capsys,
+        "glas",
+        "learn",
+        TABLE_5_3,
+        "--nodes",
+        "6-7",
+        "--seed",
+        "1",
+        "--json",
+        "-o",
+        str(best),
+    )
+    data = json.loads(out)
+    assert code == 0 and [r["nodes"] for r in data["results"]] == [6, 7]
+    assert [round(r["fitness"], 4) for r in data["results"]] == [40.2857, 43.25]
+    assert data["best"]["nodes"] == 7 and data["best"]["tree"]["stimulus_names"][1] == "1"
+    assert json.loads(best.read_text())["parents"] == data["best"]["tree"]["parents"]
+    assert "learning N=6-7" in err
+
+
+def test_learn_table_and_options(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(
+        capsys, "glas", "learn", TABLE_5_3, "--nodes", "3", "--optimizer", "ga-thesis", "--quiet"
+    )
+    assert code == 0 and "best: N = 3" in out and "ga-thesis" in out
+    code, _, err = run(capsys, "glas", "learn", TABLE_5_3, "--nodes", "x")
+    assert code == 2 and "node counts look like" in err
+
+
+def test_run_and_render(capsys: pytest.CaptureFixture[str], tree: str, tmp_path: Path) -> None:
+    code, out, _ = run(capsys, "glas", "run", tree, "--stimuli", "1,B,A,X,2,Y,B,Y")
+    assert code == 0 and [line.split()[-1] for line in out.splitlines()] == list("LLLRLLLR")
+    code, out, _ = run(capsys, "glas", "run", tree, "--stimuli", "1,4,3,5", "--json")
+    assert json.loads(out)["actions"] == [1, 1, 1, 2]
+    code, _, err = run(capsys, "glas", "run", tree, "--stimuli", "1,Q")
+    assert code == 2 and "unknown stimulus 'Q'" in err
+    code, out, _ = run(capsys, "glas", "render", tree, "--title", "1-2-AX")
+    assert out.startswith("1-2-AX\nnode  tree") and "end           X         R" in out
+    code, out, _ = run(capsys, "glas", "render", tree, "-o", str(tmp_path / "t.dot"))
+    assert (tmp_path / "t.dot").read_text().startswith("digraph solution_tree")
+
+
+def test_exhaustive(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(capsys, "glas", "exhaustive", TABLE_5_3, "--nodes", "4", "--json", "--quiet")
+    data = json.loads(out)
+    assert code == 0 and data["fitness"] == pytest.approx(27.4) and data["searched"] == 6 * 7**3
+
+
+def test_bad_inputs(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    bad = tmp_path / "bad.csv"
+    bad.write_text("stimulus,action,reward\n1,1,1\n9,1,1\n")
+    code, _, err = run(capsys, "glas", "learn", str(bad), "--nodes", "3")
+    assert code == 2 and "stimulus code 9, beyond the 1-2-AX alphabet" in err
+    code, out, _ = run(
+        capsys,
+        "glas",
+        "learn",
+        str(bad),
+        "--nodes",
+        "2",
+        "--alphabet",
+        "codes",
+        "--json",
+        "--quiet",
+    )
+    assert code == 0 and json.loads(out)["best"]["nodes"] == 2
+    assert run(capsys, "glas")[0] == 2
