@@ -11,7 +11,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 from triune.envs import ENV_ID, OneTwoAXEnv, correct_action, reward
-from triune.envs._onetwoax_rules import ONE, TWO, A, B, C, X, Y, Z, standard_stream
+from triune.envs._onetwoax_rules import ONE, TWO, A, B, C, StandardStream, X, Y, Z
 from triune.errors import ValidationError
 from triune.glas import load_events
 
@@ -88,7 +88,7 @@ def test_the_standard_generator_statistics_over_10000_outer_loops() -> None:
     """Digits 1 and 2 each 0.5; 1-4 pairs (mean 2.5); a pair is a target with probability
     0.5 · 0.5 (a target-like pair matching the digit) + 0.5 · 1/9 (a random AX or BY that
     matches the digit) = 0.3056."""
-    stream = standard_stream(np.random.default_rng(0))
+    stream = iter(StandardStream(np.random.default_rng(0)))
     loops: dict[int, list[int]] = {}
     digits, pairs, targets = [], 0, 0
     first = next(stream)
@@ -132,3 +132,17 @@ def test_ansi_rendering() -> None:
     env.step(1)
     env.step(1)
     assert env.render() == "stimulus X -> L (correct R), reward -10"
+
+
+def test_a_saved_state_continues_the_episode_exactly() -> None:
+    for generator in ("thesis", "standard"):
+        env = OneTwoAXEnv(generator)
+        env.reset(seed=4)
+        for _ in range(17):
+            env.step(2)
+        state = env.get_state()
+        expected = [env.step(1) for _ in range(40)]
+        other = OneTwoAXEnv(generator)
+        other.reset(seed=99)
+        other.set_state(state)
+        assert [other.step(1) for _ in range(40)] == expected

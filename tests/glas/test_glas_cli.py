@@ -127,3 +127,38 @@ def test_bad_inputs(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     )
     assert code == 0 and json.loads(out)["best"]["nodes"] == 2
     assert run(capsys, "glas")[0] == 2
+
+
+def test_online_json_contract(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    checkpoint = tmp_path / "agent.json"
+    code, out, _ = run(
+        capsys,
+        "glas",
+        "online",
+        "--events",
+        "200",
+        "--every",
+        "100",
+        "--json",
+        "--checkpoint",
+        str(checkpoint),
+    )
+    lines = [json.loads(line) for line in out.splitlines()]
+    assert code == 0 and [line["iteration"] for line in lines] == [1, 2]
+    assert set(lines[0]) == {
+        "iteration",
+        "events",
+        "normalized_fitness",
+        "nodes",
+        "exploration",
+        "accuracy",
+        "target_accuracy",
+        "tree",
+    }
+    assert lines[1]["events"] == 200 and lines[0]["exploration"] == 1.0
+    code, out, _ = run(
+        capsys, "glas", "online", "--resume", str(checkpoint), "--events", "300", "--json"
+    )
+    assert code == 0 and [json.loads(line)["iteration"] for line in out.splitlines()] == [3]
+    code, out, _ = run(capsys, "glas", "online", "--events", "100", "--generator", "standard")
+    assert code == 0 and "the tree in use after 100 events" in out

@@ -108,6 +108,19 @@ class MemoryObject(Memory):
         if self._observers:
             self._notify()
 
+    def restore(self, reading: Reading) -> None:
+        """Set info, evaluation, version and timestamp at once, without notifying observers.
+
+        For checkpoints: a memory taken back to a saved :class:`Reading` behaves as if
+        the writes that led to it had happened.
+        """
+        checked = check_evaluation(reading.evaluation, self._name)
+        with self._lock:
+            self._info = reading.info
+            self._evaluation = checked
+            self._version = int(reading.version)
+            self._timestamp = float(reading.timestamp)
+
     def read(self) -> Reading:
         """Return info, evaluation, version and timestamp from one and the same write."""
         with self._lock:

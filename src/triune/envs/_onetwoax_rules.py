@@ -6,8 +6,10 @@ generator's extra cue C and probe Z are 7 and 8; actions I, L, R are 0..2.
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Iterator
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -55,21 +57,62 @@ class Stimulus:
     outer_loop: int
 
 
-def thesis_stream(rng: np.random.Generator) -> Iterator[Stimulus]:
+class Stream:
+    """A stimulus stream with an explicit state, so that it can be saved and restored.
+
+    Subclasses implement :meth:`next`; all their state is plain data returned by
+    :meth:`state` (with the generator's state) and taken back by :meth:`restore`.
+    """
+
+    def __init__(self, rng: np.random.Generator) -> None:
+        self.rng = rng
+
+    def next(self) -> Stimulus | None:
+        """The next stimulus, or ``None`` when the stream is over."""
+        raise TypeError(f"{type(self).__name__} does not define next()")
+
+    def __iter__(self) -> Iterator[Stimulus]:
+        while (item := self.next()) is not None:
+            yield item
+
+    def state(self) -> dict[str, Any]:
+        """The stream's state as JSON data."""
+        data = {k: copy.deepcopy(v) for k, v in vars(self).items() if k != "rng"}
+        data["rng"] = copy.deepcopy(self.rng.bit_generator.state)
+        return data
+
+    def restore(self, state: dict[str, Any]) -> None:
+        """Take back a state of :meth:`state`."""
+        for key, value in state.items():
+            if key == "rng":
+                self.rng.bit_generator.state = copy.deepcopy(value)
+            else:
+                setattr(self, key, copy.deepcopy(value))
+
+
+class ThesisStream(Stream):
     """The thesis' stream: stimuli drawn uniformly and independently from {1, 2, A, B, X, Y}."""
-    previous: int | None = None
-    digit: int | None = None
-    loops = 0
-    while True:
-        code = int(rng.integers(ONE, Y + 1))
+
+    def __init__(self, rng: np.random.Generator) -> None:
+        super().__init__(rng)
+        self.previous: int | None = None
+        self.digit: int | None = None
+        self.loops = 0
+
+    def next(self) -> Stimulus:
+        """Draw the next stimulus."""
+        code = int(self.rng.integers(ONE, Y + 1))
         if code in (ONE, TWO):
-            digit = code
-            loops += 1
-        yield Stimulus(code, correct_action(code, previous, digit), max(0, loops - 1))
-        previous = code
+            self.digit = code
+            self.loops += 1
+        item = Stimulus(
+            code, correct_action(code, self.previous, self.digit), max(0, self.loops - 1)
+        )
+        self.previous = code
+        return item
 
 
-def standard_stream(rng: np.random.Generator) -> Iterator[Stimulus]:
+class StandardStream(Stream):
     """The PBWM literature's stream (Hazy et al. 2007; O'Reilly & Frank 2006).
 
     Each outer loop draws the digit 1 or 2 (probability 0.5 each) and then 1–4
@@ -77,29 +120,56 @@ def standard_stream(rng: np.random.Generator) -> Iterator[Stimulus]:
     with probability 0.5, otherwise a cue uniform over {A, B, C} followed by a
     probe uniform over {X, Y, Z}.
     """
-    loop = 0
-    while True:
-        digit = ONE if rng.random() < 0.5 else TWO
-        yield Stimulus(digit, LEFT, loop)
-        for _ in range(int(rng.integers(1, 5))):
-            if rng.random() < 0.5:
-                cue, probe = (A, X) if rng.random() < 0.5 else (B, Y)
-            else:
-                cue = (A, B, C)[int(rng.integers(0, 3))]
-                probe = (X, Y, Z)[int(rng.integers(0, 3))]
-            yield Stimulus(cue, LEFT, loop)
-            yield Stimulus(probe, correct_action(probe, cue, digit), loop)
-        loop += 1
+
+    def __init__(self, rng: np.random.Generator) -> None:
+        super().__init__(rng)
+        self.loop = -1
+        self.digit = ONE
+        self.queue: list[int] = []
+        self.previous_cue: int | None = None
+
+    def next(self) -> Stimulus:
+        """The next stimulus of the current outer loop, drawing a new loop when it is over."""
+        if not self.queue:
+            self.loop += 1
+            self.digit = ONE if self.rng.random() < 0.5 else TWO
+            self.queue = [self.digit]
+            for _ in range(int(self.rng.integers(1, 5))):
+                if self.rng.random() < 0.5:
+                    cue, probe = (A, X) if self.rng.random() < 0.5 else (B, Y)
+                else:
+                    cue = (A, B, C)[int(self.rng.integers(0, 3))]
+                    probe = (X, Y, Z)[int(self.rng.integers(0, 3))]
+                self.queue += [cue, probe]
+        code = self.queue.pop(0)
+        probe = code in (X, Y, Z)
+        correct = correct_action(code, self.previous_cue, self.digit) if probe else LEFT
+        self.previous_cue = code
+        return Stimulus(code, correct, self.loop)
 
 
-def replay_stream(stimuli: list[int]) -> Iterator[Stimulus]:
+class ReplayStream(Stream):
     """A given sequence of stimuli, with the task's correct actions."""
-    previous: int | None = None
-    digit: int | None = None
-    loops = 0
-    for code in stimuli:
+
+    def __init__(self, rng: np.random.Generator, stimuli: list[int]) -> None:
+        super().__init__(rng)
+        self.stimuli = list(stimuli)
+        self.position = 0
+        self.previous: int | None = None
+        self.digit: int | None = None
+        self.loops = 0
+
+    def next(self) -> Stimulus | None:
+        """The next given stimulus, or ``None`` at the end."""
+        if self.position >= len(self.stimuli):
+            return None
+        code = self.stimuli[self.position]
+        self.position += 1
         if code in (ONE, TWO):
-            digit = code
-            loops += 1
-        yield Stimulus(code, correct_action(code, previous, digit), max(0, loops - 1))
-        previous = code
+            self.digit = code
+            self.loops += 1
+        item = Stimulus(
+            code, correct_action(code, self.previous, self.digit), max(0, self.loops - 1)
+        )
+        self.previous = code
+        return item

@@ -25,7 +25,6 @@ digit begins an outer loop) and ``epoch`` (``outer_loop // outer_loops``).
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from typing import Any
 
 import gymnasium as gym
@@ -36,11 +35,12 @@ from triune.envs._onetwoax_rules import (
     ACTIONS,
     RIGHT,
     STIMULI,
+    ReplayStream,
+    StandardStream,
     Stimulus,
-    replay_stream,
+    Stream,
+    ThesisStream,
     reward,
-    standard_stream,
-    thesis_stream,
 )
 from triune.errors import ValidationError
 
@@ -90,7 +90,7 @@ class OneTwoAXEnv(gym.Env[np.int64, np.int64]):
         self.action_space = spaces.Discrete(3)
         self.stimulus_names = STIMULI[: self.n_stimuli]
         self.action_names = ACTIONS
-        self._stream: Iterator[Stimulus] | None = None
+        self._stream: Stream | None = None
         self._current: Stimulus | None = None
         self._upcoming: Stimulus | None = None
         self._steps = 0
@@ -114,13 +114,16 @@ class OneTwoAXEnv(gym.Env[np.int64, np.int64]):
                 raise ValidationError(
                     f"1-2-AX: replayed stimuli must be codes 0..{self.n_stimuli - 1}"
                 )
-            self._stream = replay_stream(codes)
+            self._stream = ReplayStream(self.np_random, codes)
         elif self.generator == "thesis":
-            self._stream = thesis_stream(self.np_random)
+            self._stream = ThesisStream(self.np_random)
         else:
-            self._stream = standard_stream(self.np_random)
-        self._current = next(self._stream)
-        self._upcoming = next(self._stream, None)
+            self._stream = StandardStream(self.np_random)
+        first = self._stream.next()
+        if first is None:
+            raise ValidationError("1-2-AX: the stream is empty")
+        self._current = first
+        self._upcoming = self._stream.next()
         loop = self._current.outer_loop
         return np.int64(self._current.code), {"outer_loop": loop, "epoch": loop // self.outer_loops}
 
@@ -160,9 +163,41 @@ class OneTwoAXEnv(gym.Env[np.int64, np.int64]):
             truncated = True
         if upcoming is not None and not terminated:
             self._current = upcoming
-            self._upcoming = next(self._stream, None)
+            self._upcoming = self._stream.next()
         next_code = np.int64(self._current.code)
         return next_code, value, terminated, truncated, info
+
+    def get_state(self) -> dict[str, Any]:
+        """The environment's whole state as JSON data (for checkpoints)."""
+        if self._stream is None or self._current is None:
+            raise ValidationError("1-2-AX: there is no state before reset()")
+        return {
+            "stream": type(self._stream).__name__,
+            "stream_state": self._stream.state(),
+            "current": dict(vars(self._current)),
+            "upcoming": None if self._upcoming is None else dict(vars(self._upcoming)),
+            "steps": self._steps,
+        }
+
+    def set_state(self, state: dict[str, Any]) -> None:
+        """Take back a state of :meth:`get_state`: the episode continues from there."""
+        kinds: dict[str, type[Stream]] = {
+            "ThesisStream": ThesisStream,
+            "StandardStream": StandardStream,
+            "ReplayStream": ReplayStream,
+        }
+        try:
+            kind = kinds[state["stream"]]
+        except (KeyError, TypeError):
+            raise ValidationError("1-2-AX: not a state of get_state()") from None
+        stream = kind.__new__(kind)
+        Stream.__init__(stream, self.np_random)
+        stream.restore(state["stream_state"])
+        self._stream = stream
+        self._current = Stimulus(**state["current"])
+        self._upcoming = None if state["upcoming"] is None else Stimulus(**state["upcoming"])
+        self._steps = int(state["steps"])
+        self._last = None
 
     def render(self) -> str | None:
         """The last step as text (``render_mode="ansi"``)."""

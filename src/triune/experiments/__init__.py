@@ -6,7 +6,7 @@ and writes a report folder (``report.md``, ``results.json``, ``figures/``).
 """
 
 # Importing an experiment's module registers it, in this order.
-from triune.experiments import cognitive_cycle, explorer, glas_batch
+from triune.experiments import cognitive_cycle, explorer, glas_batch, glas_online
 from triune.experiments._progress import Progress, Task
 from triune.experiments._registry import (
     REGISTRY,
@@ -35,6 +35,7 @@ __all__ = [
     "cognitive_cycle",
     "explorer",
     "glas_batch",
+    "glas_online",
     "register",
     "render_markdown",
     "reproduce",

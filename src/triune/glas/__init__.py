@@ -2,6 +2,7 @@
 
 from triune.glas._events import Events, load_events, parse_events
 from triune.glas._exhaustive import ExhaustiveResult, exhaustive, tree_count
+from triune.glas._incremental import IncrementalLearner, LearningStep, insert_above, splice
 from triune.glas._learn import Job, LearnResult, NodeResult, learn, parse_nodes, run_job
 from triune.glas._optimizers import (
     METHODS,
@@ -38,8 +39,10 @@ __all__ = [
     "ExhaustiveResult",
     "Fitness",
     "GeneticAlgorithm",
+    "IncrementalLearner",
     "Job",
     "LearnResult",
+    "LearningStep",
     "Method",
     "NodeResult",
     "Optimizer",
@@ -55,6 +58,7 @@ __all__ = [
     "exhaustive",
     "fitness",
     "fitness_value",
+    "insert_above",
     "learn",
     "load_events",
     "method",
@@ -62,7 +66,39 @@ __all__ = [
     "parse_nodes",
     "polish",
     "run_job",
+    "splice",
     "tree_count",
     "walk",
     "walk_tables",
 ]
+
+try:  # on-line GLAS needs Gymnasium (the gym extra)
+    from triune.glas._online import (
+        ActionSelection,
+        Actuator,
+        AgentConfig,
+        EnvironmentLink,
+        EpsilonGreedy,
+        Iteration,
+        LearnerCodelet,
+        OnlineAgent,
+        Sensor,
+        SequenceBuilder,
+        Walker,
+    )
+except ImportError:
+    pass
+else:
+    __all__ += [
+        "ActionSelection",
+        "Actuator",
+        "AgentConfig",
+        "EnvironmentLink",
+        "EpsilonGreedy",
+        "Iteration",
+        "LearnerCodelet",
+        "OnlineAgent",
+        "Sensor",
+        "SequenceBuilder",
+        "Walker",
+    ]

@@ -117,6 +117,33 @@ def add_parser(sub: Any) -> None:
     p.set_defaults(handler=_render)
 
     p = commands.add_parser(
+        "online",
+        help="learn a task from scratch by acting in it (chapter 6)",
+        description="Run the on-line GLAS agent of Figure 6.1 in stepped mode: it acts in the "
+        "environment, bundles events and learns a new tree every N_e events. Prints, per "
+        "learning iteration, the normalized fitness F_i, the N chosen, the exploration rate and "
+        "the greedy accuracy on a fresh evaluation stream; with --json one object per line: "
+        '{"iteration", "events", "normalized_fitness", "nodes", "exploration", "accuracy", '
+        '"target_accuracy", "tree"}.',
+    )
+    p.add_argument("--env", default="triune/OneTwoAX-v0", help="Gymnasium environment id")
+    p.add_argument(
+        "--generator",
+        choices=["thesis", "standard"],
+        help="1-2-AX stimulus generator (default: thesis)",
+    )
+    p.add_argument("--events", type=int, default=1000, help="events to run (default 1000)")
+    p.add_argument("--every", type=int, default=100, help="N_e, events per iteration (100)")
+    p.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    p.add_argument("--epsilon-start", type=float, default=1.0, help="ε before the first tree")
+    p.add_argument("--epsilon-decay", type=float, default=0.7, help="ε factor per iteration")
+    p.add_argument("--epsilon-floor", type=float, default=0.02, help="smallest ε")
+    p.add_argument("--checkpoint", help="save the agent there at the end")
+    p.add_argument("--resume", help="continue from a checkpoint (then --events counts in total)")
+    p.add_argument("--json", action="store_true", help="one JSON object per iteration")
+    p.set_defaults(handler=_online)
+
+    p = commands.add_parser(
         "exhaustive",
         help="the optimum over every tree of N nodes (small N)",
         description="Evaluate every tree of N nodes (with the best actions) and print the "
@@ -290,6 +317,60 @@ def _render(args: argparse.Namespace) -> int:
         rendered.message,
         file=sys.stdout if rendered.drawn or args.output.endswith(".dot") else sys.stderr,
     )
+    return 0
+
+
+def _online(args: argparse.Namespace) -> int:
+    import triune.envs  # noqa: F401  # registers triune/OneTwoAX-v0
+    from triune.glas._online import AgentConfig, EpsilonGreedy, OnlineAgent
+
+    if args.resume:
+        agent = OnlineAgent.resume(args.resume)
+    else:
+        kwargs: dict[str, Any] = {}
+        if args.generator is not None:
+            kwargs["generator"] = args.generator
+        config = AgentConfig(
+            seed=args.seed,
+            every=args.every,
+            exploration=EpsilonGreedy(args.epsilon_start, args.epsilon_decay, args.epsilon_floor),
+        )
+        try:
+            agent = OnlineAgent(args.env, config, **kwargs)
+        except Exception as exc:
+            if type(exc).__module__.startswith("gymnasium"):
+                raise ValidationError(f"--env {args.env}: {exc}") from exc
+            raise
+    if not args.json:
+        print(
+            f"{'iteration':>9}  {'events':>6}  {'F_i':>6}  {'N':>3}  {'ε':>6}  "
+            f"{'accuracy':>8}  {'targets':>7}  {'seconds':>7}"
+        )
+    already = len(agent.iterations)
+    while agent.events < args.events:
+        agent.step()
+        if agent.mind.failure_count:
+            failure = agent.mind.errors[0]
+            print(f"triune: the agent failed: {failure}\n{failure.traceback}", file=sys.stderr)
+            return 1
+        for it in agent.iterations[already:]:
+            if args.json:
+                print(json.dumps(it.to_json()), flush=True)
+            else:
+                accuracy = "—" if it.accuracy is None else f"{it.accuracy:.1%}"
+                targets = "—" if it.target_accuracy is None else f"{it.target_accuracy:.0%}"
+                print(
+                    f"{it.iteration:>9}  {it.events:>6}  {it.normalized_fitness:>6.3f}  "
+                    f"{it.nodes:>3}  {it.exploration:>6.3f}  {accuracy:>8}  {targets:>7}  "
+                    f"{it.seconds:>7.2f}",
+                    flush=True,
+                )
+        already = len(agent.iterations)
+    if args.checkpoint:
+        agent.checkpoint(args.checkpoint)
+    if not args.json and agent.tree is not None:
+        print()
+        print(tree_text(agent.tree, f"the tree in use after {agent.events} events"))
     return 0
 
 

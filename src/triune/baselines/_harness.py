@@ -1,0 +1,139 @@
+"""Learners on the standard 1-2-AX task, in one harness: outer loops to criterion."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from triune.baselines._criterion import Criterion
+from triune.envs._onetwoax_rules import ONE, TWO
+from triune.envs.onetwoax import OneTwoAXEnv
+
+LOOPS_PER_EPOCH = 25
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """One learner, one seed, run until the criterion or the budget.
+
+    Attributes:
+        learner: Its name.
+        seed: The seed of the environment and the learner.
+        reached: Whether the criterion was met within the budget.
+        loops_to_criterion: Outer loops presented when it was met (``None`` if not).
+        loops_run: Outer loops presented in all.
+        curve: Share of greedy errors in each complete epoch.
+        seconds: Wall time.
+    """
+
+    learner: str
+    seed: int
+    reached: bool
+    loops_to_criterion: int | None
+    loops_run: int
+    curve: list[float] = field(default_factory=list)
+    seconds: float = 0.0
+
+    def to_json(self) -> dict[str, Any]:
+        """As JSON data."""
+        return dict(vars(self))
+
+
+def standard_env() -> OneTwoAXEnv:
+    """The standard generator with episodes that do not end (epochs are counted in ``info``)."""
+    return OneTwoAXEnv("standard", outer_loops=LOOPS_PER_EPOCH, epochs=10**9)
+
+
+def run_glas(seed: int, budget: int) -> RunResult:
+    """The on-line GLAS agent (default settings) until the criterion or ``budget`` outer loops."""
+    from triune.glas._online import AgentConfig, OnlineAgent
+
+    start = time.perf_counter()
+    agent = OnlineAgent(standard_env(), AgentConfig(seed=seed))
+    criterion = Criterion(LOOPS_PER_EPOCH)
+    seen = 0
+    loop = 0
+    while not criterion.reached and loop < budget:
+        agent.step()
+        for entry in agent.link.log[seen:]:
+            info = entry["info"]
+            loop = int(info["outer_loop"])
+            criterion.record(loop, entry["greedy"] == info["correct_action"])
+        seen = len(agent.link.log)
+    return _result("GLAS", seed, criterion, loop, start)
+
+
+def run_qlearning(seed: int, budget: int) -> RunResult:
+    """Tabular Q-learning on the current stimulus (ε = 0.1, α = 0.1)."""
+    from triune.baselines.qlearning import TabularQ
+
+    start = time.perf_counter()
+    env = standard_env()
+    learner = TabularQ(env.n_stimuli, 3, seed)
+    criterion = Criterion(LOOPS_PER_EPOCH)
+    observation, _ = env.reset(seed=seed)
+    loop = 0
+    while not criterion.reached and loop < budget:
+        s = int(observation)
+        greedy = learner.greedy(s)
+        action = learner.act(s)
+        observation, reward, _, _, info = env.step(action)
+        learner.learn(s, action, reward, int(observation))
+        loop = int(info["outer_loop"])
+        criterion.record(loop, greedy == info["correct_action"])
+    return _result("Q-learning", seed, criterion, loop, start)
+
+
+def run_lstm(seed: int, budget: int) -> RunResult:
+    """The supervised LSTM (needs torch): memory reset at each digit, one step per outer loop."""
+    from triune.baselines.lstm import SupervisedLSTM
+
+    start = time.perf_counter()
+    env = standard_env()
+    learner = SupervisedLSTM(env.n_stimuli, 3, seed)
+    criterion = Criterion(LOOPS_PER_EPOCH)
+    observation, _ = env.reset(seed=seed)
+    loop = 0
+    while not criterion.reached and loop < budget:
+        s = int(observation)
+        if s in (ONE, TWO):  # an outer loop begins: learn from the last one, forget it
+            learner.end_loop()
+            learner.begin_loop()
+        greedy = learner.act(s)
+        observation, _, _, _, info = env.step(greedy)
+        learner.observe(s, int(info["correct_action"]))
+        loop = int(info["outer_loop"])
+        criterion.record(loop, greedy == info["correct_action"])
+    return _result("LSTM (supervised)", seed, criterion, loop, start)
+
+
+def _result(name: str, seed: int, criterion: Criterion, loop: int, start: float) -> RunResult:
+    return RunResult(
+        learner=name,
+        seed=seed,
+        reached=criterion.reached,
+        loops_to_criterion=criterion.reached_at,
+        loops_run=loop + 1,
+        curve=criterion.curve(),
+        seconds=time.perf_counter() - start,
+    )
+
+
+def learners(with_torch: bool | None = None) -> dict[str, Callable[[int, int], RunResult]]:
+    """The learners of the comparison; the LSTM only when torch is installed (or asked for)."""
+    out: dict[str, Callable[[int, int], RunResult]] = {
+        "GLAS": run_glas,
+        "Q-learning": run_qlearning,
+    }
+    if with_torch is None:
+        try:
+            import torch  # noqa: F401
+        except ImportError:
+            with_torch = False
+        else:
+            with_torch = True
+    if with_torch:
+        out["LSTM (supervised)"] = run_lstm
+    return out
