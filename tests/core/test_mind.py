@@ -295,3 +295,15 @@ def test_taking_a_snapshot_does_not_draw_from_a_container() -> None:
     state = container._rng.bit_generator.state
     mind.snapshot()
     assert container._rng.bit_generator.state == state
+
+
+def test_a_codelet_can_be_inserted_before_another() -> None:
+    mind = Mind()
+    log = mind.create_memory_object("log", [])
+    mind.insert_codelet(Append("b", outputs=["log"]))
+    mind.insert_codelet(Append("c", outputs=["log"]))
+    mind.insert_codelet(Append("a", outputs=["log"]), before="b")
+    mind.step()
+    assert log.info == ["a", "b", "c"] and [c.name for c in mind.codelets] == ["a", "b", "c"]
+    with pytest.raises(WiringError, match="there is no codelet 'zz'"):
+        mind.insert_codelet(Append("d", outputs=["log"]), before="zz")

@@ -227,7 +227,9 @@ class Mind:
             known = ", ".join(self._codelets) or "none"
             raise WiringError(f"there is no codelet {name!r}; codelets: {known}") from None
 
-    def insert_codelet(self, codelet: C, group: str | None = None) -> C:
+    def insert_codelet(
+        self, codelet: C, group: str | None = None, *, before: Codelet | str | None = None
+    ) -> C:
         """Wire ``codelet`` to its memories and add it to the coderack; return it.
 
         Allowed while running: the codelet starts in its own thread at once.
@@ -235,6 +237,7 @@ class Mind:
         Args:
             codelet: The codelet, not inserted in any mind yet.
             group: Its group; defaults to the codelet's own ``group`` (if any).
+            before: Put it before this codelet in the stepped order (default: last).
 
         Raises:
             WiringError: an input or output names a memory the mind does not
@@ -253,13 +256,22 @@ class Mind:
                 )
             chosen = group if group is not None else codelet.group
             self._check_group(chosen, f"codelet {codelet.name!r}")
+            anchor = None
+            if before is not None:
+                anchor = self.codelet(before if isinstance(before, str) else before.name)
             inputs = self._resolve(codelet, codelet._input_specs, "input")
             outputs = self._resolve(codelet, codelet._output_specs, "output")
             self._wire(codelet, inputs, outputs)
             codelet.group = chosen
             codelet._mind = self
             codelet._rng = derive_rng(self._seed, "codelet", codelet.name)
-            self._codelets[codelet.name] = codelet
+            if anchor is None:
+                self._codelets[codelet.name] = codelet
+            else:
+                items = list(self._codelets.items())
+                at = [name for name, _ in items].index(anchor.name)
+                items.insert(at, (codelet.name, codelet))
+                self._codelets = dict(items)
             self._order = tuple(self._codelets.values())
             if chosen is not None:
                 self._group_codelets[chosen].append(codelet)
