@@ -23,7 +23,10 @@ def test_version(capsys: pytest.CaptureFixture[str]) -> None:
     assert run(capsys, "version") == (0, f"triune {__version__}\n", "")
 
 
-@pytest.mark.parametrize("command", [[], ["version"], ["demo"], ["reproduce"], ["run"]])
+@pytest.mark.parametrize(
+    "command",
+    [[], ["version"], ["demo"], ["reproduce"], ["run"], ["assistive"], ["assistive", "suggest"]],
+)
 def test_every_command_has_help(command: list[str], capsys: pytest.CaptureFixture[str]) -> None:
     with pytest.raises(SystemExit) as exit_info:
         build_parser().parse_args([*command, "--help"])
@@ -163,7 +166,7 @@ def test_reproduce_rejects_unknown_names(
     code, _, err = run(capsys, "reproduce", "nope", "-o", str(tmp_path / "r"))
     assert (
         code == 2
-        and "no experiment called 'nope'; registered: cognitive-cycle, explorer, glas-batch" in err
+        and "no experiment called 'nope'; registered: assistive, cognitive-cycle, explorer" in err
     )
     assert not (tmp_path / "r").exists()
 

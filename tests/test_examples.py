@@ -71,3 +71,14 @@ def test_behavior_network() -> None:
     out = run_example("behavior_network.py")
     assert "step 1: EAT selected at activation 0.3825" in out
     assert "in a mind, the selections were: [None, 'EAT', 'EAT']" in out
+
+
+def test_assistive_agent() -> None:
+    lines = run_example("assistive_agent.py").splitlines()
+    assert lines[0] == "path ahead: COR1 → HALL1"
+    # water as soon as the user reaches HALL1 (the path and the goal had fed it), lunch at ROOM2
+    assert lines[3] == '{"step": 80, "suggestion": "SU_WATER", "behavior": "DO_WATER_AT_HALL1"}'
+    assert lines[lines.index("user in ROOM2") + 1].startswith(
+        '{"step": 120, "suggestion": "SU_LUNCH"'
+    )
+    assert lines[-1].startswith("suggestions made: SU_WATER")

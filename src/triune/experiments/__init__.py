@@ -6,7 +6,7 @@ and writes a report folder (``report.md``, ``results.json``, ``figures/``).
 """
 
 # Importing an experiment's module registers it, in this order.
-from triune.experiments import cognitive_cycle, explorer, glas_batch, glas_online
+from triune.experiments import assistive, cognitive_cycle, explorer, glas_batch, glas_online
 from triune.experiments._progress import Progress, Task
 from triune.experiments._registry import (
     REGISTRY,
@@ -32,6 +32,7 @@ __all__ = [
     "Progress",
     "Report",
     "Task",
+    "assistive",
     "cognitive_cycle",
     "explorer",
     "glas_batch",

@@ -1,0 +1,43 @@
+"""The assistive suggestion agent (thesis chapter 4): a wheelchair user in a smart building."""
+
+from triune.assistive._agenda import Agenda, Event, Rule, load_agenda, parse_agenda
+from triune.assistive._agent import ControllerInput, SuggestionAgent, SuggestionOutput
+from triune.assistive._assembly import (
+    PERFORM_GOTO,
+    assemble,
+    at,
+    do_behavior,
+    done,
+    go_behavior,
+    on_path,
+    suggestion_of,
+    time_for,
+)
+from triune.assistive._building import Building, Room, load_building, parse_building
+from triune.assistive._controller import Controller, Suggester
+
+__all__ = [
+    "PERFORM_GOTO",
+    "Agenda",
+    "Building",
+    "Controller",
+    "ControllerInput",
+    "Event",
+    "Room",
+    "Rule",
+    "Suggester",
+    "SuggestionAgent",
+    "SuggestionOutput",
+    "assemble",
+    "at",
+    "do_behavior",
+    "done",
+    "go_behavior",
+    "load_agenda",
+    "load_building",
+    "on_path",
+    "parse_agenda",
+    "parse_building",
+    "suggestion_of",
+    "time_for",
+]

@@ -1,0 +1,125 @@
+"""``triune assistive``: suggestions for a user in a building, and pictures of both."""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import datetime as dt
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from triune._graphviz import render
+from triune.assistive._agenda import load_agenda
+from triune.assistive._agent import SuggestionAgent
+from triune.assistive._building import load_building
+from triune.assistive._render import building_dot, network_dot
+from triune.errors import ValidationError
+
+
+def add_parser(sub: Any) -> None:
+    """Add ``assistive`` and its subcommands to the ``triune`` command's subparsers."""
+    assistive = sub.add_parser(
+        "assistive",
+        help="the suggestion agent of chapter 4",
+        description="The assistive suggestion agent: a wheelchair user in a smart building.",
+    )
+    assistive.set_defaults(handler=lambda _args: _help(assistive))
+    commands = assistive.add_subparsers(dest="assistive_command", metavar="COMMAND")
+
+    p = commands.add_parser(
+        "suggest",
+        help="the suggestions the agent makes",
+        description="Run the suggestion agent (a mind) for a user in ROOM and print the "
+        "suggestions it makes; with --json one object: "
+        '{"suggestions": [{"step", "suggestion", "behavior"}], "trace": [... as triune bn run '
+        "--json ...]}. --to plans the path to a room, --path gives it; --goal WATER sets the "
+        "once-only goal DO_WATER; --agenda and --time make TIME_<action> true during its events.",
+    )
+    p.add_argument("--building", help="building JSON file (default: Figure 4.4, reconstructed)")
+    p.add_argument("--at", required=True, metavar="ROOM", help="where the user is")
+    route = p.add_mutually_exclusive_group()
+    route.add_argument("--to", metavar="ROOM", help="plan the path to ROOM")
+    route.add_argument("--path", nargs="+", metavar="ROOM", help="the rooms ahead, in order")
+    p.add_argument("--goal", nargs="+", default=[], metavar="ACTION", help="objectives")
+    p.add_argument("--agenda", help="iCalendar (.ics) file")
+    p.add_argument("--time", help="the time for the agenda (ISO, e.g. 2026-03-02T12:30)")
+    p.add_argument("--steps", type=int, default=100, help="steps to run (default 100)")
+    p.add_argument("--stream", help="also write each suggestion as a JSON line to this file")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(handler=_suggest)
+
+    p = commands.add_parser(
+        "render",
+        help="draw the building or the assembled network",
+        description="Draw the building graph, or with --network the assembled behavior network "
+        "(DO and GO groups, successor and conflicter links, as in Figure 4.6). Without -o the "
+        "DOT text is printed.",
+    )
+    p.add_argument("--building", help="building JSON file (default: Figure 4.4, reconstructed)")
+    p.add_argument("--network", action="store_true", help="draw the behavior network")
+    p.add_argument("-o", "--output", help=".svg, .png, .pdf or .dot")
+    p.set_defaults(handler=_render)
+
+
+def _help(parser: argparse.ArgumentParser) -> int:
+    parser.print_help()
+    return 2
+
+
+def _suggest(args: argparse.Namespace) -> int:
+    building = load_building(args.building)
+    agenda = load_agenda(args.agenda) if args.agenda else None
+    if args.time is not None and agenda is None:
+        raise ValidationError("--time needs --agenda")
+    if args.steps < 0:
+        raise ValidationError(f"--steps must be >= 0, got {args.steps}")
+    agent = SuggestionAgent(building, agenda=agenda)
+    agent.controller.at(args.at)
+    if args.to:
+        agent.controller.plan_to(args.to)
+    elif args.path:
+        agent.controller.set_path(args.path)
+    agent.controller.add_objectives(args.goal)
+    if args.time is not None:
+        try:
+            when = dt.datetime.fromisoformat(args.time)
+        except ValueError:
+            raise ValidationError(
+                f"--time must be an ISO date and time, got {args.time!r}"
+            ) from None
+        agent.controller.set_time(when)
+    with contextlib.ExitStack() as stack:
+        if args.stream:
+            agent.output.stream = stack.enter_context(Path(args.stream).open("w", encoding="utf-8"))
+        agent.run(args.steps)
+    if args.json:
+        print(json.dumps({"suggestions": agent.suggestions, "trace": agent.trace}))
+        return 0
+    path = agent.controller.path
+    print(
+        f"user at {args.at}"
+        + (f", path ahead {' → '.join(path)}" if path else "")
+        + (f", goals {', '.join(args.goal)}" if args.goal else "")
+        + f"; {args.steps} steps"
+    )
+    if not agent.suggestions:
+        print("no suggestion")
+    for s in agent.suggestions:
+        print(f"step {s['step']:>4}  {s['suggestion']:<14} ({s['behavior']})")
+    return 0
+
+
+def _render(args: argparse.Namespace) -> int:
+    building = load_building(args.building)
+    dot = network_dot(building) if args.network else building_dot(building)
+    if args.output is None:
+        sys.stdout.write(dot)
+        return 0
+    rendered = render(dot, args.output)
+    print(
+        rendered.message,
+        file=sys.stdout if rendered.drawn or args.output.endswith(".dot") else sys.stderr,
+    )
+    return 0
