@@ -49,7 +49,7 @@ def test_pictures_of_the_building_and_the_network() -> None:
     network = network_dot(load_building())
     assert "subgraph cluster_do" in network and "style=dashed;" in network
     do_part = network[network.index("cluster_do") : network.index("cluster_go")]
-    assert '"DO_RADIO_AT_ROOM1";' in do_part and "GO_" not in do_part
+    assert '"DO_RADIO_AT_ROOM1" [label="DO_RADIO\\nAT_ROOM1"];' in do_part and "GO_" not in do_part
     # GO_COR1 deletes AT_HALL1, the precondition of the DO behaviors at HALL1: a conflicter
     assert '"GO_COR1" -> "DO_WATER_AT_HALL1" [color="#b22222"];' in network
     # GO_HALL1 adds AT_HALL1: their predecessor, a successor link without an arrow

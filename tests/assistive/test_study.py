@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -69,6 +70,7 @@ def test_the_quick_experiment_agrees_with_the_thesis(tmp_path: Path) -> None:
     assert [c.agrees for c in outcome.checks] == [True] * len(outcome.checks)
     assert outcome.numbers["cost_study"]["runs"] == 30
     assert outcome.numbers["elv2"] == {"max_do_activation": 0.0, "suggestions": []}
-    assert len(outcome.figures) == 5
+    drawings = 2 if shutil.which("dot") else 0  # Figures 4.4 and 4.6 need Graphviz
+    assert len(outcome.figures) == 5 + drawings
     for figure in outcome.figures:
-        assert (tmp_path / figure.file).stat().st_size > 10_000
+        assert (tmp_path / figure.file).stat().st_size > 5_000

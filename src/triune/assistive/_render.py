@@ -41,6 +41,11 @@ def building_dot(building: Building) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _two_lines(behavior: str) -> str:
+    """DO_<action>_AT_<room> on two lines, to keep the nodes small."""
+    return behavior.replace("_AT_", "\nAT_")
+
+
 def network_dot(building: Building) -> str:
     """The assembled network as in Figure 4.6: DO behaviors in a solid frame, GO behaviors in a
     dashed one; successor links without arrows, conflicter links with arrows (red)."""
@@ -50,11 +55,12 @@ def network_dot(building: Building) -> str:
     lines = [
         "digraph suggestion_network {",
         "  graph [fontname=Helvetica, labelloc=t, label=\"The suggestion agent's behavior network "
-        '(Figure 4.6)", rankdir=LR];',
-        '  node [shape=circle, style=filled, fillcolor="#e8eef7", fontname=Helvetica, fontsize=9];',
+        '(Figure 4.6)", rankdir=LR, nodesep=0.15, ranksep=1.2];',
+        '  node [shape=ellipse, style=filled, fillcolor="#e8eef7", fontname=Helvetica,',
+        "        fontsize=9];",
         "  edge [fontsize=7];",
         '  subgraph cluster_do { label="DO behaviors"; style=solid;',
-        *[f"    {_quote(n)};" for n in do],
+        *[f"    {_quote(n)} [label={_quote(_two_lines(n))}];" for n in do],
         "  }",
         '  subgraph cluster_go { label="GO behaviors"; style=dashed;',
         *[f"    {_quote(n)};" for n in go],

@@ -10,7 +10,9 @@ from typing import Any
 
 import numpy as np
 
-from triune.assistive import Suggester, load_building, parse_agenda
+from triune._graphviz import render
+from triune.assistive import Building, Suggester, assemble, load_building, parse_agenda
+from triune.assistive._render import building_dot, network_dot
 from triune.assistive._study import SCENARIOS, reach, study
 from triune.bn import Recorder
 from triune.experiments._registry import Check, Context, Figure, Outcome, register
@@ -208,7 +210,7 @@ def run(context: Context) -> Outcome:
             float(elv2_do.max()) == 0.0 and not elv2_made,
         ),
     ]
-    figures = _plots(context, totals, hall1, room3, elv2, names)
+    figures = _drawings(context, building) + _plots(context, totals, hall1, room3, elv2, names)
     nav = summary[names[0]]["mean_navigation"]
     offered = summary[names[1]]["suggestions_offered"]
     taken = summary[names[1]]["suggestions_accepted"]
@@ -256,6 +258,22 @@ def _anova(groups: list[list[int]]) -> dict[str, Any]:
     except ImportError:
         return {"F": f, "p": None, "df": [df_b, df_w]}
     return {"F": f, "p": float(stats.f.sf(f, df_b, df_w)), "df": [df_b, df_w]}
+
+
+def _drawings(context: Context, building: Building) -> list[Figure]:
+    """The building and the assembled network, when Graphviz is installed."""
+    out = []
+    for stem, dot, caption, reproduces, note in (
+        ("assistive-figure-4.4", building_dot(building), "The default building, by floor.",
+         "Figure 4.4", "Our reconstruction: the thesis' figure is not in its text."),
+        ("assistive-figure-4.6", network_dot(building), "The assembled behavior network.",
+         "Figure 4.6", f"{len(assemble(building).behaviors)} behaviors: DO in the solid frame, GO "
+         "in the dashed one; conflicter links red with arrows, successor links without."),
+    ):  # fmt: skip
+        path, relative = context.figure_path(stem, ".svg")
+        if render(dot, path).drawn:
+            out.append(Figure(relative, caption, reproduces, note))
+    return out
 
 
 def _plots(
