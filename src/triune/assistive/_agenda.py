@@ -20,6 +20,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from triune._files import read_text
 from triune.errors import FileFormatError
 
 WEEKDAYS = {"MO": 0, "TU": 1, "WE": 2, "TH": 3, "FR": 4, "SA": 5, "SU": 6}
@@ -253,8 +254,5 @@ def load_agenda(path: str | Path) -> Agenda:
     Raises:
         FileFormatError: unreadable, or not valid (the message names the line).
     """
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise FileFormatError(f"{path}: cannot read the file: {exc.strerror or exc}") from exc
+    text = read_text(path)
     return parse_agenda(text, str(path))

@@ -10,6 +10,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from triune._files import parse_json, read_text
 from triune.errors import FileFormatError, ValidationError
 
 ROOM_KEYS = ("name", "floor", "pois", "description")
@@ -152,16 +153,8 @@ def load_building(path: str | Path | None = None) -> Building:
             resources.files("triune.data").joinpath("building-figure-4.4.json").read_text("utf-8")
         )
         return parse_building(json.loads(text), "building-figure-4.4.json")
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise FileFormatError(f"{path}: cannot read the file: {exc.strerror or exc}") from exc
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise FileFormatError(
-            f"{path}: not valid JSON (line {exc.lineno}, column {exc.colno}): {exc.msg}"
-        ) from exc
+    text = read_text(path)
+    data = parse_json(text, str(path))
     return parse_building(data, str(path))
 
 

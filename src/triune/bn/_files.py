@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from triune._files import parse_json, read_text
 from triune.bn._behavior import Behavior
 from triune.bn._goals import Goals
 from triune.bn._network import BehaviorNetwork, StepResult
@@ -157,21 +158,13 @@ def load_network(path: str | Path) -> Scenario:
         raise FileFormatError(
             f"{source}: unknown kind of file {suffix or '(no suffix)'!r}; use .yaml, .yml or .json"
         )
-    try:
-        text = file.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise FileFormatError(f"{source}: cannot read the file: {exc.strerror or exc}") from exc
+    text = read_text(path)
     return parse_network(_parse(text, suffix, source), source)
 
 
 def _parse(text: str, suffix: str, source: str) -> Any:
     if suffix == ".json":
-        try:
-            return json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise FileFormatError(
-                f"{source}: not valid JSON (line {exc.lineno}, column {exc.colno}): {exc.msg}"
-            ) from exc
+        return parse_json(text, source)
     try:
         import yaml
     except ImportError:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import datetime as dt
 import statistics
 from collections import Counter
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -32,21 +33,33 @@ BEFORE_COFFEE = dt.datetime(2026, 3, 2, 9, 0)
 DURING_COFFEE = dt.datetime(2026, 3, 2, 10, 30)
 
 
-def hall1_run(steps: int = 120, coffee_at: int = 60) -> tuple[Recorder, list[tuple[int, str]]]:
-    """Figure 4.8: at HALL1, no objectives; the agenda's COFFEE event begins at ``coffee_at``."""
-    agent = Suggester(load_building(), agenda=parse_agenda(COFFEE_AGENDA))
-    agent.controller.at("HALL1")
-    agent.controller.set_time(BEFORE_COFFEE)
+def record(
+    agent: Suggester, steps: int, before_step: Callable[[int], None] | None = None
+) -> tuple[Recorder, list[tuple[int, str]]]:
+    """Run ``agent`` for ``steps``; return every step and the suggestions made (step, SU_...)."""
     recorder = Recorder(agent.network)
     made = []
     for t in range(steps):
-        if t == coffee_at:
-            agent.controller.set_time(DURING_COFFEE)
+        if before_step is not None:
+            before_step(t)
         result, suggestion = agent.step()
         recorder.append(result)
         if suggestion:
             made.append((t, suggestion))
     return recorder, made
+
+
+def hall1_run(steps: int = 120, coffee_at: int = 60) -> tuple[Recorder, list[tuple[int, str]]]:
+    """Figure 4.8: at HALL1, no objectives; the agenda's COFFEE event begins at ``coffee_at``."""
+    agent = Suggester(load_building(), agenda=parse_agenda(COFFEE_AGENDA))
+    agent.controller.at("HALL1")
+    agent.controller.set_time(BEFORE_COFFEE)
+
+    def coffee_time(t: int) -> None:
+        if t == coffee_at:
+            agent.controller.set_time(DURING_COFFEE)
+
+    return record(agent, steps, coffee_time)
 
 
 def room3_run(steps: int = 300) -> tuple[Recorder, list[tuple[int, str]]]:
@@ -55,28 +68,14 @@ def room3_run(steps: int = 300) -> tuple[Recorder, list[tuple[int, str]]]:
     agent.controller.at("ROOM3")
     agent.controller.plan_to("HALL1")
     agent.controller.add_objectives(["WATER", "RADIO"])
-    recorder = Recorder(agent.network)
-    made = []
-    for t in range(steps):
-        result, suggestion = agent.step()
-        recorder.append(result)
-        if suggestion:
-            made.append((t, suggestion))
-    return recorder, made
+    return record(agent, steps)
 
 
 def elv2_run(steps: int = 100) -> tuple[Recorder, list[tuple[int, str]]]:
     """Section 4.6.2: at ELV2 with no objective, path or event."""
     agent = Suggester(load_building())
     agent.controller.at("ELV2")
-    recorder = Recorder(agent.network)
-    made = []
-    for t in range(steps):
-        result, suggestion = agent.step()
-        recorder.append(result)
-        if suggestion:
-            made.append((t, suggestion))
-    return recorder, made
+    return record(agent, steps)
 
 
 def do_columns(recorder: Recorder) -> list[str]:

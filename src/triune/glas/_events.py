@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from triune._files import read_text
 from triune.errors import FileFormatError, ValidationError
 
 COLUMNS = ("stimulus", "action", "reward")
@@ -110,10 +111,7 @@ def load_events(path: str | Path) -> Events:
         FileFormatError: unreadable file, missing column, or a bad row (the
             message names the line number and the field).
     """
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise FileFormatError(f"{path}: cannot read the file: {exc.strerror or exc}") from exc
+    text = read_text(path)
     return parse_events(text, str(path))
 
 

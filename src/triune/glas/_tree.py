@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from triune._files import parse_json, read_text
 from triune.errors import FileFormatError, ValidationError
 
 Ints = NDArray[np.intp]
@@ -271,16 +272,8 @@ class SolutionTree:
         Raises:
             FileFormatError: unreadable, not JSON, or not a valid tree.
         """
-        try:
-            text = Path(path).read_text(encoding="utf-8")
-        except OSError as exc:
-            raise FileFormatError(f"{path}: cannot read the file: {exc.strerror or exc}") from exc
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise FileFormatError(
-                f"{path}: not valid JSON (line {exc.lineno}, column {exc.colno}): {exc.msg}"
-            ) from exc
+        text = read_text(path)
+        data = parse_json(text, str(path))
         return cls.from_json(data, str(path))
 
     def save(self, path: str | Path) -> None:
