@@ -13,24 +13,15 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from triune import __version__
+from triune._cli_tools import EXIT_USAGE, non_negative
 from triune.core import Mind, Tracer, format_cycle
 from triune.errors import TriuneError
 
 EXIT_OK = 0
 EXIT_FAILED = 1
-EXIT_USAGE = 2
+
 
 Handler = Callable[[argparse.Namespace], int]
-
-
-def _non_negative(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected a number >= 0, got {value}")
-    return value
 
 
 def _cmd_version(_args: argparse.Namespace) -> int:
@@ -165,12 +156,12 @@ def build_parser() -> argparse.ArgumentParser:
         ),
     )
     p.add_argument(
-        "--seed", type=_non_negative, default=0, help="seed of the mind and the room (default 0)"
+        "--seed", type=non_negative, default=0, help="seed of the mind and the room (default 0)"
     )
-    p.add_argument("--steps", type=_non_negative, default=10, help="cycles to run (default 10)")
+    p.add_argument("--steps", type=non_negative, default=10, help="cycles to run (default 10)")
     p.add_argument(
         "--fail-at",
-        type=_non_negative,
+        type=non_negative,
         default=None,
         metavar="STEP",
         help="make the perception codelet raise at STEP, to see a failure reported",
@@ -188,7 +179,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("names", nargs="*", metavar="NAME", help="experiments to run (default: all)")
     p.add_argument("-o", "--output", default="report", help="report folder (default: report)")
-    p.add_argument("--seed", type=_non_negative, default=0, help="base seed (default 0)")
+    p.add_argument("--seed", type=non_negative, default=0, help="base seed (default 0)")
     p.add_argument("--quick", action="store_true", help="run reduced configurations (smoke test)")
     p.add_argument("--list", action="store_true", help="list the registered experiments and exit")
     p.add_argument("--quiet", action="store_true", help="no progress display")
@@ -204,8 +195,8 @@ def build_parser() -> argparse.ArgumentParser:
         ),
     )
     p.add_argument("target", metavar="TARGET", help="module:function or file.py:function")
-    p.add_argument("--steps", type=_non_negative, default=10, help="cycles to run (default 10)")
-    p.add_argument("--seed", type=_non_negative, default=0, help="seed passed to the function")
+    p.add_argument("--steps", type=non_negative, default=10, help="cycles to run (default 10)")
+    p.add_argument("--seed", type=non_negative, default=0, help="seed passed to the function")
     p.add_argument("--json", action="store_true", help="print one JSON object per cycle")
     p.add_argument("--snapshot", action="store_true", help="print the final snapshot as JSON")
     p.add_argument(

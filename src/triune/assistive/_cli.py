@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from triune._cli_tools import help_handler
 from triune._graphviz import render
 from triune.assistive._agenda import load_agenda
 from triune.assistive._agent import SuggestionAgent
@@ -25,7 +26,7 @@ def add_parser(sub: Any) -> None:
         help="the suggestion agent of chapter 4",
         description="The assistive suggestion agent: a wheelchair user in a smart building.",
     )
-    assistive.set_defaults(handler=lambda _args: _help(assistive))
+    assistive.set_defaults(handler=help_handler(assistive))
     commands = assistive.add_subparsers(dest="assistive_command", metavar="COMMAND")
 
     p = commands.add_parser(
@@ -61,11 +62,6 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--network", action="store_true", help="draw the behavior network")
     p.add_argument("-o", "--output", help=".svg, .png, .pdf or .dot")
     p.set_defaults(handler=_render)
-
-
-def _help(parser: argparse.ArgumentParser) -> int:
-    parser.print_help()
-    return 2
 
 
 def _suggest(args: argparse.Namespace) -> int:

@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from triune._cli_tools import help_handler, non_negative
 from triune.bn._files import Scenario, load_network
 from triune.bn._recorder import Recorder
 from triune.bn._render import render, to_dot
@@ -16,16 +17,6 @@ from triune.errors import TriuneError
 
 WIDE = 8
 """Networks with more behaviors than this get a compact table."""
-
-
-def _steps(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected a number >= 0, got {value}")
-    return value
 
 
 def add_parser(sub: Any) -> None:
@@ -36,7 +27,7 @@ def add_parser(sub: Any) -> None:
         description="Run, draw and question soft-preconditions behavior networks "
         "described in YAML or JSON files.",
     )
-    bn.set_defaults(handler=lambda _args: _help(bn))
+    bn.set_defaults(handler=help_handler(bn))
     commands = bn.add_subparsers(dest="bn_command", metavar="COMMAND")
 
     p = commands.add_parser(
@@ -48,7 +39,7 @@ def add_parser(sub: Any) -> None:
         "selected, selected_activation, state.",
     )
     p.add_argument("file", metavar="FILE", help="network file (.yaml, .yml or .json)")
-    p.add_argument("--steps", type=_steps, default=20, help="steps to run (default 20)")
+    p.add_argument("--steps", type=non_negative, default=20, help="steps to run (default 20)")
     p.add_argument("--json", action="store_true", help="one JSON object per step")
     p.set_defaults(handler=_run)
 
@@ -72,7 +63,9 @@ def add_parser(sub: Any) -> None:
         "precondition was missing), θ_now, and why it was or was not selected.",
     )
     p.add_argument("file", metavar="FILE", help="network file")
-    p.add_argument("--step", type=_steps, required=True, metavar="T", help="step index (from 0)")
+    p.add_argument(
+        "--step", type=non_negative, required=True, metavar="T", help="step index (from 0)"
+    )
     p.add_argument("--behavior", required=True, metavar="NAME", help="the behavior")
     p.add_argument("--json", action="store_true", help="print the explanation as JSON")
     p.set_defaults(handler=_explain)
@@ -84,15 +77,10 @@ def add_parser(sub: Any) -> None:
         "marked and θ_now dotted (needs matplotlib: pip install 'triune[plot]').",
     )
     p.add_argument("file", metavar="FILE", help="network file")
-    p.add_argument("--steps", type=_steps, default=50, help="steps to run (default 50)")
+    p.add_argument("--steps", type=non_negative, default=50, help="steps to run (default 50)")
     p.add_argument("-o", "--output", required=True, help="image file (.png, .svg, .pdf)")
     p.add_argument("--behaviors", nargs="+", metavar="NAME", help="only these behaviors")
     p.set_defaults(handler=_plot)
-
-
-def _help(parser: argparse.ArgumentParser) -> int:
-    parser.print_help()
-    return 2
 
 
 def _record(scenario: Scenario, steps: int) -> Recorder:

@@ -9,6 +9,7 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
+from triune._cli_tools import help_handler
 from triune._graphviz import render
 from triune.envs._onetwoax_rules import ACTIONS, STIMULI
 from triune.errors import ValidationError
@@ -36,7 +37,7 @@ def add_parser(sub: Any) -> None:
         help="GLAS solution trees: fitness, learn, run, render",
         description="Evaluate, learn, run and draw GLAS solution trees (thesis chapter 5).",
     )
-    glas.set_defaults(handler=lambda _args: _help(glas))
+    glas.set_defaults(handler=help_handler(glas))
     commands = glas.add_subparsers(dest="glas_command", metavar="COMMAND")
 
     def profile(p: argparse.ArgumentParser) -> None:
@@ -156,11 +157,6 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(handler=_exhaustive)
-
-
-def _help(parser: argparse.ArgumentParser) -> int:
-    parser.print_help()
-    return 2
 
 
 def _names(
