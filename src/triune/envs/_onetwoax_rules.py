@@ -90,8 +90,9 @@ class Stream:
                 setattr(self, key, copy.deepcopy(value))
 
 
-class ThesisStream(Stream):
-    """The thesis' stream: stimuli drawn uniformly and independently from {1, 2, A, B, X, Y}."""
+class _LabelledStream(Stream):
+    """A stream of codes in any order, labelled as they come: the current digit, the previous
+    stimulus, and the outer loop (counted from the first digit)."""
 
     def __init__(self, rng: np.random.Generator) -> None:
         super().__init__(rng)
@@ -99,9 +100,7 @@ class ThesisStream(Stream):
         self.digit: int | None = None
         self.loops = 0
 
-    def next(self) -> Stimulus:
-        """Draw the next stimulus."""
-        code = int(self.rng.integers(ONE, Y + 1))
+    def _label(self, code: int) -> Stimulus:
         if code in (ONE, TWO):
             self.digit = code
             self.loops += 1
@@ -110,6 +109,14 @@ class ThesisStream(Stream):
         )
         self.previous = code
         return item
+
+
+class ThesisStream(_LabelledStream):
+    """The thesis' stream: stimuli drawn uniformly and independently from {1, 2, A, B, X, Y}."""
+
+    def next(self) -> Stimulus:
+        """Draw the next stimulus."""
+        return self._label(int(self.rng.integers(ONE, Y + 1)))
 
 
 class StandardStream(Stream):
@@ -148,28 +155,17 @@ class StandardStream(Stream):
         return Stimulus(code, correct, self.loop)
 
 
-class ReplayStream(Stream):
+class ReplayStream(_LabelledStream):
     """A given sequence of stimuli, with the task's correct actions."""
 
     def __init__(self, rng: np.random.Generator, stimuli: list[int]) -> None:
         super().__init__(rng)
         self.stimuli = list(stimuli)
         self.position = 0
-        self.previous: int | None = None
-        self.digit: int | None = None
-        self.loops = 0
 
     def next(self) -> Stimulus | None:
         """The next given stimulus, or ``None`` at the end."""
         if self.position >= len(self.stimuli):
             return None
-        code = self.stimuli[self.position]
         self.position += 1
-        if code in (ONE, TWO):
-            self.digit = code
-            self.loops += 1
-        item = Stimulus(
-            code, correct_action(code, self.previous, self.digit), max(0, self.loops - 1)
-        )
-        self.previous = code
-        return item
+        return self._label(self.stimuli[self.position - 1])
