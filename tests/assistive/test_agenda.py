@@ -128,3 +128,18 @@ def test_bad_files_fail_naming_the_file_and_the_line(
 def test_a_missing_file_fails_clearly(tmp_path: Path) -> None:
     with pytest.raises(FileFormatError, match=r"missing\.ics: cannot read the file"):
         load_agenda(tmp_path / "missing.ics")
+
+
+@pytest.mark.parametrize(
+    "rule", ["FREQ=DAILY;INTERVAL=3", "FREQ=WEEKLY;INTERVAL=2;BYDAY=MO,SU", "FREQ=MONTHLY"]
+)
+def test_asking_years_later_skips_ahead_and_agrees_with_every_occurrence(rule: str) -> None:
+    agenda = parse_agenda(
+        calendar(f"SUMMARY:TV\nDTSTART:20200131T230000\nDURATION:PT3H\nRRULE:{rule}")
+    )
+    (event,) = agenda.events
+    when = at(2026, 1, 1)
+    hours = [when + dt.timedelta(hours=h) for h in range(0, 24 * 70, 5)]
+    every = event.occurrences(hours[-1] + dt.timedelta(hours=1))
+    expected = [any(s <= h < e for s, e in every) for h in hours]
+    assert [event.active(h) for h in hours] == expected and any(expected)

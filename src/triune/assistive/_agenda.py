@@ -52,27 +52,45 @@ class Event:
     rule: Rule | None = None
     exdates: frozenset[dt.datetime] = field(default_factory=frozenset)
 
-    def occurrences(self, until: dt.datetime) -> list[tuple[dt.datetime, dt.datetime]]:
-        """Every (start, end) of the event beginning before ``until``."""
+    def occurrences(
+        self, until: dt.datetime, since: dt.datetime | None = None
+    ) -> list[tuple[dt.datetime, dt.datetime]]:
+        """Every (start, end) of the event beginning before ``until`` (and, if ``since`` is
+        given, not before it; rules without COUNT then skip the earlier periods unread)."""
         length = self.end - self.start
         if self.rule is None:
-            return [(self.start, self.end)] if self.start < until else []
-        out = []
-        for start in _recur(self.start, self.rule, until):
-            if start not in self.exdates:
-                out.append((start, start + length))
-        return out
+            starts = [self.start] if self.start < until else []
+        else:
+            starts = [
+                s for s in _recur(self.start, self.rule, until, since) if s not in self.exdates
+            ]
+        return [(s, s + length) for s in starts if since is None or s >= since]
 
     def active(self, when: dt.datetime) -> bool:
         """Whether ``when`` falls within an occurrence (from its start, included, to its end)."""
         later = when + dt.timedelta(seconds=1)
-        return any(s <= when < e for s, e in self.occurrences(later))
+        earliest = when - (self.end - self.start)
+        return any(s <= when < e for s, e in self.occurrences(later, earliest))
 
 
-def _recur(first: dt.datetime, rule: Rule, until: dt.datetime) -> list[dt.datetime]:
+def _first_period(first: dt.datetime, rule: Rule, since: dt.datetime | None) -> int:
+    """A period of ``rule`` all of whose predecessors begin before ``since`` (0 with COUNT,
+    which must count every occurrence from the first)."""
+    if since is None or rule.count is not None or since <= first:
+        return 0
+    if rule.freq == "MONTHLY":
+        elapsed = (since.year - first.year) * 12 + since.month - first.month
+    else:
+        elapsed = (since - first).days // (7 if rule.freq == "WEEKLY" else 1)
+    return max(0, elapsed // rule.interval - 1)
+
+
+def _recur(
+    first: dt.datetime, rule: Rule, until: dt.datetime, since: dt.datetime | None = None
+) -> list[dt.datetime]:
     out: list[dt.datetime] = []
     limit = until if rule.until is None else min(until, rule.until + dt.timedelta(seconds=1))
-    period = 0
+    start = period = _first_period(first, rule, since)
     while True:
         if rule.freq == "DAILY":
             candidates = [first + dt.timedelta(days=period * rule.interval)]
@@ -94,7 +112,7 @@ def _recur(first: dt.datetime, rule: Rule, until: dt.datetime) -> list[dt.dateti
                 return out
             out.append(c)
         period += 1
-        if period > 100_000:
+        if period - start > 100_000:
             return out
 
 

@@ -125,7 +125,6 @@ class SuggestionAgent:
 
     def step(self) -> None:
         """One cognitive cycle: sense the controller, step the network, publish."""
-        state = self.controller.state()
         self.mind.step()
         selected, won = self.binding.history[-1]
         self.trace.append(
@@ -135,7 +134,7 @@ class SuggestionAgent:
                 "theta": self.binding.theta.info,
                 "selected": selected,
                 "selected_activation": won,
-                "state": sorted(state),
+                "state": sorted(self.binding.state.info),
             }
         )
 
