@@ -82,3 +82,17 @@ def test_assistive_agent() -> None:
         '{"step": 120, "suggestion": "SU_LUNCH"'
     )
     assert lines[-1].startswith("suggestions made: SU_WATER")
+
+
+def test_distributed_minds(redis_url: str) -> None:
+    pytest.importorskip("redis")
+    result = subprocess.run(
+        [sys.executable, str(EXAMPLES / "distributed_minds.py"), redis_url],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    lines = result.stdout.splitlines()
+    assert lines[3] == "  body: cycle 4, temperature 24.0"
+    assert lines[4] == "mind: temperature 24.0 after 4 writes, too_cold False"
+    assert lines[-1] == "mind: temperature 24.0 after 4 writes"  # the body obeyed: no heating

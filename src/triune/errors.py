@@ -33,3 +33,7 @@ class ExperimentError(TriuneError):
 
 class FileFormatError(ValidationError):
     """A file does not follow its format; the message names the file, the entry and the field."""
+
+
+class StoreError(TriuneError, RuntimeError):
+    """A memory store that keeps its data elsewhere (for example Redis) failed or is closed."""

@@ -13,6 +13,7 @@ from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import Clock, MemoryObject, Reading
 from triune.core._mind import Mind
 from triune.core._policy import Policy, choose
+from triune.core._redis_store import RedisStore, SharedMemoryObject
 from triune.core._store import InProcessStore, MemoryStore
 from triune.core._trace import CycleRecord, Tracer, Write, format_cycle
 from triune.core._workspace import GlobalWorkspace, Spotlight
@@ -37,6 +38,8 @@ __all__ = [
     "Observer",
     "Policy",
     "Reading",
+    "RedisStore",
+    "SharedMemoryObject",
     "Spotlight",
     "Tracer",
     "Write",
