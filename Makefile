@@ -34,11 +34,12 @@ lint: $(STAMP)
 bench:
 	$(PYTHON) -m venv .venv-bench
 	.venv-bench/bin/python -m pip install --quiet --disable-pip-version-check -e . -r benchmarks/requirements.txt
-	.venv-bench/bin/python -m pip install --quiet --disable-pip-version-check -e '.[plot,yaml,gym,baselines]'
+	.venv-bench/bin/python -m pip install --quiet --disable-pip-version-check -e '.[plot,yaml,gym,baselines,redis]'
 	.venv-bench/bin/python benchmarks/core_throughput.py
 	.venv-bench/bin/python benchmarks/bn_scaling.py
 	.venv-bench/bin/python benchmarks/glas_learning.py
 	.venv-bench/bin/python benchmarks/glas_online.py
+	.venv-bench/bin/python benchmarks/store_sharing.py
 
 clean:
 	rm -rf $(VENV) .venv-bench .mypy_cache .ruff_cache .pytest_cache .hypothesis report
