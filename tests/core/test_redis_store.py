@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from triune import Mind, codelet
-from triune.core import Memory, MemoryObject, Reading, RedisStore
+from triune.core import Memory, MemoryObject, Reading, RedisStore, SharedMemoryObject
 from triune.errors import StoreError, ValidationError, WiringError
 
 redis = pytest.importorskip("redis")
@@ -198,6 +198,26 @@ def test_namespaces_keep_minds_apart_and_containers_stay_local(node: StoreFactor
     container.add(a.memory("x"))
     assert container.info == "a's"
     assert sa.shared_names() == ["x"]
+
+
+@pytest.mark.parametrize("share", [["shared"], lambda name: name.startswith("sh")])
+def test_only_the_names_a_store_shares_go_to_redis(
+    redis_url: str, namespace: str, share: list[str] | Callable[[str], bool]
+) -> None:
+    with (
+        RedisStore(redis_url, namespace=namespace, share=share) as sa,
+        RedisStore(redis_url, namespace=namespace) as sb,
+    ):
+        a, b = Mind(store=sa), Mind(store=sb)
+        shared, local = a.create_memory_object("shared", 1), a.create_memory_object("local", 1)
+        assert isinstance(shared, SharedMemoryObject)
+        assert type(local) is MemoryObject
+        local.set((1, 2))  # in process: no JSON, no round trip
+        assert local.info == (1, 2) and sa.shared_names() == ["shared"]
+        b.create_memory_object("local", "b's own").set("b's")
+        sa.sync()
+        assert local.info == (1, 2)
+        sb.drop()
 
 
 def test_names_removal_and_duplicates(node: StoreFactory) -> None:

@@ -7,7 +7,7 @@ import json
 import logging
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from typing import TYPE_CHECKING, Any
 
 from triune.core._memory import check_evaluation
@@ -80,6 +80,8 @@ class RedisStore(InProcessStore):
         namespace: Minds that share memories use the same namespace; keys are
             ``triune:<namespace>:memory:<name>``.
         client: An existing ``redis.Redis`` client to use instead of ``url``.
+        share: Which memory objects to share: the names, or a test on a name; the others
+            stay in this process as plain memory objects. Default: every one.
         timeout: Seconds to wait for Redis before a call fails.
 
     Raises:
@@ -100,6 +102,7 @@ class RedisStore(InProcessStore):
         *,
         namespace: str = "default",
         client: redis.Redis | None = None,
+        share: Collection[str] | Callable[[str], bool] | None = None,
         timeout: float = 5.0,
     ) -> None:
         super().__init__()
@@ -121,6 +124,11 @@ class RedisStore(InProcessStore):
             url, socket_timeout=timeout, socket_connect_timeout=timeout
         )
         self._timeout = timeout
+        if share is None or callable(share):
+            self._shares = share or (lambda _name: True)
+        else:
+            names = frozenset(share)
+            self._shares = names.__contains__
         self._objects: dict[str, SharedMemoryObject] = {}
         self._sync_tokens = itertools.count(1)
         self._synced = 0
@@ -160,7 +168,12 @@ class RedisStore(InProcessStore):
         return f"{self._prefix}:sync:{self.node}"
 
     def create_object(self, name: str, info: Any, evaluation: float, clock: Clock) -> MemoryObject:
-        """Create the shared memory object ``name``, or adopt its state if it exists in Redis."""
+        """Create the shared memory object ``name``, or adopt its state if it exists in Redis.
+
+        A name this store does not share makes a plain, in-process memory object.
+        """
+        if not self._shares(name):
+            return super().create_object(name, info, evaluation, clock)
         if name in self:
             raise WiringError(f"a memory called {name!r} already exists")
         encoded = self.encode(name, info)
