@@ -96,3 +96,12 @@ def test_distributed_minds(redis_url: str) -> None:
     assert lines[3] == "  body: cycle 4, temperature 24.0"
     assert lines[4] == "mind: temperature 24.0 after 4 writes, too_cold False"
     assert lines[-1] == "mind: temperature 24.0 after 4 writes"  # the body obeyed: no heating
+
+
+def test_assistive_screen() -> None:
+    lines = run_example("assistive_screen.py").splitlines()
+    assert "step 41: in HALL1, the agent suggests COFFEE" in lines
+    assert "{'step': 41, 'event': 'do', 'action': 'COFFEE', 'suggested': True}" in lines
+    # 4 moves and 2 selections for the trip, 5 moves and a selection to accept
+    assert lines[-2] == "done: ['COFFEE']; interactions: 11"
+    assert lines[-1] == "accepting the suggestion: 6 interactions; through the Do menu: 7"

@@ -1,0 +1,229 @@
+"""The user's menu screen (thesis Figure 4.3), driven by three channels.
+
+The main menu holds nine options in a 3×3 grid. A brain–computer interface gives the user
+three channels: the first moves a selection box from option to option (from the top left,
+row by row, wrapping around), the second selects the marked option, the third cancels, undoing
+the last selection. Every command on a channel is one interaction.
+
+"Do" opens a menu of the actions of the user's room, "Go to" one of the other rooms, "Accept
+Suggestion" takes the agent's current suggestion. The other six options lead outside the
+suggestion system (an assistant, a speller, manual control...): selecting one reports a
+request that the application around the screen handles.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from triune.errors import ValidationError
+
+MAIN_OPTIONS = (
+    ("CALL_FOR_HELP", "Call for help"),
+    ("FEELING", "Feeling"),
+    ("COMMUNICATE", "Communicate"),
+    ("GO_TO", "Go to"),
+    ("DO", "Do"),
+    ("ACCEPT_SUGGESTION", "Accept Suggestion"),
+    ("MANUAL_GO", "Manual go"),
+    ("MANUAL_MANIPULATOR", "Manual manipulator"),
+    ("LOCK_SCREEN", "Lock Screen"),
+)
+"""The nine options of Figure 4.3, row by row: (key, label)."""
+
+CHANNELS = ("move", "select", "cancel")
+"""The three control channels, in the thesis' order."""
+
+
+class World(Protocol):
+    """What the screen asks of the world around it when it opens a menu."""
+
+    def actions_here(self) -> Sequence[str]:
+        """The actions the user can do in the current room."""
+        ...
+
+    def destinations(self) -> Sequence[str]:
+        """The rooms the user can go to."""
+        ...
+
+    def suggestion(self) -> str | None:
+        """The action the agent suggests now (``WATER`` for SU_WATER), or None."""
+        ...
+
+
+@dataclass(frozen=True)
+class Option:
+    """One cell of a menu: what selecting it means (``key``) and what the user reads."""
+
+    key: str
+    label: str
+
+
+@dataclass(frozen=True)
+class Menu:
+    """A menu: ``main``, ``do`` or ``go_to``, with its options in reading order."""
+
+    name: str
+    title: str
+    options: tuple[Option, ...]
+
+
+@dataclass(frozen=True)
+class Selection:
+    """What a selection asks the world to do.
+
+    ``kind`` is ``do`` (the action ``value``; ``suggested`` when it came from "Accept
+    Suggestion"), ``go_to`` (the room ``value``) or ``request`` (one of the main options
+    outside the suggestion system, its key in ``value``).
+    """
+
+    kind: str
+    value: str
+    suggested: bool = False
+
+
+def _label(action: str) -> str:
+    """``DINNER`` reads Dinner, ``OJ`` and ``TV`` stay as they are."""
+    words = action.split("_")
+    return " ".join(w if len(w) <= 2 else w.capitalize() for w in words)
+
+
+def main_menu() -> Menu:
+    """The main menu of Figure 4.3."""
+    return Menu("main", "Main menu", tuple(Option(k, label) for k, label in MAIN_OPTIONS))
+
+
+@dataclass
+class _Frame:
+    menu: Menu
+    box: int = 0
+
+
+@dataclass
+class MenuScreen:
+    """The state of the screen: the open menus, the selection box and the interactions spent.
+
+    Example:
+        >>> class Hall:
+        ...     def actions_here(self): return ["WATER", "COFFEE", "OJ"]
+        ...     def destinations(self): return ["COR1", "ROOM1"]
+        ...     def suggestion(self): return "WATER"
+        >>> screen = MenuScreen(Hall())
+        >>> for _ in range(5):
+        ...     screen.move()
+        >>> screen.marked.label
+        'Accept Suggestion'
+        >>> screen.select()
+        Selection(kind='do', value='WATER', suggested=True)
+        >>> screen.interactions
+        6
+    """
+
+    world: World
+    interactions: int = 0
+    message: str = ""
+    _frames: list[_Frame] = field(default_factory=lambda: [_Frame(main_menu())])
+
+    @property
+    def menu(self) -> Menu:
+        """The menu on the screen."""
+        return self._frames[-1].menu
+
+    @property
+    def box(self) -> int:
+        """The index of the marked option (0: top left)."""
+        return self._frames[-1].box
+
+    @property
+    def marked(self) -> Option | None:
+        """The marked option (None in an empty menu)."""
+        options = self.menu.options
+        return options[self.box] if options else None
+
+    def command(self, channel: str) -> Selection | None:
+        """Apply a command on one of the three channels by name (see :data:`CHANNELS`)."""
+        if channel == "move":
+            self.move()
+            return None
+        if channel == "select":
+            return self.select()
+        if channel == "cancel":
+            self.cancel()
+            return None
+        raise ValidationError(
+            f"screen: channel must be one of {', '.join(CHANNELS)}; got {channel!r}"
+        )
+
+    def move(self) -> None:
+        """First channel: mark the next option, wrapping from the last to the first."""
+        self.interactions += 1
+        self.message = ""
+        frame = self._frames[-1]
+        if frame.menu.options:
+            frame.box = (frame.box + 1) % len(frame.menu.options)
+
+    def select(self) -> Selection | None:
+        """Second channel: select the marked option; return what it asks the world to do."""
+        self.interactions += 1
+        self.message = ""
+        option = self.marked
+        if option is None:
+            return None
+        if self.menu.name == "do":
+            return self._done(Selection("do", option.key))
+        if self.menu.name == "go_to":
+            return self._done(Selection("go_to", option.key))
+        if option.key == "DO":
+            actions = self.world.actions_here()
+            self._open(Menu("do", "Do", tuple(Option(a, _label(a)) for a in actions)))
+            if not actions:
+                self.message = "Nothing to do here"
+            return None
+        if option.key == "GO_TO":
+            rooms = self.world.destinations()
+            self._open(Menu("go_to", "Go to", tuple(Option(r, r) for r in rooms)))
+            return None
+        if option.key == "ACCEPT_SUGGESTION":
+            suggested = self.world.suggestion()
+            if suggested is None:
+                self.message = "No suggestion yet"
+                return None
+            return self._done(Selection("do", suggested, suggested=True))
+        return self._done(Selection("request", option.key))
+
+    def cancel(self) -> None:
+        """Third channel: undo the last selection, back to the menu it was made in.
+
+        What a selection did in the world (an action, a trip) is not undone; at the main
+        menu there is nothing to undo.
+        """
+        self.interactions += 1
+        self.message = ""
+        if len(self._frames) > 1:
+            self._frames.pop()
+
+    def home(self, message: str = "") -> None:
+        """Back to the main menu, the box at the top left (no interaction: the world moved)."""
+        self._frames = [_Frame(main_menu())]
+        self.message = message
+
+    def view(self) -> dict[str, Any]:
+        """The screen as JSON: the menu, its options in a grid of three columns, the box."""
+        options = [{"key": o.key, "label": o.label} for o in self.menu.options]
+        return {
+            "menu": self.menu.name,
+            "title": self.menu.title,
+            "options": options,
+            "rows": [options[i : i + 3] for i in range(0, len(options), 3)],
+            "box": self.box,
+            "interactions": self.interactions,
+            "message": self.message,
+        }
+
+    def _open(self, menu: Menu) -> None:
+        self._frames.append(_Frame(menu))
+
+    def _done(self, selection: Selection) -> Selection:
+        self.home()  # a selection that acts ends at the main menu
+        return selection
