@@ -15,16 +15,27 @@ from triune.assistive._assembly import (
 )
 from triune.assistive._building import Building, Room, load_building, parse_building
 from triune.assistive._controller import Controller, Suggester
+from triune.assistive._menu import CHANNELS, MAIN_OPTIONS, Menu, MenuScreen, Option, Selection
+from triune.assistive._screen_server import ScreenServer
+from triune.assistive._session import ScreenSession
 
 __all__ = [
+    "CHANNELS",
+    "MAIN_OPTIONS",
     "PERFORM_GOTO",
     "Agenda",
     "Building",
     "Controller",
     "ControllerInput",
     "Event",
+    "Menu",
+    "MenuScreen",
+    "Option",
     "Room",
     "Rule",
+    "ScreenServer",
+    "ScreenSession",
+    "Selection",
     "Suggester",
     "SuggestionAgent",
     "SuggestionOutput",

@@ -7,6 +7,7 @@ import contextlib
 import datetime as dt
 import json
 import sys
+import threading
 from pathlib import Path
 from typing import Any
 
@@ -16,6 +17,8 @@ from triune.assistive._agenda import load_agenda
 from triune.assistive._agent import SuggestionAgent
 from triune.assistive._building import load_building
 from triune.assistive._render import building_dot, network_dot
+from triune.assistive._screen_server import ScreenServer
+from triune.assistive._session import ScreenSession
 from triune.errors import ValidationError
 
 
@@ -38,18 +41,28 @@ def add_parser(sub: Any) -> None:
         "--json ...]}. --to plans the path to a room, --path gives it; --goal WATER sets the "
         "once-only goal DO_WATER; --agenda and --time make TIME_<action> true during its events.",
     )
-    p.add_argument("--building", help="building JSON file (default: Figure 4.4, reconstructed)")
-    p.add_argument("--at", required=True, metavar="ROOM", help="where the user is")
-    route = p.add_mutually_exclusive_group()
-    route.add_argument("--to", metavar="ROOM", help="plan the path to ROOM")
-    route.add_argument("--path", nargs="+", metavar="ROOM", help="the rooms ahead, in order")
-    p.add_argument("--goal", nargs="+", default=[], metavar="ACTION", help="objectives")
-    p.add_argument("--agenda", help="iCalendar (.ics) file")
-    p.add_argument("--time", help="the time for the agenda (ISO, e.g. 2026-03-02T12:30)")
+    _add_user_arguments(p)
     p.add_argument("--steps", type=int, default=100, help="steps to run (default 100)")
     p.add_argument("--stream", help="also write each suggestion as a JSON line to this file")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(handler=_suggest)
+
+    p = commands.add_parser(
+        "screen",
+        help="the user's menu screen in a web browser",
+        description="Serve the user's screen (the 3×3 main menu of Figure 4.3) with the "
+        "suggestion agent behind it, and print its address. Three channels drive it: move "
+        "(key 1 or →), select (2 or Enter), cancel (3 or Esc). Selecting 'Go to' and a room "
+        "starts a trip; the wheelchair reaches the next room every --travel-steps steps.",
+    )
+    _add_user_arguments(p)
+    p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
+    p.add_argument("--port", type=int, default=8765, help="port (default 8765; 0: any free one)")
+    p.add_argument("--rate", type=float, default=10.0, help="agent steps a second (0: paused)")
+    p.add_argument("--travel-steps", type=int, default=30, help="steps from room to room")
+    p.add_argument("--log", help="write each event (selection, arrival, suggestion) as a JSON line")
+    p.add_argument("--duration", type=float, help="stop after this many seconds")
+    p.set_defaults(handler=_screen)
 
     p = commands.add_parser(
         "render",
@@ -64,13 +77,23 @@ def add_parser(sub: Any) -> None:
     p.set_defaults(handler=_render)
 
 
-def _suggest(args: argparse.Namespace) -> int:
+def _add_user_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--building", help="building JSON file (default: Figure 4.4, reconstructed)")
+    p.add_argument("--at", required=True, metavar="ROOM", help="where the user is")
+    route = p.add_mutually_exclusive_group()
+    route.add_argument("--to", metavar="ROOM", help="plan the path to ROOM")
+    route.add_argument("--path", nargs="+", metavar="ROOM", help="the rooms ahead, in order")
+    p.add_argument("--goal", nargs="+", default=[], metavar="ACTION", help="objectives")
+    p.add_argument("--agenda", help="iCalendar (.ics) file")
+    p.add_argument("--time", help="the time for the agenda (ISO, e.g. 2026-03-02T12:30)")
+
+
+def _agent(args: argparse.Namespace) -> SuggestionAgent:
+    """The agent the user arguments describe: building, agenda, room, path, goals, time."""
     building = load_building(args.building)
     agenda = load_agenda(args.agenda) if args.agenda else None
     if args.time is not None and agenda is None:
         raise ValidationError("--time needs --agenda")
-    if args.steps < 0:
-        raise ValidationError(f"--steps must be >= 0, got {args.steps}")
     agent = SuggestionAgent(building, agenda=agenda)
     agent.controller.at(args.at)
     if args.to:
@@ -86,6 +109,13 @@ def _suggest(args: argparse.Namespace) -> int:
                 f"--time must be an ISO date and time, got {args.time!r}"
             ) from None
         agent.controller.set_time(when)
+    return agent
+
+
+def _suggest(args: argparse.Namespace) -> int:
+    if args.steps < 0:
+        raise ValidationError(f"--steps must be >= 0, got {args.steps}")
+    agent = _agent(args)
     with contextlib.ExitStack() as stack:
         if args.stream:
             agent.output.stream = stack.enter_context(Path(args.stream).open("w", encoding="utf-8"))
@@ -104,6 +134,23 @@ def _suggest(args: argparse.Namespace) -> int:
         print("no suggestion")
     for s in agent.suggestions:
         print(f"step {s['step']:>4}  {s['suggestion']:<14} ({s['behavior']})")
+    return 0
+
+
+def _screen(args: argparse.Namespace) -> int:
+    if args.duration is not None and args.duration < 0:
+        raise ValidationError(f"--duration must be >= 0 seconds, got {args.duration}")
+    agent = _agent(args)
+    with contextlib.ExitStack() as stack:
+        log = stack.enter_context(Path(args.log).open("w", encoding="utf-8")) if args.log else None
+        session = ScreenSession(agent, travel_steps=args.travel_steps, log=log)
+        server = stack.enter_context(
+            ScreenServer(session, host=args.host, port=args.port, rate=args.rate)
+        )
+        print(f"screen at {server.url} (user at {session.room}); Ctrl-C stops", flush=True)
+        with contextlib.suppress(KeyboardInterrupt):
+            threading.Event().wait(args.duration)
+    print(f"{session.step} steps, {session.screen.interactions} interactions")
     return 0
 
 
