@@ -25,6 +25,7 @@ from collections.abc import Callable
 from typing import Any
 
 from triune import Codelet, Mind
+from triune.core import MemoryStore
 
 NAMES = "abcd"
 
@@ -42,8 +43,8 @@ class Stage(Codelet):
         self.write(self.target, self.read(self.source) + 1)
 
 
-def triune_pipeline(period: float) -> Mind:
-    mind = Mind(seed=0)
+def triune_pipeline(period: float, store: MemoryStore | None = None) -> Mind:
+    mind = Mind(seed=0, store=store)
     for name in NAMES:
         mind.create_memory_object(name, 0)
     for index in range(3):

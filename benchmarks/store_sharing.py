@@ -29,7 +29,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from tests.redis_server import find_redis_server, redis_server
 
-from benchmarks.core_throughput import NAMES, Stage, machine
+from benchmarks.core_throughput import machine, triune_pipeline
 from triune import Mind
 from triune.core import InProcessStore, MemoryStore, RedisStore
 
@@ -46,11 +46,7 @@ def writes_per_second(store: MemoryStore, seconds: float) -> float:
 
 
 def stepped_pipeline(store: MemoryStore, seconds: float) -> float:
-    mind = Mind(seed=0, store=store)
-    for name in NAMES:
-        mind.create_memory_object(name, 0)
-    for index in range(3):
-        mind.insert_codelet(Stage(index, period=0.0))
+    mind = triune_pipeline(period=0.0, store=store)
     start = time.perf_counter()
     while time.perf_counter() - start < seconds:
         mind.run(100)

@@ -10,12 +10,13 @@ import time
 import urllib.error
 import urllib.request
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import pytest
 
 from triune.assistive import ScreenServer, ScreenSession, SuggestionAgent
-from triune.errors import ValidationError
+from triune.errors import StateError, ValidationError
 
 
 def hall_session() -> ScreenSession:
@@ -116,3 +117,18 @@ def test_the_cli_serves_for_a_while_and_says_where() -> None:
     first, last = result.stdout.splitlines()
     assert first.startswith("screen at http://127.0.0.1:") and "(user at ROOM3)" in first
     assert last == "0 steps, 0 interactions"
+
+
+def test_a_taken_port_is_named_and_a_bad_command_writes_no_log(tmp_path: Path) -> None:
+    with ScreenServer(hall_session(), rate=0) as running:
+        port = running.url.rsplit(":", 1)[1].rstrip("/")
+        with pytest.raises(StateError, match=f"cannot listen on 127.0.0.1:{port}"):
+            ScreenServer(hall_session(), port=int(port))
+    log = tmp_path / "events.jsonl"
+    result = subprocess.run(
+        [sys.executable, "-m", "triune.cli", "assistive", "screen", "--at", "HALL1",
+         "--port", "0", "--travel-steps", "0", "--log", str(log)],
+        capture_output=True, text=True, timeout=60,
+    )  # fmt: skip
+    assert result.returncode != 0 and "travel_steps must be >= 1, got 0" in result.stderr
+    assert not log.exists()

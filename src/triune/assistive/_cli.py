@@ -140,13 +140,12 @@ def _suggest(args: argparse.Namespace) -> int:
 def _screen(args: argparse.Namespace) -> int:
     if args.duration is not None and args.duration < 0:
         raise ValidationError(f"--duration must be >= 0 seconds, got {args.duration}")
-    agent = _agent(args)
+    session = ScreenSession(_agent(args), travel_steps=args.travel_steps)
+    server = ScreenServer(session, host=args.host, port=args.port, rate=args.rate)
     with contextlib.ExitStack() as stack:
-        log = stack.enter_context(Path(args.log).open("w", encoding="utf-8")) if args.log else None
-        session = ScreenSession(agent, travel_steps=args.travel_steps, log=log)
-        server = stack.enter_context(
-            ScreenServer(session, host=args.host, port=args.port, rate=args.rate)
-        )
+        if args.log:  # opened once everything else is known to be right
+            session.log = stack.enter_context(Path(args.log).open("w", encoding="utf-8"))
+        stack.enter_context(server)
         print(f"screen at {server.url} (user at {session.room}); Ctrl-C stops", flush=True)
         with contextlib.suppress(KeyboardInterrupt):
             threading.Event().wait(args.duration)

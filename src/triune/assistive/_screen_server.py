@@ -18,7 +18,7 @@ from typing import Any
 
 from triune.assistive._menu import CHANNELS
 from triune.assistive._session import ScreenSession
-from triune.errors import ValidationError
+from triune.errors import StateError, ValidationError
 
 _PAGE = "screen.html"
 
@@ -48,7 +48,11 @@ class ScreenServer:
         self._version = 0
         self._seen = self._visible()
         self._stopping = threading.Event()
-        self._http = ThreadingHTTPServer((host, port), self._handler_class())
+        self._page = resources.files("triune.assistive").joinpath(_PAGE).read_bytes()
+        try:
+            self._http = ThreadingHTTPServer((host, port), self._handler_class())
+        except OSError as exc:
+            raise StateError(f"screen server: cannot listen on {host}:{port}: {exc}") from exc
         self._http.daemon_threads = False
         self._http.block_on_close = True
         self._threads: list[threading.Thread] = []
@@ -140,8 +144,7 @@ class ScreenServer:
 
             def do_GET(self) -> None:
                 if self.path == "/":
-                    page = resources.files("triune.assistive").joinpath(_PAGE).read_bytes()
-                    self._send(HTTPStatus.OK, page, "text/html; charset=utf-8")
+                    self._send(HTTPStatus.OK, server._page, "text/html; charset=utf-8")
                 elif self.path == "/state":
                     self._json(HTTPStatus.OK, server.view())
                 elif self.path == "/events":

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any
 from triune.core._memory import check_evaluation
 from triune.core._memory_object import Clock, MemoryObject, Reading
 from triune.core._store import InProcessStore
-from triune.errors import StoreError, ValidationError, WiringError
+from triune.errors import StoreError, ValidationError
 
 if TYPE_CHECKING:
     import redis
@@ -174,8 +174,7 @@ class RedisStore(InProcessStore):
         """
         if not self._shares(name):
             return super().create_object(name, info, evaluation, clock)
-        if name in self:
-            raise WiringError(f"a memory called {name!r} already exists")
+        self._check_free(name)
         encoded = self.encode(name, info)
         checked = repr(check_evaluation(evaluation, name))
         memory = SharedMemoryObject(self, name, clock)

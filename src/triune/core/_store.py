@@ -118,8 +118,11 @@ class InProcessStore(MemoryStore):
     def __contains__(self, name: object) -> bool:
         return name in self._memories
 
+    def _check_free(self, name: str) -> None:
+        if name in self._memories:
+            raise WiringError(f"a memory called {name!r} already exists")
+
     def _keep(self, memory: Memory) -> None:
         with self._lock:
-            if memory.name in self._memories:
-                raise WiringError(f"a memory called {memory.name!r} already exists")
+            self._check_free(memory.name)
             self._memories[memory.name] = memory
