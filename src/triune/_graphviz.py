@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
+from triune._files import write_whole
 from triune.errors import TriuneError
 
 FORMATS = (".dot", ".svg", ".png", ".pdf")
@@ -37,25 +39,30 @@ def render(dot_text: str, output: str | Path, *, dot_command: str | None = None)
             f"{path}: cannot draw a {suffix or 'suffix-less'} file; use {', '.join(FORMATS)}"
         )
     if suffix == ".dot":
-        path.write_text(dot_text, encoding="utf-8")
+        write_whole(path, dot_text)
         return Rendered(path, False, f"wrote {path}")
     command = dot_command or shutil.which("dot")
     if command is None:
         fallback = path.with_suffix(".dot")
-        fallback.write_text(dot_text, encoding="utf-8")
+        write_whole(fallback, dot_text)
         return Rendered(
             fallback,
             False,
             f"Graphviz's 'dot' is not installed, so {path} was not drawn; wrote the DOT text "
             f"to {fallback} instead (install the Debian package graphviz to draw it)",
         )
-    result = subprocess.run(
-        [command, f"-T{suffix[1:]}", "-o", str(path)],
-        input=dot_text,
-        text=True,
-        capture_output=True,
-        check=False,
-    )
-    if result.returncode != 0:
-        raise TriuneError(f"dot failed drawing {path}: {result.stderr.strip()}")
+    partial = path.with_name(f".{path.name}.partial")
+    try:
+        result = subprocess.run(
+            [command, f"-T{suffix[1:]}", "-o", str(partial)],
+            input=dot_text,
+            text=True,
+            capture_output=True,
+            check=False,
+        )
+        if result.returncode != 0:
+            raise TriuneError(f"dot failed drawing {path}: {result.stderr.strip()}")
+        os.replace(partial, path)
+    finally:
+        partial.unlink(missing_ok=True)
     return Rendered(path, True, f"drew {path}")

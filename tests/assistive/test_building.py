@@ -92,7 +92,7 @@ def test_a_file_round_trips(tmp_path: Path) -> None:
         (small(rooms=[{"name": ""}]), r"rooms\[0\]: field 'name': a name must be a non-empty"),
         (
             small(links=[{"between": ["A", "B"], "cost": -1}, {"between": ["B", "C"]}]),
-            r"links\[0\] \(A–B\): field 'cost' must be a number >= 0, got -1",
+            r"links\[0\] \(A–B\): field 'cost' must be a number from 0 to 1e\+09, got -1",
         ),
         (small(links=[{"between": ["A", "B"]}]), "not connected: no path from A to C"),
         (small(links=[{"between": ["A", "A"]}]), r"links\[0\] \(A–A\): a link joins two"),

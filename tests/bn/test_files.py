@@ -114,7 +114,7 @@ CASES = [
     ),
     (
         lambda d: d["parameters"].update(gamma=0),
-        "parameters: gamma must be a finite number > 0, got 0",
+        "parameters: gamma must be a finite number > 0 and <= 1e+06, got 0",
     ),
     (lambda d: d.update(behaviors={"EAT": {}}), "behaviors: must be a list, got a dict"),
     (

@@ -32,14 +32,20 @@ def test_columns_in_any_order_extra_columns_comments_and_blank_lines() -> None:
         ("stimulus,action\n1,2\n", "line 1: the header has no column 'reward'"),
         (
             "stimulus,action,reward\n1,1,1\n2,L,1\n",
-            "line 3: action must be a code (an integer >= 0), got 'L'",
+            "line 3: action must be a code (a whole number from 0 to 4095, digits 0-9), got 'L'",
         ),
-        ("stimulus,action,reward\n-1,1,1\n", "line 2: stimulus must be a code >= 0, got -1"),
+        (
+            "stimulus,action,reward\n-1,1,1\n",
+            "line 2: stimulus must be a code (a whole number from 0 to 4095, digits 0-9), got '-1'",
+        ),
         (
             "stimulus,action,reward\n1,1,much\n",
-            "line 2: reward must be a finite number, got 'much'",
+            "line 2: reward must be a number from -1e+09 to 1e+09, got 'much'",
         ),
-        ("stimulus,action,reward\n1,1,inf\n", "line 2: reward must be a finite number, got 'inf'"),
+        (
+            "stimulus,action,reward\n1,1,inf\n",
+            "line 2: reward must be a number from -1e+09 to 1e+09, got 'inf'",
+        ),
         ("# c\nstimulus,action,reward\n1,1\n", "line 3: 2 fields, the header has 3"),
     ],
 )

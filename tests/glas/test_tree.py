@@ -79,7 +79,7 @@ def test_vector_and_json_round_trip(tmp_path: Path) -> None:
         (([0, 1], [3, 1], [0, 1]), {}, "got (0, 3, 0)"),
         (([0, 1], [0, 7], [0, 1]), NAMES, "stimuli[1] (node 2) is 7, out of range 0..6"),
         (([0, 1], [0, 1], [0, 3]), NAMES, "actions[1] (node 2) is 3, out of range 0..2"),
-        (([0, 1], [0, -1], [0, 1]), {}, "out of range >= 0"),
+        (([0, 1], [0, -1], [0, 1]), {}, "out of range 0..4095"),
         (([], [], []), {}, "at least one node"),
         (([0, 1.5], [0, 1], [0, 1]), {}, "parents[1] must be an integer"),
         (([0, 1], [0, 1], [0, 1]), {"action_names": ["I", "I"]}, "lists a name twice"),

@@ -3,19 +3,20 @@
 from __future__ import annotations
 
 import heapq
-import json
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from triune._files import parse_json, read_text
+from triune._files import brief, clip, parse_json, read_text
 from triune.errors import FileFormatError, ValidationError
 
 ROOM_KEYS = ("name", "floor", "pois", "description")
 LINK_KEYS = ("between", "cost")
 TOP_KEYS = ("name", "description", "rooms", "links")
+MAX_COST = 1e9
+"""The largest cost a link may have (so that the sum along any path stays exact enough)."""
 
 
 @dataclass(frozen=True)
@@ -152,7 +153,9 @@ def load_building(path: str | Path | None = None) -> Building:
         text = (
             resources.files("triune.data").joinpath("building-figure-4.4.json").read_text("utf-8")
         )
-        return parse_building(json.loads(text), "building-figure-4.4.json")
+        return parse_building(
+            parse_json(text, "building-figure-4.4.json"), "building-figure-4.4.json"
+        )
     text = read_text(path)
     data = parse_json(text, str(path))
     return parse_building(data, str(path))
@@ -166,14 +169,16 @@ def _keys(data: Any, where: str, allowed: Sequence[str], source: str) -> Mapping
     for key in data:
         if key not in allowed:
             raise FileFormatError(
-                f"{source}: {where}: unknown key {key!r}; allowed: {', '.join(allowed)}"
+                f"{source}: {where}: unknown key {brief(key)}; allowed: {', '.join(allowed)}"
             )
     return data
 
 
 def _name(value: Any, where: str, source: str) -> str:
     if not isinstance(value, str) or not value.strip():
-        raise FileFormatError(f"{source}: {where}: a name must be a non-empty text, got {value!r}")
+        raise FileFormatError(
+            f"{source}: {where}: a name must be a non-empty text, got {brief(value)}"
+        )
     return value
 
 
@@ -182,7 +187,7 @@ def parse_building(data: Any, source: str = "<building>") -> Building:
     top = _keys(data, "the file", TOP_KEYS, source)
     name = top.get("name", "building")
     if not isinstance(name, str):
-        raise FileFormatError(f"{source}: name: must be text, got {name!r}")
+        raise FileFormatError(f"{source}: name: must be text, got {brief(name)}")
     rooms_data = top.get("rooms")
     if not isinstance(rooms_data, list) or not rooms_data:
         raise FileFormatError(f"{source}: rooms: must be a non-empty list of rooms")
@@ -192,7 +197,7 @@ def parse_building(data: Any, source: str = "<building>") -> Building:
         where = f"rooms[{i}]"
         fields = _keys(entry, where, ROOM_KEYS, source)
         room = _name(fields.get("name"), f"{where}: field 'name'", source)
-        where = f"rooms[{i}] ({room})"
+        where = f"rooms[{i}] ({clip(room)})"
         if room in first:
             raise FileFormatError(
                 f"{source}: {where}: duplicate room (first at rooms[{first[room]}])"
@@ -201,18 +206,18 @@ def parse_building(data: Any, source: str = "<building>") -> Building:
         floor = fields.get("floor")
         if floor is not None and (isinstance(floor, bool) or not isinstance(floor, int)):
             raise FileFormatError(
-                f"{source}: {where}: field 'floor' must be an integer, got {floor!r}"
+                f"{source}: {where}: field 'floor' must be an integer, got {brief(floor)}"
             )
         pois = fields.get("pois", [])
         if not isinstance(pois, list):
             raise FileFormatError(
-                f"{source}: {where}: field 'pois' must be a list of actions, got {pois!r}"
+                f"{source}: {where}: field 'pois' must be a list of actions, got {brief(pois)}"
             )
         seen = set()
         for poi in pois:
             _name(poi, f"{where}: field 'pois'", source)
             if poi in seen:
-                raise FileFormatError(f"{source}: {where}: field 'pois' lists {poi!r} twice")
+                raise FileFormatError(f"{source}: {where}: field 'pois' lists {brief(poi)} twice")
             seen.add(poi)
         rooms.append(Room(room, floor, tuple(pois)))
     links_data = top.get("links", [])
@@ -226,14 +231,14 @@ def parse_building(data: Any, source: str = "<building>") -> Building:
         between = fields.get("between")
         if not isinstance(between, list) or len(between) != 2:
             raise FileFormatError(
-                f"{source}: {where}: field 'between' must list two rooms, got {between!r}"
+                f"{source}: {where}: field 'between' must list two rooms, got {brief(between)}"
             )
         a = _name(between[0], f"{where}: field 'between'", source)
         b = _name(between[1], f"{where}: field 'between'", source)
-        where = f"links[{i}] ({a}–{b})"
+        where = f"links[{i}] ({clip(a)}–{clip(b)})"
         for room in (a, b):
             if room not in first:
-                raise FileFormatError(f"{source}: {where}: there is no room {room!r}")
+                raise FileFormatError(f"{source}: {where}: there is no room {brief(room)}")
         if a == b:
             raise FileFormatError(f"{source}: {where}: a link joins two different rooms")
         key = frozenset((a, b))
@@ -243,9 +248,10 @@ def parse_building(data: Any, source: str = "<building>") -> Building:
             )
         pairs[key] = i
         cost = fields.get("cost", 1)
-        if isinstance(cost, bool) or not isinstance(cost, int | float) or cost < 0:
+        if isinstance(cost, bool) or not isinstance(cost, int | float) or not 0 <= cost <= MAX_COST:
             raise FileFormatError(
-                f"{source}: {where}: field 'cost' must be a number >= 0, got {cost!r}"
+                f"{source}: {where}: field 'cost' must be a number from 0 to {MAX_COST:g}, "
+                f"got {brief(cost)}"
             )
         links.append((a, b, float(cost)))
     building = Building(name, tuple(rooms), tuple(links))

@@ -12,7 +12,8 @@ from pathlib import Path
 from typing import Any
 
 from triune._cli_tools import help_handler
-from triune._graphviz import render
+from triune._files import check_output
+from triune._graphviz import FORMATS, render
 from triune.assistive._agenda import load_agenda
 from triune.assistive._agent import SuggestionAgent
 from triune.assistive._building import load_building
@@ -115,6 +116,8 @@ def _agent(args: argparse.Namespace) -> SuggestionAgent:
 def _suggest(args: argparse.Namespace) -> int:
     if args.steps < 0:
         raise ValidationError(f"--steps must be >= 0, got {args.steps}")
+    if args.stream:
+        check_output(args.stream)
     agent = _agent(args)
     with contextlib.ExitStack() as stack:
         if args.stream:
@@ -140,6 +143,8 @@ def _suggest(args: argparse.Namespace) -> int:
 def _screen(args: argparse.Namespace) -> int:
     if args.duration is not None and args.duration < 0:
         raise ValidationError(f"--duration must be >= 0 seconds, got {args.duration}")
+    if args.log:
+        check_output(args.log)
     session = ScreenSession(_agent(args), travel_steps=args.travel_steps)
     server = ScreenServer(session, host=args.host, port=args.port, rate=args.rate)
     with contextlib.ExitStack() as stack:
@@ -154,6 +159,8 @@ def _screen(args: argparse.Namespace) -> int:
 
 
 def _render(args: argparse.Namespace) -> int:
+    if args.output is not None:
+        check_output(args.output, FORMATS)
     building = load_building(args.building)
     dot = network_dot(building) if args.network else building_dot(building)
     if args.output is None:

@@ -10,9 +10,10 @@ from typing import Any
 import numpy as np
 
 from triune._cli_tools import help_handler, non_negative
+from triune._files import check_output
 from triune.bn._files import Scenario, load_network
-from triune.bn._recorder import Recorder
-from triune.bn._render import render, to_dot
+from triune.bn._recorder import PLOT_FORMATS, Recorder
+from triune.bn._render import FORMATS, render, to_dot
 from triune.errors import TriuneError
 
 WIDE = 8
@@ -124,6 +125,8 @@ def _header(names: tuple[str, ...]) -> str:
 
 
 def _render(args: argparse.Namespace) -> int:
+    if args.output is not None:
+        check_output(args.output, FORMATS)
     scenario = load_network(args.file)
     params = scenario.network.parameters
     dot = to_dot(scenario.network.behaviors, soft=params.soft, title=scenario.name)
@@ -155,6 +158,7 @@ def _explain(args: argparse.Namespace) -> int:
 
 
 def _plot(args: argparse.Namespace) -> int:
+    check_output(args.output, PLOT_FORMATS)
     scenario = load_network(args.file)
     recorder = _record(scenario, args.steps)
     try:

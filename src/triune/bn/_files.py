@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from triune._files import parse_json, read_text
+from triune._files import brief, clip, parse_json, parse_yaml, read_text, write_whole
 from triune.bn._behavior import Behavior
 from triune.bn._goals import Goals
 from triune.bn._network import BehaviorNetwork, StepResult
@@ -163,21 +163,7 @@ def load_network(path: str | Path) -> Scenario:
 
 
 def _parse(text: str, suffix: str, source: str) -> Any:
-    if suffix == ".json":
-        return parse_json(text, source)
-    try:
-        import yaml
-    except ImportError:
-        raise FileFormatError(
-            f"{source}: reading YAML needs PyYAML: pip install 'triune[yaml]' (or use .json)"
-        ) from None
-    try:
-        return yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise FileFormatError(f"{source}: not valid YAML{where}: {problem}") from exc
+    return parse_json(text, source) if suffix == ".json" else parse_yaml(text, source)
 
 
 def parse_network(data: Any, source: str = "<network>") -> Scenario:
@@ -215,7 +201,7 @@ class _Failer:
             raise self.error(where, f"must be a mapping, got {_kind(value)}")
         for key in value:
             if key not in allowed:
-                raise self.error(where, f"unknown key {key!r}; allowed: {', '.join(allowed)}")
+                raise self.error(where, f"unknown key {brief(key)}; allowed: {', '.join(allowed)}")
         return dict(value)
 
     def names(self, value: Any, where: str) -> list[str]:
@@ -223,7 +209,7 @@ class _Failer:
             raise self.error(where, f"must be a list of proposition names, got {_kind(value)}")
         for item in value:
             if not isinstance(item, str) or not item.strip():
-                raise self.error(where, f"must hold non-empty proposition names, got {item!r}")
+                raise self.error(where, f"must hold non-empty proposition names, got {brief(item)}")
         return list(value)
 
     def optional_text(self, value: Any, where: str) -> str | None:
@@ -238,9 +224,9 @@ def _kind(value: Any) -> str:
     if isinstance(value, bool):
         return f"the boolean {value!r}"
     if isinstance(value, str):
-        return f"the text {value!r}"
+        return f"the text {brief(value)}"
     if isinstance(value, int | float):
-        return f"the number {value!r}"
+        return f"the number {brief(value)}"
     return f"a {type(value).__name__}"
 
 
@@ -272,14 +258,15 @@ def _behaviors(fail: _Failer, value: Any) -> list[Behavior]:
             and isinstance(entry.get("name"), str)
             and entry["name"].strip()
         ):
-            where = f"behaviors[{i}] ({entry['name']})"
+            where = f"behaviors[{i}] ({clip(entry['name'])})"
         raw = fail.mapping(entry, where, BEHAVIOR_KEYS)
         name = raw.get("name")
         if not isinstance(name, str) or not name.strip():
             raise fail.error(where, f"field 'name' must be a non-empty text, got {_kind(name)}")
         if name in first_at:
             raise fail.error(
-                where, f"duplicate behavior name {name!r} (first at behaviors[{first_at[name]}])"
+                where,
+                f"duplicate behavior name {brief(name)} (first at behaviors[{first_at[name]}])",
             )
         first_at[name] = i
         lists = {
@@ -338,6 +325,4 @@ def save_network(scenario: Scenario, path: str | Path) -> None:
         text = yaml.safe_dump(data, sort_keys=False)
     else:
         raise FileFormatError(f"{path}: unknown kind of file {suffix!r}; use .yaml, .yml or .json")
-    partial = file.with_name(file.name + ".partial")
-    partial.write_text(text, encoding="utf-8")
-    partial.replace(file)
+    write_whole(file, text)

@@ -12,7 +12,7 @@ from triune.bn._behavior import Behavior
 from triune.bn._goals import Goals
 from triune.bn._links import Bools, Floats, Links, Terms, compile_links, select, step_terms
 from triune.bn._parameters import Parameters
-from triune.errors import ValidationError, WiringError
+from triune.errors import StateError, ValidationError, WiringError
 
 
 @dataclass(frozen=True)
@@ -258,7 +258,13 @@ class BehaviorNetwork:
         achieved = tuple(self.goals.drop_achieved(self._state))
         s, g, r = self._truth_vectors(links)
         alpha = np.fromiter((self._activation[n] for n in links.names), np.float64, links.n)
-        terms = step_terms(links, alpha, s, g, r)
+        with np.errstate(over="ignore", invalid="ignore"):
+            terms = step_terms(links, alpha, s, g, r)
+        if not np.isfinite(terms.scaled).all():
+            raise StateError(
+                f"behavior network: activations overflowed at step {self._step} "
+                f"(parameters {self._parameters.describe()}); use smaller φ, δ, θ or a larger γ"
+            )
         selection = select(terms.scaled, terms.executable, self._theta_now, self._parameters.theta)
         self._activation = dict(zip(links.names, selection.activation.tolist(), strict=True))
         self._theta_now = selection.theta_after

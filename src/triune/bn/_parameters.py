@@ -7,7 +7,11 @@ import numbers
 from dataclasses import dataclass
 from typing import Any
 
+from triune._files import brief
 from triune.errors import ValidationError
+
+PARAMETER_LIMIT = 1e6
+"""The largest value φ, γ, δ, π and θ may take."""
 
 THETA_DECAY = 0.9
 """θ_now is lowered by 10% in each step where no behavior is selected (thesis 4.3.1)."""
@@ -64,15 +68,21 @@ class Parameters:
                 _is_number(value)
                 and math.isfinite(float(value))
                 and (float(value) >= low if inclusive else float(value) > low)
+                and float(value) <= PARAMETER_LIMIT
             )
             if not ok:
                 relation = ">=" if inclusive else ">"
                 raise ValidationError(
-                    f"parameters: {name} must be a finite number {relation} {low:g}, got {value!r}"
+                    f"parameters: {name} must be a finite number {relation} {low:g} and "
+                    f"<= {PARAMETER_LIMIT:g}, got {brief(value)}"
                 )
             object.__setattr__(self, name, float(value))
         if not isinstance(self.soft, bool):
             raise ValidationError(f"parameters: soft must be true or false, got {self.soft!r}")
+
+    def describe(self) -> str:
+        """The parameters in one line, for messages: ``φ=0.1 γ=0.01 δ=0.02 π=0.5 θ=1``."""
+        return f"φ={self.phi:g} γ={self.gamma:g} δ={self.delta:g} π={self.pi:g} θ={self.theta:g}"
 
 
 def _is_number(value: object) -> bool:

@@ -2,16 +2,21 @@
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from triune._files import check_output
 from triune.bn._explain import Explanation, explain
 from triune.bn._links import Floats
 from triune.bn._network import BehaviorNetwork, StepResult
 from triune.errors import ValidationError
+
+PLOT_FORMATS = (".png", ".svg", ".pdf")
+"""The image files :meth:`Recorder.plot` writes."""
 
 TERMS = ("state", "goals", "protect", "backward", "forward", "take", "raw", "clamped", "scaled")
 
@@ -187,7 +192,13 @@ class Recorder:
         ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
         fig.tight_layout()
         if path is not None:
-            fig.savefig(path, dpi=120)
+            target = check_output(path, PLOT_FORMATS)
+            partial = target.with_name(f".{target.name}.partial")
+            try:
+                fig.savefig(partial, dpi=120, format=target.suffix[1:].lower())
+                os.replace(partial, target)
+            finally:
+                partial.unlink(missing_ok=True)
         return fig
 
     def _require_same_behaviors(self) -> None:

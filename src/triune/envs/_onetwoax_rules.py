@@ -13,6 +13,8 @@ from typing import Any
 
 import numpy as np
 
+from triune.errors import ValidationError
+
 STIMULI = ("U", "1", "2", "A", "B", "X", "Y", "C", "Z")
 """Stimulus names by code (the thesis stream uses 1..6 only)."""
 ACTIONS = ("I", "L", "R")
@@ -81,18 +83,52 @@ class Stream:
         data["rng"] = copy.deepcopy(self.rng.bit_generator.state)
         return data
 
+    FIELDS: tuple[str, ...] = ()
+    """The names of the stream's state, besides its generator's."""
+
     def restore(self, state: dict[str, Any]) -> None:
-        """Take back a state of :meth:`state`."""
-        for key, value in state.items():
-            if key == "rng":
-                self.rng.bit_generator.state = copy.deepcopy(value)
-            else:
-                setattr(self, key, copy.deepcopy(value))
+        """Take back a state of :meth:`state`.
+
+        Raises:
+            ValidationError: not a state of this kind of stream (a missing or unknown
+                field, or a value that is not a code or a count).
+        """
+        if not isinstance(state, dict) or set(state) != {*self.FIELDS, "rng"}:
+            raise ValidationError(
+                f"{type(self).__name__}: a state has the fields {', '.join(self.FIELDS)}, rng"
+            )
+        for key in self.FIELDS:
+            value = state[key]
+            if not _state_value_ok(key, value):
+                raise ValidationError(f"{type(self).__name__}: field {key!r} is {value!r}")
+        try:
+            self.rng.bit_generator.state = copy.deepcopy(state["rng"])
+        except (TypeError, ValueError, KeyError) as exc:
+            raise ValidationError(f"{type(self).__name__}: field 'rng': {exc}") from None
+        for key in self.FIELDS:
+            setattr(self, key, copy.deepcopy(state[key]))
+        position = getattr(self, "position", 0)
+        if position > len(getattr(self, "stimuli", ())):
+            raise ValidationError(f"{type(self).__name__}: position {position} is past the end")
+
+
+def _is_code(value: Any) -> bool:
+    return type(value) is int and 0 <= value < len(STIMULI)
+
+
+def _state_value_ok(key: str, value: Any) -> bool:
+    if key in ("previous", "digit", "previous_cue"):
+        return value is None or _is_code(value)
+    if key in ("queue", "stimuli"):
+        return isinstance(value, list) and all(_is_code(v) for v in value)
+    return type(value) is int and value >= (-1 if key == "loop" else 0)
 
 
 class _LabelledStream(Stream):
     """A stream of codes in any order, labelled as they come: the current digit, the previous
     stimulus, and the outer loop (counted from the first digit)."""
+
+    FIELDS: tuple[str, ...] = ("previous", "digit", "loops")
 
     def __init__(self, rng: np.random.Generator) -> None:
         super().__init__(rng)
@@ -128,6 +164,8 @@ class StandardStream(Stream):
     probe uniform over {X, Y, Z}.
     """
 
+    FIELDS: tuple[str, ...] = ("loop", "digit", "queue", "previous_cue")
+
     def __init__(self, rng: np.random.Generator) -> None:
         super().__init__(rng)
         self.loop = -1
@@ -157,6 +195,8 @@ class StandardStream(Stream):
 
 class ReplayStream(_LabelledStream):
     """A given sequence of stimuli, with the task's correct actions."""
+
+    FIELDS: tuple[str, ...] = ("previous", "digit", "loops", "stimuli", "position")
 
     def __init__(self, rng: np.random.Generator, stimuli: list[int]) -> None:
         super().__init__(rng)

@@ -190,13 +190,22 @@ class OneTwoAXEnv(gym.Env[np.int64, np.int64]):
             kind = kinds[state["stream"]]
         except (KeyError, TypeError):
             raise ValidationError("1-2-AX: not a state of get_state()") from None
+        if set(state) != {"stream", "stream_state", "current", "upcoming", "steps"}:
+            raise ValidationError(
+                "1-2-AX: a state has the fields stream, stream_state, current, upcoming, steps"
+            )
+        current = _stimulus(state["current"], "current")
+        upcoming = None if state["upcoming"] is None else _stimulus(state["upcoming"], "upcoming")
+        steps = state["steps"]
+        if type(steps) is not int or steps < 0:
+            raise ValidationError(f"1-2-AX: field 'steps' must be a count >= 0, got {steps!r}")
         stream = kind.__new__(kind)
         Stream.__init__(stream, self.np_random)
         stream.restore(state["stream_state"])
         self._stream = stream
-        self._current = Stimulus(**state["current"])
-        self._upcoming = None if state["upcoming"] is None else Stimulus(**state["upcoming"])
-        self._steps = int(state["steps"])
+        self._current = current
+        self._upcoming = upcoming
+        self._steps = steps
         self._last = None
 
     def render(self) -> str | None:
@@ -216,3 +225,20 @@ def register() -> None:
     """Register ``triune/OneTwoAX-v0`` with Gymnasium (done when :mod:`triune.envs` is imported)."""
     if ENV_ID not in gym.envs.registry:
         gym.register(id=ENV_ID, entry_point="triune.envs.onetwoax:OneTwoAXEnv")
+
+
+def _stimulus(data: Any, field: str) -> Stimulus:
+    ok = (
+        isinstance(data, dict)
+        and set(data) == {"code", "correct", "outer_loop"}
+        and all(type(v) is int for v in data.values())
+        and 0 <= data["code"] < len(STIMULI)
+        and 0 <= data["correct"] < len(ACTIONS)
+        and data["outer_loop"] >= 0
+    )
+    if not ok:
+        raise ValidationError(
+            f"1-2-AX: field {field!r} must be a stimulus {{code, correct, outer_loop}}, got "
+            f"{data!r:.60}"
+        )
+    return Stimulus(**data)

@@ -10,7 +10,8 @@ from pathlib import Path
 from typing import Any
 
 from triune._cli_tools import help_handler
-from triune._graphviz import render
+from triune._files import check_output, write_whole
+from triune._graphviz import FORMATS, render
 from triune.envs._onetwoax_rules import ACTIONS, STIMULI
 from triune.errors import ValidationError
 from triune.glas._events import Events, load_events
@@ -219,6 +220,8 @@ def _fitness(args: argparse.Namespace) -> int:
 def _learn(args: argparse.Namespace) -> int:
     from triune._progress import Progress
 
+    if args.output:
+        check_output(args.output, (".json",))
     events = load_events(args.events)
     nodes = parse_nodes(args.nodes)
     stimulus_names, action_names, n_stimuli, n_actions = _names(args.alphabet, events)
@@ -300,12 +303,14 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _render(args: argparse.Namespace) -> int:
+    if args.output is not None:
+        check_output(args.output, (*FORMATS, ".txt"))
     tree = SolutionTree.load(args.tree)
     if args.output is None:
         print(tree_text(tree, args.title))
         return 0
     if Path(args.output).suffix.lower() == ".txt":
-        Path(args.output).write_text(tree_text(tree, args.title) + "\n", encoding="utf-8")
+        write_whole(args.output, tree_text(tree, args.title) + "\n")
         print(f"wrote {args.output}")
         return 0
     rendered = render(tree_dot(tree, args.title), args.output)
@@ -320,6 +325,8 @@ def _online(args: argparse.Namespace) -> int:
     import triune.envs  # noqa: F401  # registers triune/OneTwoAX-v0
     from triune.glas._online import AgentConfig, EpsilonGreedy, OnlineAgent
 
+    if args.checkpoint:
+        check_output(args.checkpoint, (".json",))
     if args.resume:
         agent = OnlineAgent.resume(args.resume)
     else:

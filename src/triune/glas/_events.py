@@ -12,10 +12,13 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from triune._files import read_text
+from triune._files import ASCII_INTEGER, ASCII_NUMBER, brief, clip, read_text
 from triune.errors import FileFormatError, ValidationError
+from triune.glas._tree import MAX_CODES
 
 COLUMNS = ("stimulus", "action", "reward")
+MAX_REWARD = 1e9
+"""The largest reward, in absolute value, an event may have."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,8 +45,14 @@ class Events:
             values = getattr(self, name)
             if values.size and values.min() < 0:
                 raise ValidationError(f"events: {name} must be codes >= 0, got {values.min()}")
-        if self.rewards.size and not np.isfinite(self.rewards).all():
-            raise ValidationError("events: rewards must be finite numbers")
+            if values.size and values.max() >= MAX_CODES:
+                raise ValidationError(
+                    f"events: {name} must be codes < {MAX_CODES}, got {values.max()}"
+                )
+        if self.rewards.size and not (np.abs(self.rewards) <= MAX_REWARD).all():
+            raise ValidationError(
+                f"events: rewards must be finite numbers from {-MAX_REWARD:g} to {MAX_REWARD:g}"
+            )
         for name in ("stimuli", "actions", "rewards"):
             getattr(self, name).flags.writeable = False
 
@@ -116,7 +125,11 @@ def load_events(path: str | Path) -> Events:
 
 
 def parse_events(text: str, source: str = "<events>") -> Events:
-    """Events from CSV text (see :func:`load_events`)."""
+    """Events from CSV text (see :func:`load_events`).
+
+    Raises:
+        FileFormatError: no header, a missing column, no events, or a bad row.
+    """
     lines = [
         (number, line)
         for number, line in enumerate(text.splitlines(), start=1)
@@ -125,44 +138,54 @@ def parse_events(text: str, source: str = "<events>") -> Events:
     if not lines:
         raise FileFormatError(f"{source}: no header line (stimulus,action,reward)")
     header_number, header_line = lines[0]
-    header = [h.strip() for h in next(csv.reader([header_line]))]
+    header = [h.strip() for h in _cells(header_line, source, header_number)]
     missing = [c for c in COLUMNS if c not in header]
     if missing:
         raise FileFormatError(
             f"{source}: line {header_number}: the header has no column {missing[0]!r} "
-            f"(it has {', '.join(header)})"
+            f"(it has {clip(', '.join(header))})"
         )
+    if len(lines) == 1:
+        raise FileFormatError(f"{source}: no events after the header (line {header_number})")
     where = {c: header.index(c) for c in COLUMNS}
     rows = []
     for number, line in lines[1:]:
-        cells = next(csv.reader([line]))
+        cells = _cells(line, source, number)
         if len(cells) < len(header):
             raise FileFormatError(
                 f"{source}: line {number}: {len(cells)} fields, the header has {len(header)}"
             )
-        values = []
-        for column in ("stimulus", "action"):
-            cell = cells[where[column]].strip()
-            try:
-                code = int(cell)
-            except ValueError:
-                raise FileFormatError(
-                    f"{source}: line {number}: {column} must be a code (an integer >= 0), "
-                    f"got {cell!r}"
-                ) from None
-            if code < 0:
-                raise FileFormatError(
-                    f"{source}: line {number}: {column} must be a code >= 0, got {code}"
-                )
-            values.append(code)
-        cell = cells[where["reward"]].strip()
-        try:
-            reward = float(cell)
-        except ValueError:
-            reward = math.nan
-        if not math.isfinite(reward):
-            raise FileFormatError(
-                f"{source}: line {number}: reward must be a finite number, got {cell!r}"
-            )
-        rows.append((values[0], values[1], reward))
+        values = [_code(cells[where[c]].strip(), c, source, number) for c in ("stimulus", "action")]
+        rows.append((values[0], values[1], _reward(cells[where["reward"]].strip(), source, number)))
     return Events.from_rows(rows)
+
+
+def _cells(line: str, source: str, number: int) -> list[str]:
+    try:
+        return next(csv.reader([line]))
+    except csv.Error as exc:
+        raise FileFormatError(f"{source}: line {number}: not a CSV row: {exc}") from None
+
+
+def _code(cell: str, column: str, source: str, number: int) -> int:
+    if not ASCII_INTEGER.fullmatch(cell) or len(cell) > len(str(MAX_CODES)):
+        raise FileFormatError(
+            f"{source}: line {number}: {column} must be a code (a whole number from 0 to "
+            f"{MAX_CODES - 1}, digits 0-9), got {brief(cell)}"
+        )
+    code = int(cell)
+    if code >= MAX_CODES:
+        raise FileFormatError(
+            f"{source}: line {number}: {column} code {code} is beyond the largest, {MAX_CODES - 1}"
+        )
+    return code
+
+
+def _reward(cell: str, source: str, number: int) -> float:
+    reward = float(cell) if ASCII_NUMBER.fullmatch(cell) else math.nan
+    if not abs(reward) <= MAX_REWARD:
+        raise FileFormatError(
+            f"{source}: line {number}: reward must be a number from {-MAX_REWARD:g} to "
+            f"{MAX_REWARD:g}, got {brief(cell)}"
+        )
+    return reward

@@ -3,16 +3,21 @@
 from __future__ import annotations
 
 import builtins
+import re
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from triune._files import clip
 from triune._seeding import derive_rng
 from triune.errors import ValidationError
 from triune.glas._events import Events
 from triune.glas._optimizers import Problem, method
 from triune.glas._tree import SolutionTree
 from triune.glas._walk import Profile, check_profile
+
+MAX_NODES = 64
+"""The largest tree, in nodes, the learners search."""
 
 Mapper = Callable[[Callable[[Any], Any], Iterable[Any]], Iterator[Any]]
 """A ``map``: the builtin (serial) or, for example, ``ProcessPoolExecutor().map``."""
@@ -97,26 +102,28 @@ def run_job(job: Job) -> NodeResult:
 
 
 def parse_nodes(text: str) -> list[int]:
-    """``"2-9"``, ``"7"`` or ``"3,5,7"`` as a list of node counts.
+    """``"2-9"``, ``"7"`` or ``"3,5,7"`` as a list of node counts (each from 1 to
+    :data:`MAX_NODES`).
 
     Raises:
-        ValidationError: not that shape, or a count below 1.
+        ValidationError: not that shape, a reversed range, or a count out of range.
     """
     out: list[int] = []
     for part in text.split(","):
         part = part.strip()
-        try:
-            if "-" in part:
-                low, high = (int(x) for x in part.split("-", 1))
-                out.extend(range(low, high + 1))
-            else:
-                out.append(int(part))
-        except ValueError:
+        if not re.fullmatch(r"[0-9]{1,6}(-[0-9]{1,6})?", part):
             raise ValidationError(
-                f"GLAS: node counts look like 7, 2-9 or 3,5,7; got {text!r}"
-            ) from None
-    if not out or min(out) < 1:
-        raise ValidationError(f"GLAS: node counts must be >= 1, got {text!r}")
+                f"GLAS: node counts look like 7, 2-9 or 3,5,7; got {clip(repr(text))}"
+            )
+        low, _, high = part.partition("-")
+        first, last = int(low), int(high or low)
+        if last < first:
+            raise ValidationError(f"GLAS: the range {part} is reversed; write {last}-{first}")
+        if first < 1 or last > MAX_NODES:
+            raise ValidationError(
+                f"GLAS: node counts must be from 1 to {MAX_NODES}, got {clip(repr(text))}"
+            )
+        out.extend(range(first, last + 1))
     return list(dict.fromkeys(out))
 
 

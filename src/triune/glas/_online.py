@@ -36,17 +36,17 @@ from typing import Any
 
 import numpy as np
 
+from triune._files import clip, write_whole
 from triune._jsonable import to_jsonable
 from triune.core import Codelet, Group, MemoryObject, Mind
 from triune.core._memory_object import Reading
 from triune.errors import FileFormatError, StateError, ValidationError
+from triune.glas._checkpoint import FORMAT as CHECKPOINT_FORMAT
+from triune.glas._checkpoint import MEMORIES, check_consistency, read_checkpoint
 from triune.glas._events import Events
 from triune.glas._incremental import IncrementalLearner, LearningStep
 from triune.glas._tree import SolutionTree
 from triune.glas._walk import compile_tables
-
-CHECKPOINT_FORMAT = "triune-glas-checkpoint"
-MEMORIES = ("stimulus", "reward", "action", "sequence", "tree")
 
 
 @dataclass(frozen=True)
@@ -749,10 +749,7 @@ class OnlineAgent:
             "learner": to_jsonable(self.learner.state()),
             "actuator_sent": self.actuator.sent,
         }
-        target = Path(path)
-        partial = target.with_name(target.name + ".partial")
-        partial.write_text(json.dumps(data) + "\n", encoding="utf-8")
-        partial.replace(target)
+        write_whole(path, json.dumps(data) + "\n")
 
     @classmethod
     def resume(cls, path: str | Path, env: Any = None) -> OnlineAgent:
@@ -766,17 +763,26 @@ class OnlineAgent:
         Raises:
             FileFormatError: not a checkpoint of triune's on-line GLAS.
         """
-        try:
-            data = json.loads(Path(path).read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError) as exc:
-            raise FileFormatError(f"{path}: cannot read the checkpoint: {exc}") from exc
-        if not isinstance(data, dict) or data.get("format") != CHECKPOINT_FORMAT:
-            raise FileFormatError(f"{path}: not a checkpoint of triune's on-line GLAS")
+        source = str(path)
+        data = read_checkpoint(source)
         target = env if env is not None else data["env_id"]
         if target is None:
             raise ValidationError(f"{path}: the checkpoint names no environment id; pass env=")
-        agent = cls(target, AgentConfig.from_json(data["config"]), **data["env_kwargs"])
-        agent.link.restore(data["link"])
+        try:
+            agent = cls(target, AgentConfig.from_json(data["config"]), **data["env_kwargs"])
+        except Exception as exc:
+            if type(exc).__module__.startswith("gymnasium") or isinstance(exc, TypeError):
+                raise FileFormatError(
+                    f"{path}: env_id, env_kwargs: cannot make the environment: {exc}"
+                ) from None
+            raise
+        check_consistency(data, source, agent.link.n_stimuli, agent.link.n_actions)
+        try:
+            agent.link.restore(data["link"])
+        except (KeyError, TypeError, ValueError, IndexError) as exc:
+            raise FileFormatError(
+                f"{path}: link: the environment cannot take this state: {clip(str(exc))}"
+            ) from None
         for name, saved in data["memories"].items():
             info = saved["info"]
             if name == "tree" and isinstance(info, dict):

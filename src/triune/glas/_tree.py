@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from triune._files import parse_json, read_text
+from triune._files import brief, parse_json, read_text, write_whole
 from triune.errors import FileFormatError, ValidationError
 
 Ints = NDArray[np.intp]
@@ -28,14 +28,18 @@ START = "start"
 INTERMEDIATE = "intermediate"
 END = "end"
 
+MAX_CODES = 4096
+"""The most stimulus codes, and the most action codes, a tree or an event sequence may use:
+codes run from 0 to 4095 (the walk's tables hold a row per node and stimulus code)."""
+
 
 def _codes(values: Sequence[int], field: str, owner: str) -> tuple[int, ...]:
     if isinstance(values, str | bytes) or not isinstance(values, Sequence | np.ndarray):
-        raise ValidationError(f"{owner}: {field} must be a list of integers, got {values!r}")
+        raise ValidationError(f"{owner}: {field} must be a list of integers, got {brief(values)}")
     out = []
     for i, v in enumerate(values):
         if isinstance(v, bool) or not isinstance(v, int | np.integer):
-            raise ValidationError(f"{owner}: {field}[{i}] must be an integer, got {v!r}")
+            raise ValidationError(f"{owner}: {field}[{i}] must be an integer, got {brief(v)}")
         out.append(int(v))
     return tuple(out)
 
@@ -44,12 +48,12 @@ def _names(values: Sequence[str] | None, field: str, owner: str) -> tuple[str, .
     if values is None:
         return None
     if isinstance(values, str) or not isinstance(values, Sequence):
-        raise ValidationError(f"{owner}: {field} must be a list of names, got {values!r}")
+        raise ValidationError(f"{owner}: {field} must be a list of names, got {brief(values)}")
     for i, v in enumerate(values):
         if not isinstance(v, str) or not v:
-            raise ValidationError(f"{owner}: {field}[{i}] must be a non-empty name, got {v!r}")
+            raise ValidationError(f"{owner}: {field}[{i}] must be a non-empty name, got {brief(v)}")
     if len(set(values)) != len(values):
-        raise ValidationError(f"{owner}: {field} lists a name twice: {list(values)}")
+        raise ValidationError(f"{owner}: {field} lists a name twice: {brief(list(values))}")
     return tuple(values)
 
 
@@ -121,10 +125,15 @@ class SolutionTree:
         a_names = _names(action_names, "action_names", owner)
         n_s = n_stimuli if n_stimuli is not None else (len(s_names) if s_names else None)
         n_a = n_actions if n_actions is not None else (len(a_names) if a_names else None)
+        for field, count in (("n_stimuli", n_s), ("n_actions", n_a)):
+            if count is not None and not 1 <= count <= MAX_CODES:
+                raise ValidationError(
+                    f"{owner}: {field} must be from 1 to {MAX_CODES}, got {count}"
+                )
         for field, codes, limit in (("stimuli", s, n_s), ("actions", a, n_a)):
             for k, code in enumerate(codes):
-                if code < 0 or (limit is not None and code >= limit):
-                    allowed = f"0..{limit - 1}" if limit is not None else ">= 0"
+                if code < 0 or code >= (MAX_CODES if limit is None else limit):
+                    allowed = f"0..{(MAX_CODES if limit is None else limit) - 1}"
                     raise ValidationError(
                         f"{owner}: {field}[{k}] (node {k + 1}) is {code}, out of range {allowed}"
                     )
@@ -249,7 +258,7 @@ class SolutionTree:
         unknown = [k for k in data if k not in allowed]
         if unknown:
             raise FileFormatError(
-                f"{source}: unknown key {unknown[0]!r}; allowed: {', '.join(allowed)}"
+                f"{source}: unknown key {brief(unknown[0])}; allowed: {', '.join(allowed)}"
             )
         missing = [k for k in allowed[:3] if k not in data]
         if missing:
@@ -278,7 +287,4 @@ class SolutionTree:
 
     def save(self, path: str | Path) -> None:
         """Write the tree as JSON, whole or not at all."""
-        target = Path(path)
-        partial = target.with_name(target.name + ".partial")
-        partial.write_text(json.dumps(self.to_json()) + "\n", encoding="utf-8")
-        partial.replace(target)
+        write_whole(path, json.dumps(self.to_json()) + "\n")
