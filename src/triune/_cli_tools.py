@@ -6,6 +6,7 @@ import argparse
 from collections.abc import Callable
 
 EXIT_USAGE = 2
+EXIT_FAILED = 1
 
 
 def non_negative(text: str) -> int:

@@ -14,12 +14,11 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from triune import __version__
-from triune._cli_tools import EXIT_USAGE, non_negative
+from triune._cli_tools import EXIT_FAILED, EXIT_USAGE, non_negative
 from triune.core import Mind, Tracer, format_cycle
 from triune.errors import TriuneError
 
 EXIT_OK = 0
-EXIT_FAILED = 1
 
 
 Handler = Callable[[argparse.Namespace], int]

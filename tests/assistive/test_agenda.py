@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import datetime as dt
+import time
 from pathlib import Path
+from zoneinfo import ZoneInfo
 
 import pytest
 
 from triune.assistive import load_agenda, parse_agenda
-from triune.errors import FileFormatError
+from triune.errors import FileFormatError, ValidationError
 
 
 def calendar(*events: str) -> str:
@@ -93,29 +95,37 @@ def test_folded_lines_are_unfolded() -> None:
     ("text", "message"),
     [
         ("hello", "not an iCalendar file"),
-        (calendar("SUMMARY:LUNCH\nDTSTART:2026-12-14 12:00"), "line 6: not an iCalendar date"),
         (
-            calendar("SUMMARY:LUNCH\nDTEND:20261214T130000"),
-            "line 4: the event 'LUNCH' has no DTSTART",
+            calendar("SUMMARY:LUNCH\nDTSTART:2026-12-14 12:00"),
+            "the event 'LUNCH': DTSTART cannot be read",
         ),
+        (calendar("SUMMARY:LUNCH\nDTEND:20261214T130000"), "the event 'LUNCH' has no DTSTART"),
         (
             calendar("SUMMARY:LUNCH\nDTSTART:20261214T130000\nDTEND:20261214T120000"),
             "the event 'LUNCH' ends before it starts",
         ),
         (
-            calendar("SUMMARY:LUNCH\nDTSTART:20261214T120000\nRRULE:FREQ=HOURLY"),
-            "line 7: RRULE FREQ=HOURLY is not supported",
+            calendar("SUMMARY:LUNCH\nDTSTART:20261214T120000\nDURATION:1H"),
+            "the event 'LUNCH': DURATION cannot be read",
         ),
         (
-            calendar("SUMMARY:LUNCH\nDTSTART:20261214T120000\nDURATION:1H"),
-            "not an iCalendar duration",
+            calendar("UID:7\nSUMMARY:LUNCH\nDTSTART:20261214T120000\nRRULE:FREQ=DAILY;COUNT=-1"),
+            r"the event 'LUNCH' \(UID 7\): RRULE COUNT must be a whole number >= 1, got -1",
         ),
-        ("BEGIN:VCALENDAR\nBEGIN:VEVENT\nSUMMARY:LUNCH\n", "line 2: BEGIN:VEVENT is never ended"),
-        ("BEGIN:VCALENDAR\nEND:VEVENT\n", "line 2: END:VEVENT without BEGIN:VEVENT"),
-        ("BEGIN:VCALENDAR\nnonsense\n", "line 2: not a property line"),
+        (
+            calendar("SUMMARY:LUNCH\nDTSTART:20261214T120000\nDURATION:P999999999D"),
+            "the event 'LUNCH' lies outside the years 1 to 9999",
+        ),
+        (
+            calendar("SUMMARY:LUNCH\nDTSTART:99991231T230000\nDURATION:PT2H"),
+            "the event 'LUNCH' lies outside the years 1 to 9999",
+        ),
+        ("BEGIN:VCALENDAR\nBEGIN:VEVENT\nSUMMARY:LUNCH\n", "holds 0 complete calendars"),
+        ("BEGIN:VCALENDAR\nEND:VEVENT\nEND:VCALENDAR\n", "END encountered without"),
+        ("BEGIN:VCALENDAR\nnonsense\nEND:VCALENDAR\n", "Content line could not be parsed"),
     ],
 )
-def test_bad_files_fail_naming_the_file_and_the_line(
+def test_bad_files_fail_naming_the_file_and_the_event(
     text: str, message: str, tmp_path: Path
 ) -> None:
     path = tmp_path / "bad.ics"
@@ -130,16 +140,61 @@ def test_a_missing_file_fails_clearly(tmp_path: Path) -> None:
         load_agenda(tmp_path / "missing.ics")
 
 
-@pytest.mark.parametrize(
-    "rule", ["FREQ=DAILY;INTERVAL=3", "FREQ=WEEKLY;INTERVAL=2;BYDAY=MO,SU", "FREQ=MONTHLY"]
-)
-def test_asking_years_later_skips_ahead_and_agrees_with_every_occurrence(rule: str) -> None:
+def test_a_huge_interval_is_legal_and_answers_every_query() -> None:
     agenda = parse_agenda(
-        calendar(f"SUMMARY:TV\nDTSTART:20200131T230000\nDURATION:PT3H\nRRULE:{rule}")
+        calendar(
+            "SUMMARY:LUNCH\nDTSTART:20261214T120000\nDURATION:PT1H\n"
+            "RRULE:FREQ=DAILY;INTERVAL=1000000000"
+        )
     )
-    (event,) = agenda.events
-    when = at(2026, 1, 1)
-    hours = [when + dt.timedelta(hours=h) for h in range(0, 24 * 70, 5)]
-    every = event.occurrences(hours[-1] + dt.timedelta(hours=1))
-    expected = [any(s <= h < e for s, e in every) for h in hours]
-    assert [event.active(h) for h in hours] == expected and any(expected)
+    assert agenda.actions_at(at(2026, 12, 14, 12, 30)) == {"LUNCH"}
+    assert agenda.actions_at(at(2026, 12, 15, 12, 30)) == set()
+    assert agenda.actions_at(at(9000, 1, 1, 12, 30)) == set()
+
+
+def test_a_query_whose_occurrences_run_past_9999_fails_clearly() -> None:
+    agenda = parse_agenda(
+        calendar("SUMMARY:LUNCH\nDTSTART:99991230T230000\nDURATION:PT2H\nRRULE:FREQ=DAILY")
+    )
+    assert agenda.actions_at(at(9999, 12, 30, 23, 30)) == {"LUNCH"}
+    with pytest.raises(ValidationError, match=r"<agenda>: the agenda's events at 9999-12-31T23:30"):
+        agenda.actions_at(at(9999, 12, 31, 23, 30))
+
+
+NEW_YORK = ZoneInfo("America/New_York")
+BERLIN = ZoneInfo("Europe/Berlin")
+CALENDARS = Path(__file__).parent / "calendars"
+
+
+def test_an_exported_calendar_with_time_zones_exceptions_and_all_day_events() -> None:
+    agenda = load_agenda(CALENDARS / "exported.ics")
+    # Lunch at 12:00 New York time on weekdays from Monday 7 December 2026 ...
+    assert agenda.actions_at(dt.datetime(2026, 12, 8, 12, 30, tzinfo=NEW_YORK)) == {"LUNCH"}
+    assert agenda.actions_at(dt.datetime(2026, 12, 8, 18, 30, tzinfo=BERLIN)) == {"LUNCH"}
+    assert agenda.actions_at(dt.datetime(2026, 12, 12, 12, 30, tzinfo=NEW_YORK)) == set()  # Sat
+    # ... but not on the 9th (EXDATE), and on the 10th moved to 13:00 (RECURRENCE-ID) ...
+    assert agenda.actions_at(dt.datetime(2026, 12, 9, 12, 30, tzinfo=NEW_YORK)) == set()
+    assert agenda.actions_at(dt.datetime(2026, 12, 10, 12, 30, tzinfo=NEW_YORK)) == set()
+    assert agenda.actions_at(dt.datetime(2026, 12, 10, 13, 30, tzinfo=NEW_YORK)) == {"LUNCH"}
+    # ... and once more on Sunday the 13th (RDATE).
+    assert agenda.actions_at(dt.datetime(2026, 12, 13, 12, 30, tzinfo=NEW_YORK)) == {"LUNCH"}
+    # An all-day event: the whole of 24 December, local time.
+    assert agenda.actions_at(at(2026, 12, 24, 0, 0)) == {"READ"}
+    assert agenda.actions_at(at(2026, 12, 24, 23, 59)) == {"READ"}
+    assert agenda.actions_at(at(2026, 12, 25, 0, 0)) == set()
+    # The "Dentist" event names no action and is ignored.
+    assert sorted(e.action for e in agenda.events) == ["LUNCH", "LUNCH", "READ"]
+
+
+def test_a_time_without_a_zone_is_local_time(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("TZ", "America/New_York")
+    time.tzset()
+    try:
+        agenda = parse_agenda(
+            calendar("SUMMARY:WATER\nDTSTART;TZID=Europe/Berlin:20261214T180000\nDURATION:PT1H")
+        )
+        assert agenda.actions_at(at(2026, 12, 14, 12, 30)) == {"WATER"}  # 18:30 in Berlin
+        assert agenda.actions_at(at(2026, 12, 14, 18, 30)) == set()
+    finally:
+        monkeypatch.delenv("TZ")
+        time.tzset()

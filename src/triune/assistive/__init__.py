@@ -1,6 +1,6 @@
 """The assistive suggestion agent (thesis chapter 4): a wheelchair user in a smart building."""
 
-from triune.assistive._agenda import Agenda, Event, Rule, load_agenda, parse_agenda
+from triune.assistive._agenda import Agenda, Event, load_agenda, parse_agenda
 from triune.assistive._agent import ControllerInput, SuggestionAgent, SuggestionOutput
 from triune.assistive._assembly import (
     PERFORM_GOTO,
@@ -59,7 +59,6 @@ __all__ = [
     "Move",
     "Option",
     "Room",
-    "Rule",
     "Scenario",
     "ScreenCosts",
     "ScreenServer",

@@ -11,7 +11,7 @@ import threading
 from pathlib import Path
 from typing import Any
 
-from triune._cli_tools import help_handler
+from triune._cli_tools import EXIT_FAILED, help_handler
 from triune._files import check_output
 from triune._graphviz import FORMATS, render
 from triune.assistive._agenda import load_agenda
@@ -109,6 +109,8 @@ def _agent(args: argparse.Namespace) -> SuggestionAgent:
             raise ValidationError(
                 f"--time must be an ISO date and time, got {args.time!r}"
             ) from None
+        if agenda is not None:
+            agenda.actions_at(when)  # a time the agenda cannot answer for fails here, clearly
         agent.controller.set_time(when)
     return agent
 
@@ -123,6 +125,10 @@ def _suggest(args: argparse.Namespace) -> int:
         if args.stream:
             agent.output.stream = stack.enter_context(Path(args.stream).open("w", encoding="utf-8"))
         agent.run(args.steps)
+    if agent.mind.failure_count:
+        failure = agent.mind.errors[0]
+        print(f"triune: the agent failed: {failure}", file=sys.stderr)
+        return EXIT_FAILED
     if args.json:
         print(json.dumps({"suggestions": agent.suggestions, "trace": agent.trace}))
         return 0
