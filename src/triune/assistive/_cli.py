@@ -6,6 +6,7 @@ import argparse
 import contextlib
 import datetime as dt
 import json
+import os
 import sys
 import threading
 from pathlib import Path
@@ -63,6 +64,16 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--travel-steps", type=int, default=30, help="steps from room to room")
     p.add_argument("--log", help="write each event (selection, arrival, suggestion) as a JSON line")
     p.add_argument("--duration", type=float, help="stop after this many seconds")
+    p.add_argument(
+        "--allow-remote",
+        action="store_true",
+        help="allow --host to be an address other than loopback (other machines can reach it)",
+    )
+    p.add_argument(
+        "--token-file",
+        help="write the session's token there (mode 600), for a local driver that sends "
+        "commands in the header X-Triune-Token",
+    )
     p.set_defaults(handler=_screen)
 
     p = commands.add_parser(
@@ -149,19 +160,36 @@ def _suggest(args: argparse.Namespace) -> int:
 def _screen(args: argparse.Namespace) -> int:
     if args.duration is not None and args.duration < 0:
         raise ValidationError(f"--duration must be >= 0 seconds, got {args.duration}")
-    if args.log:
-        check_output(args.log)
+    for output in (args.log, args.token_file):
+        if output:
+            check_output(output)
     session = ScreenSession(_agent(args), travel_steps=args.travel_steps)
-    server = ScreenServer(session, host=args.host, port=args.port, rate=args.rate)
+    server = ScreenServer(
+        session, host=args.host, port=args.port, rate=args.rate, allow_remote=args.allow_remote
+    )
     with contextlib.ExitStack() as stack:
         if args.log:  # opened once everything else is known to be right
             session.log = stack.enter_context(Path(args.log).open("w", encoding="utf-8"))
+        if args.token_file:
+            _write_private(args.token_file, server.token + "\n")
         stack.enter_context(server)
-        print(f"screen at {server.url} (user at {session.room}); Ctrl-C stops", flush=True)
+        print(
+            f"screen at {server.url} (user at {session.room}); token {server.token}; "
+            "Ctrl-C stops",
+            flush=True,
+        )
         with contextlib.suppress(KeyboardInterrupt):
             threading.Event().wait(args.duration)
     print(f"{session.step} steps, {session.screen.interactions} interactions")
     return 0
+
+
+def _write_private(path: str, text: str) -> None:
+    """Write ``text`` to a file only its owner can read."""
+    descriptor = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+    with os.fdopen(descriptor, "w", encoding="utf-8") as file:
+        file.write(text)
+    os.chmod(path, 0o600)
 
 
 def _render(args: argparse.Namespace) -> int:

@@ -1,26 +1,36 @@
-"""The menu screen in a web browser: a small HTTP server around a :class:`ScreenSession`.
+"""The menu screen in a web browser: a :class:`ScreenSession` served by triune's web server.
 
-``GET /`` is the page; ``GET /state`` the session's view as JSON; ``POST /channel/NAME``
-(``move``, ``select``, ``cancel``) a command on one of the three channels, answered with the
-new view; ``GET /events`` a stream of server-sent events, one view each time what the user
-sees changes. A ticker thread steps the session ``rate`` times a second (0: only when asked,
-through :meth:`ScreenServer.advance`). It listens on 127.0.0.1 unless told otherwise.
+``GET /`` is the page (with ``/screen.js`` and ``/screen.css``); ``GET /state`` the
+session's view as JSON; ``POST /channel/NAME`` (``move``, ``select``, ``cancel``) a command
+on one of the three channels, answered with the new view; ``GET /events`` a stream of
+server-sent events, one view each time what the user sees changes. A ticker thread steps
+the session ``rate`` times a second (0: only when asked, through :meth:`ScreenServer.advance`).
+
+The user drives a wheelchair with this screen, so nothing but the screen itself may act: a
+command needs the session's token in the header ``X-Triune-Token`` (the page embeds it;
+:attr:`ScreenServer.token` gives it to a local driver such as a BCI decoder) and must come
+from the page's own origin. The web server checks the ``Host``, sets a strict
+Content-Security-Policy, bounds connections and streams, and listens on 127.0.0.1 unless
+told otherwise.
 """
 
 from __future__ import annotations
 
 import json
 import threading
-from http import HTTPStatus
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from collections.abc import AsyncIterator
 from importlib import resources
 from typing import Any
 
+from triune._web import WebServer, require_web
 from triune.assistive._menu import CHANNELS
 from triune.assistive._session import ScreenSession
-from triune.errors import StateError, ValidationError
+from triune.errors import ValidationError
 
-_PAGE = "screen.html"
+_FILES = {
+    "screen.js": "text/javascript; charset=utf-8",
+    "screen.css": "text/css; charset=utf-8",
+}
 
 
 class ScreenServer:
@@ -28,59 +38,92 @@ class ScreenServer:
 
     Args:
         session: The screen session to show and drive.
-        host: The address to listen on.
+        host: The address to listen on (loopback unless ``allow_remote``).
         port: The port (0: any free one; :attr:`url` says which).
         rate: Session steps a second; 0 steps only through :meth:`advance`.
+        allow_remote: Allow listening on an address other than loopback.
+        token: The token commands must carry (default: a new random one, :attr:`token`).
+        idle_timeout: Seconds an idle connection stays open.
+        max_connections: Connections served at once.
+        max_streams: Event streams (pages) served at once; more are answered 503.
+        keep_alive: Seconds between keep-alive comments on a quiet event stream.
 
-    Use as a context manager, or :meth:`start` and :meth:`stop`; stopping joins every
-    thread it started.
+    Use as a context manager, or :meth:`start` and :meth:`stop`; stopping ends every
+    stream and joins every thread it started, within about a second.
     """
 
     def __init__(
-        self, session: ScreenSession, *, host: str = "127.0.0.1", port: int = 0, rate: float = 10.0
+        self,
+        session: ScreenSession,
+        *,
+        host: str = "127.0.0.1",
+        port: int = 0,
+        rate: float = 10.0,
+        allow_remote: bool = False,
+        token: str | None = None,
+        idle_timeout: float = 5.0,
+        max_connections: int = 32,
+        max_streams: int = 8,
+        keep_alive: float = 15.0,
     ) -> None:
         if rate < 0:
             raise ValidationError(f"screen server: rate must be >= 0 steps a second, got {rate}")
+        if max_streams < 1 or keep_alive <= 0:
+            raise ValidationError(
+                f"screen server: max_streams must be >= 1 and keep_alive > 0, got "
+                f"{max_streams} and {keep_alive}"
+            )
+        require_web()
         self.session = session
         self.rate = rate
+        self.max_streams = max_streams
+        self.keep_alive = keep_alive
         self.lock = threading.Lock()
         self._changed = threading.Condition(self.lock)
         self._version = 0
         self._seen = self._visible()
-        self._stopping = threading.Event()
-        self._page = resources.files("triune.assistive").joinpath(_PAGE).read_bytes()
-        try:
-            self._http = ThreadingHTTPServer((host, port), self._handler_class())
-        except OSError as exc:
-            raise StateError(f"screen server: cannot listen on {host}:{port}: {exc}") from exc
-        self._http.daemon_threads = False
-        self._http.block_on_close = True
-        self._threads: list[threading.Thread] = []
+        self._streams = 0
+        files = resources.files("triune.assistive").joinpath("screen")
+        self._page = files.joinpath("screen.html").read_text("utf-8")
+        self._files = {name: files.joinpath(name).read_bytes() for name in _FILES}
+        self._web = WebServer(
+            self._routes(),
+            host=host,
+            port=port,
+            allow_remote=allow_remote,
+            token=token,
+            idle_timeout=idle_timeout,
+            max_connections=max_connections,
+            name="screen server",
+        )
+        self._ticker: threading.Thread | None = None
 
     @property
     def url(self) -> str:
         """Where the page is, for example ``http://127.0.0.1:8765/``."""
-        host, port = self._http.server_address[:2]
-        return f"http://{host!s}:{port}/"
+        return self._web.url
+
+    @property
+    def token(self) -> str:
+        """The token a command must carry in the header ``X-Triune-Token``."""
+        return self._web.token
 
     def start(self) -> ScreenServer:
         """Start serving (and ticking, if ``rate`` > 0); return self."""
-        self._threads = [threading.Thread(target=self._http.serve_forever, name="screen-http")]
+        self._web.start()
         if self.rate > 0:
-            self._threads.append(threading.Thread(target=self._tick, name="screen-ticker"))
-        for thread in self._threads:
-            thread.start()
+            self._ticker = threading.Thread(target=self._tick, name="screen-ticker")
+            self._ticker.start()
         return self
 
     def stop(self) -> None:
-        """Stop ticking and serving; join every thread, the event streams' included."""
-        self._stopping.set()
+        """Stop ticking and serving; end every stream and join every thread."""
+        self._web.stopping.set()
         with self._changed:
             self._changed.notify_all()
-        self._http.shutdown()
-        for thread in self._threads:
-            thread.join()
-        self._http.server_close()
+        if self._ticker is not None:
+            self._ticker.join()
+        self._web.stop()
 
     def __enter__(self) -> ScreenServer:
         return self.start()
@@ -110,7 +153,7 @@ class ScreenServer:
         """Wait for a view newer than version ``after``; None on timeout or when stopping."""
         with self._changed:
             self._changed.wait_for(
-                lambda: self._version > after or self._stopping.is_set(), timeout=timeout
+                lambda: self._version > after or self._web.stopping.is_set(), timeout=timeout
             )
             if self._version <= after:
                 return None
@@ -130,71 +173,74 @@ class ScreenServer:
             self._seen = visible
             self._version += 1
             self._changed.notify_all()
+            self._web.broadcast.notify()
 
     def _tick(self) -> None:
-        while not self._stopping.wait(1.0 / self.rate):
+        while not self._web.stopping.wait(1.0 / self.rate):
             self.advance()
 
-    def _handler_class(self) -> type[BaseHTTPRequestHandler]:
-        server = self
+    def _routes(self) -> list[Any]:
+        from starlette.requests import Request
+        from starlette.responses import HTMLResponse, JSONResponse, Response, StreamingResponse
+        from starlette.routing import Route
 
-        class Handler(BaseHTTPRequestHandler):
-            def log_message(self, format: str, *args: Any) -> None:
-                """Quiet: the screen's events are the log that matters."""
+        async def page(request: Request) -> Response:
+            return HTMLResponse(self._page.replace("{{TOKEN}}", self.token))
 
-            def do_GET(self) -> None:
-                if self.path == "/":
-                    self._send(HTTPStatus.OK, server._page, "text/html; charset=utf-8")
-                elif self.path == "/state":
-                    self._json(HTTPStatus.OK, server.view())
-                elif self.path == "/events":
-                    self._stream()
-                else:
-                    self._json(HTTPStatus.NOT_FOUND, {"error": f"no page {self.path!r}"})
+        def static(name: str) -> Any:
+            async def serve(request: Request) -> Response:
+                return Response(self._files[name], media_type=_FILES[name])
 
-            def do_POST(self) -> None:
-                prefix = "/channel/"
-                channel = self.path.removeprefix(prefix)
-                if not self.path.startswith(prefix) or channel not in CHANNELS:
-                    self._json(
-                        HTTPStatus.NOT_FOUND,
-                        {"error": f"no channel {channel!r}; channels: {', '.join(CHANNELS)}"},
-                    )
-                    return
-                self._json(HTTPStatus.OK, server.command(channel))
+            return serve
 
-            def _stream(self) -> None:
-                self.send_response(HTTPStatus.OK)
-                self.send_header("Content-Type", "text/event-stream")
-                self.send_header("Cache-Control", "no-cache")
-                self.end_headers()
-                view = server.view()
-                version = view["version"]
-                try:
-                    self._event(view)
-                    while not server._stopping.is_set():
-                        news = server.next_view(version, timeout=1.0)
-                        if news is None:
-                            self.wfile.write(b": keep-alive\n\n")
-                        else:
-                            version, view = news
-                            self._event(view)
-                        self.wfile.flush()
-                except (BrokenPipeError, ConnectionResetError):
-                    return  # the page went away
+        async def state(request: Request) -> Response:
+            return JSONResponse(self.view())
 
-            def _event(self, view: dict[str, Any]) -> None:
-                self.wfile.write(b"data: " + json.dumps(view).encode("utf-8") + b"\n\n")
-                self.wfile.flush()
+        async def channel(request: Request) -> Response:
+            name = request.path_params["name"]
+            if name not in CHANNELS:
+                return JSONResponse(
+                    {"error": f"no channel {name!r}; channels: {', '.join(CHANNELS)}"},
+                    status_code=404,
+                )
+            return JSONResponse(self.command(name))
 
-            def _json(self, status: HTTPStatus, body: dict[str, Any]) -> None:
-                self._send(status, json.dumps(body).encode("utf-8"), "application/json")
+        async def events(request: Request) -> Response:
+            with self.lock:
+                full = self._streams >= self.max_streams
+                if not full:
+                    self._streams += 1
+            if full:
+                return JSONResponse(
+                    {"error": f"at most {self.max_streams} pages may follow the screen at once"},
+                    status_code=503,
+                )
+            return StreamingResponse(
+                self._stream(),
+                media_type="text/event-stream",
+                headers={"Cache-Control": "no-cache"},
+            )
 
-            def _send(self, status: HTTPStatus, body: bytes, content_type: str) -> None:
-                self.send_response(status)
-                self.send_header("Content-Type", content_type)
-                self.send_header("Content-Length", str(len(body)))
-                self.end_headers()
-                self.wfile.write(body)
+        return [
+            Route("/", page),
+            *(Route(f"/{name}", static(name)) for name in _FILES),
+            Route("/state", state),
+            Route("/channel/{name}", channel, methods=["POST"]),
+            Route("/events", events),
+        ]
 
-        return Handler
+    async def _stream(self) -> AsyncIterator[bytes]:
+        broadcast, stopping = self._web.broadcast, self._web.stopping
+        sent = -1
+        try:
+            while not stopping.is_set():
+                generation = broadcast.generation
+                view = self.view()
+                if view["version"] > sent:
+                    sent = view["version"]
+                    yield b"data: " + json.dumps(view).encode("utf-8") + b"\n\n"
+                elif not await broadcast.wait(generation, self.keep_alive):
+                    yield b": keep-alive\n\n"
+        finally:
+            with self.lock:
+                self._streams -= 1

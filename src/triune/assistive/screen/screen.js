@@ -1,41 +1,3 @@
-<!doctype html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<title>triune — user screen</title>
-<style>
-  body { font-family: system-ui, sans-serif; margin: 1.5rem; background: #f4f4f2; color: #222; }
-  header { display: flex; gap: 2rem; flex-wrap: wrap; margin-bottom: 1rem; }
-  header div span { font-weight: 600; }
-  h1 { font-size: 1.3rem; margin: 0 0 0.8rem; }
-  #grid { display: grid; grid-template-columns: repeat(3, 12rem); gap: 0.6rem; }
-  .cell { height: 6rem; display: flex; align-items: center; justify-content: center;
-          text-align: center; padding: 0.4rem; background: #fff; border: 3px solid #bbb;
-          border-radius: 0.5rem; font-size: 1.1rem; }
-  .cell.marked { border-color: #d2691e; background: #ffe9d2; }
-  .cell.suggested { font-weight: 700; }
-  #message { min-height: 1.5rem; margin: 0.8rem 0; color: #a33; }
-  #channels button { font-size: 1rem; padding: 0.5rem 1rem; margin-right: 0.5rem; }
-  #events { margin-top: 1rem; font-family: ui-monospace, monospace; font-size: 0.9rem; }
-</style>
-</head>
-<body>
-<header>
-  <div>Room: <span id="room">—</span></div>
-  <div>Path: <span id="path">—</span></div>
-  <div>Suggestion: <span id="suggestion">none yet</span></div>
-  <div>Interactions: <span id="interactions">0</span></div>
-</header>
-<h1 id="title">Main menu</h1>
-<div id="grid" role="grid"></div>
-<div id="message" role="status"></div>
-<div id="channels">
-  <button data-channel="move" title="key 1 or →">1 · Move</button>
-  <button data-channel="select" title="key 2 or Enter">2 · Select</button>
-  <button data-channel="cancel" title="key 3 or Esc">3 · Cancel</button>
-</div>
-<ol id="events"></ol>
-<script>
 "use strict";
 const KEYS = { "1": "move", "ArrowRight": "move", " ": "move",
                "2": "select", "Enter": "select",
@@ -82,8 +44,14 @@ function show(view) {
   }));
 }
 
+// Every command carries the session's token: the server refuses a state-changing request
+// without it, so no other page (another origin, a form) can drive the screen.
+const TOKEN = document.querySelector('meta[name="triune-token"]').content;
+
 async function send(channel) {
-  const answer = await fetch("/channel/" + channel, { method: "POST" });
+  const answer = await fetch("/channel/" + channel, {
+    method: "POST", headers: { "X-Triune-Token": TOKEN },
+  });
   show(await answer.json());
 }
 
@@ -95,6 +63,3 @@ for (const button of document.querySelectorAll("#channels button")) {
   button.addEventListener("click", () => send(button.dataset.channel));
 }
 new EventSource("/events").onmessage = message => show(JSON.parse(message.data));
-</script>
-</body>
-</html>
