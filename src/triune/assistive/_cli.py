@@ -174,8 +174,7 @@ def _screen(args: argparse.Namespace) -> int:
             _write_private(args.token_file, server.token + "\n")
         stack.enter_context(server)
         print(
-            f"screen at {server.url} (user at {session.room}); token {server.token}; "
-            "Ctrl-C stops",
+            f"screen at {server.url} (user at {session.room}); token {server.token}; Ctrl-C stops",
             flush=True,
         )
         with contextlib.suppress(KeyboardInterrupt):
