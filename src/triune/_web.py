@@ -313,6 +313,7 @@ class WebServer:
 
         config = uvicorn.Config(
             self.app,
+            log_config=None,
             log_level="warning",
             access_log=False,
             timeout_keep_alive=self.idle_timeout,  # type: ignore[arg-type]  # a float works

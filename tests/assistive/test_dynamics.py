@@ -85,7 +85,7 @@ def test_at_room3_with_two_objectives_water_at_hall1_leads_from_the_first_step()
     assert first["DO_RADIO_AT_ROOM1"] == pytest.approx(0.01)
     assert first["DO_WATER_AT_ROOM2"] == pytest.approx(0.005)
     assert first["DO_COFFEE_AT_HALL1"] == pytest.approx(1 / 90)
-    for result in recorder.results[:20]:
+    for result in list(recorder.results)[:20]:
         do = {k: v for k, v in result.activations().items() if k.startswith("DO_")}
         assert max(do, key=do.__getitem__) == "DO_WATER_AT_HALL1"
     assert made == []  # nothing to do at ROOM3

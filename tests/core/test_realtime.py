@@ -186,3 +186,71 @@ def test_timestamps_are_wall_clock_in_real_time() -> None:
     with mind.running():
         assert wait_until(lambda: x.version > 0)
     assert x.timestamp >= before
+
+
+@pytest.mark.parametrize("kind", [SystemExit, KeyboardInterrupt])
+def test_system_exit_in_a_codelet_is_a_failure_in_real_time_and_the_thread_goes_on(
+    kind: type[BaseException],
+) -> None:
+    mind = Mind()
+    runs = []
+
+    @codelet(period=0.001)
+    def quitter() -> None:
+        runs.append(1)
+        if len(runs) == 1:
+            raise kind("bye")
+
+    mind.insert_codelet(quitter)
+    with mind.running():
+        assert wait_until(lambda: len(runs) >= 3)
+    assert mind.failure_count == 1 and mind.errors[0].type == kind.__name__
+    assert mind.errors[0].phase == "proc" and mind.errors[0].step is None
+
+
+@pytest.mark.parametrize("kind", [SystemExit, KeyboardInterrupt])
+def test_system_exit_in_stepped_mode_is_recorded_then_reaches_the_caller(
+    kind: type[BaseException],
+) -> None:
+    mind = Mind()
+    after = []
+
+    @codelet()
+    def quitter() -> None:
+        raise kind("bye")
+
+    @codelet()
+    def later() -> None:
+        after.append(1)
+
+    mind.insert_codelet(quitter)
+    mind.insert_codelet(later)
+    with pytest.raises(kind):
+        mind.step()
+    assert mind.failure_count == 1 and mind.errors[0].type == kind.__name__
+    assert mind.errors[0].step == 1 and after == []  # the rest of that cycle did not run
+
+
+def test_start_is_refused_while_a_run_outlasting_stop_goes_on() -> None:
+    release = threading.Event()
+    inside = []
+
+    class Stuck(Codelet):
+        def proc(self) -> None:
+            inside.append(1)
+            release.wait(10)
+
+    mind = Mind()
+    mind.insert_codelet(Stuck("stuck", period=0.0))
+    mind.start()
+    assert wait_until(lambda: inside)
+    with pytest.raises(StopTimeoutError):
+        mind.stop(timeout=0.05)
+    with pytest.raises(StateError, match="cannot start: stuck still inside the run"):
+        mind.start()
+    assert len(inside) == 1  # no second copy ran
+    release.set()
+    mind.stop(timeout=5)  # waits for the lingering run
+    mind.start()
+    mind.stop(timeout=5)
+    release.clear()

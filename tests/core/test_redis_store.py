@@ -207,16 +207,21 @@ def test_only_the_names_a_store_shares_go_to_redis(
     with (
         RedisStore(redis_url, namespace=namespace, share=share) as sa,
         RedisStore(redis_url, namespace=namespace) as sb,
+        RedisStore(redis_url, namespace=namespace, share=()) as sc,
     ):
-        a, b = Mind(store=sa), Mind(store=sb)
+        a, b, c = Mind(store=sa), Mind(store=sb), Mind(store=sc)
         shared, local = a.create_memory_object("shared", 1), a.create_memory_object("local", 1)
         assert isinstance(shared, SharedMemoryObject)
         assert type(local) is MemoryObject
         local.set((1, 2))  # in process: no JSON, no round trip
         assert local.info == (1, 2) and sa.shared_names() == ["shared"]
-        b.create_memory_object("local", "b's own").set("b's")
-        sa.sync()
-        assert local.info == (1, 2)
+        # A name is shared by every node or by none.
+        with pytest.raises(WiringError, match=r"memory 'local': another node .* keeps it in its"):
+            b.create_memory_object("local", "b's own")
+        with pytest.raises(WiringError, match=r"memory 'shared': another node .* shares it"):
+            c.create_memory_object("shared", "c's own")
+        assert "local" not in sb and "shared" not in sc
+        assert c.create_memory_object("local", 3).info == 3  # kept in process there too
         sb.drop()
 
 

@@ -32,7 +32,7 @@ def test_events_match_the_environment_one_for_one() -> None:
     a.run(events=120)
     sequence = a.mind.memory("sequence").info
     assert len(sequence) == 120
-    log = a.link.log[:120]
+    log = list(a.link.log)[:120]
     assert sequence == [(e["stimulus"], e["action"], e["reward"]) for e in log]
     # An independent environment with the same seed, given the same actions, agrees.
     env = OneTwoAXEnv("thesis", episode_length=10**9)

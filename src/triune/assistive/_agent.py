@@ -11,6 +11,7 @@
 from __future__ import annotations
 
 import json
+from collections import deque
 from typing import Any, TextIO
 
 from triune.assistive._agenda import Agenda
@@ -79,6 +80,10 @@ class SuggestionOutput(Codelet):
             self.stream.flush()
 
 
+TRACE_KEEP = 10_000
+"""How many recent steps a :class:`SuggestionAgent` keeps in its trace by default."""
+
+
 class SuggestionAgent:
     """The assistive agent in a mind: controller, behaviors as codelets, suggestions out.
 
@@ -88,6 +93,8 @@ class SuggestionAgent:
         parameters: The network's parameters (the defaults otherwise).
         stream: Where to write each suggestion as a JSON line.
         seed: The mind's seed.
+        keep: How many recent steps :attr:`trace` keeps (so that the agent can run for
+            days in bounded memory).
 
     Example:
         >>> agent = SuggestionAgent()
@@ -105,18 +112,23 @@ class SuggestionAgent:
         parameters: Parameters | None = None,
         stream: TextIO | None = None,
         seed: int = 0,
+        keep: int = TRACE_KEEP,
     ) -> None:
         self.building = building or load_building()
         self.controller = Controller(self.building, agenda=agenda)
         self.network = assemble(self.building, parameters)
         self.mind = Mind(seed=seed)
         self.mind.create_memory_object("suggestion", None, group=Group.BODY_INTERFACE)
-        self.binding = NetworkBinding(self.mind, self.network, group=Group.CENTRAL_EXECUTIVE)
+        self.binding = NetworkBinding(
+            self.mind, self.network, group=Group.CENTRAL_EXECUTIVE, keep=keep
+        )
         first = self.binding.codelets[0]
         self.mind.insert_codelet(ControllerInput(self.controller), before=first)
         self.output = self.mind.insert_codelet(SuggestionOutput(stream))
-        self.trace: list[dict[str, Any]] = []
-        """One object per step, as ``triune bn run --json`` prints them."""
+        self.trace: deque[dict[str, Any]] = deque(maxlen=keep)
+        """One object per recent step (at most ``keep``), as ``triune bn run --json`` prints
+        them."""
+        self._steps = 0
 
     @property
     def suggestions(self) -> list[dict[str, Any]]:
@@ -129,7 +141,7 @@ class SuggestionAgent:
         selected, won = self.binding.history[-1]
         self.trace.append(
             {
-                "step": len(self.trace),
+                "step": self._steps,
                 "activation": dict(self.binding.activation.info),
                 "theta": self.binding.theta.info,
                 "selected": selected,
@@ -137,6 +149,7 @@ class SuggestionAgent:
                 "state": sorted(self.binding.state.info),
             }
         )
+        self._steps += 1
 
     def run(self, steps: int) -> None:
         """Run ``steps`` cycles."""

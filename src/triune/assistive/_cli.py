@@ -141,7 +141,7 @@ def _suggest(args: argparse.Namespace) -> int:
         print(f"triune: the agent failed: {failure}", file=sys.stderr)
         return EXIT_FAILED
     if args.json:
-        print(json.dumps({"suggestions": agent.suggestions, "trace": agent.trace}))
+        print(json.dumps({"suggestions": agent.suggestions, "trace": list(agent.trace)}))
         return 0
     path = agent.controller.path
     print(

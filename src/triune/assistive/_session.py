@@ -9,11 +9,15 @@ one room every ``travel_steps`` steps of the agent.
 from __future__ import annotations
 
 import json
+from collections import deque
 from typing import Any, TextIO
 
 from triune.assistive._agent import SuggestionAgent
 from triune.assistive._menu import MenuScreen, Selection
 from triune.errors import ValidationError
+
+EVENTS_KEEP = 1_000
+"""How many recent events (selections, arrivals, suggestions) a session keeps."""
 
 
 class ScreenSession:
@@ -50,7 +54,7 @@ class ScreenSession:
         self.travel_steps = travel_steps
         self.log = log
         self.step = 0
-        self.events: list[dict[str, Any]] = []
+        self.events: deque[dict[str, Any]] = deque(maxlen=EVENTS_KEEP)
         """Every event so far, oldest first: ``{"step", "event", ...}``."""
         self._suggested: str | None = None
         self._read = len(agent.suggestions)
@@ -130,7 +134,7 @@ class ScreenSession:
             "suggestion": self._suggested,
             "objectives": [a for a in self.controller.objectives if a not in self.controller.done],
             "done": sorted(self.controller.done),
-            "events": self.events[-8:],
+            "events": list(self.events)[-8:],
         }
 
     def _event(self, kind: str, **fields: Any) -> None:

@@ -57,11 +57,13 @@ def run_glas(seed: int, budget: int) -> RunResult:
     loop = 0
     while not criterion.reached and loop < budget:
         agent.step()
-        for entry in agent.link.log[seen:]:
+        log = agent.link.log
+        for back in range(agent.link.steps - seen, 0, -1):  # the steps since the last look
+            entry = log[-back]
             info = entry["info"]
             loop = int(info["outer_loop"])
             criterion.record(loop, entry["greedy"] == info["correct_action"])
-        seen = len(agent.link.log)
+        seen = agent.link.steps
     return _result("GLAS", seed, criterion, loop, start)
 
 

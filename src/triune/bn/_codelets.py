@@ -28,6 +28,7 @@ same order as the engine).
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Iterable
 from typing import Any
 
@@ -135,6 +136,10 @@ class SelectionCodelet(Codelet):
         b.history.append((winner, selection.selected_activation))
 
 
+HISTORY_KEEP = 100_000
+"""How many recent selections a :class:`NetworkBinding` keeps by default."""
+
+
 class NetworkBinding:
     """Puts ``network`` into ``mind``: memory objects and codelets (see the module's documentation).
 
@@ -155,12 +160,13 @@ class NetworkBinding:
         *,
         prefix: str = "bn",
         group: str = Group.CENTRAL_EXECUTIVE,
+        keep: int = HISTORY_KEEP,
     ) -> None:
         self.prefix = prefix
         self.links = network.links
         self.parameters = network.parameters
-        self.history: list[tuple[str | None, float | None]] = []
-        """(selected behavior, its activation) of every step, in order."""
+        self.history: deque[tuple[str | None, float | None]] = deque(maxlen=keep)
+        """(selected behavior, its activation) of the most recent ``keep`` steps, in order."""
         self.state: MemoryObject = mind.create_memory_object(
             f"{prefix}.state", frozenset(network.state), group=group
         )

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from collections import deque
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
@@ -21,8 +22,15 @@ PLOT_FORMATS = (".png", ".svg", ".pdf")
 TERMS = ("state", "goals", "protect", "backward", "forward", "take", "raw", "clamped", "scaled")
 
 
+RECORDER_KEEP = 100_000
+"""How many recent steps a :class:`Recorder` keeps by default."""
+
+
 class Recorder:
-    """Keeps every step of a network: activations, each term, θ_now and the selection.
+    """Keeps the steps of a network: activations, each term, θ_now and the selection.
+
+    It keeps the most recent ``keep`` steps (100,000 by default), so that a network can be
+    recorded for days in bounded memory.
 
     Example:
         >>> from triune.bn import Behavior, BehaviorNetwork
@@ -33,9 +41,18 @@ class Recorder:
         (3, 1)
     """
 
-    def __init__(self, network: BehaviorNetwork, results: Iterable[StepResult] = ()) -> None:
+    def __init__(
+        self,
+        network: BehaviorNetwork,
+        results: Iterable[StepResult] = (),
+        *,
+        keep: int = RECORDER_KEEP,
+    ) -> None:
+        if isinstance(keep, bool) or not isinstance(keep, int) or keep < 1:
+            raise ValidationError(f"recorder: keep must be a whole number >= 1, got {keep!r}")
         self.network = network
-        self.results: list[StepResult] = list(results)
+        self.results: deque[StepResult] = deque(results, maxlen=keep)
+        """The most recent steps, at most ``keep`` of them (older ones are dropped)."""
 
     def append(self, result: StepResult) -> None:
         """Keep ``result`` (for steps run elsewhere, for example by a scenario)."""

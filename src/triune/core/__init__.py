@@ -13,7 +13,8 @@ from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import Clock, MemoryObject, Reading
 from triune.core._mind import Mind
 from triune.core._policy import Policy, choose
-from triune.core._redis_store import RedisStore, SharedMemoryObject
+from triune.core._redis_store import RedisStore
+from triune.core._shared_memory import SharedMemoryObject
 from triune.core._store import InProcessStore, MemoryStore
 from triune.core._trace import CycleRecord, Tracer, Write, format_cycle
 from triune.core._workspace import GlobalWorkspace, Spotlight

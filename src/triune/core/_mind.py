@@ -24,9 +24,9 @@ from triune.core._policy import Policy
 from triune.core._realtime import RealTimeRunner
 from triune.core._store import InProcessStore, MemoryStore
 from triune.core._workspace import GlobalWorkspace
-from triune.errors import StateError, ValidationError, WiringError
+from triune.errors import StateError, StopTimeoutError, ValidationError, WiringError
 
-log = logging.getLogger("triune")
+log = logging.getLogger("triune.mind")
 
 C = TypeVar("C", bound=Codelet)
 
@@ -92,6 +92,7 @@ class Mind:
         self._memory_group: dict[str, str | None] = {}
         self._step = 0
         self._runner: RealTimeRunner | None = None
+        self._lingering: list[tuple[Codelet, threading.Thread]] = []
         self._errors: deque[CodeletFailure] = deque(maxlen=error_log)
         self._failure_count = 0
         self._error_lock = threading.Lock()
@@ -434,11 +435,19 @@ class Mind:
         """Start real-time mode: every codelet runs in its own thread at its own period.
 
         Raises:
-            StateError: already running.
+            StateError: already running, or a codelet is still inside a run that outlasted
+                the last :meth:`stop` (starting now would run it twice at once).
         """
         with self._lock:
             if self._runner is not None:
                 raise StateError("the mind is already running in real time")
+            self._lingering = [(c, t) for c, t in self._lingering if t.is_alive()]
+            if self._lingering:
+                names = ", ".join(c.name for c, _ in self._lingering)
+                raise StateError(
+                    f"cannot start: {names} still inside the run that outlasted the last stop(); "
+                    "call stop() again to wait for it"
+                )
             self._runner = RealTimeRunner(self._execute)
             order = self._order
             runner = self._runner
@@ -447,7 +456,8 @@ class Mind:
     def stop(self, timeout: float = 1.0) -> None:
         """Stop real-time mode and join every codelet thread, within ``timeout`` seconds.
 
-        Stopping a mind that is not running does nothing.
+        Stopping a mind that is not running only waits for the codelets an earlier stop gave
+        up on (see :meth:`start`).
 
         Raises:
             StopTimeoutError: some codelets were still inside a run when the time
@@ -455,12 +465,25 @@ class Mind:
         """
         runner = self._runner
         if runner is None:
+            self._wait_for_lingering(timeout)
             return
         try:
             runner.stop(timeout)
         finally:
             with self._lock:
+                self._lingering = list(runner.lingering)
                 self._runner = None
+
+    def _wait_for_lingering(self, timeout: float) -> None:
+        deadline = time.monotonic() + timeout
+        for _, thread in self._lingering:
+            thread.join(max(0.0, deadline - time.monotonic()))
+        self._lingering = [(c, t) for c, t in self._lingering if t.is_alive()]
+        if self._lingering:
+            raise StopTimeoutError(
+                f"real-time mode: after {timeout:g} s these codelets were still inside a run: "
+                f"{', '.join(c.name for c, _ in self._lingering)}"
+            )
 
     @contextmanager
     def running(self, timeout: float = 1.0) -> Iterator[Mind]:
@@ -530,8 +553,17 @@ class Mind:
             c.proc()
         except Exception as exc:
             self._record_failure(c, phase, exc, step)
+        except (SystemExit, KeyboardInterrupt) as exc:
+            # Recorded like any failure. In stepped mode it then goes on up to the caller of
+            # step(), who asked to stop (the rest of that cycle does not run); in real time
+            # no one is there to stop, and the codelet's thread goes on.
+            self._record_failure(c, phase, exc, step)
+            if step is not None:
+                raise
 
-    def _record_failure(self, c: Codelet, phase: Phase, exc: Exception, step: int | None) -> None:
+    def _record_failure(
+        self, c: Codelet, phase: Phase, exc: BaseException, step: int | None
+    ) -> None:
         failure = CodeletFailure(
             codelet=c.name,
             phase=phase,

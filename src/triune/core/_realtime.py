@@ -29,6 +29,8 @@ class RealTimeRunner:
         self._execute = execute
         self._threads: dict[Codelet, tuple[threading.Thread, threading.Event]] = {}
         self._lock = threading.Lock()
+        self.lingering: list[tuple[Codelet, threading.Thread]] = []
+        """Codelets still inside a run when :meth:`stop` gave up on them, with their threads."""
 
     def start(self, codelets: Iterable[Codelet]) -> None:
         """Start a thread for each codelet."""
@@ -75,9 +77,10 @@ class RealTimeRunner:
         for _, (thread, _) in entries:
             if thread is not current:
                 thread.join(max(0.0, deadline - time.monotonic()))
-        stuck = [
-            c.name for c, (thread, _) in entries if thread.is_alive() and thread is not current
+        self.lingering = [
+            (c, thread) for c, (thread, _) in entries if thread.is_alive() and thread is not current
         ]
+        stuck = [c.name for c, _ in self.lingering]
         if stuck:
             raise StopTimeoutError(
                 f"real-time mode: after {timeout:g} s these codelets were still inside a run: "

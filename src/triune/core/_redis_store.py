@@ -5,49 +5,25 @@ from __future__ import annotations
 import itertools
 import json
 import logging
+import math
 import threading
 import time
 from collections.abc import Callable, Collection
 from typing import TYPE_CHECKING, Any
 
+from triune.core import _redis_scripts as scripts
 from triune.core._memory import check_evaluation
-from triune.core._memory_object import Clock, MemoryObject, Reading
+from triune.core._memory_object import Clock, MemoryObject
+from triune.core._shared_memory import SharedMemoryObject
 from triune.core._store import InProcessStore
-from triune.errors import StoreError, ValidationError
+from triune.errors import StoreError, ValidationError, WiringError
 
 if TYPE_CHECKING:
     import redis
 
-log = logging.getLogger(__name__)
+log = logging.getLogger("triune.redis")
 
-# Creating adopts the shared state when another node created the memory first; creating is not
-# a write, so the version stays whatever it is.
-_CREATE = """
-if redis.call('EXISTS', KEYS[1]) == 0 then
-  redis.call('HSET', KEYS[1], 'version', 0, 'info', ARGV[1], 'evaluation', ARGV[2])
-end
-return redis.call('HMGET', KEYS[1], 'version', 'info', 'evaluation')
-"""
-
-# One write, atomically: the version counts the writes of every node, and the message carries
-# the whole new state, so that a node applies it without asking Redis again. ARGV: has info,
-# info, has evaluation, evaluation, writer node.
-_WRITE = """
-local version = redis.call('HINCRBY', KEYS[1], 'version', 1)
-if ARGV[1] == '1' then redis.call('HSET', KEYS[1], 'info', ARGV[2]) end
-if ARGV[3] == '1' then redis.call('HSET', KEYS[1], 'evaluation', ARGV[4]) end
-local state = redis.call('HMGET', KEYS[1], 'info', 'evaluation')
-redis.call('PUBLISH', KEYS[2], cjson.encode({version, state[1], state[2], ARGV[5], 0}))
-return {version, state[1], state[2]}
-"""
-
-# A checkpoint's reading, put back as the shared state; the last field of the message tells the
-# other nodes to take it even though its version may be lower than theirs.
-_RESTORE = """
-redis.call('HSET', KEYS[1], 'version', ARGV[1], 'info', ARGV[2], 'evaluation', ARGV[3])
-redis.call('PUBLISH', KEYS[2], cjson.encode({tonumber(ARGV[1]), ARGV[2], ARGV[3], ARGV[4], 1}))
-return 1
-"""
+_MAX_INFO_DEPTH = 100
 
 
 def _text(value: bytes | str) -> str:
@@ -61,6 +37,25 @@ def _jsonable(value: object) -> object:
     raise TypeError(f"{type(value).__name__} is not JSON")
 
 
+def _check_keys(info: Any, name: str) -> None:
+    """Refuse mappings whose keys are not text: JSON would turn them into text silently."""
+    stack = [(info, 0)]
+    while stack:
+        value, depth = stack.pop()
+        if depth > _MAX_INFO_DEPTH:
+            raise ValidationError(f"memory {name!r}: info nests deeper than {_MAX_INFO_DEPTH}")
+        if isinstance(value, dict):
+            for key, item in value.items():
+                if not isinstance(key, str):
+                    raise ValidationError(
+                        f"memory {name!r}: a shared memory's mappings need text keys (JSON "
+                        f"would give {key!r} back as {json.dumps(str(key))}); got {key!r}"
+                    )
+                stack.append((item, depth + 1))
+        elif isinstance(value, list | tuple):
+            stack.extend((item, depth + 1) for item in value)
+
+
 class RedisStore(InProcessStore):
     """Memory objects shared by every mind that uses the same Redis server and namespace.
 
@@ -69,11 +64,21 @@ class RedisStore(InProcessStore):
     whose copies follow it (their observers and run-on-change codelets see it as a write).
     Reads are local and cost no round trip. Creating a memory that another node already
     shares adopts its current state. Memory containers stay local to their mind; their
-    members may be shared memory objects.
+    members may be shared memory objects. Within a namespace a name is shared by every node
+    or by none: creating a memory in process under a name another node shares (or the
+    reverse) is refused.
 
     The info of a shared memory object goes through JSON, on every node alike, the writer's
-    included: tuples come back as lists, numpy arrays as lists; anything else that JSON
-    cannot hold is refused with a :class:`ValidationError` and nothing is written.
+    included: tuples come back as lists, numpy arrays as lists. Anything JSON cannot give
+    back the same (NaN and infinities, mappings with keys other than text, other objects)
+    is refused with a :class:`ValidationError` and nothing is written.
+
+    Faults: when the connection to Redis breaks, the node reconnects with backoff, listens
+    again, and puts each shared memory back in step with Redis (the highest version wins).
+    When Redis lost its data (a restart without persistence) the nodes put their own states
+    back, the highest version winning and a tie going to the lower node number, and log a
+    warning. A write is never skipped: it is applied, or :meth:`SharedMemoryObject.set`
+    raises :class:`StoreError`. :meth:`drop` starts the namespace clean.
 
     Args:
         url: Where the Redis server is, for example ``redis://127.0.0.1:6379/0``.
@@ -83,6 +88,11 @@ class RedisStore(InProcessStore):
         share: Which memory objects to share: the names, or a test on a name; the others
             stay in this process as plain memory objects. Default: every one.
         timeout: Seconds to wait for Redis before a call fails.
+        reconnect_delay: Seconds before the first attempt to reconnect; each failed attempt
+            doubles it, up to ``reconnect_max``.
+        reconnect_max: The longest wait between two attempts to reconnect.
+        check_interval: Seconds between two checks that Redis still holds the namespace
+            (a flush or a restart without persistence is then noticed without a write).
 
     Raises:
         StoreError: the server cannot be reached.
@@ -104,6 +114,9 @@ class RedisStore(InProcessStore):
         client: redis.Redis | None = None,
         share: Collection[str] | Callable[[str], bool] | None = None,
         timeout: float = 5.0,
+        reconnect_delay: float = 0.1,
+        reconnect_max: float = 5.0,
+        check_interval: float = 1.0,
     ) -> None:
         super().__init__()
         try:
@@ -116,7 +129,16 @@ class RedisStore(InProcessStore):
             raise ValidationError(
                 f"RedisStore: namespace must be a non-empty string, got {namespace!r}"
             )
-        self._redis_errors: tuple[type[BaseException], ...] = (redis.RedisError,)
+        for label, value in (
+            ("timeout", timeout),
+            ("reconnect_delay", reconnect_delay),
+            ("reconnect_max", reconnect_max),
+            ("check_interval", check_interval),
+        ):
+            if not math.isfinite(value) or value <= 0:
+                raise ValidationError(f"RedisStore: {label} must be > 0 seconds, got {value!r}")
+        self._redis_errors: tuple[type[Exception], ...] = (redis.RedisError,)
+        self._timeout_errors: tuple[type[Exception], ...] = (redis.TimeoutError,)
         self._prefix = f"triune:{namespace}"
         self.namespace = namespace
         self.url = url if client is None else repr(client)
@@ -124,77 +146,258 @@ class RedisStore(InProcessStore):
             url, socket_timeout=timeout, socket_connect_timeout=timeout
         )
         self._timeout = timeout
+        self._reconnect = (reconnect_delay, reconnect_max)
+        self._check_interval = check_interval
         if share is None or callable(share):
             self._shares = share or (lambda _name: True)
         else:
             names = frozenset(share)
             self._shares = names.__contains__
         self._objects: dict[str, SharedMemoryObject] = {}
+        self._unsettled: set[str] = set()
+        """Memories with a write whose answer never came (it may yet be applied)."""
+        self._tokens = itertools.count(1)
         self._sync_tokens = itertools.count(1)
         self._synced = 0
         self._synced_changed = threading.Condition()
+        self._recovering = threading.RLock()
         self._stop = threading.Event()
+        self._connected = threading.Event()
         self.error: BaseException | None = None
-        """The exception that stopped this node from following the others, if any."""
+        """Why this node is not following the others right now (``None`` while it is)."""
         try:
-            self.node = int(self._client.incr(f"{self._prefix}:nodes"))
-            self._create = self._client.register_script(_CREATE)
-            self._write = self._client.register_script(_WRITE)
-            self._restore = self._client.register_script(_RESTORE)
-            self._pubsub = self._client.pubsub()
-            self._pubsub.psubscribe(self._channel("*"))
-            self._pubsub.subscribe(self._sync_channel)
-            self._await_subscriptions(2)
+            self.scripts = {
+                name: self._client.register_script(getattr(scripts, name.upper()))
+                for name in (
+                    "join",
+                    "floor",
+                    "create",
+                    "claim_local",
+                    "write",
+                    "republish",
+                    "restore",
+                    "drop",
+                )
+            }
+            node, epoch = self.scripts["join"](keys=[self._keys("nodes"), self._keys("epoch")])
+            self.node, self.epoch = int(node), int(epoch)
+            self._pubsub = self._subscribe()
         except (redis.RedisError, StoreError) as exc:
             self._client.close()
             raise StoreError(f"RedisStore: cannot reach Redis at {self.url}: {exc}") from exc
+        self._connected.set()
         self._listener = threading.Thread(
             target=self._listen, name=f"triune-redis-{namespace}-{self.node}", daemon=True
         )
         self._listener.start()
 
-    def _await_subscriptions(self, count: int) -> None:
-        # Until Redis confirms them, a write published meanwhile could pass this node by.
-        deadline = time.monotonic() + self._timeout
-        while count:
-            if time.monotonic() > deadline:
-                raise StoreError("the subscriptions were not confirmed")
-            message = self._pubsub.get_message(timeout=0.05)
-            if message is not None and message["type"] in ("subscribe", "psubscribe"):
-                count -= 1
+    # -- names -----------------------------------------------------------------------------
+
+    def _keys(self, what: str) -> str:
+        return f"{self._prefix}:{what}"
+
+    def key(self, name: str) -> str:
+        """The Redis key of the memory ``name``."""
+        return f"{self._prefix}:memory:{name}"
+
+    def channel(self, name: str) -> str:
+        """The channel writes of the memory ``name`` are published on."""
+        return f"{self._prefix}:write:{name}"
 
     @property
     def _sync_channel(self) -> str:
         return f"{self._prefix}:sync:{self.node}"
 
+    @property
+    def _control_channel(self) -> str:
+        return f"{self._prefix}:control"
+
+    @property
+    def connected(self) -> bool:
+        """Whether this node is connected and following the others."""
+        return self._connected.is_set()
+
+    # -- memories --------------------------------------------------------------------------
+
     def create_object(self, name: str, info: Any, evaluation: float, clock: Clock) -> MemoryObject:
         """Create the shared memory object ``name``, or adopt its state if it exists in Redis.
 
         A name this store does not share makes a plain, in-process memory object.
+
+        Raises:
+            WiringError: the name is taken here, or kept in process by this node while
+                another shares it (or the reverse).
+            StoreError: Redis failed.
         """
-        if not self._shares(name):
-            return super().create_object(name, info, evaluation, clock)
         self._check_free(name)
+        if not self._shares(name):
+            if not self._claim_local(name):
+                raise WiringError(
+                    f"memory {name!r}: another node of namespace {self.namespace!r} shares it "
+                    "through Redis; share it here too, or pick another name"
+                )
+            return super().create_object(name, info, evaluation, clock)
         encoded = self.encode(name, info)
         checked = repr(check_evaluation(evaluation, name))
         memory = SharedMemoryObject(self, name, clock)
         # Followed before it is read, so that no write between the two is missed.
         self._objects[name] = memory
         try:
-            state = self._call(
-                name, lambda: self._create(keys=[self._key(name)], args=[encoded, checked])
-            )
-        except StoreError:
+            state = self._create(name, encoded, checked)
+        except (StoreError, WiringError):
             del self._objects[name]
             raise
-        memory._adopt(int(state[0]), state[1], state[2])
+        memory.adopt(int(state[1]), state[2], state[3])
         self._keep(memory)
         return memory
+
+    def _claim_local(self, name: str) -> bool:
+        """Mark ``name`` as kept in process; False when another node shares it."""
+        keys = [self._keys("names:shared"), self._keys("names:local")]
+        return bool(
+            int(self.call(name, lambda: self.scripts["claim_local"](keys=keys, args=[name])))
+        )
+
+    def _create(self, name: str, encoded: str, evaluation: str) -> list[Any]:
+        keys = [
+            self.key(name),
+            self._keys("names:shared"),
+            self._keys("names:local"),
+            self._keys("epoch"),
+        ]
+        for _ in range(3):
+            state = self.call(
+                name,
+                lambda: self.scripts["create"](
+                    keys=keys, args=[encoded, evaluation, name, self.epoch]
+                ),
+            )
+            if state[0] == b"local":
+                raise WiringError(
+                    f"memory {name!r}: another node of namespace {self.namespace!r} keeps it in "
+                    "its own process; share it there too, or pick another name"
+                )
+            if state[0] == b"ok":
+                return list(state)
+            self._restart(int(state[1]))
+        raise StoreError(f"memory {name!r}: the namespace kept being dropped while creating it")
 
     def remove(self, name: str) -> None:
         """Forget ``name`` in this mind; it stays in Redis for the other nodes."""
         super().remove(name)
         self._objects.pop(name, None)
+
+    def encode(self, name: str, info: Any) -> str:
+        """Return ``info`` as the JSON text Redis keeps, or raise naming the memory.
+
+        Raises:
+            ValidationError: JSON would not give ``info`` back the same.
+        """
+        _check_keys(info, name)
+        try:
+            return json.dumps(info, default=_jsonable, allow_nan=False)
+        except (TypeError, ValueError, RecursionError) as exc:
+            shown = repr(info)
+            raise ValidationError(
+                f"memory {name!r}: a shared memory's info must be JSON with finite numbers "
+                f"({exc}); got {shown[:80] + '…' if len(shown) > 80 else shown}"
+            ) from None
+
+    def new_token(self) -> str:
+        """A mark no other write carries, to tell afterwards whether a write was applied."""
+        return f"{self.node}:{next(self._tokens)}"
+
+    def write(self, name: str, args: list[str | int], token: str) -> list[Any]:
+        """Run the write script; after a timeout, read back whether it was applied."""
+        keys = [self.key(name), self.channel(name), self._keys("epoch")]
+        try:
+            return list(self.call(name, lambda: self.scripts["write"](keys=keys, args=args)))
+        except StoreError as exc:
+            if not isinstance(exc.__cause__, self._timeout_errors):
+                raise
+        try:
+            held = self._client.hmget(self.key(name), "version", "info", "evaluation", "token")
+        except self._redis_errors as exc:
+            self._unsettled.add(name)
+            raise StoreError(
+                f"memory {name!r}: Redis at {self.url} did not answer within {self._timeout} s; "
+                "the write may still be applied: this node takes whatever Redis holds once "
+                f"it answers again ({exc})"
+            ) from exc
+        if held[3] is not None and _text(held[3]) == token:
+            log.warning("memory %r: the write was applied though Redis answered late", name)
+            return [b"ok", held[0], held[1], held[2]]
+        raise StoreError(
+            f"memory {name!r}: Redis at {self.url} timed out and the write was not applied"
+        )
+
+    def recover(self, name: str, reply: list[Any]) -> None:
+        """Act on a write that Redis sent back: a drop happened, or Redis lost data."""
+        kind = reply[0]
+        if kind == b"dropped":
+            self._restart(int(reply[1]))
+        elif kind in (b"lost", b"behind"):
+            log.warning(
+                "RedisStore node %s: Redis holds less than this node of %r (its data was lost "
+                "or flushed): putting this node's memories back",
+                self.node,
+                name,
+            )
+            self.resynchronize()
+        else:
+            raise StoreError(f"memory {name!r}: Redis answered {kind!r} to a write")
+
+    # -- keeping in step -------------------------------------------------------------------
+
+    def resynchronize(self) -> None:
+        """Put every shared memory back in step with Redis: the highest version wins.
+
+        A memory Redis lost (or holds at a lower version) is put back from this node; one
+        Redis holds at a higher version is taken from Redis.
+        """
+        with self._recovering:
+            self.call(
+                "(resync)",
+                lambda: self.scripts["floor"](keys=[self._keys("nodes")], args=[self.node]),
+            )
+            for name in self.names():
+                if name not in self._objects:
+                    self._claim_local(name)
+            for name, memory in list(self._objects.items()):
+                self._republish(name, memory)
+                self._unsettled.discard(name)
+
+    def _republish(self, name: str, memory: SharedMemoryObject) -> None:
+        keys = [self.key(name), self.channel(name), self._keys("epoch"), self._keys("names:shared")]
+        version, info, evaluation = memory.state()
+        reply = self.call(
+            name,
+            lambda: self.scripts["republish"](
+                keys=keys, args=[version, info, evaluation, self.node, self.epoch, name]
+            ),
+        )
+        if reply[0] == b"dropped":
+            self._restart(int(reply[1]))
+            return
+        held = int(reply[1])
+        if int(reply[4]):
+            log.warning(
+                "RedisStore node %s: put memory %r back at version %s", self.node, name, held
+            )
+        memory.adopt(held, reply[2], reply[3], notify=held > version, force=held >= version)
+
+    def _restart(self, epoch: int) -> None:
+        """The namespace was dropped: every memory starts again from version 0."""
+        with self._recovering:
+            if epoch <= self.epoch:
+                return
+            log.info("RedisStore node %s: the namespace was dropped; starting again", self.node)
+            self.epoch = epoch
+            for name, memory in list(self._objects.items()):
+                memory.forget_version()
+                _, info, evaluation = memory.state()
+                state = self._create(name, info, evaluation)
+                memory.adopt(int(state[1]), state[2], state[3], notify=True)
 
     def sync(self, timeout: float | None = None) -> None:
         """Return once every write published before this call has reached this mind.
@@ -204,42 +407,51 @@ class RedisStore(InProcessStore):
 
         Raises:
             StoreError: the marker did not come back within ``timeout`` seconds (default:
-                the store's timeout), or this node stopped following the others.
+                the store's timeout), or this node is not connected to Redis.
         """
-        token = next(self._sync_tokens)
-        self._call("(sync)", lambda: self._client.publish(self._sync_channel, token))
         limit = self._timeout if timeout is None else timeout
+        if not self._connected.wait(limit):
+            raise StoreError(
+                f"RedisStore node {self.node} is not connected to Redis at {self.url}: {self.error}"
+            )
+        token = next(self._sync_tokens)
+        self.call("(sync)", lambda: self._client.publish(self._sync_channel, token))
         with self._synced_changed:
             arrived = self._synced_changed.wait_for(
-                lambda: self._synced >= token or self.error is not None, timeout=limit
+                lambda: self._synced >= token or not self._connected.is_set(), timeout=limit
             )
-        if self.error is not None:
-            raise StoreError(f"RedisStore node {self.node} stopped listening: {self.error}")
+        if not self._connected.is_set():
+            raise StoreError(f"RedisStore node {self.node} lost Redis at {self.url}: {self.error}")
         if not arrived:
             raise StoreError(f"RedisStore node {self.node}: sync did not complete in {limit} s")
 
     def shared_names(self) -> list[str]:
         """The names of every memory object shared in this namespace, by any node, sorted."""
-        start = len(self._key(""))
-        keys = self._call("(names)", lambda: self._client.keys(self._key("*")))
+        start = len(self.key(""))
+        keys = self.call("(names)", lambda: self._client.keys(self.key("*")))
         return sorted(_text(key)[start:] for key in keys)
 
     def drop(self) -> None:
-        """Delete every shared memory of this namespace from Redis; local copies stay as they are.
+        """Start the namespace clean: delete every shared memory and the names from Redis.
 
-        The node counter stays, so that a node started later never takes a running one's number
-        (it would take that node's writes for its own and ignore them).
+        Every node (this one too) then starts again from version 0: each memory it holds
+        is created anew, the first node to do so giving its state. The node counter stays,
+        so that a node started later never takes a running one's number.
         """
-        keys = self._call("(drop)", lambda: self._client.keys(self._key("*")))
-        if keys:
-            self._call("(drop)", lambda: self._client.delete(*keys))
+        keys = self.call("(drop)", lambda: self._client.keys(self.key("*")))
+        names = [self._keys("epoch"), self._keys("names:shared"), self._keys("names:local")]
+        epoch = self.call(
+            "(drop)",
+            lambda: self.scripts["drop"](keys=[*names, *keys], args=[self._control_channel]),
+        )
+        self._restart(int(epoch))
 
     def close(self) -> None:
         """Stop following the other nodes and close the connections; idempotent."""
         if self._stop.is_set():
             return
         self._stop.set()
-        self._listener.join(timeout=self._timeout)
+        self._listener.join(timeout=self._timeout + self._reconnect[1])
         self._pubsub.close()
         self._client.close()
 
@@ -249,22 +461,8 @@ class RedisStore(InProcessStore):
     def __exit__(self, *exc_info: object) -> None:
         self.close()
 
-    def encode(self, name: str, info: Any) -> str:
-        """Return ``info`` as the JSON text Redis keeps, or raise naming the memory."""
-        try:
-            return json.dumps(info, default=_jsonable)
-        except (TypeError, ValueError) as exc:
-            raise ValidationError(
-                f"memory {name!r}: a shared memory's info must be JSON ({exc}); got {info!r}"
-            ) from None
-
-    def _key(self, name: str) -> str:
-        return f"{self._prefix}:memory:{name}"
-
-    def _channel(self, name: str) -> str:
-        return f"{self._prefix}:write:{name}"
-
-    def _call(self, name: str, command: Callable[[], Any]) -> Any:
+    def call(self, name: str, command: Callable[[], Any]) -> Any:
+        """Run a Redis command; a failure becomes a :class:`StoreError` naming the memory."""
         if self._stop.is_set():
             raise StoreError(f"memory {name!r}: the RedisStore is closed")
         try:
@@ -272,19 +470,80 @@ class RedisStore(InProcessStore):
         except self._redis_errors as exc:
             raise StoreError(f"memory {name!r}: Redis at {self.url} failed: {exc}") from exc
 
-    def _listen(self) -> None:
-        start = len(self._channel(""))
+    # -- listening -------------------------------------------------------------------------
+
+    def _subscribe(self) -> Any:
+        pubsub = self._client.pubsub()
         try:
-            while not self._stop.is_set():
+            pubsub.psubscribe(self.channel("*"))
+            pubsub.subscribe(self._sync_channel, self._control_channel)
+            # Until Redis confirms them, a write published meanwhile could pass this node by.
+            deadline = time.monotonic() + self._timeout
+            count = 3
+            while count:
+                if time.monotonic() > deadline:
+                    raise StoreError("the subscriptions were not confirmed")
+                message = pubsub.get_message(timeout=0.05)
+                if message is not None and message["type"] in ("subscribe", "psubscribe"):
+                    count -= 1
+        except BaseException:
+            pubsub.close()
+            raise
+        return pubsub
+
+    def _listen(self) -> None:
+        start = len(self.channel(""))
+        checked = time.monotonic()
+        while not self._stop.is_set():
+            try:
                 message = self._pubsub.get_message(timeout=0.05)
                 if message is not None and message["type"] in ("message", "pmessage"):
                     self._receive(_text(message["channel"]), message["data"], start)
-        except Exception as exc:  # the listener must not die silently
-            if not self._stop.is_set():
-                log.exception("RedisStore node %s stopped listening", self.node)
-                with self._synced_changed:
-                    self.error = exc
-                    self._synced_changed.notify_all()
+                if time.monotonic() - checked >= self._check_interval:
+                    checked = time.monotonic()
+                    self._check_namespace()
+            except (StoreError, self._redis_errors[0]) as exc:
+                self._lost(exc)
+            except Exception:  # the listener must not die silently
+                log.exception("RedisStore node %s: a message could not be applied", self.node)
+
+    def _check_namespace(self) -> None:
+        epoch, nodes = self._client.mget(self._keys("epoch"), self._keys("nodes"))
+        if nodes is None or int(nodes) < self.node:  # lost: a new node could take this number
+            self.scripts["floor"](keys=[self._keys("nodes")], args=[self.node])
+        if self._objects and epoch is None:
+            log.warning(
+                "RedisStore node %s: Redis at %s lost the namespace %r (flushed, or restarted "
+                "without persistence): putting this node's memories back",
+                self.node,
+                self.url,
+                self.namespace,
+            )
+            self.resynchronize()
+
+    def _lost(self, exc: BaseException) -> None:
+        """The connection broke: reconnect with backoff, listen again, resynchronize."""
+        with self._synced_changed:
+            self.error = exc
+            self._connected.clear()
+            self._synced_changed.notify_all()
+        log.warning(
+            "RedisStore node %s lost Redis at %s: %s; reconnecting", self.node, self.url, exc
+        )
+        delay, most = self._reconnect
+        while not self._stop.wait(delay):
+            try:
+                self._pubsub.close()
+                self._pubsub = self._subscribe()
+                self.resynchronize()
+            except (StoreError, self._redis_errors[0]) as again:
+                self.error = again
+                delay = min(2 * delay, most)
+                continue
+            self.error = None
+            self._connected.set()
+            log.warning("RedisStore node %s is back in step with Redis at %s", self.node, self.url)
+            return
 
     def _receive(self, channel: str, data: bytes | str, start: int) -> None:
         if channel == self._sync_channel:
@@ -292,100 +551,24 @@ class RedisStore(InProcessStore):
                 self._synced = max(self._synced, int(data))
                 self._synced_changed.notify_all()
             return
-        version, info, evaluation, writer, restored = json.loads(data)
-        memory = self._objects.get(channel[start:])
-        if memory is None or int(writer) == self.node:
+        if channel == self._control_channel:
+            self._restart(int(data))
             return
+        version, info, evaluation, writer, kind = json.loads(data)
+        memory = self._objects.get(channel[start:])
+        if memory is None:
+            return
+        writer = int(writer)
         try:
-            memory._adopt(int(version), info, evaluation, notify=True, force=bool(restored))
+            if kind == 1 and writer != self.node:  # a checkpoint put back: taken as it is
+                memory.adopt(int(version), info, evaluation, notify=True, force=True)
+            elif kind == 2 and writer < self.node and int(version) == memory.version:
+                memory.adopt(int(version), info, evaluation, notify=True, force=True)  # a tie
+            elif writer != self.node:
+                memory.adopt(int(version), info, evaluation, notify=True)
+            elif kind == 0 and memory.name in self._unsettled:
+                # This node's own write whose answer never came: Redis applied it after all.
+                self._unsettled.discard(memory.name)
+                memory.adopt(int(version), info, evaluation, notify=True)
         except Exception:  # an observer that raises must not stop this node following
             log.exception("RedisStore node %s: an observer of %r raised", self.node, memory.name)
-
-
-class SharedMemoryObject(MemoryObject):
-    """A memory object whose writes go through a :class:`RedisStore` to every node.
-
-    Made by :meth:`RedisStore.create_object` (that is, by ``mind.create_memory_object``);
-    codelets use it as any memory object.
-    """
-
-    __slots__ = ("_store",)
-
-    def __init__(self, store: RedisStore, name: str, clock: Clock) -> None:
-        super().__init__(name, None, 0.0, clock=clock)
-        self._store = store
-        self._version = -1  # below any shared version, until the store adopts the first
-
-    @property
-    def evaluation(self) -> float:
-        """The evaluation; assigning to it is a write that keeps the info."""
-        return self._evaluation
-
-    @evaluation.setter
-    def evaluation(self, value: float) -> None:
-        self._publish(None, value, info_given=False)
-
-    def set(self, info: Any, evaluation: float | None = None) -> None:
-        """Write ``info`` (and ``evaluation``) to every node, then notify the observers.
-
-        Raises:
-            ValidationError: ``info`` is not JSON or ``evaluation`` not a finite number;
-                nothing is written.
-            StoreError: Redis failed; nothing is written.
-        """
-        self._publish(info, evaluation, info_given=True)
-
-    def restore(self, reading: Reading) -> None:
-        """Put a checkpoint's reading back, here and on every node, without notifying here."""
-        store = self._store
-        encoded = store.encode(self._name, reading.info)
-        evaluation = repr(check_evaluation(reading.evaluation, self._name))
-        keys = [store._key(self._name), store._channel(self._name)]
-        args: list[str | int] = [int(reading.version), encoded, evaluation, store.node]
-        with self._lock:
-            store._call(self._name, lambda: store._restore(keys=keys, args=args))
-            self._set_state(int(reading.version), encoded, evaluation, float(reading.timestamp))
-
-    def _publish(self, info: Any, evaluation: float | None, *, info_given: bool) -> None:
-        checked = None if evaluation is None else repr(check_evaluation(evaluation, self._name))
-        store = self._store
-        keys = [store._key(self._name), store._channel(self._name)]
-        args: list[str | int] = [
-            int(info_given),
-            store.encode(self._name, info) if info_given else "",
-            int(checked is not None),
-            checked or "",
-            store.node,
-        ]
-        now = self._clock()
-        with self._lock:
-            state = store._call(self._name, lambda: store._write(keys=keys, args=args))
-            if int(state[0]) > self._version:
-                self._set_state(int(state[0]), state[1], state[2], now)
-        if self._observers:
-            self._notify()
-
-    def _adopt(
-        self,
-        version: int,
-        info: bytes | str,
-        evaluation: bytes | str,
-        *,
-        notify: bool = False,
-        force: bool = False,
-    ) -> None:
-        now = self._clock()
-        with self._lock:
-            if not force and version <= self._version:
-                return  # this node already holds that write or a later one
-            self._set_state(version, info, evaluation, now)
-        if notify and self._observers:
-            self._notify()
-
-    def _set_state(
-        self, version: int, info: bytes | str, evaluation: bytes | str, now: float
-    ) -> None:
-        self._info = json.loads(info)
-        self._evaluation = float(evaluation)
-        self._version = version
-        self._timestamp = now

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -12,6 +13,7 @@ from triune.core._memory import Memory
 from triune.core._memory_container import MemoryContainer
 from triune.core._mind import Mind
 from triune.core._workspace import GlobalWorkspace, Spotlight
+from triune.errors import ValidationError
 
 
 @dataclass(frozen=True)
@@ -66,6 +68,10 @@ class CycleRecord:
         }
 
 
+TRACE_KEEP = 10_000
+"""How many recent cycles a :class:`Tracer` keeps by default."""
+
+
 class Tracer:
     """Steps a mind and records each cycle; reading the mind does not change it.
 
@@ -76,10 +82,13 @@ class Tracer:
         [1, 2]
     """
 
-    def __init__(self, mind: Mind) -> None:
+    def __init__(self, mind: Mind, keep: int = TRACE_KEEP) -> None:
+        if isinstance(keep, bool) or not isinstance(keep, int) or keep < 1:
+            raise ValidationError(f"tracer: keep must be a whole number >= 1, got {keep!r}")
         self.mind = mind
-        self.records: list[CycleRecord] = []
-        """Every cycle recorded so far."""
+        self.records: deque[CycleRecord] = deque(maxlen=keep)
+        """The most recent cycles recorded, at most ``keep`` of them (older ones are dropped,
+        so that a mind can be traced for days in bounded memory)."""
 
     def step(self) -> CycleRecord:
         """Run one cycle of the mind and return (and keep) its record."""

@@ -27,6 +27,7 @@ import copy
 import json
 import threading
 import time
+from collections import deque
 from collections.abc import Callable, Iterator
 from concurrent.futures import Future, ThreadPoolExecutor
 from contextlib import contextmanager
@@ -97,6 +98,10 @@ class Walker:
         return int(action)
 
 
+LOG_KEEP = 100_000
+"""How many recent steps the on-line agent's environment log keeps by default."""
+
+
 class EnvironmentLink:
     """The body interface's hold on a Gymnasium environment with discrete spaces.
 
@@ -104,7 +109,7 @@ class EnvironmentLink:
     sensor takes it. An episode that ends is followed at once by a new one.
     """
 
-    def __init__(self, env: Any, seed: int) -> None:
+    def __init__(self, env: Any, seed: int, keep: int = LOG_KEEP) -> None:
         from gymnasium import spaces
 
         if not isinstance(env.observation_space, spaces.Discrete) or not isinstance(
@@ -122,8 +127,9 @@ class EnvironmentLink:
         self.pending: tuple[int, float] | None = None
         self.observation: int | None = None
         self.steps = 0
-        self.log: list[dict[str, Any]] = []
-        """One entry per step: the stimulus answered, the action, the reward, and ``info``."""
+        self.log: deque[dict[str, Any]] = deque(maxlen=keep)
+        """One entry per recent step (at most ``keep``; :attr:`steps` counts them all): the
+        stimulus answered, the action, the reward, and ``info``."""
         self._lock = threading.Lock()
 
     def start(self) -> int:
@@ -176,7 +182,7 @@ class EnvironmentLink:
             "pending": self.pending,
             "observation": self.observation,
             "steps": self.steps,
-            "log": self.log,
+            "log": list(self.log),
         }
 
     def restore(self, state: dict[str, Any]) -> None:
@@ -193,7 +199,7 @@ class EnvironmentLink:
         )
         self.observation = state["observation"]
         self.steps = int(state["steps"])
-        self.log = list(state["log"])
+        self.log = deque(state["log"], maxlen=self.log.maxlen)
 
 
 class Sensor(Codelet):

@@ -1,0 +1,131 @@
+"""A memory object whose writes go through a :class:`RedisStore` to every node."""
+
+from __future__ import annotations
+
+import json
+from typing import TYPE_CHECKING, Any
+
+from triune.core._memory import check_evaluation
+from triune.core._memory_object import Clock, MemoryObject, Reading
+from triune.errors import StoreError
+
+if TYPE_CHECKING:
+    from triune.core._redis_store import RedisStore
+
+_ATTEMPTS = 4
+"""How often a write is tried when Redis asks the writer to recover first (a drop, lost data)."""
+
+
+class SharedMemoryObject(MemoryObject):
+    """A memory object whose writes go through a :class:`RedisStore` to every node.
+
+    Made by :meth:`RedisStore.create_object` (that is, by ``mind.create_memory_object``);
+    codelets use it as any memory object.
+    """
+
+    __slots__ = ("_store",)
+
+    def __init__(self, store: RedisStore, name: str, clock: Clock) -> None:
+        super().__init__(name, None, 0.0, clock=clock)
+        self._store = store
+        self._version = -1  # below any shared version, until the store adopts the first
+
+    @property
+    def evaluation(self) -> float:
+        """The evaluation; assigning to it is a write that keeps the info."""
+        return self._evaluation
+
+    @evaluation.setter
+    def evaluation(self, value: float) -> None:
+        self._publish(None, value, info_given=False)
+
+    def set(self, info: Any, evaluation: float | None = None) -> None:
+        """Write ``info`` (and ``evaluation``) to every node, then notify the observers.
+
+        Raises:
+            ValidationError: ``info`` is not JSON that comes back the same, or
+                ``evaluation`` is not a finite number; nothing is written.
+            StoreError: Redis failed and the write was not applied, or Redis did not
+                answer in time (the message says which); the local copy then follows
+                whatever Redis holds once it answers again.
+        """
+        self._publish(info, evaluation, info_given=True)
+
+    def restore(self, reading: Reading) -> None:
+        """Put a checkpoint's reading back, here and on every node, without notifying here."""
+        store = self._store
+        encoded = store.encode(self._name, reading.info)
+        evaluation = repr(check_evaluation(reading.evaluation, self._name))
+        keys = [store.key(self._name), store.channel(self._name)]
+        args: list[str | int] = [int(reading.version), encoded, evaluation, store.node]
+        with self._lock:
+            store.call(self._name, lambda: store.scripts["restore"](keys=keys, args=args))
+            self._set_state(int(reading.version), encoded, evaluation, float(reading.timestamp))
+
+    def state(self) -> tuple[int, str, str]:
+        """Version, info (JSON) and evaluation, as this node holds them."""
+        with self._lock:
+            return self._version, json.dumps(self._info), repr(self._evaluation)
+
+    def _publish(self, info: Any, evaluation: float | None, *, info_given: bool) -> None:
+        checked = None if evaluation is None else repr(check_evaluation(evaluation, self._name))
+        store = self._store
+        encoded = store.encode(self._name, info) if info_given else ""
+        now = self._clock()
+        for _ in range(_ATTEMPTS):
+            token = store.new_token()
+            with self._lock:
+                args: list[str | int] = [
+                    int(info_given),
+                    encoded,
+                    int(checked is not None),
+                    checked or "",
+                    store.node,
+                    self._version,
+                    store.epoch,
+                    token,
+                ]
+                reply = store.write(self._name, args, token)
+                if reply[0] == b"ok":
+                    if int(reply[1]) > self._version:
+                        self._set_state(int(reply[1]), reply[2], reply[3], now)
+                    break
+            store.recover(self._name, reply)
+        else:
+            raise StoreError(
+                f"memory {self._name!r}: Redis at {store.url} kept refusing the write "
+                f"({reply[0]!r} {_ATTEMPTS} times)"
+            )
+        if self._observers:
+            self._notify()
+
+    def adopt(
+        self,
+        version: int,
+        info: bytes | str,
+        evaluation: bytes | str,
+        *,
+        notify: bool = False,
+        force: bool = False,
+    ) -> None:
+        """Take a state another node wrote (or Redis holds), if it is newer than this one's."""
+        now = self._clock()
+        with self._lock:
+            if not force and version <= self._version:
+                return  # this node already holds that write or a later one
+            self._set_state(version, info, evaluation, now)
+        if notify and self._observers:
+            self._notify()
+
+    def forget_version(self) -> None:
+        """Start again below version 0 (after a drop): the next shared state is taken."""
+        with self._lock:
+            self._version = -1
+
+    def _set_state(
+        self, version: int, info: bytes | str, evaluation: bytes | str, now: float
+    ) -> None:
+        self._info = json.loads(info)
+        self._evaluation = float(evaluation)
+        self._version = version
+        self._timestamp = now
