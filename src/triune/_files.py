@@ -56,7 +56,9 @@ def brief(value: Any, limit: int = QUOTE_LENGTH) -> str:
 
 
 def clip(text: str, limit: int = QUOTE_LENGTH) -> str:
-    """``text`` cut to ``limit`` characters (with ``…``)."""
+    """``text`` on one line, cut to ``limit`` characters (with ``…``)."""
+    if "\n" in text or "\r" in text:
+        text = " ".join(text[: 4 * limit].split())
     return text if len(text) <= limit else text[: limit - 1] + "…"
 
 

@@ -59,10 +59,16 @@ def load(text: str, source: str, max_depth: int) -> Any:
         FileFormatError: not YAML, an anchor or alias, too deep, or a value YAML cannot
             build (such as a date out of range); the message names ``source`` and the line.
     """
-    loader = _Loader(text)
-    loader.max_depth = max_depth
+    loader: _Loader | None = None
     try:
+        loader = _Loader(text)
+        loader.max_depth = max_depth
         return loader.get_single_data()
+    except yaml.reader.ReaderError as exc:
+        raise FileFormatError(
+            f"{source}: not valid YAML: the character {exc.character:#x} at position "
+            f"{exc.position} is not allowed"
+        ) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark is not None else ""
@@ -75,4 +81,5 @@ def load(text: str, source: str, max_depth: int) -> Any:
             f"{source}: a value YAML cannot read: {clip(str(exc), 2 * QUOTE_LENGTH)}"
         ) from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()

@@ -29,7 +29,7 @@ def test_the_first_suggestion_reaches_the_screen_when_the_agent_makes_it() -> No
     assert session.suggestion() is None
     session.tick()
     assert session.suggestion() == "WATER"
-    assert session.events == [
+    assert list(session.events) == [
         {"step": 22, "event": "suggestion", "action": "WATER", "behavior": "DO_WATER_AT_HALL1"}
     ]
     assert session.view()["suggestion"] == "WATER"

@@ -89,10 +89,12 @@ class Agenda:
                 start, end = _local(component.start), _local(component.end)
                 if start <= moment < end:
                     out.add(str(component["SUMMARY"]).strip().upper())
-        except (OverflowError, ValueError) as exc:
+        except MemoryError:
+            raise
+        except Exception as exc:  # see parse_agenda: a problem of the file
             raise ValidationError(
                 f"{self.source}: the agenda's events at {when.isoformat()} cannot be "
-                f"computed: {exc}"
+                f"computed: {clip(str(exc), 160)}"
             ) from None
         return out
 
@@ -225,7 +227,9 @@ def parse_agenda(text: str, source: str = "<agenda>") -> Agenda:
         )
     try:
         calendars = icalendar.Calendar.from_ical(text, multiple=True)
-    except (ValueError, KeyError, TypeError, IndexError) as exc:
+    except MemoryError:
+        raise
+    except Exception as exc:  # see below: a problem of the file
         raise FileFormatError(
             f"{source}: not a valid iCalendar file: {clip(str(exc), 160)}"
         ) from None
@@ -234,7 +238,17 @@ def parse_agenda(text: str, source: str = "<agenda>") -> Agenda:
             f"{source}: holds {len(calendars)} complete calendars (BEGIN:VCALENDAR to "
             "END:VCALENDAR, each BEGIN with its END); an agenda is one"
         )
-    return Agenda(calendars[0], source)
+    try:
+        return Agenda(calendars[0], source)
+    except (FileFormatError, MemoryError):
+        raise
+    except Exception as exc:
+        # icalendar and recurring-ical-events raise many kinds of error on a malformed file
+        # (ValueError, KeyError, their own InvalidCalendar, zoneinfo's errors...); each is a
+        # problem of the file.
+        raise FileFormatError(
+            f"{source}: not a valid iCalendar file: {type(exc).__name__}: {clip(str(exc), 160)}"
+        ) from None
 
 
 def load_agenda(path: str | Path) -> Agenda:

@@ -773,13 +773,13 @@ class OnlineAgent:
         data = read_checkpoint(source)
         target = env if env is not None else data["env_id"]
         if target is None:
-            raise ValidationError(f"{path}: the checkpoint names no environment id; pass env=")
+            raise FileFormatError(f"{path}: the checkpoint names no environment id; pass env=")
         try:
             agent = cls(target, AgentConfig.from_json(data["config"]), **data["env_kwargs"])
         except Exception as exc:
             if type(exc).__module__.startswith("gymnasium") or isinstance(exc, TypeError):
                 raise FileFormatError(
-                    f"{path}: env_id, env_kwargs: cannot make the environment: {exc}"
+                    f"{path}: env_id, env_kwargs: cannot make the environment: {clip(str(exc))}"
                 ) from None
             raise
         check_consistency(data, source, agent.link.n_stimuli, agent.link.n_actions)
