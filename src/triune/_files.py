@@ -226,13 +226,13 @@ def check_output(path: str | Path, suffixes: tuple[str, ...] | None = None) -> P
         ValidationError: naming the path and what is wrong with it.
     """
     target = Path(path)
+    if target.is_dir():
+        raise ValidationError(f"{target}: is a folder, not a file")
     suffix = target.suffix.lower()
     if suffixes is not None and suffix not in suffixes:
         raise ValidationError(
             f"{target}: cannot write a {suffix or 'suffix-less'} file; use {', '.join(suffixes)}"
         )
-    if target.is_dir():
-        raise ValidationError(f"{target}: is a folder, not a file")
     folder = target.parent
     if not folder.exists():
         raise ValidationError(f"{target}: there is no folder {folder}")

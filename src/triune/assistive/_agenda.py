@@ -207,6 +207,16 @@ def _event(component: Any, uid: str, source: str) -> Event:
     return Event(str(component["SUMMARY"]).strip().upper(), uid, start, end, recurring)
 
 
+def _require_agenda(source: str) -> None:
+    try:
+        import icalendar  # noqa: F401
+        import recurring_ical_events  # noqa: F401
+    except ImportError:
+        raise FileFormatError(
+            f"{source}: reading an agenda needs the extra 'agenda': pip install 'triune[agenda]'"
+        ) from None
+
+
 def parse_agenda(text: str, source: str = "<agenda>") -> Agenda:
     """An agenda from iCalendar text (see the module's documentation for the convention).
 
@@ -214,13 +224,9 @@ def parse_agenda(text: str, source: str = "<agenda>") -> Agenda:
         FileFormatError: the extra ``agenda`` is missing, the text is not an iCalendar
             file, or an event cannot be read; the message names the source and the event.
     """
-    try:
-        import icalendar
-        import recurring_ical_events  # noqa: F401
-    except ImportError:
-        raise FileFormatError(
-            f"{source}: reading an agenda needs the extra 'agenda': pip install 'triune[agenda]'"
-        ) from None
+    _require_agenda(source)
+    import icalendar
+
     if not text.lstrip().upper().startswith("BEGIN:VCALENDAR"):
         raise FileFormatError(
             f"{source}: not an iCalendar file (it must begin with BEGIN:VCALENDAR)"
@@ -257,4 +263,5 @@ def load_agenda(path: str | Path) -> Agenda:
     Raises:
         FileFormatError: unreadable, or not valid (the message names the file and the event).
     """
+    _require_agenda(str(path))
     return parse_agenda(read_text(path), str(path))
