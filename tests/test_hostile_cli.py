@@ -287,6 +287,7 @@ def test_a_command_that_needs_a_missing_extra_says_which() -> None:
     for module, args, extra in [
         ("starlette", ["assistive", "screen", "--at", "HALL1", "--port", "0"], "'web'"),
         ("icalendar", ["assistive", "suggest", "--at", "HALL1", "--agenda", "x.ics"], "'agenda'"),
+        ("gymnasium", ["glas", "online", "--events", "10"], "'gym'"),
     ]:
         script = (
             f"import sys; sys.modules[{module!r}] = None\n"

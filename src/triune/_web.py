@@ -32,7 +32,7 @@ import threading
 from collections.abc import Awaitable, Callable, Iterable, MutableMapping
 from typing import Any
 
-from triune.errors import StateError, TriuneError, ValidationError
+from triune.errors import MissingExtraError, StateError, ValidationError
 
 log = logging.getLogger("triune.web")
 
@@ -55,10 +55,6 @@ SECURITY_HEADERS = {
     "cache-control": "no-store",
 }
 LOOPBACK_NAMES = ("127.0.0.1", "localhost", "[::1]")
-
-
-class MissingExtraError(TriuneError):
-    """A feature needs an optional extra that is not installed."""
 
 
 def require_web() -> None:

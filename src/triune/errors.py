@@ -37,3 +37,7 @@ class FileFormatError(ValidationError):
 
 class StoreError(TriuneError, RuntimeError):
     """A memory store that keeps its data elsewhere (for example Redis) failed or is closed."""
+
+
+class MissingExtraError(TriuneError, ImportError):
+    """A feature needs an optional extra that is not installed; the message says which."""

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from tests.bn.reference import ReferenceNetwork
-from triune.bn import Behavior, BehaviorNetwork, Goals, Parameters, explain, weaker
-from triune.errors import ValidationError
+from triune.bn import Behavior, BehaviorNetwork, Goals, Parameters, Recorder, explain, weaker
+from triune.errors import StateError, ValidationError
 
 TOL = 1e-12
 
@@ -394,3 +394,24 @@ def test_weaker_counts_values_within_the_tolerance_as_equal() -> None:
         True,
         False,
     ]
+
+
+def test_activations_that_overflow_stop_the_run_with_a_clear_error() -> None:
+    net = BehaviorNetwork(
+        [Behavior("a", ["x"], [], ["g"]), Behavior("b", ["g"], [], ["h"])],
+        Parameters(phi=1e6, gamma=1e-300, pi=1e6, theta=1e6),
+        state=["x"],
+        goals=Goals(permanent=["h"]),
+    )
+    net.set_activation("a", 1e300)
+    with pytest.raises(StateError, match=r"activations overflowed at step 0 \(parameters φ=1e\+06"):
+        net.step()
+
+
+def test_a_recorder_keeps_only_the_recent_steps() -> None:
+    recorder = Recorder(explorer(soft=True), keep=4)
+    recorder.run(10)
+    assert [r.step for r in recorder.results] == [6, 7, 8, 9]
+    assert recorder.activations().shape == (4, len(recorder.names))
+    with pytest.raises(ValidationError, match=r"step 2 was not recorded; recorded: 6\.\.9"):
+        recorder.explain(2, recorder.names[0])

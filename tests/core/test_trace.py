@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import pytest
+
 from triune import Codelet, GlobalWorkspace, Mind, Tracer, codelet
 from triune.core import format_cycle
+from triune.errors import ValidationError
 
 
 class Boom(Codelet):
@@ -93,3 +96,11 @@ def test_the_json_line_contract_of_docs_core_md() -> None:
     assert list(line["failures"][0]) == ["codelet", "phase", "type", "message", "step", "time"]
     assert list(line["writes"][0]) == ["memory", "version", "info", "evaluation"]
     assert list(line["spotlights"][0]) == ["step", "time", "coalition", "activation", "contents"]
+
+
+def test_a_tracer_keeps_only_the_recent_cycles() -> None:
+    tracer = Tracer(Mind(), keep=3)
+    tracer.run(5)
+    assert [r.step for r in tracer.records] == [3, 4, 5]
+    with pytest.raises(ValidationError, match="keep must be a whole number >= 1, got 0"):
+        Tracer(Mind(), keep=0)

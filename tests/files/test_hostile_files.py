@@ -57,10 +57,12 @@ def bounded_memory() -> Iterator[None]:
 
 def _agenda(path: Path) -> object:
     agenda = load_agenda(path)
+    problem = None
     try:  # every query either answers or fails clearly, naming the file
         agenda.actions_at(dt.datetime(2026, 12, 14, 12, 30))
     except ValidationError as exc:
-        assert str(exc).startswith(f"{path}: ")
+        problem = str(exc)
+    assert problem is None or problem.startswith(f"{path}: "), problem
     return agenda
 
 

@@ -151,3 +151,13 @@ def test_the_walker_follows_the_tree() -> None:
     walker = Walker(tree, 7)
     stimuli = [1, 4, 3, 5, 2, 6, 4, 6]
     assert [walker.step(s) for s in stimuli] == walk(tree, stimuli).actions
+
+
+def test_the_environment_log_keeps_only_the_recent_steps() -> None:
+    from triune.glas._online import EnvironmentLink
+
+    link = EnvironmentLink(OneTwoAXEnv("thesis", episode_length=10**9), seed=0, keep=5)
+    link.start()
+    for _ in range(12):
+        link.act(1)
+    assert link.steps == 12 and len(link.log) == 5
