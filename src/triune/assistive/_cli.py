@@ -55,7 +55,10 @@ def add_parser(sub: Any) -> None:
         description="Serve the user's screen (the 3×3 main menu of Figure 4.3) with the "
         "suggestion agent behind it, and print its address. Three channels drive it: move "
         "(key 1 or →), select (2 or Enter), cancel (3 or Esc). Selecting 'Go to' and a room "
-        "starts a trip; the wheelchair reaches the next room every --travel-steps steps.",
+        "starts a trip; the wheelchair reaches the next room every --travel-steps steps. "
+        "A command (POST /channel/NAME) needs the session's token in the header X-Triune-Token "
+        "(printed at start-up; --token-file writes it for a local driver) and comes from the "
+        "page's own origin; other requests are refused.",
     )
     _add_user_arguments(p)
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
