@@ -10,7 +10,7 @@ import pytest
 
 from tests.redis_server import RedisProcess, find_redis_server
 from triune import Mind
-from triune.core import RedisStore, SharedMemoryObject
+from triune.core import MemoryObject, RedisStore, SharedMemoryObject
 from triune.errors import StoreError, ValidationError
 
 redis = pytest.importorskip("redis")
@@ -123,16 +123,22 @@ def test_a_restart_loses_no_write_and_reports_every_failure(
     assert sa.connected and sb.connected and sa.error is None
 
 
+def shared_x(stores: list[RedisStore], writes: int) -> tuple[MemoryObject, MemoryObject]:
+    """The memory x on both nodes, after the first wrote 1, 2, ... ``writes``."""
+    xa = Mind(store=stores[0]).create_memory_object("x", 0)
+    xb = Mind(store=stores[1]).create_memory_object("x")
+    for value in range(1, writes + 1):
+        xa.set(value)
+    settle(stores[1])
+    assert xb.read()[:3] == (writes, 0.0, writes)
+    return xa, xb
+
+
 def test_lost_data_is_put_back_and_versions_never_go_backwards(
     server: RedisProcess, stores: list[RedisStore], caplog: pytest.LogCaptureFixture
 ) -> None:
     sa, sb = stores
-    xa = Mind(store=sa).create_memory_object("x", 0)
-    xb = Mind(store=sb).create_memory_object("x")
-    for value in range(1, 6):
-        xa.set(value)
-    settle(sb)
-    assert xb.read()[:3] == (5, 0.0, 5)
+    xa, xb = shared_x(stores, 5)
     client = redis.Redis.from_url(server.url)
     with caplog.at_level(logging.WARNING, logger="triune.redis"):
         client.flushall()  # as a restart without persistence leaves it
@@ -195,11 +201,7 @@ def test_a_frozen_server_is_reconciled_after_it_resumes(
 
 def test_a_drop_starts_every_node_again_from_version_0(stores: list[RedisStore]) -> None:
     sa, sb = stores
-    xa = Mind(store=sa).create_memory_object("x", 0)
-    xb = Mind(store=sb).create_memory_object("x")
-    for value in range(1, 4):
-        xa.set(value)
-    settle(sb)
+    xa, xb = shared_x(stores, 3)
     sb.drop()
     settle(sa, sb)
     assert xa.version == xb.version == 0 and xa.info == xb.info

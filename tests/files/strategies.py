@@ -45,19 +45,12 @@ def _replace(data: Any, path: tuple[Any, ...], value: Any, *, delete: bool) -> A
     if not path:
         return value
     head, rest = path[0], path[1:]
-    if isinstance(data, dict):
-        copy = dict(data)
-        if delete and not rest:
-            del copy[head]
-        else:
-            copy[head] = _replace(data[head], rest, value, delete=delete)
-        return copy
-    copy_list = list(data)
+    copy = dict(data) if isinstance(data, dict) else list(data)
     if delete and not rest:
-        del copy_list[head]
+        del copy[head]
     else:
-        copy_list[head] = _replace(data[head], rest, value, delete=delete)
-    return copy_list
+        copy[head] = _replace(data[head], rest, value, delete=delete)
+    return copy
 
 
 @st.composite
