@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from triune._files import brief, parse_json, read_text
+from triune._files import brief, clip, parse_json, read_text
 from triune.errors import FileFormatError
 from triune.glas._tree import SolutionTree
 
@@ -61,6 +61,15 @@ _ITERATION = _object(
         "tree": _TREE,
     }
 )
+_LOG_ENTRY = _object(
+    {
+        "stimulus": _COUNT,
+        "action": _COUNT,
+        "greedy": _CODE_OR_NONE,
+        "reward": _NUMBER,
+        "info": {"type": "object"},
+    }
+)
 _MEMORY = _object({"info": {}, "evaluation": _NUMBER, "version": _COUNT, "timestamp": _NUMBER})
 _UNIT = {"type": "number", "minimum": 0, "maximum": 1}
 SCHEMA: dict[str, Any] = _object(
@@ -101,7 +110,7 @@ SCHEMA: dict[str, Any] = _object(
                 },
                 "observation": _CODE_OR_NONE,
                 "steps": _COUNT,
-                "log": {"type": "array", "items": {"type": "object"}},
+                "log": {"type": "array", "items": _LOG_ENTRY},
             }
         ),
         "memories": _object({name: _MEMORY for name in MEMORIES}),
@@ -167,7 +176,9 @@ def read_checkpoint(path: str) -> dict[str, Any]:
 
 def _message(error: Any) -> str:
     if error.validator == "additionalProperties":
-        return str(error.message).replace(" were unexpected", " is not a checkpoint field")[:200]
+        known = error.schema.get("properties", {})
+        extra = ", ".join(brief(k) for k in error.instance if k not in known)
+        return f"{clip(extra, 120)}: not a checkpoint field"
     if error.validator == "required":
         return str(error.message).replace("is a required property", "is missing")[:200]
     return f"{brief(error.instance)} {error.message.split(' ', 1)[-1]}"[:200]
@@ -230,6 +241,10 @@ def check_consistency(data: Mapping[str, Any], path: str, n_stimuli: int, n_acti
     code(link["observation"], "link.observation", n_stimuli, "stimulus")
     if link["pending"] is not None:
         code(link["pending"][0], "link.pending[0]", n_stimuli, "stimulus")
+    for i, entry in enumerate(link["log"]):
+        code(entry["stimulus"], f"link.log[{i}].stimulus", n_stimuli, "stimulus")
+        code(entry["action"], f"link.log[{i}].action", n_actions, "action")
+        code(entry["greedy"], f"link.log[{i}].greedy", n_actions, "action")
     learner = data["learner"]
     if learner["learned_at"] > len(sequence):
         raise fail(
