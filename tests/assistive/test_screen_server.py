@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import logging
 import socket
 import subprocess
 import sys
@@ -275,3 +276,25 @@ def test_the_cli_writes_the_token_file_and_a_leaving_client_prints_nothing(
     out, err = process.communicate(timeout=60)
     assert process.returncode == 0 and err == ""
     assert out.strip().endswith("1 interactions")
+
+
+def test_allow_remote_warns_and_answers_only_for_the_given_host(
+    caplog: pytest.LogCaptureFixture,
+) -> None:
+    with caplog.at_level(logging.WARNING, logger="triune.web"):
+        running = ScreenServer(hall_session(), host="0.0.0.0", rate=0, allow_remote=True)
+    assert "serving on 0.0.0.0, reachable from other machines" in caplog.text
+    with running:
+        port = running.url.rstrip("/").rsplit(":", 1)[1].encode()
+        host, _ = running.url.removeprefix("http://").rstrip("/").rsplit(":", 1)
+        assert host == "0.0.0.0"
+
+        def ask(name: bytes) -> bytes:
+            with socket.create_connection(("127.0.0.1", int(port)), timeout=5) as connection:
+                connection.sendall(
+                    b"GET /state HTTP/1.1\r\nHost: " + name + b"\r\nConnection: close\r\n\r\n"
+                )
+                return connection.recv(65536)
+
+        assert ask(b"0.0.0.0:" + port).startswith(b"HTTP/1.1 200 ")
+        assert ask(b"127.0.0.1:" + port).startswith(b"HTTP/1.1 421 ")
