@@ -23,6 +23,7 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
+from triune._extras import require
 from triune.errors import FileFormatError, ValidationError
 
 MAX_FILE_BYTES = 64 * 2**20
@@ -150,15 +151,13 @@ def parse_yaml(text: str, source: str) -> Any:
     :func:`check_data`.
 
     Raises:
-        FileFormatError: PyYAML is missing, the text is not YAML, uses an anchor or an
-            alias, nests too deeply, or holds a number out of range.
+        MissingExtraError: PyYAML is missing (the extra ``yaml``).
+        FileFormatError: the text is not YAML, uses an anchor or an alias, nests too
+            deeply, or holds a number out of range.
     """
-    try:
-        from triune._yaml import load
-    except ImportError:
-        raise FileFormatError(
-            f"{source}: reading YAML needs PyYAML: pip install 'triune[yaml]' (or use .json)"
-        ) from None
+    require(("yaml",), f"{source}: reading YAML")
+    from triune._yaml import load
+
     data = load(text, source, MAX_DEPTH)
     check_data(data, source)
     return data

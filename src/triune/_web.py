@@ -32,7 +32,8 @@ import threading
 from collections.abc import Awaitable, Callable, Iterable, MutableMapping
 from typing import Any
 
-from triune.errors import MissingExtraError, StateError, ValidationError
+from triune._extras import require
+from triune.errors import StateError, ValidationError
 
 log = logging.getLogger("triune.web")
 
@@ -63,13 +64,7 @@ def require_web() -> None:
     Raises:
         MissingExtraError: it is not; the message says how to install it.
     """
-    try:
-        import starlette  # noqa: F401
-        import uvicorn  # noqa: F401
-    except ImportError:
-        raise MissingExtraError(
-            "serving pages needs the extra 'web': pip install 'triune[web]'"
-        ) from None
+    require(("web",), "serving pages")
 
 
 def is_loopback(host: str) -> bool:

@@ -51,7 +51,8 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
 
     if args.list:
         for experiment in REGISTRY:
-            print(f"{experiment.name:<20} {experiment.title}  [{experiment.reproduces}]")
+            needs = f" (needs {', '.join(experiment.extras)})" if experiment.extras else ""
+            print(f"{experiment.name:<20} {experiment.title}  [{experiment.reproduces}]{needs}")
         return EXIT_OK
     report = reproduce(
         args.names,

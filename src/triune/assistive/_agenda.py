@@ -25,6 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from triune._extras import require
 from triune._files import clip, read_text
 from triune.errors import FileFormatError, ValidationError
 
@@ -208,21 +209,16 @@ def _event(component: Any, uid: str, source: str) -> Event:
 
 
 def _require_agenda(source: str) -> None:
-    try:
-        import icalendar  # noqa: F401
-        import recurring_ical_events  # noqa: F401
-    except ImportError:
-        raise FileFormatError(
-            f"{source}: reading an agenda needs the extra 'agenda': pip install 'triune[agenda]'"
-        ) from None
+    require(("agenda",), f"{source}: reading an agenda")
 
 
 def parse_agenda(text: str, source: str = "<agenda>") -> Agenda:
     """An agenda from iCalendar text (see the module's documentation for the convention).
 
     Raises:
-        FileFormatError: the extra ``agenda`` is missing, the text is not an iCalendar
-            file, or an event cannot be read; the message names the source and the event.
+        MissingExtraError: the extra ``agenda`` is missing.
+        FileFormatError: the text is not an iCalendar file, or an event cannot be read;
+            the message names the source and the event.
     """
     _require_agenda(source)
     import icalendar

@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from triune._extras import require
 from triune._files import check_output
 from triune.bn._explain import Explanation, explain
 from triune.bn._links import Floats
@@ -150,14 +151,13 @@ class Recorder:
         """
         if not self.results:
             raise ValidationError("recorder: nothing to plot; run some steps first")
-        try:
-            import matplotlib
+        require(("plot",), "plotting")
+        import matplotlib
 
-            if ax is None:
-                matplotlib.use("Agg")
-            import matplotlib.pyplot as plt
-        except ImportError as exc:
-            raise ImportError("plotting needs matplotlib: pip install 'triune[plot]'") from exc
+        if ax is None:
+            matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
         values = self.activations()
         names = self.names
         chosen = (

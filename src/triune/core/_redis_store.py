@@ -11,6 +11,7 @@ import time
 from collections.abc import Callable, Collection
 from typing import TYPE_CHECKING, Any
 
+from triune._extras import require
 from triune.core import _redis_scripts as scripts
 from triune.core._memory import check_evaluation
 from triune.core._memory_object import Clock, MemoryObject
@@ -96,7 +97,7 @@ class RedisStore(InProcessStore):
 
     Raises:
         StoreError: the server cannot be reached.
-        ImportError: the ``redis`` package is missing (``pip install 'triune[redis]'``).
+        MissingExtraError: the extra ``redis`` is missing (an ImportError).
 
     Example::
 
@@ -119,12 +120,9 @@ class RedisStore(InProcessStore):
         check_interval: float = 1.0,
     ) -> None:
         super().__init__()
-        try:
-            import redis
-        except ImportError as exc:
-            raise ImportError(
-                "RedisStore needs the redis package: pip install 'triune[redis]'"
-            ) from exc
+        require(("redis",), "RedisStore")
+        import redis
+
         if not isinstance(namespace, str) or not namespace.strip():
             raise ValidationError(
                 f"RedisStore: namespace must be a non-empty string, got {namespace!r}"

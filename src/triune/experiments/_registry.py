@@ -185,12 +185,15 @@ class Experiment:
         title: A one-line title.
         reproduces: What of the thesis it reproduces (``"Figures 5.8 and 5.9"``).
         run: Runs it and returns its :class:`Outcome`.
+        extras: The optional extras it cannot run without (its module imports them only
+            inside ``run``, so that listing the experiments needs none).
     """
 
     name: str
     title: str
     reproduces: str
     run: Run
+    extras: tuple[str, ...] = ()
 
 
 class ExperimentRegistry:
@@ -214,11 +217,13 @@ class ExperimentRegistry:
         self._experiments[experiment.name] = experiment
         return experiment
 
-    def register(self, name: str, *, title: str, reproduces: str) -> Callable[[Run], Run]:
+    def register(
+        self, name: str, *, title: str, reproduces: str, extras: tuple[str, ...] = ()
+    ) -> Callable[[Run], Run]:
         """Decorator: register the decorated ``run(context) -> Outcome`` function."""
 
         def decorate(run: Run) -> Run:
-            self.add(Experiment(name, title, reproduces, run))
+            self.add(Experiment(name, title, reproduces, run, extras))
             return run
 
         return decorate
@@ -256,6 +261,8 @@ REGISTRY = ExperimentRegistry()
 """The experiments ``triune reproduce`` knows."""
 
 
-def register(name: str, *, title: str, reproduces: str) -> Callable[[Run], Run]:
+def register(
+    name: str, *, title: str, reproduces: str, extras: tuple[str, ...] = ()
+) -> Callable[[Run], Run]:
     """Register an experiment in :data:`REGISTRY` (a decorator on its ``run`` function)."""
-    return REGISTRY.register(name, title=title, reproduces=reproduces)
+    return REGISTRY.register(name, title=title, reproduces=reproduces, extras=extras)

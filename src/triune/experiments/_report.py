@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from triune import __version__
+from triune._extras import missing, require
 from triune._jsonable import to_jsonable
 from triune._progress import Progress
 from triune.errors import ExperimentError
@@ -93,8 +94,13 @@ def reproduce(
 
     Raises:
         ExperimentError: an unknown name, or a destination triune must not replace.
+        MissingExtraError: an extra the experiments need is not installed (checked
+            before anything runs).
     """
     experiments = registry.select(names)
+    absent = set(missing(extra for e in experiments for extra in e.extras))
+    needing = [e.name for e in experiments if absent & set(e.extras)]
+    require(sorted(absent), "reproducing " + ", ".join(needing))
     target = Path(directory)
     _check_replaceable(target)
     progress = progress if progress is not None else Progress()

@@ -115,6 +115,7 @@ ELV2_STILL = "ELV2 with nothing: DO activations and suggestions"
     "assistive",
     title="The assistive suggestion agent: fewer interactions, and its deliberation",
     reproduces="Figures 4.7, 4.8, 4.9 and 4.10, section 4.6",
+    extras=("agenda",),
 )
 def run(context: Context) -> Outcome:
     """The cost study (100 runs per scenario) and the three dynamics scenarios."""

@@ -16,7 +16,6 @@ from typing import Any
 import numpy as np
 
 from triune.envs._onetwoax_rules import STIMULI
-from triune.envs.onetwoax import OneTwoAXEnv
 from triune.experiments._registry import Check, Context, Figure, Outcome, register
 from triune.glas import SolutionTree, tree_text
 from triune.glas._online import AgentConfig, OnlineAgent, Walker
@@ -38,6 +37,8 @@ THESIS_N = 7
 
 def behaves_like_chapter_5(tree: SolutionTree, seed: int, stimuli: int = 2000) -> bool:
     """Whether ``tree`` chooses the same actions as the chapter-5 tree on a fresh thesis stream."""
+    from triune.envs.onetwoax import OneTwoAXEnv  # the extra gym
+
     env = OneTwoAXEnv("thesis", episode_length=stimuli)
     observation, _ = env.reset(seed=seed)
     ours, theirs = Walker(tree, 7), Walker(CHAPTER_5_TREE, 7)
@@ -65,6 +66,8 @@ def positive_share(events: list[tuple[int, int, float]], count: int) -> float:
 
 def figure_6_2_run(seed: int, iterations: int) -> dict[str, Any]:
     """One agent on the thesis stream for ``iterations`` learning iterations."""
+    from triune.envs.onetwoax import OneTwoAXEnv  # the extra gym
+
     agent = OnlineAgent(OneTwoAXEnv("thesis", episode_length=10**9), AgentConfig(seed=seed))
     rows = [i for i in agent.iterate(iterations)]
     final = rows[-1].tree
@@ -109,6 +112,7 @@ def _quartiles(values: list[float]) -> tuple[float, float, float]:
     "glas-online",
     title="On-line GLAS learning 1-2-AX from scratch, and against baselines",
     reproduces="Figure 6.2, section 6.3; the standard 1-2-AX task of the PBWM literature",
+    extras=("gym",),
 )
 def run(context: Context) -> Outcome:
     """Figure 6.2 over seeds, then the standard task for GLAS and the baselines."""

@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from triune._extras import require
 from triune._files import brief, clip, parse_json, read_text
 from triune.errors import FileFormatError
 from triune.glas._tree import SolutionTree
@@ -152,12 +153,9 @@ def read_checkpoint(path: str) -> dict[str, Any]:
         FileFormatError: unreadable, not JSON, or not of the shape; the message names
             the file and the field.
     """
-    try:
-        import jsonschema
-    except ImportError:
-        raise FileFormatError(
-            f"{path}: checking a checkpoint needs jsonschema: pip install 'triune[gym]'"
-        ) from None
+    require(("gym",), f"{path}: checking a checkpoint")
+    import jsonschema
+
     data = parse_json(read_text(path), path, int_limit=RNG_LIMIT)
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise FileFormatError(f"{path}: not a checkpoint of triune's on-line GLAS")

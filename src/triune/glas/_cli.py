@@ -10,10 +10,11 @@ from pathlib import Path
 from typing import Any
 
 from triune._cli_tools import help_handler
+from triune._extras import require
 from triune._files import check_output, write_whole
 from triune._graphviz import FORMATS, render
 from triune.envs._onetwoax_rules import ACTIONS, STIMULI
-from triune.errors import MissingExtraError, ValidationError
+from triune.errors import ValidationError
 from triune.glas._events import Events, load_events
 from triune.glas._exhaustive import exhaustive, tree_count
 from triune.glas._learn import NodeResult, learn, parse_nodes
@@ -322,12 +323,7 @@ def _render(args: argparse.Namespace) -> int:
 
 
 def _online(args: argparse.Namespace) -> int:
-    try:
-        import gymnasium  # noqa: F401
-    except ImportError:
-        raise MissingExtraError(
-            "the on-line agent needs the extra 'gym': pip install 'triune[gym]'"
-        ) from None
+    require(("gym",), "the on-line agent")
     import triune.envs  # noqa: F401  # registers triune/OneTwoAX-v0
     from triune.glas._online import AgentConfig, EpsilonGreedy, OnlineAgent
 
