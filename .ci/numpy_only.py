@@ -65,7 +65,7 @@ def main() -> int:
             result.returncode == 2
             and line.count("\n") == 1
             and f"'{extra}'" in line
-            and f"pip install 'triune[" in line
+            and "pip install 'triune[" in line
         ):
             wrong.append(f"triune {' '.join(args)}: exit {result.returncode}: {line!r}")
     for problem in wrong:
