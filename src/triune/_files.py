@@ -24,48 +24,16 @@ from pathlib import Path
 from typing import Any
 
 from triune._extras import require
+from triune._limits import (
+    INT_LIMIT,
+    MAX_DEPTH,
+    LongInteger,
+    brief,
+)
 from triune.errors import FileFormatError, ValidationError
 
 MAX_FILE_BYTES = 64 * 2**20
 """The largest input file triune reads: 64 MiB."""
-
-MAX_DEPTH = 32
-"""How deeply lists and mappings may nest in a JSON or YAML file."""
-
-QUOTE_LENGTH = 60
-"""How many characters of a value an error message quotes."""
-
-INT_LIMIT = 2**63 - 1
-"""The largest integer (in absolute value) a file may hold."""
-
-_DIGITS_LIMIT = len(str(INT_LIMIT))
-
-
-def brief(value: Any, limit: int = QUOTE_LENGTH) -> str:
-    """``repr(value)``, cut to ``limit`` characters (with ``…``), computed in bounded time."""
-    if isinstance(value, int) and not isinstance(value, bool) and abs(value) > INT_LIMIT:
-        return f"an integer of {_digit_count(value)} digits"
-    if isinstance(value, str | list | tuple) and len(value) > limit:
-        value = value[: limit + 1]
-    elif isinstance(value, Mapping) and len(value) > limit:
-        value = dict(list(value.items())[: limit + 1])
-    try:
-        text = repr(value)
-    except (RecursionError, ValueError):
-        text = f"a {type(value).__name__}"
-    return clip(text, limit)
-
-
-def clip(text: str, limit: int = QUOTE_LENGTH) -> str:
-    """``text`` on one line, cut to ``limit`` characters (with ``…``)."""
-    if "\n" in text or "\r" in text:
-        text = " ".join(text[: 4 * limit].split())
-    return text if len(text) <= limit else text[: limit - 1] + "…"
-
-
-def _digit_count(value: int) -> int:
-    # len(str(value)) fails beyond 4,300 digits; the bit length gives it within one.
-    return max(1, math.floor(abs(value).bit_length() * math.log10(2)) + 1)
 
 
 def read_bytes(path: str | Path, limit: int = MAX_FILE_BYTES) -> bytes:
@@ -110,19 +78,12 @@ def read_text(path: str | Path, limit: int = MAX_FILE_BYTES) -> str:
     return decode(read_bytes(path, limit), str(path))
 
 
-class _LongInteger:
-    """An integer too long to hold: kept as its digit count, refused by :func:`check_data`."""
-
-    def __init__(self, digits: int) -> None:
-        self.digits = digits
-
-
-def _json_int(limit: int) -> Callable[[str], int | _LongInteger]:
+def _json_int(limit: int) -> Callable[[str], int | LongInteger]:
     most = len(str(limit))
 
-    def parse(text: str) -> int | _LongInteger:
+    def parse(text: str) -> int | LongInteger:
         digits = len(text.lstrip("-"))
-        return _LongInteger(digits) if digits > most else int(text)
+        return LongInteger(digits) if digits > most else int(text)
 
     return parse
 
@@ -192,7 +153,7 @@ def check_data(data: Any, source: str, int_limit: int = INT_LIMIT) -> None:
 
 
 def _check_number(value: Any, where: str, source: str, limit: int) -> None:
-    if isinstance(value, _LongInteger):
+    if isinstance(value, LongInteger):
         raise FileFormatError(
             f"{source}: {where}: an integer of {value.digits} digits is out of range "
             f"(at most ±{limit:,})"

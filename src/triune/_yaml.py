@@ -9,7 +9,7 @@ from yaml.composer import ComposerError
 from yaml.events import AliasEvent, CollectionStartEvent
 from yaml.nodes import Node, ScalarNode
 
-from triune._files import _DIGITS_LIMIT, QUOTE_LENGTH, _LongInteger, clip
+from triune._limits import DIGITS_LIMIT, QUOTE_LENGTH, LongInteger, clip
 from triune.errors import FileFormatError
 
 
@@ -42,10 +42,10 @@ class _Loader(yaml.SafeLoader):
             if nested:
                 self._depth -= 1
 
-    def construct_yaml_int(self, node: ScalarNode) -> int | _LongInteger:  # type: ignore[override]
+    def construct_yaml_int(self, node: ScalarNode) -> int | LongInteger:  # type: ignore[override]
         text = str(self.construct_scalar(node)).replace("_", "").lstrip("+-")
-        if len(text) > _DIGITS_LIMIT:
-            return _LongInteger(len(text))
+        if len(text) > DIGITS_LIMIT:
+            return LongInteger(len(text))
         return int(super().construct_yaml_int(node))
 
 

@@ -211,9 +211,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.set_defaults(handler=_cmd_run)
 
-    from triune.assistive._cli import add_parser as add_assistive
-    from triune.bn._cli import add_parser as add_bn
-    from triune.glas._cli import add_parser as add_glas
+    from triune.assistive.cli import add_parser as add_assistive
+    from triune.bn.cli import add_parser as add_bn
+    from triune.glas.cli import add_parser as add_glas
 
     add_bn(sub)
     add_glas(sub)

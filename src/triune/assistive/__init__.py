@@ -24,6 +24,7 @@ from triune.assistive._menu import (
     Selection,
     World,
 )
+from triune.assistive._render import building_dot, network_dot
 from triune.assistive._screen_server import ScreenServer
 from triune.assistive._session import ScreenSession
 from triune.assistive._study import (
@@ -71,6 +72,7 @@ __all__ = [
     "World",
     "assemble",
     "at",
+    "building_dot",
     "cost",
     "costs",
     "do_behavior",
@@ -78,6 +80,7 @@ __all__ = [
     "go_behavior",
     "load_agenda",
     "load_building",
+    "network_dot",
     "on_path",
     "parse_agenda",
     "parse_building",

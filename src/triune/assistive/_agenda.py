@@ -26,7 +26,8 @@ from pathlib import Path
 from typing import Any
 
 from triune._extras import require
-from triune._files import clip, read_text
+from triune._files import read_text
+from triune._limits import clip
 from triune.errors import FileFormatError, ValidationError
 
 ACTION = re.compile(r"^[A-Za-z0-9_]+$")

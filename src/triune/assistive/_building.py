@@ -9,7 +9,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from triune._files import brief, clip, parse_json, read_text
+from triune._files import parse_json, read_text
+from triune._limits import brief, clip
 from triune.errors import FileFormatError, ValidationError
 
 ROOM_KEYS = ("name", "floor", "pois", "description")

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from triune.baselines._criterion import Criterion
-from triune.envs._onetwoax_rules import ONE, TWO
+from triune.envs import ONE, TWO
 from triune.envs.onetwoax import OneTwoAXEnv
 
 LOOPS_PER_EPOCH = 25
@@ -48,7 +48,7 @@ def standard_env() -> OneTwoAXEnv:
 
 def run_glas(seed: int, budget: int) -> RunResult:
     """The on-line GLAS agent (default settings) until the criterion or ``budget`` outer loops."""
-    from triune.glas._online import AgentConfig, OnlineAgent
+    from triune.glas import AgentConfig, OnlineAgent
 
     start = time.perf_counter()
     agent = OnlineAgent(standard_env(), AgentConfig(seed=seed))

@@ -28,7 +28,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from triune._files import brief, clip, parse_json, parse_yaml, read_text, write_whole
+from triune._files import parse_json, parse_yaml, read_text, write_whole
+from triune._limits import brief, clip
 from triune.bn._behavior import Behavior
 from triune.bn._goals import Goals
 from triune.bn._network import BehaviorNetwork, StepResult

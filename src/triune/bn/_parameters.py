@@ -7,7 +7,7 @@ import numbers
 from dataclasses import dataclass
 from typing import Any
 
-from triune._files import brief
+from triune._limits import brief
 from triune.errors import ValidationError
 
 PARAMETER_LIMIT = 1e6

@@ -1,18 +1,46 @@
 """Task environments: the explorer's world and, with the ``gym`` extra, the 1-2-AX task.
 
-Importing this package registers ``triune/OneTwoAX-v0`` with Gymnasium when
-Gymnasium is installed (``pip install 'triune[gym]'``).
+The 1-2-AX task's rules (its stimuli, actions, correct actions and rewards) need no extra.
+Importing this package registers ``triune/OneTwoAX-v0`` with Gymnasium when Gymnasium is
+installed (``pip install 'triune[gym]'``); only then is ``OneTwoAXEnv`` here.
 """
 
-from triune.envs._onetwoax_rules import ACTIONS, STIMULI, correct_action, reward
+import importlib.util
+
+from triune.envs._onetwoax_rules import (
+    ACTIONS,
+    LEFT,
+    ONE,
+    RIGHT,
+    STIMULI,
+    TWO,
+    A,
+    B,
+    X,
+    Y,
+    correct_action,
+    reward,
+)
 from triune.envs.explorer import ExplorerWorld
 
-__all__ = ["ACTIONS", "STIMULI", "ExplorerWorld", "correct_action", "reward"]
+__all__ = [
+    "ACTIONS",
+    "LEFT",
+    "ONE",
+    "RIGHT",
+    "STIMULI",
+    "TWO",
+    "A",
+    "B",
+    "ExplorerWorld",
+    "X",
+    "Y",
+    "correct_action",
+    "reward",
+]
 
-try:
+if importlib.util.find_spec("gymnasium") is not None:  # the extra gym
     from triune.envs.onetwoax import ENV_ID, OneTwoAXEnv, register
-except ImportError:  # Gymnasium is an optional extra
-    pass
-else:
+
     register()
     __all__ += ["ENV_ID", "OneTwoAXEnv", "register"]

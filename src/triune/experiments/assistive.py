@@ -21,13 +21,14 @@ from triune.assistive import (
     Suggester,
     Trip,
     assemble,
+    building_dot,
     costs,
     load_building,
+    network_dot,
     parse_agenda,
     reach,
     study,
 )
-from triune.assistive._render import building_dot, network_dot
 from triune.bn import Recorder
 from triune.experiments._registry import Check, Context, Figure, Outcome, register
 

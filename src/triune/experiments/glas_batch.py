@@ -15,7 +15,7 @@ from importlib import resources
 from typing import Any
 
 from triune._graphviz import render
-from triune.envs._onetwoax_rules import ACTIONS, STIMULI
+from triune.envs import ACTIONS, STIMULI
 from triune.experiments._registry import Check, Context, Figure, Outcome, register
 from triune.glas import (
     PROFILES,

@@ -15,10 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from triune.envs._onetwoax_rules import STIMULI
+from triune.envs import STIMULI
 from triune.experiments._registry import Check, Context, Figure, Outcome, register
-from triune.glas import SolutionTree, tree_text
-from triune.glas._online import AgentConfig, OnlineAgent, Walker
+from triune.glas import AgentConfig, OnlineAgent, SolutionTree, Walker, tree_text
 
 CHAPTER_5_TREE = SolutionTree([0, 1, 1, 2, 3, 4, 5], [0, 1, 2, 3, 4, 5, 6], [0, 1, 1, 1, 1, 2, 2])
 LITERATURE = [

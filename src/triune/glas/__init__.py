@@ -75,33 +75,30 @@ __all__ = [
     "walk_tables",
 ]
 
-try:  # on-line GLAS needs Gymnasium (the gym extra)
-    from triune.glas._online import (
-        ActionSelection,
-        Actuator,
-        AgentConfig,
-        EnvironmentLink,
-        EpsilonGreedy,
-        Iteration,
-        LearnerCodelet,
-        OnlineAgent,
-        Sensor,
-        SequenceBuilder,
-        Walker,
-    )
-except ImportError:
-    pass
-else:
-    __all__ += [
-        "ActionSelection",
-        "Actuator",
-        "AgentConfig",
-        "EnvironmentLink",
-        "EpsilonGreedy",
-        "Iteration",
-        "LearnerCodelet",
-        "OnlineAgent",
-        "Sensor",
-        "SequenceBuilder",
-        "Walker",
-    ]
+from triune.glas._online import (  # Gymnasium is imported only by OnlineAgent
+    ActionSelection,
+    Actuator,
+    AgentConfig,
+    EnvironmentLink,
+    EpsilonGreedy,
+    Iteration,
+    LearnerCodelet,
+    OnlineAgent,
+    Sensor,
+    SequenceBuilder,
+    Walker,
+)
+
+__all__ += [
+    "ActionSelection",
+    "Actuator",
+    "AgentConfig",
+    "EnvironmentLink",
+    "EpsilonGreedy",
+    "Iteration",
+    "LearnerCodelet",
+    "OnlineAgent",
+    "Sensor",
+    "SequenceBuilder",
+    "Walker",
+]

@@ -14,7 +14,8 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from triune._extras import require
-from triune._files import brief, clip, parse_json, read_text
+from triune._files import parse_json, read_text
+from triune._limits import brief, clip
 from triune.errors import FileFormatError
 from triune.glas._tree import SolutionTree
 

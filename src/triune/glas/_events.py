@@ -12,7 +12,8 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from triune._files import ASCII_INTEGER, ASCII_NUMBER, brief, clip, read_text
+from triune._files import ASCII_INTEGER, ASCII_NUMBER, read_text
+from triune._limits import brief, clip
 from triune.errors import FileFormatError, ValidationError
 from triune.glas._tree import MAX_CODES
 

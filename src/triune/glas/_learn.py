@@ -8,7 +8,7 @@ from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from triune._files import clip
+from triune._limits import clip
 from triune._seeding import derive_rng
 from triune.errors import ValidationError
 from triune.glas._events import Events

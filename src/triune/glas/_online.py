@@ -37,10 +37,10 @@ from typing import Any
 
 import numpy as np
 
-from triune._files import clip, write_whole
+from triune._files import write_whole
 from triune._jsonable import to_jsonable
-from triune.core import Codelet, Group, MemoryObject, Mind
-from triune.core._memory_object import Reading
+from triune._limits import clip
+from triune.core import Codelet, Group, MemoryObject, Mind, Reading
 from triune.errors import FileFormatError, StateError, ValidationError
 from triune.glas._checkpoint import FORMAT as CHECKPOINT_FORMAT
 from triune.glas._checkpoint import MEMORIES, check_consistency, read_checkpoint

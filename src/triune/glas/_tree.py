@@ -18,7 +18,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from triune._files import brief, parse_json, read_text, write_whole
+from triune._files import parse_json, read_text, write_whole
+from triune._limits import brief
 from triune.errors import FileFormatError, ValidationError
 
 Ints = NDArray[np.intp]

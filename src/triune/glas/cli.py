@@ -13,7 +13,7 @@ from triune._cli_tools import help_handler
 from triune._extras import require
 from triune._files import check_output, write_whole
 from triune._graphviz import FORMATS, render
-from triune.envs._onetwoax_rules import ACTIONS, STIMULI
+from triune.envs import ACTIONS, STIMULI
 from triune.errors import ValidationError
 from triune.glas._events import Events, load_events
 from triune.glas._exhaustive import exhaustive, tree_count
