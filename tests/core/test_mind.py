@@ -248,13 +248,13 @@ def test_rewire_changes_inputs_and_outputs() -> None:
 
 
 def test_run_rejects_bad_step_counts() -> None:
-    with pytest.raises(ValidationError, match="steps must be a non-negative integer, got -1"):
+    with pytest.raises(ValidationError, match="steps must be a whole number >= 0, got -1"):
         Mind().run(-1)
 
 
 @pytest.mark.parametrize("seed", [-1, 1.5, "0", True])
 def test_a_bad_seed_is_rejected(seed: object) -> None:
-    with pytest.raises(ValidationError, match="seed must be a non-negative integer or None"):
+    with pytest.raises(ValidationError, match=r"seed \(or None\) must be a whole number >= 0"):
         Mind(seed=seed)  # type: ignore[arg-type]
 
 

@@ -192,13 +192,28 @@ def test_no_operator_makes_an_invalid_tree(n: int, seed: int, exact: bool) -> No
 
 
 def test_the_optimizers_validate_their_settings() -> None:
-    with pytest.raises(ValidationError, match="population must be >= 1"):
+    with pytest.raises(ValidationError, match="population must be a whole number >= 1"):
         GeneticAlgorithm(population=0)
-    with pytest.raises(ValidationError, match="crossover_rate must be in"):
+    with pytest.raises(ValidationError, match=r"crossover_rate must be a number in \[0, 1\]"):
         GeneticAlgorithm(crossover_rate=2)
     with pytest.raises(ValidationError, match="temperatures must satisfy"):
         SimulatedAnnealing(start_temperature=1, end_temperature=2)
     with pytest.raises(ValidationError, match="swap_rate"):
         SimulatedAnnealing(swap_rate=-1)
-    with pytest.raises(ValidationError, match="number of nodes N must be an integer >= 1"):
+    with pytest.raises(ValidationError, match="number of nodes N must be a whole number >= 1"):
         SimulatedAnnealing().optimize(Problem(EVENTS, 7, 3), 0, np.random.default_rng(0))
+
+
+def test_settings_are_frozen_and_varied_with_replace() -> None:
+    import dataclasses
+
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        METHODS["ga"].optimizer.generations = -5  # type: ignore[attr-defined]
+    longer = dataclasses.replace(GeneticAlgorithm(), generations=20)
+    assert longer.generations == 20 and longer.describe()["generations"] == 20
+    with pytest.raises(ValidationError, match="generations must be a whole number >= 0, got -5"):
+        dataclasses.replace(GeneticAlgorithm(), generations=-5)
+    assert list(SimulatedAnnealing().describe()) == [
+        "name", "kind", "iterations", "chains", "start_temperature", "end_temperature",
+        "swap_rate", "polish",
+    ]  # fmt: skip

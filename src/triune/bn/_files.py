@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from triune._checks import whole
 from triune._files import parse_json, parse_yaml, read_text, write_whole
 from triune._limits import brief, clip
 from triune.bn._behavior import Behavior
@@ -113,8 +114,7 @@ class Scenario:
 
     def run(self, steps: int) -> Iterator[StepResult]:
         """Run ``steps`` steps, yielding each result."""
-        if isinstance(steps, bool) or not isinstance(steps, int) or steps < 0:
-            raise ValidationError(f"scenario: steps must be an integer >= 0, got {steps!r}")
+        steps = whole(steps, "scenario", "steps")
         for _ in range(steps):
             yield self.step()
 

@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from triune._checks import whole
 from triune.bn._behavior import Behavior
 from triune.bn._goals import Goals
 from triune.bn._links import Bools, Floats, Links, Terms, compile_links, select, step_terms
@@ -287,8 +288,7 @@ class BehaviorNetwork:
 
     def run(self, steps: int) -> list[StepResult]:
         """Run ``steps`` steps and return their results."""
-        if isinstance(steps, bool) or not isinstance(steps, int) or steps < 0:
-            raise ValidationError(f"behavior network: steps must be an integer >= 0, got {steps!r}")
+        steps = whole(steps, "behavior network", "steps")
         return [self.step() for _ in range(steps)]
 
     def truth_vectors(self) -> tuple[Bools, Bools, Bools]:

@@ -2,12 +2,9 @@
 
 from __future__ import annotations
 
-import math
-import numbers
 from dataclasses import dataclass
-from typing import Any
 
-from triune._limits import brief
+from triune._checks import finite
 from triune.errors import ValidationError
 
 PARAMETER_LIMIT = 1e6
@@ -63,27 +60,13 @@ class Parameters:
             "theta": (0.0, True),
         }
         for name, (low, inclusive) in rules.items():
-            value: Any = getattr(self, name)
-            ok = (
-                _is_number(value)
-                and math.isfinite(float(value))
-                and (float(value) >= low if inclusive else float(value) > low)
-                and float(value) <= PARAMETER_LIMIT
+            value = finite(
+                getattr(self, name), "parameters", name, low, PARAMETER_LIMIT, above=not inclusive
             )
-            if not ok:
-                relation = ">=" if inclusive else ">"
-                raise ValidationError(
-                    f"parameters: {name} must be a finite number {relation} {low:g} and "
-                    f"<= {PARAMETER_LIMIT:g}, got {brief(value)}"
-                )
-            object.__setattr__(self, name, float(value))
+            object.__setattr__(self, name, value)
         if not isinstance(self.soft, bool):
             raise ValidationError(f"parameters: soft must be true or false, got {self.soft!r}")
 
     def describe(self) -> str:
         """The parameters in one line, for messages: ``φ=0.1 γ=0.01 δ=0.02 π=0.5 θ=1``."""
         return f"φ={self.phi:g} γ={self.gamma:g} δ={self.delta:g} π={self.pi:g} θ={self.theta:g}"
-
-
-def _is_number(value: object) -> bool:
-    return isinstance(value, numbers.Real) and not isinstance(value, bool)

@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from triune._checks import whole
 from triune._extras import require
 from triune._files import check_output
 from triune.bn._explain import Explanation, explain
@@ -49,8 +50,7 @@ class Recorder:
         *,
         keep: int = RECORDER_KEEP,
     ) -> None:
-        if isinstance(keep, bool) or not isinstance(keep, int) or keep < 1:
-            raise ValidationError(f"recorder: keep must be a whole number >= 1, got {keep!r}")
+        keep = whole(keep, "recorder", "keep", 1)
         self.network = network
         self.results: deque[StepResult] = deque(results, maxlen=keep)
         """The most recent steps, at most ``keep`` of them (older ones are dropped)."""

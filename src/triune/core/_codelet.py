@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
+from triune._checks import unit_interval
 from triune._seeding import derive_rng
 from triune.core._memory import Memory, check_name
 from triune.core._memory_container import MemoryContainer
@@ -57,16 +58,7 @@ class CodeletFailure:
 
 def check_unit_interval(value: object, codelet: str, field: str) -> float:
     """Return ``value`` as a float in [0, 1], else raise naming the codelet, field and value."""
-    if (
-        isinstance(value, bool)
-        or not isinstance(value, numbers.Real)
-        or not math.isfinite(float(value))
-        or not 0.0 <= float(value) <= 1.0
-    ):
-        raise ValidationError(
-            f"codelet {codelet!r}: {field} must be a number in [0, 1], got {value!r}"
-        )
-    return float(value)
+    return unit_interval(value, f"codelet {codelet!r}", field)
 
 
 def check_period(value: object, codelet: str) -> float:

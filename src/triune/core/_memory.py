@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import math
-import numbers
 import threading
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from typing import Any
 
+from triune._checks import finite
 from triune.errors import ValidationError
 
 Observer = Callable[["Memory"], None]
@@ -85,13 +84,4 @@ def check_name(name: object, what: str) -> str:
 
 def check_evaluation(value: object, owner: str) -> float:
     """Return ``value`` as a finite float, else raise naming the memory ``owner``."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ValidationError(
-            f"memory {owner!r}: evaluation must be a finite number, got {value!r}"
-        )
-    number = float(value)
-    if not math.isfinite(number):
-        raise ValidationError(
-            f"memory {owner!r}: evaluation must be a finite number, got {value!r}"
-        )
-    return number
+    return finite(value, f"memory {owner!r}", "evaluation")

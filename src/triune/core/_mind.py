@@ -12,6 +12,7 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from typing import Any, TypeVar
 
+from triune._checks import whole
 from triune._jsonable import to_jsonable
 from triune._seeding import derive_rng
 from triune.core._coalition import Coalition, find_coalitions
@@ -77,12 +78,9 @@ class Mind:
         store: MemoryStore | None = None,
         error_log: int = 1000,
     ) -> None:
-        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or seed < 0):
-            raise ValidationError(
-                f"mind: seed must be a non-negative integer or None, got {seed!r}"
-            )
-        if isinstance(error_log, bool) or not isinstance(error_log, int) or error_log < 1:
-            raise ValidationError(f"mind: error_log must be a positive integer, got {error_log!r}")
+        if seed is not None:
+            seed = whole(seed, "mind", "seed (or None)")
+        error_log = whole(error_log, "mind", "error_log", 1)
         self._seed = seed
         self._store = store if store is not None else InProcessStore()
         self._codelets: dict[str, Codelet] = {}
@@ -424,8 +422,7 @@ class Mind:
             ValidationError: ``steps`` is not a non-negative integer.
             StateError: the mind is running in real time.
         """
-        if isinstance(steps, bool) or not isinstance(steps, int) or steps < 0:
-            raise ValidationError(f"mind.run: steps must be a non-negative integer, got {steps!r}")
+        steps = whole(steps, "mind.run", "steps")
         for _ in range(steps):
             self.step()
 

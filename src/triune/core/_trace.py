@@ -7,13 +7,13 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from triune._checks import whole
 from triune._jsonable import to_jsonable
 from triune.core._codelet import CodeletFailure
 from triune.core._memory import Memory
 from triune.core._memory_container import MemoryContainer
 from triune.core._mind import Mind
 from triune.core._workspace import GlobalWorkspace, Spotlight
-from triune.errors import ValidationError
 
 
 @dataclass(frozen=True)
@@ -83,8 +83,7 @@ class Tracer:
     """
 
     def __init__(self, mind: Mind, keep: int = TRACE_KEEP) -> None:
-        if isinstance(keep, bool) or not isinstance(keep, int) or keep < 1:
-            raise ValidationError(f"tracer: keep must be a whole number >= 1, got {keep!r}")
+        keep = whole(keep, "tracer", "keep", 1)
         self.mind = mind
         self.records: deque[CycleRecord] = deque(maxlen=keep)
         """The most recent cycles recorded, at most ``keep`` of them (older ones are dropped,

@@ -14,12 +14,15 @@ same bounds hold.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
+from triune._checks import finite, unit_interval, whole
 from triune.errors import ValidationError
 from triune.glas._events import Events
 from triune.glas._tree import SolutionTree
@@ -156,17 +159,20 @@ class Optimizer(ABC):
     def optimize(self, problem: Problem, n: int, rng: np.random.Generator) -> Result:
         """Return the best tree of ``n`` nodes found for ``problem``."""
 
+    kind: ClassVar[str] = "optimizer"
+
     def describe(self) -> dict[str, object]:
-        """The optimizer's settings, as JSON data."""
-        return {"name": self.name}
+        """The optimizer's settings, as JSON data: its name, its kind, then every field."""
+        settings = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}  # type: ignore[arg-type]
+        del settings["name"]
+        return {"name": self.name, "kind": self.kind, **settings}
 
 
 def _check_n(n: int) -> None:
-    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
-        raise ValidationError(f"GLAS: the number of nodes N must be an integer >= 1, got {n!r}")
+    whole(n, "GLAS", "the number of nodes N", 1)
 
 
-@dataclass
+@dataclass(frozen=True)
 class GeneticAlgorithm(Optimizer):
     """The thesis' genetic algorithm (Algorithm 3, as run with Opt4J).
 
@@ -202,36 +208,17 @@ class GeneticAlgorithm(Optimizer):
     polish: bool = False
     name: str = "ga"
 
-    def __post_init__(self) -> None:
-        for attr in ("population", "parents", "offspring", "restarts"):
-            if getattr(self, attr) < 1:
-                raise ValidationError(
-                    f"genetic algorithm: {attr} must be >= 1, got {getattr(self, attr)}"
-                )
-        if self.generations < 0:
-            raise ValidationError(
-                f"genetic algorithm: generations must be >= 0, got {self.generations}"
-            )
-        if not 0.0 <= self.crossover_rate <= 1.0:
-            raise ValidationError(
-                f"genetic algorithm: crossover_rate must be in [0, 1], got {self.crossover_rate}"
-            )
+    kind: ClassVar[str] = "genetic algorithm"
 
-    def describe(self) -> dict[str, object]:
-        """The settings, as JSON data."""
-        return {
-            "name": self.name,
-            "kind": "genetic algorithm",
-            "population": self.population,
-            "parents": self.parents,
-            "offspring": self.offspring,
-            "generations": self.generations,
-            "crossover_rate": self.crossover_rate,
-            "mutation_rate": self.mutation_rate,
-            "swap_rate": self.swap_rate,
-            "restarts": self.restarts,
-            "polish": self.polish,
-        }
+    def __post_init__(self) -> None:
+        owner = "genetic algorithm"
+        for attr in ("population", "parents", "offspring", "restarts"):
+            whole(getattr(self, attr), owner, attr, 1)
+        whole(self.generations, owner, "generations")
+        for attr in ("crossover_rate", "swap_rate"):
+            unit_interval(getattr(self, attr), owner, attr)
+        if self.mutation_rate is not None:
+            unit_interval(self.mutation_rate, owner, "mutation_rate")
 
     def optimize(self, problem: Problem, n: int, rng: np.random.Generator) -> Result:
         """Run the GA ``restarts`` times and return the best tree."""
@@ -376,7 +363,7 @@ def _genome_tree(problem: Problem, n: int, genome: Ints) -> SolutionTree:
     return problem.tree(parents, stimuli, actions)
 
 
-@dataclass
+@dataclass(frozen=True)
 class SimulatedAnnealing(Optimizer):
     """Simulated annealing, as CST's GLAS learner does it: one random gene changed per move.
 
@@ -406,34 +393,20 @@ class SimulatedAnnealing(Optimizer):
     polish: bool = False
     name: str = "sa"
 
+    kind: ClassVar[str] = "simulated annealing"
+
     def __post_init__(self) -> None:
-        if self.iterations < 0 or self.chains < 1:
-            raise ValidationError(
-                "simulated annealing: iterations >= 0 and chains >= 1, "
-                f"got {self.iterations} and {self.chains}"
-            )
-        if not 0.0 <= self.swap_rate <= 1.0:
-            raise ValidationError(
-                f"simulated annealing: swap_rate must be in [0, 1], got {self.swap_rate}"
-            )
-        if not 0 < self.end_temperature <= self.start_temperature:
+        owner = "simulated annealing"
+        whole(self.iterations, owner, "iterations")
+        whole(self.chains, owner, "chains", 1)
+        unit_interval(self.swap_rate, owner, "swap_rate")
+        start = finite(self.start_temperature, owner, "start_temperature", 0.0, above=True)
+        end = finite(self.end_temperature, owner, "end_temperature", 0.0, above=True)
+        if end > start:
             raise ValidationError(
                 "simulated annealing: temperatures must satisfy 0 < end <= start, got "
                 f"{self.start_temperature} and {self.end_temperature}"
             )
-
-    def describe(self) -> dict[str, object]:
-        """The settings, as JSON data."""
-        return {
-            "name": self.name,
-            "kind": "simulated annealing",
-            "iterations": self.iterations,
-            "chains": self.chains,
-            "start_temperature": self.start_temperature,
-            "end_temperature": self.end_temperature,
-            "swap_rate": self.swap_rate,
-            "polish": self.polish,
-        }
 
     def optimize(self, problem: Problem, n: int, rng: np.random.Generator) -> Result:
         """Anneal ``chains`` chains and return the best tree visited."""

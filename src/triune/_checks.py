@@ -1,0 +1,78 @@
+"""The checks every parameter and setting goes through, with messages that name the field.
+
+Each takes the value, the owner (``"mind"``, ``"tracer"``, ``"GLAS"``) and the field, and
+returns the value as it is kept, or raises :class:`~triune.errors.ValidationError`:
+``tracer: keep must be a whole number >= 1, got 0``.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from typing import Any
+
+from triune._limits import brief
+from triune.errors import ValidationError
+
+
+def is_whole(value: Any) -> bool:
+    """Whether ``value`` is an integer (numpy's too), and not a boolean."""
+    return isinstance(value, numbers.Integral) and not isinstance(value, bool)
+
+
+def is_number(value: Any) -> bool:
+    """Whether ``value`` is a real number (numpy's too), and not a boolean."""
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)
+
+
+def whole(value: Any, owner: str, field: str, minimum: int = 0) -> int:
+    """``value`` as an ``int`` of at least ``minimum``."""
+    if not is_whole(value) or value < minimum:
+        raise ValidationError(
+            f"{owner}: {field} must be a whole number >= {minimum}, got {brief(value)}"
+        )
+    return int(value)
+
+
+def finite(
+    value: Any,
+    owner: str,
+    field: str,
+    low: float | None = None,
+    high: float | None = None,
+    *,
+    above: bool = False,
+) -> float:
+    """``value`` as a finite ``float`` within ``low`` (excluded with ``above``) and ``high``."""
+    number = float(value) if is_number(value) else math.nan
+    ok = math.isfinite(number)
+    if ok and low is not None:
+        ok = number > low if above else number >= low
+    if ok and high is not None:
+        ok = number <= high
+    if not ok:
+        bounds = []
+        if low is not None:
+            bounds.append(f"{'>' if above else '>='} {low:g}")
+        if high is not None:
+            bounds.append(f"<= {high:g}")
+        within = f" {' and '.join(bounds)}" if bounds else ""
+        raise ValidationError(
+            f"{owner}: {field} must be a finite number{within}, got {brief(value)}"
+        )
+    return number
+
+
+def unit_interval(value: Any, owner: str, field: str) -> float:
+    """``value`` as a ``float`` in [0, 1]."""
+    number = float(value) if is_number(value) else math.nan
+    if not 0.0 <= number <= 1.0:
+        raise ValidationError(f"{owner}: {field} must be a number in [0, 1], got {brief(value)}")
+    return number
+
+
+def name(value: Any, owner: str, field: str) -> str:
+    """``value`` as a non-empty text with something besides blanks."""
+    if not isinstance(value, str) or not value.strip():
+        raise ValidationError(f"{owner}: {field} must be a non-empty text, got {brief(value)}")
+    return value
