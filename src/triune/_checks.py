@@ -9,18 +9,18 @@ from __future__ import annotations
 
 import math
 import numbers
-from typing import Any
+from typing import Any, TypeGuard
 
 from triune._limits import brief
 from triune.errors import ValidationError
 
 
-def is_whole(value: Any) -> bool:
+def is_whole(value: Any) -> TypeGuard[int]:
     """Whether ``value`` is an integer (numpy's too), and not a boolean."""
     return isinstance(value, numbers.Integral) and not isinstance(value, bool)
 
 
-def is_number(value: Any) -> bool:
+def is_number(value: Any) -> TypeGuard[float]:
     """Whether ``value`` is a real number (numpy's too), and not a boolean."""
     return isinstance(value, numbers.Real) and not isinstance(value, bool)
 

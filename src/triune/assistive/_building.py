@@ -9,6 +9,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from triune._checks import is_number, is_whole
 from triune._files import parse_json, read_text
 from triune._limits import brief, clip
 from triune.errors import FileFormatError, ValidationError
@@ -205,7 +206,7 @@ def parse_building(data: Any, source: str = "<building>") -> Building:
             )
         first[room] = i
         floor = fields.get("floor")
-        if floor is not None and (isinstance(floor, bool) or not isinstance(floor, int)):
+        if floor is not None and (not is_whole(floor)):
             raise FileFormatError(
                 f"{source}: {where}: field 'floor' must be an integer, got {brief(floor)}"
             )
@@ -249,7 +250,7 @@ def parse_building(data: Any, source: str = "<building>") -> Building:
             )
         pairs[key] = i
         cost = fields.get("cost", 1)
-        if isinstance(cost, bool) or not isinstance(cost, int | float) or not 0 <= cost <= MAX_COST:
+        if not is_number(cost) or not 0 <= cost <= MAX_COST:
             raise FileFormatError(
                 f"{source}: {where}: field 'cost' must be a number from 0 to {MAX_COST:g}, "
                 f"got {brief(cost)}"

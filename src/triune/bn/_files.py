@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from triune._checks import whole
+from triune._checks import is_number, is_whole, whole
 from triune._files import parse_json, parse_yaml, read_text, write_whole
 from triune._limits import brief, clip
 from triune.bn._behavior import Behavior
@@ -239,7 +239,7 @@ def _parameters(fail: _Failer, value: Any) -> Parameters:
                 raise fail.error(
                     "parameters: field 'soft'", f"must be true or false, got {_kind(item)}"
                 )
-        elif isinstance(item, bool) or not isinstance(item, int | float):
+        elif not is_number(item):
             raise fail.error(f"parameters: field {key!r}", f"must be a number, got {_kind(item)}")
     try:
         return Parameters(**raw)
@@ -296,7 +296,7 @@ def _timeline(fail: _Failer, value: Any) -> list[TimelineEvent]:
         where = f"timeline[{i}]"
         raw = fail.mapping(entry, where, EVENT_KEYS)
         step = raw.get("step")
-        if isinstance(step, bool) or not isinstance(step, int) or step < 0:
+        if not is_whole(step) or step < 0:
             raise fail.error(where, f"field 'step' must be an integer >= 0, got {_kind(step)}")
         goals = _goals(fail, raw.get("goals", {}), f"{where}: field 'goals'")
         events.append(

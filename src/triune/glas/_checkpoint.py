@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from triune._checks import is_number, is_whole
 from triune._extras import require
 from triune._files import parse_json, read_text
 from triune._limits import brief, clip
@@ -194,7 +195,7 @@ def check_consistency(data: Mapping[str, Any], path: str, n_stimuli: int, n_acti
         return FileFormatError(f"{path}: {where}: {problem}")
 
     def code(value: Any, where: str, limit: int, kind: str) -> None:
-        if value is not None and (isinstance(value, bool) or not isinstance(value, int)):
+        if value is not None and (not is_whole(value)):
             raise fail(where, f"must be a {kind} code, got {brief(value)}")
         if value is not None and not 0 <= value < limit:
             raise fail(where, f"{kind} code {value} is out of range 0..{limit - 1}")
@@ -203,7 +204,7 @@ def check_consistency(data: Mapping[str, Any], path: str, n_stimuli: int, n_acti
     code(memories["stimulus"]["info"], "memories.stimulus.info", n_stimuli, "stimulus")
     code(memories["action"]["info"], "memories.action.info", n_actions, "action")
     reward = memories["reward"]["info"]
-    if reward is not None and (isinstance(reward, bool) or not isinstance(reward, int | float)):
+    if reward is not None and (not is_number(reward)):
         raise fail("memories.reward.info", f"must be a number, got {brief(reward)}")
     sequence = memories["sequence"]["info"]
     if not isinstance(sequence, list):
@@ -214,7 +215,7 @@ def check_consistency(data: Mapping[str, Any], path: str, n_stimuli: int, n_acti
             raise fail(where, f"an event is [stimulus, action, reward], got {brief(event)}")
         code(event[0], where + "[0]", n_stimuli, "stimulus")
         code(event[1], where + "[1]", n_actions, "action")
-        if isinstance(event[2], bool) or not isinstance(event[2], int | float):
+        if not is_number(event[2]):
             raise fail(where + "[2]", f"a reward is a number, got {brief(event[2])}")
     limits = (n_stimuli, n_actions)
     tree = _tree(memories["tree"]["info"], path, "memories.tree.info", limits)

@@ -8,6 +8,7 @@ from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from triune._checks import is_whole
 from triune._limits import clip
 from triune._seeding import derive_rng
 from triune.errors import ValidationError
@@ -163,7 +164,7 @@ def learn(
     check_profile(profile)
     method(optimizer)
     counts = [nodes] if isinstance(nodes, int) else list(nodes)
-    if not counts or any(isinstance(n, bool) or not isinstance(n, int) or n < 1 for n in counts):
+    if not counts or any(not is_whole(n) or n < 1 for n in counts):
         raise ValidationError(f"GLAS: node counts must be integers >= 1, got {nodes!r}")
     s_count = n_stimuli or (
         len(stimulus_names) if stimulus_names else int(events.stimuli.max(initial=0)) + 1

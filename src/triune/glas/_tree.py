@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from triune._checks import is_whole
 from triune._files import parse_json, read_text, write_whole
 from triune._limits import brief
 from triune.errors import FileFormatError, ValidationError
@@ -39,7 +40,7 @@ def _codes(values: Sequence[int], field: str, owner: str) -> tuple[int, ...]:
         raise ValidationError(f"{owner}: {field} must be a list of integers, got {brief(values)}")
     out = []
     for i, v in enumerate(values):
-        if isinstance(v, bool) or not isinstance(v, int | np.integer):
+        if not is_whole(v):
             raise ValidationError(f"{owner}: {field}[{i}] must be an integer, got {brief(v)}")
         out.append(int(v))
     return tuple(out)
