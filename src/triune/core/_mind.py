@@ -23,8 +23,8 @@ from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import MemoryObject
 from triune.core._policy import Policy
 from triune.core._realtime import RealTimeRunner
+from triune.core._snapshot import describe_codelet, describe_memory
 from triune.core._store import InProcessStore, MemoryStore
-from triune.core._workspace import GlobalWorkspace
 from triune.errors import StateError, StopTimeoutError, ValidationError, WiringError
 
 log = logging.getLogger("triune.mind")
@@ -507,8 +507,8 @@ class Mind:
             "mode": self.mode,
             "seed": self._seed,
             "step": self._step,
-            "memories": [self._describe_memory(m) for m in memories],
-            "codelets": [self._describe_codelet(c) for c in order],
+            "memories": [describe_memory(m, self._memory_group.get(m.name)) for m in memories],
+            "codelets": [describe_codelet(c) for c in order],
             "coalitions": [list(co.names) for co in coalitions],
             "groups": {
                 name: {
@@ -631,56 +631,3 @@ class Mind:
         if codelet.on_change:
             for m in codelet._inputs:
                 m.remove_observer(codelet._mark_changed)
-
-    def _describe_memory(self, m: Memory) -> dict[str, Any]:
-        return {
-            "name": m.name,
-            "kind": m.kind,
-            "group": self._memory_group.get(m.name),
-            **_describe(m),
-        }
-
-    def _describe_codelet(self, c: Codelet) -> dict[str, Any]:
-        entry: dict[str, Any] = {
-            "name": c.name,
-            "class": f"{type(c).__module__}.{type(c).__qualname__}",
-            "group": c.group,
-            "activation": c.activation,
-            "threshold": c.threshold,
-            "period": c.period,
-            "on_change": c.on_change,
-            "inputs": [m.name for m in c.inputs],
-            "outputs": [m.name for m in c.outputs],
-            "broadcast": [m.name for m in c.broadcast],
-            "proc_count": c.proc_count,
-            "error_count": c.error_count,
-            "last_error": to_jsonable(c.last_error),
-        }
-        if isinstance(c, GlobalWorkspace):
-            entry["spotlight"] = to_jsonable(c.spotlight)
-        return entry
-
-
-def _describe(m: Memory) -> dict[str, Any]:
-    """A memory as JSON data, without drawing from a container's policy."""
-    if isinstance(m, MemoryContainer):
-        return {
-            "name": m.name,
-            "kind": m.kind,
-            "policy": m.policy.value,
-            "version": m.version,
-            "timestamp": m.timestamp,
-            "members": [_describe(member) for member in m.members],
-        }
-    if isinstance(m, MemoryObject):
-        info, evaluation, version, timestamp = m.read()
-    else:
-        info, evaluation, version, timestamp = m.info, m.evaluation, m.version, m.timestamp
-    return {
-        "name": m.name,
-        "kind": m.kind,
-        "info": to_jsonable(info),
-        "evaluation": evaluation,
-        "version": version,
-        "timestamp": timestamp,
-    }
