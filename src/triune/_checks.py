@@ -71,7 +71,7 @@ def unit_interval(value: Any, owner: str, field: str) -> float:
     return number
 
 
-def name(value: Any, owner: str, field: str) -> str:
+def non_empty_text(value: Any, owner: str, field: str) -> str:
     """``value`` as a non-empty text with something besides blanks."""
     if not isinstance(value, str) or not value.strip():
         raise ValidationError(f"{owner}: {field} must be a non-empty text, got {brief(value)}")

@@ -26,8 +26,8 @@ from triune.glas import (
     parse_nodes,
     tree_count,
 )
+from triune.glas._genetic import _breed
 from triune.glas._optimizers import (
-    _breed,
     draw_genes,
     mutable_genes,
     random_population,

@@ -1,20 +1,13 @@
 """GLAS: Gated-Learning Action Selection (thesis chapters 5 and 6)."""
 
+from triune.glas._annealing import SimulatedAnnealing
 from triune.glas._events import Events, load_events, parse_events
 from triune.glas._exhaustive import ExhaustiveResult, exhaustive, tree_count
+from triune.glas._genetic import GeneticAlgorithm
 from triune.glas._incremental import IncrementalLearner, LearningStep, insert_above, splice
 from triune.glas._learn import Job, LearnResult, NodeResult, learn, parse_nodes, run_job
-from triune.glas._optimizers import (
-    METHODS,
-    GeneticAlgorithm,
-    Method,
-    Optimizer,
-    Problem,
-    Result,
-    SimulatedAnnealing,
-    method,
-    polish,
-)
+from triune.glas._methods import METHODS, Method, method
+from triune.glas._optimizers import Optimizer, Problem, Result, polish
 from triune.glas._render import tree_dot, tree_text
 from triune.glas._tree import SolutionTree
 from triune.glas._walk import (

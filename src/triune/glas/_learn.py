@@ -13,7 +13,8 @@ from triune._limits import clip
 from triune._seeding import derive_rng
 from triune.errors import ValidationError
 from triune.glas._events import Events
-from triune.glas._optimizers import Problem, method
+from triune.glas._methods import method
+from triune.glas._optimizers import Problem
 from triune.glas._tree import SolutionTree
 from triune.glas._walk import Profile, check_profile
 

@@ -18,7 +18,7 @@ from triune.errors import ValidationError
 from triune.glas._events import Events, load_events
 from triune.glas._exhaustive import exhaustive, tree_count
 from triune.glas._learn import NodeResult, learn, parse_nodes
-from triune.glas._optimizers import METHODS
+from triune.glas._methods import METHODS
 from triune.glas._render import tree_dot, tree_text
 from triune.glas._tree import SolutionTree
 from triune.glas._walk import PROFILES, fitness, walk
