@@ -7,25 +7,25 @@ one codelet per behavior.
 
 from triune.bn._behavior import Behavior
 from triune.bn._codelets import BehaviorCodelet, NetworkBinding, SelectionCodelet
-from triune.bn._explain import Contribution, Explanation, explain
-from triune.bn._files import Scenario, TimelineEvent, load_network, parse_network, save_network
-from triune.bn._goals import Goals
-from triune.bn._links import (
+from triune.bn._dynamics import (
     TIE_TOLERANCE,
-    Links,
     Selection,
     Terms,
     behavior_terms,
-    compile_links,
     normalize,
     select,
     step_terms,
     weaker,
 )
+from triune.bn._explain import Contribution, Explanation, explain
+from triune.bn._files import load_network, parse_network, save_network
+from triune.bn._goals import Goals
+from triune.bn._links import Links, compile_links
 from triune.bn._network import BehaviorNetwork, StepResult
 from triune.bn._parameters import THETA_DECAY, Parameters
 from triune.bn._recorder import Recorder
 from triune.bn._render import Link, Rendered, network_links, render, to_dot
+from triune.bn._scenario import Scenario, TimelineEvent
 
 __all__ = [
     "THETA_DECAY",

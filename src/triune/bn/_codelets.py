@@ -34,8 +34,9 @@ from typing import Any
 
 import numpy as np
 
+from triune.bn._dynamics import behavior_terms, normalize, select
 from triune.bn._goals import Goals
-from triune.bn._links import Bools, Links, behavior_terms, normalize, select
+from triune.bn._links import Bools, Links
 from triune.bn._network import BehaviorNetwork
 from triune.core import Codelet, Group, MemoryContainer, MemoryObject, Mind
 

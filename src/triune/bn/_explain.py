@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from triune.bn._links import weaker
+from triune.bn._dynamics import weaker
 from triune.bn._network import BehaviorNetwork, StepResult
 from triune.errors import WiringError
 

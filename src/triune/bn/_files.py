@@ -23,126 +23,23 @@ nothing is half-loaded.
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator, Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from triune._checks import is_number, is_whole, whole
+from triune._checks import is_number, is_whole
 from triune._files import parse_json, parse_yaml, read_text, write_whole
 from triune._limits import brief, clip
 from triune.bn._behavior import Behavior
 from triune.bn._goals import Goals
-from triune.bn._network import BehaviorNetwork, StepResult
+from triune.bn._network import BehaviorNetwork
 from triune.bn._parameters import Parameters
+from triune.bn._scenario import GOAL_KEYS, PARAMETER_KEYS, Scenario, TimelineEvent
 from triune.errors import FileFormatError, ValidationError
 
 TOP_KEYS = ("name", "description", "parameters", "behaviors", "state", "goals", "timeline")
-PARAMETER_KEYS = ("phi", "gamma", "delta", "pi", "theta", "soft")
 BEHAVIOR_KEYS = ("name", "preconditions", "soft_preconditions", "add", "delete", "description")
-GOAL_KEYS = ("permanent", "once_only", "protected")
 EVENT_KEYS = ("step", "set", "unset", "goals", "remove_goals")
-
-
-@dataclass(frozen=True)
-class TimelineEvent:
-    """A change applied before the step with index ``step`` runs.
-
-    Attributes:
-        step: The step index (from 0).
-        set: Propositions that become true.
-        unset: Propositions that become false.
-        goals: Goals added, by kind (``permanent``, ``once_only``, ``protected``).
-        remove_goals: Goals removed from every kind.
-    """
-
-    step: int
-    set: tuple[str, ...] = ()
-    unset: tuple[str, ...] = ()
-    goals: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
-    remove_goals: tuple[str, ...] = ()
-
-    def apply(self, network: BehaviorNetwork) -> None:
-        """Apply the change to ``network``."""
-        if self.set or self.unset:
-            network.update_state(set=self.set, unset=self.unset)
-        if self.goals:
-            network.goals.add(**self.goals)
-        if self.remove_goals:
-            network.goals.remove(self.remove_goals)
-
-    def to_json(self) -> dict[str, Any]:
-        """The event as it is written in a file (empty fields left out)."""
-        out: dict[str, Any] = {"step": self.step}
-        for key in ("set", "unset", "remove_goals"):
-            if getattr(self, key):
-                out[key] = list(getattr(self, key))
-        if self.goals:
-            out["goals"] = {k: list(v) for k, v in self.goals.items()}
-        return out
-
-
-class Scenario:
-    """A network with its world's timeline: what a network file describes.
-
-    :meth:`step` applies the timeline events due at the next step, then steps
-    the network.
-    """
-
-    def __init__(
-        self,
-        network: BehaviorNetwork,
-        timeline: Sequence[TimelineEvent] = (),
-        *,
-        name: str | None = None,
-        description: str | None = None,
-        source: str | None = None,
-    ) -> None:
-        self.network = network
-        self.timeline = tuple(sorted(timeline, key=lambda e: e.step))
-        self.name = name
-        self.description = description
-        self.source = source
-
-    def step(self) -> StepResult:
-        """Apply the events of the next step, then run it."""
-        now = self.network.step_count
-        for event in self.timeline:
-            if event.step == now:
-                event.apply(self.network)
-        return self.network.step()
-
-    def run(self, steps: int) -> Iterator[StepResult]:
-        """Run ``steps`` steps, yielding each result."""
-        steps = whole(steps, "scenario", "steps")
-        for _ in range(steps):
-            yield self.step()
-
-    def to_json(self) -> dict[str, Any]:
-        """The scenario in the file format (the network as it is now)."""
-        net = self.network
-        p = net.parameters
-        out: dict[str, Any] = {}
-        if self.name is not None:
-            out["name"] = self.name
-        if self.description is not None:
-            out["description"] = self.description
-        out["parameters"] = {k: getattr(p, k) for k in PARAMETER_KEYS}
-        out["behaviors"] = [
-            {
-                "name": b.name,
-                "preconditions": list(b.preconditions),
-                "soft_preconditions": list(b.soft_preconditions),
-                "add": list(b.add),
-                "delete": list(b.delete),
-            }
-            for b in net.behaviors
-        ]
-        out["state"] = sorted(net.state)
-        out["goals"] = {k: sorted(getattr(net.goals, k)) for k in GOAL_KEYS}
-        if self.timeline:
-            out["timeline"] = [e.to_json() for e in self.timeline]
-        return out
 
 
 def load_network(path: str | Path) -> Scenario:

@@ -1,4 +1,4 @@
-"""The link structure of a behavior network, indexed by proposition, and one step's dynamics.
+"""The link structure of a behavior network, indexed by proposition.
 
 Every term of a step (thesis Expressions 4.3-4.8, as corrected in
 ``docs/bn.md``) is a sum over links between a behavior and a proposition, or
@@ -8,57 +8,26 @@ network change into flat arrays (one entry per link, in declaration order), so
 that a step is a few
 ``numpy.bincount`` scatters: time proportional to the number of links.
 
-The same links, filtered by target behavior, give each behavior's terms one by
-one (:func:`behavior_terms`), adding the same values in the same order as the
-vectorized step: the codelet binding relies on this to match the engine bit for
-bit.
+The step's dynamics over these links are in ``_dynamics``.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import overload
 
 import numpy as np
 from numpy.typing import NDArray
 
 from triune.bn._behavior import Behavior
-from triune.bn._parameters import THETA_DECAY, Parameters
+from triune.bn._parameters import Parameters
 
 Floats = NDArray[np.float64]
 Ints = NDArray[np.intp]
 Bools = NDArray[np.bool_]
 
 
-TIE_TOLERANCE = 1e-12
-"""Relative tolerance of the comparison α_x < α_y in the take rule (Expression 4.8)."""
-
-
-@overload
-def weaker(alpha_x: float, alpha_y: float) -> bool: ...
-
-
-@overload
-def weaker(alpha_x: Floats, alpha_y: Floats) -> Bools: ...
-
-
-def weaker(alpha_x: Floats | float, alpha_y: Floats | float) -> Bools | bool:
-    """Whether α_x < α_y by more than rounding: α_x < α_y − 1e-12 · max(1, |α_y|).
-
-    Sums of the same terms added in another order differ in the last digits;
-    activations equal to within the tolerance count as equal, so the conflict is
-    taken rather than spared. Works on numbers and on arrays alike.
-    """
-    if isinstance(alpha_x, float) and isinstance(alpha_y, float):
-        return alpha_x < alpha_y - TIE_TOLERANCE * max(1.0, abs(alpha_y))
-    result: Bools = np.asarray(alpha_x) < np.asarray(alpha_y) - TIE_TOLERANCE * np.maximum(
-        1.0, np.abs(alpha_y)
-    )
-    return result
-
-
-def _scatter(index: Ints, weights: NDArray[np.float64] | Bools, size: int) -> Floats:
+def scatter(index: Ints, weights: NDArray[np.float64] | Bools, size: int) -> Floats:
     """``out[index[k]] += weights[k]`` in order of k: one ``numpy.bincount``."""
     result: Floats = np.bincount(index, weights=weights, minlength=size).astype(
         np.float64, copy=False
@@ -143,7 +112,7 @@ class Links:
 
     def executable(self, s: Bools) -> Bools:
         """Which behaviors have every hard precondition true in the truth vector ``s``."""
-        satisfied = _scatter(self.hard_b, s[self.hard_p], self.n)
+        satisfied = scatter(self.hard_b, s[self.hard_p], self.n)
         result: Bools = satisfied == self.n_hard
         return result
 
@@ -303,164 +272,3 @@ def compile_links(behaviors: Sequence[Behavior], parameters: Parameters) -> Link
         pair_y=_ints(pair_y),
         pair_rev=_ints(pair_rev),
     )
-
-
-@dataclass(frozen=True)
-class Terms:
-    """Every term of one step, per behavior (arrays in declaration order).
-
-    ``raw = previous + state + goals − protect + backward + forward − take``;
-    ``clamped = max(raw, 0)``; ``scaled = clamped · scale``, where ``scale`` is
-    ``n·π / Σ clamped`` when that sum exceeds n·π, else 1.
-    """
-
-    previous: Floats
-    executable: Bools
-    state: Floats
-    goals: Floats
-    protect: Floats
-    backward: Floats
-    forward: Floats
-    take: Floats
-    raw: Floats
-    clamped: Floats
-    scale: float
-    scaled: Floats
-
-
-def step_terms(links: Links, alpha: Floats, s: Bools, g: Bools, r: Bools) -> Terms:
-    """Compute every term of a step from the previous activations ``alpha``.
-
-    Args:
-        links: The compiled network.
-        alpha: Activations at t−1.
-        s: Truth vector of S(t) over ``links.propositions``.
-        g: G(t), the current goals, as a vector.
-        r: R(t) = P ∩ S(t), as a vector.
-    """
-    n = links.n
-    executable = links.executable(s)
-    sf = s.astype(np.float64)
-    state = _scatter(links.pre_b, links.w_state * sf[links.pre_p], n)
-    goals = _scatter(links.add_b, links.w_goal * g[links.add_p], n)
-    protect = _scatter(links.del_b, links.w_protect * r[links.del_p], n)
-    bw_on = ~executable[links.bw_x] & ~s[links.bw_j]
-    backward = _scatter(links.bw_y, alpha[links.bw_x] * links.bw_w * bw_on, n)
-    fw_on = executable[links.fw_x] & ~s[links.fw_j]
-    forward = _scatter(links.fw_y, alpha[links.fw_x] * links.fw_w * fw_on, n)
-    take = _take(links, alpha, s, sf)
-    raw = alpha + state + goals - protect + backward + forward - take
-    clamped, scale, scaled = normalize(raw, links.parameters.pi)
-    return Terms(
-        alpha,
-        executable,
-        state,
-        goals,
-        protect,
-        backward,
-        forward,
-        take,
-        raw,
-        clamped,
-        scale,
-        scaled,
-    )
-
-
-def normalize(raw: Floats, pi: float) -> tuple[Floats, float, Floats]:
-    """Clamp at zero, then scale down so that the total is at most n·π (Expression 4.9).
-
-    Returns the clamped activations, the scale factor (1 when no scaling was
-    needed) and the scaled activations.
-    """
-    clamped = np.maximum(raw, 0.0)
-    total = float(clamped.sum())
-    ceiling = raw.size * pi
-    scale = ceiling / total if total > ceiling else 1.0
-    scaled = clamped * scale if scale != 1.0 else clamped.copy()
-    return clamped, scale, scaled
-
-
-def _take(links: Links, alpha: Floats, s: Bools, sf: Floats) -> Floats:
-    n, pairs = links.n, links.pair_x.size
-    if pairs == 0:
-        return np.zeros(n)
-    link_value = alpha[links.pair_x[links.tk_pair]] * links.tk_w * sf[links.tk_j]
-    pair_sum = _scatter(links.tk_pair, link_value, pairs)
-    pair_on = _scatter(links.tk_pair, sf[links.tk_j], pairs) > 0
-    rev = links.pair_rev
-    rev_on = np.where(rev >= 0, pair_on[np.maximum(rev, 0)], False)
-    spared = weaker(alpha[links.pair_x], alpha[links.pair_y]) & rev_on
-    taken = np.where(spared, 0.0, np.minimum(pair_sum, alpha[links.pair_y]))
-    return _scatter(links.pair_y, taken, n)
-
-
-def behavior_terms(
-    links: Links, y: int, alpha: Floats, s: Bools, g: Bools, r: Bools, executable: Bools
-) -> tuple[float, float, float, float, float, float]:
-    """Behavior ``y``'s state, goals, protect, backward, forward and take terms, one by one.
-
-    The same values as :func:`step_terms` gives for ``y``, to the last bit: the
-    same links are added in the same order.
-    """
-    state = 0.0
-    for k in links.incoming("pre", y):
-        state += float(links.w_state[k]) * float(s[links.pre_p[k]])
-    goals = 0.0
-    for k in links.incoming("add", y):
-        goals += float(links.w_goal[k]) * float(g[links.add_p[k]])
-    protect = 0.0
-    for k in links.incoming("del", y):
-        protect += float(links.w_protect[k]) * float(r[links.del_p[k]])
-    backward = 0.0
-    for k in links.incoming("bw", y):
-        x, j = links.bw_x[k], links.bw_j[k]
-        on = (not executable[x]) and not s[j]
-        backward += float(alpha[x]) * float(links.bw_w[k]) * float(on)
-    forward = 0.0
-    for k in links.incoming("fw", y):
-        x, j = links.fw_x[k], links.fw_j[k]
-        on = bool(executable[x]) and not s[j]
-        forward += float(alpha[x]) * float(links.fw_w[k]) * float(on)
-    take = 0.0
-    for pair in links.incoming("pair", y):
-        x = links.pair_x[pair]
-        total = 0.0
-        for k in links.pair_members(int(pair)):
-            total += float(alpha[x]) * float(links.tk_w[k]) * float(s[links.tk_j[k]])
-        rev = links.pair_rev[pair]
-        rev_on = rev >= 0 and _pair_on(links, int(rev), s)
-        spared = weaker(float(alpha[x]), float(alpha[y])) and rev_on
-        take += 0.0 if spared else min(total, float(alpha[y]))
-    return state, goals, protect, backward, forward, take
-
-
-def _pair_on(links: Links, pair: int, s: Bools) -> bool:
-    return any(bool(s[links.tk_j[k]]) for k in links.pair_members(pair))
-
-
-@dataclass(frozen=True)
-class Selection:
-    """The outcome of Expression 4.10 for one step."""
-
-    activation: Floats
-    selected: int | None
-    selected_activation: float | None
-    theta_before: float
-    theta_after: float
-
-
-def select(scaled: Floats, executable: Bools, theta_now: float, theta: float) -> Selection:
-    """Pick the active behavior (Expression 4.10): executable, at or above θ_now, the highest.
-
-    Ties go to the first declared. The winner's activation is reset to 0 and
-    θ_now to θ; with no winner θ_now decays by 10%.
-    """
-    eligible = executable & (scaled >= theta_now)
-    activation = scaled.copy()
-    if not eligible.any():
-        return Selection(activation, None, None, theta_now, theta_now * THETA_DECAY)
-    winner = int(np.argmax(np.where(eligible, scaled, -np.inf)))
-    won = float(scaled[winner])
-    activation[winner] = 0.0
-    return Selection(activation, winner, won, theta_now, theta)

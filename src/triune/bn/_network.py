@@ -10,8 +10,9 @@ import numpy as np
 
 from triune._checks import whole
 from triune.bn._behavior import Behavior
+from triune.bn._dynamics import Terms, select, step_terms
 from triune.bn._goals import Goals
-from triune.bn._links import Bools, Floats, Links, Terms, compile_links, select, step_terms
+from triune.bn._links import Bools, Floats, Links, compile_links
 from triune.bn._parameters import Parameters
 from triune.errors import StateError, ValidationError, WiringError
 

@@ -11,9 +11,10 @@ import numpy as np
 
 from triune._cli_tools import help_handler, non_negative
 from triune._files import check_output
-from triune.bn._files import Scenario, load_network
+from triune.bn._files import load_network
 from triune.bn._recorder import PLOT_FORMATS, Recorder
 from triune.bn._render import FORMATS, render, to_dot
+from triune.bn._scenario import Scenario
 from triune.errors import TriuneError
 
 WIDE = 8
