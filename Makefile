@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-dev
 EXTRAS ?= dev,baselines
 
-.PHONY: demo reproduce test lint bench clean
+.PHONY: demo reproduce test lint package bench clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -21,9 +21,20 @@ reproduce: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/triune demo
 
-## The whole test suite: lint, formatting, types, then the tests.
+## The whole test suite: lint, formatting, types, import contracts, the tests, then the package.
 test: lint
 	$(BIN)/python -m pytest
+	$(MAKE) package
+
+## Build the sdist and, from it, the wheel; install the wheel alone (numpy is its only
+## dependency) in a clean environment and check every command there: what needs no extra
+## runs, what needs one says which.
+package: $(STAMP)
+	rm -rf dist-check .venv-numpy-only
+	$(BIN)/python -m build --outdir dist-check . >/dev/null
+	$(PYTHON) -m venv .venv-numpy-only
+	.venv-numpy-only/bin/python -m pip install --quiet --disable-pip-version-check dist-check/*.whl
+	.venv-numpy-only/bin/python .ci/numpy_only.py .venv-numpy-only/bin/triune
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

@@ -54,6 +54,18 @@ def main() -> int:
         (["reproduce", "--quick", "--quiet", "-o", str(folder / "all")], "gym"),
     ]
     wrong = []
+    python = str(Path(triune).with_name("python"))
+    packaged = (
+        "from importlib import resources; "
+        "a = resources.files('triune.assistive').joinpath('screen'); "
+        "d = resources.files('triune.data'); "
+        "assert all(a.joinpath(n).is_file() for n in ('screen.html', 'screen.js', 'screen.css')); "
+        "assert d.joinpath('table-5.3-events.csv').is_file(); "
+        "assert d.joinpath('building-figure-4.4.json').is_file(); "
+        "assert resources.files('triune').joinpath('py.typed').is_file()"
+    )
+    if subprocess.run([python, "-c", packaged], capture_output=True).returncode != 0:
+        wrong.append("the wheel lacks a package file (the screen's, the data, py.typed)")
     for args in works:
         result = subprocess.run([triune, *args], capture_output=True, text=True, timeout=600)
         if result.returncode != 0:
