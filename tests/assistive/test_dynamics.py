@@ -14,7 +14,7 @@ import pytest
 
 from triune.assistive import Controller, Suggester, SuggestionAgent, load_building, parse_agenda
 from triune.errors import ValidationError
-from triune.experiments.assistive import COFFEE_AGENDA, elv2_run, hall1_run, room3_run
+from triune.experiments._assistive_scenarios import COFFEE_AGENDA, elv2_run, hall1_run, room3_run
 
 
 def test_the_controller_keeps_the_world_state() -> None:

@@ -3,113 +3,41 @@ activation dynamics of Figures 4.8–4.10, on the default building (Figure 4.4, 
 
 from __future__ import annotations
 
-import datetime as dt
 import math
-import statistics
 from collections import Counter
-from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
-from triune._graphviz import render
 from triune.assistive import (
     COST_MODELS,
     SCENARIOS,
-    Building,
     Cost,
-    Suggester,
     Trip,
-    assemble,
-    building_dot,
     costs,
     load_building,
-    network_dot,
-    parse_agenda,
     reach,
     study,
 )
 from triune.bn import Recorder
-from triune.experiments._registry import Check, Context, Figure, Outcome, register
-
-COFFEE_AGENDA = """BEGIN:VCALENDAR
-VERSION:2.0
-PRODID:-//triune//assistive//EN
-BEGIN:VEVENT
-UID:coffee@triune
-SUMMARY:COFFEE
-DTSTART:20260302T100000
-DTEND:20260302T110000
-END:VEVENT
-END:VCALENDAR
-"""
-BEFORE_COFFEE = dt.datetime(2026, 3, 2, 9, 0)
-DURING_COFFEE = dt.datetime(2026, 3, 2, 10, 30)
-
-
-def record(
-    agent: Suggester, steps: int, before_step: Callable[[int], None] | None = None
-) -> tuple[Recorder, list[tuple[int, str]]]:
-    """Run ``agent`` for ``steps``; return every step and the suggestions made (step, SU_...)."""
-    recorder = Recorder(agent.network)
-    made = []
-    for t in range(steps):
-        if before_step is not None:
-            before_step(t)
-        result, suggestion = agent.step()
-        recorder.append(result)
-        if suggestion:
-            made.append((t, suggestion))
-    return recorder, made
-
-
-def hall1_run(steps: int = 120, coffee_at: int = 60) -> tuple[Recorder, list[tuple[int, str]]]:
-    """Figure 4.8: at HALL1, no objectives; the agenda's COFFEE event begins at ``coffee_at``."""
-    agent = Suggester(load_building(), agenda=parse_agenda(COFFEE_AGENDA))
-    agent.controller.at("HALL1")
-    agent.controller.set_time(BEFORE_COFFEE)
-
-    def coffee_time(t: int) -> None:
-        if t == coffee_at:
-            agent.controller.set_time(DURING_COFFEE)
-
-    return record(agent, steps, coffee_time)
-
-
-def room3_run(steps: int = 300) -> tuple[Recorder, list[tuple[int, str]]]:
-    """Figures 4.9 and 4.10: at ROOM3, objectives DO_WATER and DO_RADIO, path COR1 → HALL1."""
-    agent = Suggester(load_building())
-    agent.controller.at("ROOM3")
-    agent.controller.plan_to("HALL1")
-    agent.controller.add_objectives(["WATER", "RADIO"])
-    return record(agent, steps)
-
-
-def elv2_run(steps: int = 100) -> tuple[Recorder, list[tuple[int, str]]]:
-    """Section 4.6.2: at ELV2 with no objective, path or event."""
-    agent = Suggester(load_building())
-    agent.controller.at("ELV2")
-    return record(agent, steps)
-
-
-def do_columns(recorder: Recorder) -> list[str]:
-    """The DO behaviors."""
-    return [n for n in recorder.names if n.startswith("DO_")]
-
-
-FIGURE_4_8_FIRST = "SU_OJ"
-"""Figure 4.8: "the behavior network [suggests] an 'Orange Juice' action" at the 10 s mark."""
-THESIS_P = 4.52e-74
-"""Section 4.6.1: the one-way ANOVA's p over the three scenarios."""
-# Checks the figures' notes follow, by quantity:
-FEWER = "mean interactions with the suggestion agent, against without"
-FEWER_36 = "with 36 options, against its own no-suggestion cost"
-BOXES = "interquartile range of each scenario's interactions (the boxes of Figure 4.7)"
-FIRST_AFTER = "HALL1: the first suggestion follows deliberation"
-COFFEE_LEADS = "HALL1 after TIME_COFFEE: the most frequent suggestion"
-WATER_LEADS = "ROOM3: the most activated DO behavior in the first 20 steps"
-RADIO_ABOVE = "ROOM3 at steady state: DO_RADIO at ROOM1 against DO_WATER at ROOM2"
-ELV2_STILL = "ELV2 with nothing: DO activations and suggestions"
+from triune.experiments._assistive_figures import _drawings, _plots
+from triune.experiments._assistive_scenarios import (
+    BOXES,
+    COFFEE_LEADS,
+    ELV2_STILL,
+    FEWER,
+    FEWER_36,
+    FIGURE_4_8_FIRST,
+    FIRST_AFTER,
+    RADIO_ABOVE,
+    THESIS_P,
+    WATER_LEADS,
+    do_columns,
+    elv2_run,
+    hall1_run,
+    room3_run,
+)
+from triune.experiments._registry import Check, Context, Outcome, register
 
 
 @register(
@@ -457,134 +385,3 @@ def _anova(groups: list[list[int]]) -> dict[str, Any]:
     except ImportError:
         return {"F": f, "p": None, "df": [df_b, df_w]}
     return {"F": f, "p": float(stats.f.sf(f, df_b, df_w)), "df": [df_b, df_w]}
-
-
-def _drawings(context: Context, building: Building) -> list[Figure]:
-    """The building and the assembled network, when Graphviz is installed."""
-    out = []
-    for stem, dot, caption, reproduces, note in (
-        ("assistive-figure-4.4", building_dot(building), "The default building, by floor.",
-         "Figure 4.4", "Our reconstruction: the thesis' figure is not in its text."),
-        ("assistive-figure-4.6", network_dot(building), "The assembled behavior network.",
-         "Figure 4.6", f"{len(assemble(building).behaviors)} behaviors: DO in the solid frame, GO "
-         "in the dashed one; conflicter links red with arrows, successor links without."),
-    ):  # fmt: skip
-        path, relative = context.figure_path(stem, ".svg")
-        if render(dot, path).drawn:
-            out.append(Figure(relative, caption, reproduces, note))
-    return out
-
-
-def _plots(
-    context: Context,
-    totals: dict[str, dict[str, list[int]]],
-    hall1: Recorder,
-    room3: Recorder,
-    elv2: Recorder,
-    names: list[str],
-    verdicts: dict[str, bool | None],
-) -> list[Figure]:
-    plt = context.pyplot()
-    if plt is None:
-        return []
-    out = []
-    path, relative = context.figure_path("assistive-figure-4.7")
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), sharey=True)
-    for ax, (model, label) in zip(axes, COST_MODELS.items(), strict=True):
-        ax.boxplot(
-            [totals[model][n] for n in names],
-            patch_artist=True,
-            boxprops={"facecolor": "#c6d9f0"},
-        )
-        ax.set_xticks(range(1, len(names) + 1), [n.replace(", ", ",\n") for n in names], fontsize=7)
-        ax.set_title(f"costed by {label}", fontsize=10)
-    axes[0].set_ylabel("interactions per run")
-    fig.suptitle("Interactions to do three objectives (Figure 4.7; the fourth box is ours)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    means = [statistics.mean(totals["screen"][n]) for n in names]
-    ordered = all(
-        verdicts[q]
-        for q in (
-            FEWER,
-            FEWER_36,
-        )
-    )
-    boxes = verdicts[BOXES]
-    out.append(
-        Figure(
-            relative,
-            "Interactions per run in each scenario, costed by the menu screen and by the thesis' "
-            "middle-of-the-menu rule.",
-            "Figure 4.7",
-            ("The same ordering as" if ordered else "Not the ordering of")
-            + " the thesis' first three boxes on the screen's costs ("
-            + ", ".join(f"{n} {m:.1f}" for n, m in zip(names, means, strict=True))
-            + "), "
-            + ("with boxes of some width, as the thesis' have." if boxes else "but no boxes."),
-        )
-    )
-    first_after = verdicts[FIRST_AFTER]
-    coffee = verdicts[COFFEE_LEADS]
-    water = verdicts[WATER_LEADS]
-    radio = verdicts[RADIO_ABOVE]
-    still = verdicts[ELV2_STILL]
-    for stem, recorder, title, reproduces, note, window in (
-        (
-            "assistive-figure-4.8",
-            hall1,
-            "At HALL1, no objectives; TIME_COFFEE from step 60",
-            "Figure 4.8",
-            ("The first suggestion follows deliberation" if first_after else "The first "
-             "suggestion does not follow deliberation")
-            + ("; coffee leads after TIME_COFFEE, as in the thesis." if coffee
-               else "; coffee does not lead after TIME_COFFEE, unlike the thesis."),
-            None,
-        ),
-        (
-            "assistive-figure-4.9",
-            room3,
-            "At ROOM3, objectives water and radio, path COR1 → HALL1",
-            "Figure 4.9",
-            "DO_WATER at HALL1 leads the DO behaviors in the first 20 steps, as in the thesis."
-            if water
-            else "DO_WATER at HALL1 does not lead the DO behaviors, unlike the thesis.",
-            (0, 60),
-        ),
-        (
-            "assistive-figure-4.10",
-            room3,
-            "The same, at steady state",
-            "Figure 4.10",
-            "DO_RADIO at ROOM1 above DO_WATER at ROOM2, as in the thesis."
-            if radio
-            else "DO_RADIO at ROOM1 not above DO_WATER at ROOM2, unlike the thesis.",
-            (200, 300),
-        ),
-        (
-            "assistive-elv2",
-            elv2,
-            "At ELV2 with nothing (DO behaviors only)",
-            "section 4.6.2",
-            "Every DO behavior stays at zero and nothing is suggested, as the thesis expects."
-            if still
-            else "Some DO behavior moves or a suggestion is made, unlike what the thesis "
-            "expects.",
-            None,
-        ),
-    ):  # fmt: skip
-        path, relative = context.figure_path(stem)
-        fig, ax = plt.subplots(figsize=(9, 4.5))
-        part = (
-            recorder
-            if window is None
-            else Recorder(
-                recorder.network, [r for r in recorder.results if window[0] <= r.step < window[1]]
-            )
-        )
-        part.plot(ax=ax, behaviors=do_columns(part), title=title, theta=window is None)
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        out.append(Figure(relative, title + ".", reproduces, note))
-    return out
