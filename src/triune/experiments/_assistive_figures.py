@@ -27,7 +27,7 @@ from triune.experiments._assistive_scenarios import (
 from triune.experiments._registry import Context, Figure
 
 
-def _drawings(context: Context, building: Building) -> list[Figure]:
+def drawings(context: Context, building: Building) -> list[Figure]:
     """The building and the assembled network, when Graphviz is installed."""
     out = []
     for stem, dot, caption, reproduces, note in (
@@ -43,7 +43,7 @@ def _drawings(context: Context, building: Building) -> list[Figure]:
     return out
 
 
-def _plots(
+def plots(
     context: Context,
     totals: dict[str, dict[str, list[int]]],
     hall1: Recorder,

@@ -20,7 +20,7 @@ from triune.assistive import (
     study,
 )
 from triune.bn import Recorder
-from triune.experiments._assistive_figures import _drawings, _plots
+from triune.experiments._assistive_figures import drawings, plots
 from triune.experiments._assistive_scenarios import (
     BOXES,
     COFFEE_LEADS,
@@ -165,7 +165,7 @@ def run(context: Context) -> Outcome:
         ),
     ]
     verdicts = {c.quantity: c.agrees for c in checks}
-    figures = _drawings(context, building) + _plots(
+    figures = drawings(context, building) + plots(
         context, totals, hall1, room3, elv2, names, verdicts
     )
     leads_room3 = Counter(early_best).most_common(1)[0][0]
