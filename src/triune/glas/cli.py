@@ -13,23 +13,15 @@ from triune._cli_tools import help_handler
 from triune._extras import require
 from triune._files import check_output, write_whole
 from triune._graphviz import FORMATS, render
-from triune.envs import ACTIONS, STIMULI
 from triune.errors import ValidationError
-from triune.glas._events import Events, load_events
+from triune.glas._alphabets import ALPHABETS, alphabet_names, parse_stimuli
+from triune.glas._events import load_events
 from triune.glas._exhaustive import exhaustive, tree_count
 from triune.glas._learn import NodeResult, learn, parse_nodes
 from triune.glas._methods import METHODS
 from triune.glas._render import tree_dot, tree_text
 from triune.glas._tree import SolutionTree
 from triune.glas._walk import PROFILES, fitness, walk
-
-ALPHABETS: dict[str, tuple[tuple[str, ...], tuple[str, ...]] | None] = {
-    "1-2-AX": (STIMULI[:7], ACTIONS),
-    "standard": (STIMULI, ACTIONS),
-    "codes": None,
-}
-"""Stimulus and action names: the thesis' Table 5.2, the standard generator's (with C and Z),
-or plain codes."""
 
 
 def add_parser(sub: Any) -> None:
@@ -161,31 +153,6 @@ def add_parser(sub: Any) -> None:
     p.set_defaults(handler=_exhaustive)
 
 
-def _names(
-    alphabet: str, events: Events
-) -> tuple[tuple[str, ...] | None, tuple[str, ...] | None, int, int]:
-    names = ALPHABETS[alphabet]
-    if names is None:
-        return (
-            None,
-            None,
-            int(events.stimuli.max(initial=0)) + 1,
-            int(events.actions.max(initial=0)) + 1,
-        )
-    stimuli, actions = names
-    if events.stimuli.size and int(events.stimuli.max()) >= len(stimuli):
-        raise ValidationError(
-            f"the events have stimulus code {int(events.stimuli.max())}, beyond the {alphabet} "
-            f"alphabet ({len(stimuli)} codes); use --alphabet standard or codes"
-        )
-    if events.actions.size and int(events.actions.max()) >= len(actions):
-        raise ValidationError(
-            f"the events have action code {int(events.actions.max())}, beyond I, L, R; "
-            "use --alphabet codes"
-        )
-    return stimuli, actions, len(stimuli), len(actions)
-
-
 def _fitness(args: argparse.Namespace) -> int:
     tree = SolutionTree.load(args.tree)
     events = load_events(args.events)
@@ -225,7 +192,7 @@ def _learn(args: argparse.Namespace) -> int:
         check_output(args.output, (".json",))
     events = load_events(args.events)
     nodes = parse_nodes(args.nodes)
-    stimulus_names, action_names, n_stimuli, n_actions = _names(args.alphabet, events)
+    stimulus_names, action_names, n_stimuli, n_actions = alphabet_names(args.alphabet, events)
     if args.jobs < 1:
         raise ValidationError(f"--jobs must be >= 1, got {args.jobs}")
     progress = Progress(enabled=not args.quiet)
@@ -272,28 +239,9 @@ def _learn(args: argparse.Namespace) -> int:
     return 0
 
 
-def _parse_stimuli(text: str, tree: SolutionTree) -> list[int]:
-    codes = []
-    names = tree.stimulus_names or ()
-    for item in (x.strip() for x in text.split(",") if x.strip()):
-        if item in names:
-            codes.append(names.index(item))
-        elif item.isdigit() and (not names or item not in names):
-            code = int(item)
-            if tree.n_stimuli is not None and code >= tree.n_stimuli:
-                raise ValidationError(
-                    f"stimulus code {code} is beyond the tree's {tree.n_stimuli} codes"
-                )
-            codes.append(code)
-        else:
-            known = ", ".join(names) if names else "codes"
-            raise ValidationError(f"unknown stimulus {item!r}; the tree knows {known}")
-    return codes
-
-
 def _run(args: argparse.Namespace) -> int:
     tree = SolutionTree.load(args.tree)
-    stimuli = _parse_stimuli(args.stimuli, tree)
+    stimuli = parse_stimuli(args.stimuli, tree)
     result = walk(tree, stimuli, args.profile)
     if args.json:
         print(json.dumps({"stimuli": stimuli, "actions": result.actions, "nodes": result.nodes}))
@@ -383,7 +331,7 @@ def _exhaustive(args: argparse.Namespace) -> int:
     from triune._progress import Progress
 
     events = load_events(args.events)
-    stimulus_names, action_names, n_stimuli, n_actions = _names(args.alphabet, events)
+    stimulus_names, action_names, n_stimuli, n_actions = alphabet_names(args.alphabet, events)
     total = tree_count(args.nodes, n_stimuli)
     task = Progress(enabled=not args.quiet).task(f"exhaustive N={args.nodes}", total=total)
     with task:
