@@ -3,11 +3,9 @@
 from __future__ import annotations
 
 import itertools
-import json
 import logging
 import math
 import threading
-import time
 from collections.abc import Callable, Collection
 from typing import TYPE_CHECKING, Any
 
@@ -15,6 +13,8 @@ from triune._extras import require
 from triune.core import _redis_scripts as scripts
 from triune.core._memory import check_evaluation
 from triune.core._memory_object import Clock, MemoryObject
+from triune.core._redis_encoding import encode
+from triune.core._redis_listener import RedisListener, text
 from triune.core._shared_memory import SharedMemoryObject
 from triune.core._store import InProcessStore
 from triune.errors import StoreError, ValidationError, WiringError
@@ -23,38 +23,6 @@ if TYPE_CHECKING:
     import redis
 
 log = logging.getLogger("triune.redis")
-
-_MAX_INFO_DEPTH = 100
-
-
-def _text(value: bytes | str) -> str:
-    return value.decode("utf-8") if isinstance(value, bytes) else value
-
-
-def _jsonable(value: object) -> object:
-    tolist = getattr(value, "tolist", None)  # numpy arrays and scalars
-    if callable(tolist):
-        return tolist()
-    raise TypeError(f"{type(value).__name__} is not JSON")
-
-
-def _check_keys(info: Any, name: str) -> None:
-    """Refuse mappings whose keys are not text: JSON would turn them into text silently."""
-    stack = [(info, 0)]
-    while stack:
-        value, depth = stack.pop()
-        if depth > _MAX_INFO_DEPTH:
-            raise ValidationError(f"memory {name!r}: info nests deeper than {_MAX_INFO_DEPTH}")
-        if isinstance(value, dict):
-            for key, item in value.items():
-                if not isinstance(key, str):
-                    raise ValidationError(
-                        f"memory {name!r}: a shared memory's mappings need text keys (JSON "
-                        f"would give {key!r} back as {json.dumps(str(key))}); got {key!r}"
-                    )
-                stack.append((item, depth + 1))
-        elif isinstance(value, list | tuple):
-            stack.extend((item, depth + 1) for item in value)
 
 
 class RedisStore(InProcessStore):
@@ -144,8 +112,6 @@ class RedisStore(InProcessStore):
             url, socket_timeout=timeout, socket_connect_timeout=timeout
         )
         self._timeout = timeout
-        self._reconnect = (reconnect_delay, reconnect_max)
-        self._check_interval = check_interval
         if share is None or callable(share):
             self._shares = share or (lambda _name: True)
         else:
@@ -156,13 +122,8 @@ class RedisStore(InProcessStore):
         """Memories with a write whose answer never came (it may yet be applied)."""
         self._tokens = itertools.count(1)
         self._sync_tokens = itertools.count(1)
-        self._synced = 0
-        self._synced_changed = threading.Condition()
         self._recovering = threading.RLock()
         self._stop = threading.Event()
-        self._connected = threading.Event()
-        self.error: BaseException | None = None
-        """Why this node is not following the others right now (``None`` while it is)."""
         try:
             self.scripts = {
                 name: self._client.register_script(getattr(scripts, name.upper()))
@@ -179,14 +140,18 @@ class RedisStore(InProcessStore):
             }
             node, epoch = self.scripts["join"](keys=[self._keys("nodes"), self._keys("epoch")])
             self.node, self.epoch = int(node), int(epoch)
-            self._pubsub = self._subscribe()
+            self._listener = RedisListener(
+                self,
+                self._client,
+                timeout=timeout,
+                delay=reconnect_delay,
+                most=reconnect_max,
+                check_interval=check_interval,
+                errors=self._redis_errors,
+            )
         except (redis.RedisError, StoreError) as exc:
             self._client.close()
             raise StoreError(f"RedisStore: cannot reach Redis at {self.url}: {exc}") from exc
-        self._connected.set()
-        self._listener = threading.Thread(
-            target=self._listen, name=f"triune-redis-{namespace}-{self.node}", daemon=True
-        )
         self._listener.start()
 
     # -- names -----------------------------------------------------------------------------
@@ -203,17 +168,24 @@ class RedisStore(InProcessStore):
         return f"{self._prefix}:write:{name}"
 
     @property
-    def _sync_channel(self) -> str:
+    def sync_channel(self) -> str:
+        """The channel this node's sync markers come back on."""
         return f"{self._prefix}:sync:{self.node}"
 
     @property
-    def _control_channel(self) -> str:
+    def control_channel(self) -> str:
+        """The channel drops are announced on."""
         return f"{self._prefix}:control"
+
+    @property
+    def error(self) -> BaseException | None:
+        """Why this node is not following the others right now (``None`` while it is)."""
+        return self._listener.error
 
     @property
     def connected(self) -> bool:
         """Whether this node is connected and following the others."""
-        return self._connected.is_set()
+        return self._listener.connected.is_set()
 
     # -- memories --------------------------------------------------------------------------
 
@@ -277,7 +249,7 @@ class RedisStore(InProcessStore):
                 )
             if state[0] == b"ok":
                 return list(state)
-            self._restart(int(state[1]))
+            self.restart(int(state[1]))
         raise StoreError(f"memory {name!r}: the namespace kept being dropped while creating it")
 
     def remove(self, name: str) -> None:
@@ -291,15 +263,7 @@ class RedisStore(InProcessStore):
         Raises:
             ValidationError: JSON would not give ``info`` back the same.
         """
-        _check_keys(info, name)
-        try:
-            return json.dumps(info, default=_jsonable, allow_nan=False)
-        except (TypeError, ValueError, RecursionError) as exc:
-            shown = repr(info)
-            raise ValidationError(
-                f"memory {name!r}: a shared memory's info must be JSON with finite numbers "
-                f"({exc}); got {shown[:80] + '…' if len(shown) > 80 else shown}"
-            ) from None
+        return encode(name, info)
 
     def new_token(self) -> str:
         """A mark no other write carries, to tell afterwards whether a write was applied."""
@@ -322,7 +286,7 @@ class RedisStore(InProcessStore):
                 "the write may still be applied: this node takes whatever Redis holds once "
                 f"it answers again ({exc})"
             ) from exc
-        if held[3] is not None and _text(held[3]) == token:
+        if held[3] is not None and text(held[3]) == token:
             log.warning("memory %r: the write was applied though Redis answered late", name)
             return [b"ok", held[0], held[1], held[2]]
         raise StoreError(
@@ -333,7 +297,7 @@ class RedisStore(InProcessStore):
         """Act on a write that Redis sent back: a drop happened, or Redis lost data."""
         kind = reply[0]
         if kind == b"dropped":
-            self._restart(int(reply[1]))
+            self.restart(int(reply[1]))
         elif kind in (b"lost", b"behind"):
             log.warning(
                 "RedisStore node %s: Redis holds less than this node of %r (its data was lost "
@@ -375,7 +339,7 @@ class RedisStore(InProcessStore):
             ),
         )
         if reply[0] == b"dropped":
-            self._restart(int(reply[1]))
+            self.restart(int(reply[1]))
             return
         held = int(reply[1])
         if int(reply[4]):
@@ -384,7 +348,7 @@ class RedisStore(InProcessStore):
             )
         memory.adopt(held, reply[2], reply[3], notify=held > version, force=held >= version)
 
-    def _restart(self, epoch: int) -> None:
+    def restart(self, epoch: int) -> None:
         """The namespace was dropped: every memory starts again from version 0."""
         with self._recovering:
             if epoch <= self.epoch:
@@ -408,17 +372,14 @@ class RedisStore(InProcessStore):
                 the store's timeout), or this node is not connected to Redis.
         """
         limit = self._timeout if timeout is None else timeout
-        if not self._connected.wait(limit):
+        if not self._listener.connected.wait(limit):
             raise StoreError(
                 f"RedisStore node {self.node} is not connected to Redis at {self.url}: {self.error}"
             )
         token = next(self._sync_tokens)
-        self.call("(sync)", lambda: self._client.publish(self._sync_channel, token))
-        with self._synced_changed:
-            arrived = self._synced_changed.wait_for(
-                lambda: self._synced >= token or not self._connected.is_set(), timeout=limit
-            )
-        if not self._connected.is_set():
+        self.call("(sync)", lambda: self._client.publish(self.sync_channel, token))
+        arrived = self._listener.wait_synced(token, limit)
+        if not self._listener.connected.is_set():
             raise StoreError(f"RedisStore node {self.node} lost Redis at {self.url}: {self.error}")
         if not arrived:
             raise StoreError(f"RedisStore node {self.node}: sync did not complete in {limit} s")
@@ -427,7 +388,7 @@ class RedisStore(InProcessStore):
         """The names of every memory object shared in this namespace, by any node, sorted."""
         start = len(self.key(""))
         keys = self.call("(names)", lambda: self._client.keys(self.key("*")))
-        return sorted(_text(key)[start:] for key in keys)
+        return sorted(text(key)[start:] for key in keys)
 
     def drop(self) -> None:
         """Start the namespace clean: delete every shared memory and the names from Redis.
@@ -440,17 +401,16 @@ class RedisStore(InProcessStore):
         names = [self._keys("epoch"), self._keys("names:shared"), self._keys("names:local")]
         epoch = self.call(
             "(drop)",
-            lambda: self.scripts["drop"](keys=[*names, *keys], args=[self._control_channel]),
+            lambda: self.scripts["drop"](keys=[*names, *keys], args=[self.control_channel]),
         )
-        self._restart(int(epoch))
+        self.restart(int(epoch))
 
     def close(self) -> None:
         """Stop following the other nodes and close the connections; idempotent."""
         if self._stop.is_set():
             return
         self._stop.set()
-        self._listener.join(timeout=self._timeout + self._reconnect[1])
-        self._pubsub.close()
+        self._listener.close()
         self._client.close()
 
     def __enter__(self) -> RedisStore:
@@ -468,44 +428,10 @@ class RedisStore(InProcessStore):
         except self._redis_errors as exc:
             raise StoreError(f"memory {name!r}: Redis at {self.url} failed: {exc}") from exc
 
-    # -- listening -------------------------------------------------------------------------
+    # -- what the listener hands over -------------------------------------------------------
 
-    def _subscribe(self) -> Any:
-        pubsub = self._client.pubsub()
-        try:
-            pubsub.psubscribe(self.channel("*"))
-            pubsub.subscribe(self._sync_channel, self._control_channel)
-            # Until Redis confirms them, a write published meanwhile could pass this node by.
-            deadline = time.monotonic() + self._timeout
-            count = 3
-            while count:
-                if time.monotonic() > deadline:
-                    raise StoreError("the subscriptions were not confirmed")
-                message = pubsub.get_message(timeout=0.05)
-                if message is not None and message["type"] in ("subscribe", "psubscribe"):
-                    count -= 1
-        except BaseException:
-            pubsub.close()
-            raise
-        return pubsub
-
-    def _listen(self) -> None:
-        start = len(self.channel(""))
-        checked = time.monotonic()
-        while not self._stop.is_set():
-            try:
-                message = self._pubsub.get_message(timeout=0.05)
-                if message is not None and message["type"] in ("message", "pmessage"):
-                    self._receive(_text(message["channel"]), message["data"], start)
-                if time.monotonic() - checked >= self._check_interval:
-                    checked = time.monotonic()
-                    self._check_namespace()
-            except (StoreError, self._redis_errors[0]) as exc:
-                self._lost(exc)
-            except Exception:  # the listener must not die silently
-                log.exception("RedisStore node %s: a message could not be applied", self.node)
-
-    def _check_namespace(self) -> None:
+    def check_namespace(self) -> None:
+        """Check that Redis still holds the namespace; put this node's memories back if not."""
         epoch, nodes = self._client.mget(self._keys("epoch"), self._keys("nodes"))
         if nodes is None or int(nodes) < self.node:  # lost: a new node could take this number
             self.scripts["floor"](keys=[self._keys("nodes")], args=[self.node])
@@ -519,54 +445,25 @@ class RedisStore(InProcessStore):
             )
             self.resynchronize()
 
-    def _lost(self, exc: BaseException) -> None:
-        """The connection broke: reconnect with backoff, listen again, resynchronize."""
-        with self._synced_changed:
-            self.error = exc
-            self._connected.clear()
-            self._synced_changed.notify_all()
-        log.warning(
-            "RedisStore node %s lost Redis at %s: %s; reconnecting", self.node, self.url, exc
-        )
-        delay, most = self._reconnect
-        while not self._stop.wait(delay):
-            try:
-                self._pubsub.close()
-                self._pubsub = self._subscribe()
-                self.resynchronize()
-            except (StoreError, self._redis_errors[0]) as again:
-                self.error = again
-                delay = min(2 * delay, most)
-                continue
-            self.error = None
-            self._connected.set()
-            log.warning("RedisStore node %s is back in step with Redis at %s", self.node, self.url)
-            return
-
-    def _receive(self, channel: str, data: bytes | str, start: int) -> None:
-        if channel == self._sync_channel:
-            with self._synced_changed:
-                self._synced = max(self._synced, int(data))
-                self._synced_changed.notify_all()
-            return
-        if channel == self._control_channel:
-            self._restart(int(data))
-            return
-        version, info, evaluation, writer, kind = json.loads(data)
-        memory = self._objects.get(channel[start:])
+    def apply(
+        self, name: str, version: int, info: str, evaluation: str, writer: int, kind: int
+    ) -> None:
+        """Take a published state of memory ``name``: a write (kind 0), a checkpoint put back
+        (1, taken as it is) or a state a node put back (2, which wins a tie when its node
+        number is lower)."""
+        memory = self._objects.get(name)
         if memory is None:
             return
-        writer = int(writer)
         try:
-            if kind == 1 and writer != self.node:  # a checkpoint put back: taken as it is
-                memory.adopt(int(version), info, evaluation, notify=True, force=True)
-            elif kind == 2 and writer < self.node and int(version) == memory.version:
-                memory.adopt(int(version), info, evaluation, notify=True, force=True)  # a tie
+            put_back = kind == 1 and writer != self.node  # a checkpoint, taken as it is
+            won_tie = kind == 2 and writer < self.node and version == memory.version
+            if put_back or won_tie:
+                memory.adopt(version, info, evaluation, notify=True, force=True)
             elif writer != self.node:
-                memory.adopt(int(version), info, evaluation, notify=True)
-            elif kind == 0 and memory.name in self._unsettled:
+                memory.adopt(version, info, evaluation, notify=True)
+            elif kind == 0 and name in self._unsettled:
                 # This node's own write whose answer never came: Redis applied it after all.
-                self._unsettled.discard(memory.name)
-                memory.adopt(int(version), info, evaluation, notify=True)
+                self._unsettled.discard(name)
+                memory.adopt(version, info, evaluation, notify=True)
         except Exception:  # an observer that raises must not stop this node following
-            log.exception("RedisStore node %s: an observer of %r raised", self.node, memory.name)
+            log.exception("RedisStore node %s: an observer of %r raised", self.node, name)

@@ -1,0 +1,150 @@
+"""A RedisStore's listener: follows the other nodes, and reconnects when Redis goes away."""
+
+from __future__ import annotations
+
+import json
+import logging
+import threading
+import time
+from typing import TYPE_CHECKING, Any
+
+from triune.errors import StoreError
+
+if TYPE_CHECKING:
+    from triune.core._redis_store import RedisStore
+
+log = logging.getLogger("triune.redis")
+
+
+def text(value: bytes | str) -> str:
+    """Redis's bytes as text."""
+    return value.decode("utf-8") if isinstance(value, bytes) else value
+
+
+class RedisListener:
+    """Subscribes to a namespace's writes, hands each to the store, and keeps the link alive.
+
+    When the connection breaks it says so (:attr:`connected`, :attr:`error`), reconnects
+    with backoff (``delay`` doubling up to ``most``), subscribes again and has the store
+    resynchronize. Every ``check_interval`` seconds it has the store check that Redis still
+    holds the namespace.
+    """
+
+    def __init__(
+        self,
+        store: RedisStore,
+        client: Any,
+        *,
+        timeout: float,
+        delay: float,
+        most: float,
+        check_interval: float,
+        errors: tuple[type[Exception], ...],
+    ) -> None:
+        self.store = store
+        self.client = client
+        self.timeout = timeout
+        self.delay, self.most = delay, most
+        self.check_interval = check_interval
+        self.errors = errors
+        self.connected = threading.Event()
+        self.error: BaseException | None = None
+        self._synced = 0
+        self._synced_changed = threading.Condition()
+        self._stop = threading.Event()
+        self._pubsub = self._subscribe()
+        self.connected.set()
+        self._thread = threading.Thread(
+            target=self._listen,
+            name=f"triune-redis-{store.namespace}-{store.node}",
+            daemon=True,
+        )
+
+    def start(self) -> None:
+        """Start following in a thread of its own."""
+        self._thread.start()
+
+    def wait_synced(self, token: int, timeout: float) -> bool:
+        """Wait until the sync marker ``token`` came back; False on timeout or a lost link."""
+        with self._synced_changed:
+            return self._synced_changed.wait_for(
+                lambda: self._synced >= token or not self.connected.is_set(), timeout=timeout
+            )
+
+    def close(self) -> None:
+        """Stop following and close the subscription."""
+        self._stop.set()
+        if self._thread.is_alive():
+            self._thread.join(timeout=self.timeout + self.most)
+        self._pubsub.close()
+
+    def _subscribe(self) -> Any:
+        store = self.store
+        pubsub = self.client.pubsub()
+        try:
+            pubsub.psubscribe(store.channel("*"))
+            pubsub.subscribe(store.sync_channel, store.control_channel)
+            # Until Redis confirms them, a write published meanwhile could pass this node by.
+            deadline = time.monotonic() + self.timeout
+            count = 3
+            while count:
+                if time.monotonic() > deadline:
+                    raise StoreError("the subscriptions were not confirmed")
+                message = pubsub.get_message(timeout=0.05)
+                if message is not None and message["type"] in ("subscribe", "psubscribe"):
+                    count -= 1
+        except BaseException:
+            pubsub.close()
+            raise
+        return pubsub
+
+    def _listen(self) -> None:
+        start = len(self.store.channel(""))
+        checked = time.monotonic()
+        while not self._stop.is_set():
+            try:
+                message = self._pubsub.get_message(timeout=0.05)
+                if message is not None and message["type"] in ("message", "pmessage"):
+                    self._receive(text(message["channel"]), message["data"], start)
+                if time.monotonic() - checked >= self.check_interval:
+                    checked = time.monotonic()
+                    self.store.check_namespace()
+            except (StoreError, self.errors[0]) as exc:
+                self._lost(exc)
+            except Exception:  # the listener must not die silently
+                log.exception("RedisStore node %s: a message could not be applied", self.store.node)
+
+    def _receive(self, channel: str, data: bytes | str, start: int) -> None:
+        store = self.store
+        if channel == store.sync_channel:
+            with self._synced_changed:
+                self._synced = max(self._synced, int(data))
+                self._synced_changed.notify_all()
+        elif channel == store.control_channel:
+            store.restart(int(data))
+        else:
+            version, info, evaluation, writer, kind = json.loads(data)
+            store.apply(channel[start:], int(version), info, evaluation, int(writer), int(kind))
+
+    def _lost(self, exc: BaseException) -> None:
+        """The connection broke: reconnect with backoff, listen again, resynchronize."""
+        node, url = self.store.node, self.store.url
+        with self._synced_changed:
+            self.error = exc
+            self.connected.clear()
+            self._synced_changed.notify_all()
+        log.warning("RedisStore node %s lost Redis at %s: %s; reconnecting", node, url, exc)
+        delay = self.delay
+        while not self._stop.wait(delay):
+            try:
+                self._pubsub.close()
+                self._pubsub = self._subscribe()
+                self.store.resynchronize()
+            except (StoreError, self.errors[0]) as again:
+                self.error = again
+                delay = min(2 * delay, self.most)
+                continue
+            self.error = None
+            self.connected.set()
+            log.warning("RedisStore node %s is back in step with Redis at %s", node, url)
+            return
