@@ -108,8 +108,9 @@ def parse_json(text: str, source: str, int_limit: int = INT_LIMIT) -> Any:
 
 
 def parse_yaml(text: str, source: str) -> Any:
-    """YAML data from ``text`` (safe types only, no anchors or aliases), checked by
-    :func:`check_data`.
+    """YAML data from ``text``: safe types only, no anchors or aliases.
+
+    The data is then checked by :func:`check_data`.
 
     Raises:
         MissingExtraError: PyYAML is missing (the extra ``yaml``).

@@ -176,8 +176,11 @@ class Broadcast:
 
 
 def _idle_timeout_protocol() -> type:
-    """uvicorn's HTTP/1.1 protocol, with the idle clock also running before the first request
-    and between the bytes of an unfinished one (uvicorn's runs only between requests)."""
+    """Uvicorn's HTTP/1.1 protocol, with the idle clock running whenever no request is served.
+
+    Uvicorn's clock runs only between requests; this one also runs before the first request
+    and between the bytes of an unfinished one.
+    """
     from uvicorn.protocols.http.h11_impl import H11Protocol
 
     class IdleTimeoutProtocol(H11Protocol):

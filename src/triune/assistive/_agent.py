@@ -96,7 +96,7 @@ class SuggestionAgent:
         keep: How many recent steps :attr:`trace` keeps (so that the agent can run for
             days in bounded memory).
 
-    Example:
+    Examples:
         >>> agent = SuggestionAgent()
         >>> agent.controller.at("HALL1")
         >>> agent.run(30)

@@ -34,23 +34,31 @@ def done(action: str) -> str:
 
 
 def go_behavior(building: Building, room: str) -> Behavior:
-    """GO_<room>: precondition PERFORM_GOTO_SUGGESTION, soft AT_<neighbor> for each neighbor,
-    add AT_<room>, delete AT_<neighbor> for each neighbor."""
+    """GO_<room>.
+
+    Precondition PERFORM_GOTO_SUGGESTION, soft AT_<neighbor> for each neighbor, add
+    AT_<room>, delete AT_<neighbor> for each neighbor.
+    """
     neighbors = [at(n) for n in building.neighbors(room)]
     return Behavior(f"GO_{room}", [PERFORM_GOTO], neighbors, [at(room)], neighbors)
 
 
 def do_behavior(room: str, action: str) -> Behavior:
-    """DO_<action>_AT_<room>: precondition AT_<room>, soft PATH_<room> and TIME_<action>,
-    add DO_<action>."""
+    """DO_<action>_AT_<room>.
+
+    Precondition AT_<room>, soft PATH_<room> and TIME_<action>, add DO_<action>.
+    """
     return Behavior(
         f"DO_{action}_AT_{room}", [at(room)], [on_path(room), time_for(action)], [done(action)]
     )
 
 
 def assemble(building: Building, parameters: Parameters | None = None) -> BehaviorNetwork:
-    """The suggestion agent's network: a GO behavior per room, then a DO behavior per point of
-    interest of each room, in the building's order."""
+    """The suggestion agent's network.
+
+    A GO behavior per room, then a DO behavior per point of interest of each room, in the
+    building's order.
+    """
     behaviors = [go_behavior(building, r.name) for r in building.rooms]
     behaviors += [do_behavior(r.name, action) for r in building.rooms for action in r.pois]
     return BehaviorNetwork(behaviors, parameters or Parameters())

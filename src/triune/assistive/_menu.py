@@ -104,7 +104,7 @@ class _Frame:
 class MenuScreen:
     """The state of the screen: the open menus, the selection box and the interactions spent.
 
-    Example:
+    Examples:
         >>> class Hall:
         ...     def actions_here(self): return ["WATER", "COFFEE", "OJ"]
         ...     def destinations(self): return ["COR1", "ROOM1"]

@@ -8,7 +8,7 @@ from triune.bn import network_links
 
 
 def _quote(text: str) -> str:
-    """A DOT string: backslashes and quotes escaped, line breaks as DOT's \n."""
+    r"""A DOT string: backslashes and quotes escaped, line breaks as DOT's \n."""
     escaped = text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
     return f'"{escaped}"'
 
@@ -47,8 +47,11 @@ def _two_lines(behavior: str) -> str:
 
 
 def network_dot(building: Building) -> str:
-    """The assembled network as in Figure 4.6: DO behaviors in a solid frame, GO behaviors in a
-    dashed one; successor links without arrows, conflicter links with arrows (red)."""
+    """The assembled network as in Figure 4.6.
+
+    DO behaviors in a solid frame, GO behaviors in a dashed one; successor links without arrows,
+    conflicter links with arrows (red).
+    """
     network = assemble(building)
     go = [b.name for b in network.behaviors if b.name.startswith("GO_")]
     do = [b.name for b in network.behaviors if b.name.startswith("DO_")]

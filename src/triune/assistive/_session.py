@@ -28,7 +28,7 @@ class ScreenSession:
         travel_steps: Agent steps the wheelchair takes to reach the next room of a trip.
         log: Where to write each event (selection, arrival, suggestion) as a JSON line.
 
-    Example:
+    Examples:
         >>> agent = SuggestionAgent()
         >>> agent.controller.at("HALL1")
         >>> session = ScreenSession(agent)

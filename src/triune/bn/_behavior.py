@@ -45,7 +45,7 @@ class Behavior:
             names, a name listed twice, a proposition that is both a precondition
             and a soft precondition, or both added and deleted.
 
-    Example:
+    Examples:
         >>> eat = Behavior("EAT", ["foundFood"], ["hungry"], add=["not_hungry"], delete=["hungry"])
         >>> eat.soft_preconditions
         ('hungry',)

@@ -95,7 +95,7 @@ class BehaviorNetwork:
     Raises:
         ValidationError: two behaviors share a name, or a parameter is invalid.
 
-    Example:
+    Examples:
         >>> net = BehaviorNetwork(
         ...     [Behavior("EAT", ["foundFood"], ["hungry"], ["not_hungry"], ["hungry"])],
         ...     state=["foundFood"], goals=Goals(permanent=["not_hungry"]))

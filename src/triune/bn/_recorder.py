@@ -34,7 +34,7 @@ class Recorder:
     It keeps the most recent ``keep`` steps (100,000 by default), so that a network can be
     recorded for days in bounded memory.
 
-    Example:
+    Examples:
         >>> from triune.bn import Behavior, BehaviorNetwork
         >>> net = BehaviorNetwork([Behavior("A", ["p"], [], ["g"])], state=["p"])
         >>> rec = Recorder(net)

@@ -103,7 +103,7 @@ class Codelet(ABC):
         on_change: Run only when an input changed since the last run.
         group: The mind group it belongs to when inserted without one.
 
-    Example:
+    Examples:
         >>> class Doubler(Codelet):
         ...     def proc(self) -> None:
         ...         self.write("y", 2 * self.read("x"))

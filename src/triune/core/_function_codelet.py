@@ -85,7 +85,7 @@ def codelet(
     The options are those of :class:`Codelet`; the name defaults to the
     function's name.
 
-    Example:
+    Examples:
         >>> @codelet(inputs=["temperature"], outputs=["too_hot"])
         ... def check(temperature: float) -> bool:
         ...     return temperature > 30.0

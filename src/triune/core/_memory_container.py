@@ -39,7 +39,7 @@ class MemoryContainer(Memory):
             derived from its own seed and the container's name.
         clock: Timestamps of membership changes and of members created here.
 
-    Example:
+    Examples:
         >>> c = MemoryContainer("plan", policy="max", seed=0)
         >>> _ = c.set("explore", "walk", evaluation=0.2)
         >>> _ = c.set("eat", "bite", evaluation=0.9)

@@ -37,7 +37,7 @@ class MemoryObject(Memory):
         clock: What timestamps come from; a mind passes its own clock
             (cycle numbers in stepped mode). Defaults to :func:`time.time`.
 
-    Example:
+    Examples:
         >>> mo = MemoryObject("temperature", info=20.0)
         >>> mo.set(21.5, evaluation=0.3)
         >>> mo.info, mo.evaluation, mo.version

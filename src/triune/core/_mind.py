@@ -60,7 +60,7 @@ class Mind:
         store: Where memories live; in process by default.
         error_log: How many failures :attr:`errors` keeps (the oldest go first).
 
-    Example:
+    Examples:
         >>> from triune import Mind, codelet
         >>> mind = Mind(seed=1)
         >>> x = mind.create_memory_object("x", info=1)

@@ -67,8 +67,7 @@ class RedisStore(InProcessStore):
         StoreError: the server cannot be reached.
         MissingExtraError: the extra ``redis`` is missing (an ImportError).
 
-    Example::
-
+    Examples:
         with RedisStore("redis://127.0.0.1:6379/0", namespace="lab") as store:
             mind = Mind(store=store)
             temperature = mind.create_memory_object("temperature", 20.0)
@@ -448,9 +447,11 @@ class RedisStore(InProcessStore):
     def apply(
         self, name: str, version: int, info: str, evaluation: str, writer: int, kind: int
     ) -> None:
-        """Take a published state of memory ``name``: a write (kind 0), a checkpoint put back
-        (1, taken as it is) or a state a node put back (2, which wins a tie when its node
-        number is lower)."""
+        """Take a published state of memory ``name``.
+
+        A write (kind 0), a checkpoint put back (1, taken as it is) or a state a node put back (2,
+        which wins a tie when its node number is lower).
+        """
         memory = self._objects.get(name)
         if memory is None:
             return

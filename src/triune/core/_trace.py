@@ -75,7 +75,7 @@ TRACE_KEEP = 10_000
 class Tracer:
     """Steps a mind and records each cycle; reading the mind does not change it.
 
-    Example:
+    Examples:
         >>> from triune import Mind
         >>> tracer = Tracer(Mind())
         >>> [r.step for r in tracer.run(2)]

@@ -24,8 +24,11 @@ IGNORE, LEFT, RIGHT = range(3)
 
 
 def correct_action(stimulus: int, previous: int | None, digit: int | None) -> int:
-    """R for X right after A when the last digit was 1, and for Y right after B when it was 2;
-    L otherwise (digits, C and Z included)."""
+    """The correct action: R for the targets, L otherwise.
+
+    R for X right after A when the last digit was 1, and for Y right after B when it was 2;
+    L otherwise (digits, C and Z included).
+    """
     if stimulus == X and previous == A and digit == ONE:
         return RIGHT
     if stimulus == Y and previous == B and digit == TWO:
@@ -125,8 +128,10 @@ def _state_value_ok(key: str, value: Any) -> bool:
 
 
 class _LabelledStream(Stream):
-    """A stream of codes in any order, labelled as they come: the current digit, the previous
-    stimulus, and the outer loop (counted from the first digit)."""
+    """A stream of codes in any order, labelled as they come.
+
+    The current digit, the previous stimulus, and the outer loop (counted from the first digit).
+    """
 
     FIELDS: tuple[str, ...] = ("previous", "digit", "loops")
 

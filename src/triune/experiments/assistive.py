@@ -1,5 +1,8 @@
-"""The assistive suggestion agent (thesis chapter 4): the cost study of Figure 4.7 and the
-activation dynamics of Figures 4.8–4.10, on the default building (Figure 4.4, reconstructed)."""
+"""The assistive suggestion agent (thesis chapter 4).
+
+The cost study of Figure 4.7 and the activation dynamics of Figures 4.8–4.10, on the default
+building (Figure 4.4, reconstructed).
+"""
 
 from __future__ import annotations
 

@@ -51,8 +51,10 @@ def tree_count(n: int, n_stimuli: int, start_nodes: int | None = None) -> int:
 
 
 def parent_vectors(n: int, start_nodes: int | None = None) -> list[tuple[int, ...]]:
-    """Every parent vector of ``n`` nodes, in lexicographic order (with ``start_nodes``,
-    only those whose root has that many children)."""
+    """Every parent vector of ``n`` nodes, in lexicographic order.
+
+    With ``start_nodes``, only those whose root has that many children.
+    """
     out = []
     for tail in itertools.product(*[range(1, k + 1) for k in range(1, n)]):
         if start_nodes is None or tail.count(1) == start_nodes:
@@ -128,9 +130,11 @@ def exhaustive(
 
 
 class _Structure:
-    """One parent vector, shared by a batch of stimulus vectors: the walk's tables are built
-    node by node over the batch instead of for each tree (the same tables as
-    :func:`~triune.glas.compile_tables`, cheaper when the parents are fixed)."""
+    """One parent vector, shared by a batch of stimulus vectors.
+
+    The walk's tables are built node by node over the batch instead of for each tree (the same
+    tables as :func:`~triune.glas.compile_tables`, cheaper when the parents are fixed).
+    """
 
     def __init__(self, parent_vector: tuple[int, ...]) -> None:
         tree = SolutionTree(parent_vector, [0] * len(parent_vector), [0] * len(parent_vector))

@@ -144,8 +144,10 @@ def _breed(
     bounds: Ints,
     rng: np.random.Generator,
 ) -> Ints:
-    """``count`` children of the parents (taken in pairs, cycling): one-point crossover over the
-    mutable genes, then per-gene mutation."""
+    """``count`` children of the parents (taken in pairs, cycling).
+
+    One-point crossover over the mutable genes, then per-gene mutation.
+    """
     children = []
     pairs = max(1, (count + 1) // 2)
     for i in range(pairs):

@@ -94,8 +94,10 @@ def _best(problem: Problem, genomes: list[list[int]], n: int) -> tuple[Ints, flo
 
 
 def hill_climb(problem: Problem, n: int, genome: Ints, value: float) -> tuple[Ints, float]:
-    """Move to the best neighbor while one is better: one-gene changes, stimulus swaps, and
-    two-gene changes for small trees."""
+    """Move to the best neighbor while one is better.
+
+    One-gene changes, stimulus swaps, and two-gene changes for small trees.
+    """
     while True:
         candidates = [neighborhood(problem, n, genome, pairs=n <= PAIR_LIMIT)]
         swaps = []

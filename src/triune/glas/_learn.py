@@ -84,8 +84,11 @@ class Job:
 
 
 def run_job(job: Job) -> NodeResult:
-    """Search one N. Its generator derives from the seed, the method and N only, so results
-    do not depend on the order or the process the jobs run in."""
+    """Search one N.
+
+    Its generator derives from the seed, the method and N only, so results do not depend on
+    the order or the process the jobs run in.
+    """
     chosen = method(job.method)
     problem = job.problem
     if problem.exact_actions != chosen.exact_actions:
@@ -104,8 +107,9 @@ def run_job(job: Job) -> NodeResult:
 
 
 def parse_nodes(text: str) -> list[int]:
-    """``"2-9"``, ``"7"`` or ``"3,5,7"`` as a list of node counts (each from 1 to
-    :data:`MAX_NODES`).
+    """``"2-9"``, ``"7"`` or ``"3,5,7"`` as a list of node counts.
+
+    Each count is from 1 to :data:`MAX_NODES`.
 
     Raises:
         ValidationError: not that shape, a reversed range, or a count out of range.

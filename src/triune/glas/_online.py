@@ -118,7 +118,7 @@ class OnlineAgent:
         action_names: Likewise.
         **env_kwargs: Passed to ``gymnasium.make`` when ``env`` is an id.
 
-    Example:
+    Examples:
         >>> import triune.envs
         >>> agent = OnlineAgent("triune/OneTwoAX-v0", AgentConfig(seed=0, every=50))
         >>> agent.run(events=100)

@@ -116,8 +116,11 @@ def random_population(
 
 
 def upper_bounds(problem: Problem, n: int) -> Ints:
-    """Exclusive upper bound of every gene of the solution vector (parents, stimuli, actions);
-    genes of the root have bound 1 (they are always 0)."""
+    """Exclusive upper bound of every gene of the solution vector.
+
+    The vector holds parents, stimuli and actions; genes of the root have bound 1 (they are
+    always 0).
+    """
     parent_bounds = [1] + [k for k in range(1, n)]  # node k+1 (0-based k) has parent 1 + [0, k)
     stimulus_bounds = [1] + [problem.n_stimuli] * (n - 1)
     action_bounds = [1] + [problem.n_actions] * (n - 1)
@@ -198,8 +201,11 @@ def neighborhood(problem: Problem, n: int, genome: Ints, pairs: bool = True) -> 
 
 
 def polish(problem: Problem, n: int, genome: Ints, value: float) -> tuple[Ints, float, int]:
-    """Hill-climb from ``genome`` over its one- and two-gene neighborhood until no neighbor is
-    better; return the genome, its fitness and the number of trees evaluated."""
+    """Hill-climb from ``genome`` until no neighbor is better.
+
+    The neighborhood is every one- and two-gene change. Returns the genome, its fitness and
+    the number of trees evaluated.
+    """
     evaluations = 0
     while True:
         candidates = neighborhood(problem, n, genome)

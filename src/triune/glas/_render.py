@@ -8,7 +8,7 @@ from triune.glas._tree import SolutionTree
 def tree_text(tree: SolutionTree, title: str | None = None) -> str:
     """One line per node: its number, its place in the tree, its kind, stimulus and action.
 
-    Example:
+    Examples:
         >>> t = SolutionTree([0, 1, 2], [0, 1, 3], [0, 1, 2], stimulus_names="U 1 2 A".split(),
         ...                  action_names=["I", "L", "R"])
         >>> print(tree_text(t))
@@ -44,8 +44,11 @@ def tree_text(tree: SolutionTree, title: str | None = None) -> str:
 
 
 def tree_dot(tree: SolutionTree, title: str | None = None) -> str:
-    """The tree as Graphviz DOT: grey circles with the stimulus to the left, the action to the
-    right and the node's number below, as in the thesis' Figure 5.9."""
+    """The tree as Graphviz DOT.
+
+    Grey circles with the stimulus to the left, the action to the right and the node's number
+    below, as in the thesis' Figure 5.9.
+    """
     lines = [
         "digraph solution_tree {",
         "  graph [rankdir=TB, fontname=Helvetica, labelloc=t"

@@ -76,7 +76,7 @@ class SolutionTree:
         ValidationError: wrong lengths, a parent that is not an earlier node, a
             root that is not (0, 0, 0), or a code out of range.
 
-    Example:
+    Examples:
         >>> tree = SolutionTree([0, 1, 1, 2, 3, 4, 5], [0, 1, 2, 3, 4, 5, 6], [0, 1, 1, 1, 1, 2, 2])
         >>> tree.kinds()
         ('root', 'start', 'start', 'intermediate', 'intermediate', 'end', 'end')
@@ -158,8 +158,11 @@ class SolutionTree:
         return len(self.parents)
 
     def kinds(self) -> tuple[str, ...]:
-        """Each node's kind: ``root``, ``start`` (child of the root), ``end`` (no children,
-        not a start node) or ``intermediate``."""
+        """Each node's kind.
+
+        ``root``, ``start`` (child of the root), ``end`` (no children, not a start node) or
+        ``intermediate``.
+        """
         has_children = [False] * self.n
         for k in range(1, self.n):
             has_children[self.parents[k] - 1] = True
