@@ -154,7 +154,7 @@ def test_the_walker_follows_the_tree() -> None:
 
 
 def test_the_environment_log_keeps_only_the_recent_steps() -> None:
-    from triune.glas._online import EnvironmentLink
+    from triune.glas import EnvironmentLink
 
     link = EnvironmentLink(OneTwoAXEnv("thesis", episode_length=10**9), seed=0, keep=5)
     link.start()

@@ -68,19 +68,16 @@ __all__ = [
     "walk_tables",
 ]
 
-from triune.glas._online import (  # Gymnasium is imported only by OnlineAgent
+from triune.glas._body import Actuator, EnvironmentLink, Sensor
+from triune.glas._executive import (
     ActionSelection,
-    Actuator,
-    AgentConfig,
-    EnvironmentLink,
     EpsilonGreedy,
     Iteration,
     LearnerCodelet,
-    OnlineAgent,
-    Sensor,
     SequenceBuilder,
     Walker,
 )
+from triune.glas._online import AgentConfig, OnlineAgent  # Gymnasium: only inside
 
 __all__ += [
     "ActionSelection",

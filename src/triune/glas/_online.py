@@ -36,7 +36,7 @@ from triune._jsonable import to_jsonable
 from triune._limits import clip
 from triune.core import Group, MemoryObject, Mind, Reading
 from triune.errors import FileFormatError, StateError, ValidationError
-from triune.glas._body import LOG_KEEP, Actuator, EnvironmentLink, Sensor
+from triune.glas._body import Actuator, EnvironmentLink, Sensor
 from triune.glas._checkpoint import FORMAT as CHECKPOINT_FORMAT
 from triune.glas._checkpoint import MEMORIES, check_consistency, read_checkpoint
 from triune.glas._executive import (
@@ -49,21 +49,6 @@ from triune.glas._executive import (
 )
 from triune.glas._incremental import IncrementalLearner
 from triune.glas._tree import SolutionTree
-
-__all__ = [
-    "LOG_KEEP",
-    "ActionSelection",
-    "Actuator",
-    "AgentConfig",
-    "EnvironmentLink",
-    "EpsilonGreedy",
-    "Iteration",
-    "LearnerCodelet",
-    "OnlineAgent",
-    "Sensor",
-    "SequenceBuilder",
-    "Walker",
-]
 
 
 @dataclass

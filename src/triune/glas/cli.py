@@ -273,7 +273,7 @@ def _render(args: argparse.Namespace) -> int:
 def _online(args: argparse.Namespace) -> int:
     require(("gym",), "the on-line agent")
     import triune.envs  # noqa: F401  # registers triune/OneTwoAX-v0
-    from triune.glas._online import AgentConfig, EpsilonGreedy, OnlineAgent
+    from triune.glas import AgentConfig, EpsilonGreedy, OnlineAgent
 
     if args.checkpoint:
         check_output(args.checkpoint, (".json",))
