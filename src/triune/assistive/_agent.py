@@ -15,10 +15,10 @@ from collections import deque
 from typing import Any, TextIO
 
 from triune.assistive._agenda import Agenda
-from triune.assistive._assembly import assemble, done, suggestion_of
+from triune.assistive._assembly import assemble, suggestion_of
 from triune.assistive._building import Building, load_building
-from triune.assistive._controller import Controller
-from triune.bn import NetworkBinding, Parameters
+from triune.assistive._controller import Controller, ObjectiveFeed
+from triune.bn import NetworkBinding, Parameters, step_json
 from triune.core import Codelet, Group, Mind
 
 
@@ -31,16 +31,15 @@ class ControllerInput(Codelet):
         super().__init__("controller", outputs=[f"{prefix}.state", f"{prefix}.goals"])
         self.controller = controller
         self.prefix = prefix
-        self._given: set[str] = set()
+        self.objectives = ObjectiveFeed(controller)
 
     def proc(self) -> None:
         """Write the world state; add new objectives as once-only goals."""
         self.write(f"{self.prefix}.state", frozenset(self.controller.state()))
-        new = [a for a in self.controller.objectives if a not in self._given]
+        new = self.objectives.new()
         if new:
             goals = self.output(f"{self.prefix}.goals")
-            goals.info.add(once_only=[done(a) for a in new])
-            self._given.update(new)
+            goals.info.add(once_only=new)
             self.write(f"{self.prefix}.goals", goals.info)
 
 
@@ -140,14 +139,14 @@ class SuggestionAgent:
         self.mind.step()
         selected, won = self.binding.history[-1]
         self.trace.append(
-            {
-                "step": self._steps,
-                "activation": dict(self.binding.activation.info),
-                "theta": self.binding.theta.info,
-                "selected": selected,
-                "selected_activation": won,
-                "state": sorted(self.binding.state.info),
-            }
+            step_json(
+                self._steps,
+                dict(self.binding.activation.info),
+                self.binding.theta.info,
+                selected,
+                won,
+                self.binding.state.info,
+            )
         )
         self._steps += 1
 

@@ -96,6 +96,20 @@ class Controller:
         return Goals(once_only=[done(a) for a in self.objectives])
 
 
+class ObjectiveFeed:
+    """The controller's objectives not yet given to the network, each given once."""
+
+    def __init__(self, controller: Controller) -> None:
+        self.controller = controller
+        self._given: set[str] = set()
+
+    def new(self) -> list[str]:
+        """The objectives added since the last call, as once-only goal propositions."""
+        fresh = [a for a in self.controller.objectives if a not in self._given]
+        self._given.update(fresh)
+        return [done(a) for a in fresh]
+
+
 class Suggester:
     """The suggestion agent on the engine: the controller feeding the assembled network.
 
@@ -113,15 +127,14 @@ class Suggester:
     ) -> None:
         self.controller = Controller(building, agenda=agenda)
         self.network: BehaviorNetwork = assemble(building, parameters)
-        self._objectives_given: set[str] = set()
+        self.objectives = ObjectiveFeed(self.controller)
 
     def sync(self) -> None:
         """Pass the controller's state and new objectives to the network."""
         self.network.set_state(self.controller.state())
-        new = [a for a in self.controller.objectives if a not in self._objectives_given]
+        new = self.objectives.new()
         if new:
-            self.network.goals.add(once_only=[done(a) for a in new])
-            self._objectives_given.update(new)
+            self.network.goals.add(once_only=new)
 
     def step(self) -> tuple[StepResult, str | None]:
         """One step; returns its result and the suggestion made (``None`` if none)."""

@@ -62,14 +62,46 @@ class StepResult:
 
     def to_json(self) -> dict[str, Any]:
         """The step as ``triune bn run --json`` prints it."""
-        return {
-            "step": self.step,
-            "activation": self.activations(),
-            "theta": self.theta,
-            "selected": self.selected,
-            "selected_activation": self.selected_activation,
-            "state": sorted(self.state),
-        }
+        return step_json(
+            self.step,
+            self.activations(),
+            self.theta,
+            self.selected,
+            self.selected_activation,
+            self.state,
+        )
+
+
+def step_json(
+    step: int,
+    activation: dict[str, float],
+    theta: float,
+    selected: str | None,
+    selected_activation: float | None,
+    state: Iterable[str],
+) -> dict[str, Any]:
+    """One step as ``triune bn run --json`` prints it (the engine's and a mind's alike).
+
+    Args:
+        step: The step's index, from 0.
+        activation: Every behavior's activation at the end of the step, by name.
+        theta: θ_now after the step.
+        selected: The behavior selected, or ``None``.
+        selected_activation: Its activation when it won, or ``None``.
+        state: The world state the step saw.
+
+    Returns:
+        ``{"step", "activation", "theta", "selected", "selected_activation", "state"}``,
+        the state sorted.
+    """
+    return {
+        "step": step,
+        "activation": activation,
+        "theta": theta,
+        "selected": selected,
+        "selected_activation": selected_activation,
+        "state": sorted(state),
+    }
 
 
 class BehaviorNetwork:
