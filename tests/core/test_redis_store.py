@@ -292,7 +292,7 @@ def test_real_time_minds_share_memories_and_close_leaves_no_thread(node: StoreFa
 def test_errors_name_the_server_the_memory_and_the_field(redis_url: str) -> None:
     with pytest.raises(StoreError, match=r"cannot reach Redis at redis://127\.0\.0\.1:1/0"):
         RedisStore("redis://127.0.0.1:1/0", timeout=0.5)
-    with pytest.raises(ValidationError, match="namespace must be a non-empty string, got ''"):
+    with pytest.raises(ValidationError, match="namespace must be a non-empty text, got ''"):
         RedisStore(redis_url, namespace="")
     store = RedisStore(redis_url, namespace="closed")
     x = Mind(store=store).create_memory_object("x", 1)

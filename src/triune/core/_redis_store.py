@@ -9,6 +9,7 @@ import threading
 from collections.abc import Callable, Collection
 from typing import TYPE_CHECKING, Any
 
+from triune._checks import non_empty_text
 from triune._extras import require
 from triune.core import _redis_scripts as scripts
 from triune.core._memory import check_evaluation
@@ -90,10 +91,7 @@ class RedisStore(InProcessStore):
         require(("redis",), "RedisStore")
         import redis
 
-        if not isinstance(namespace, str) or not namespace.strip():
-            raise ValidationError(
-                f"RedisStore: namespace must be a non-empty string, got {namespace!r}"
-            )
+        non_empty_text(namespace, "RedisStore", "namespace")
         for label, value in (
             ("timeout", timeout),
             ("reconnect_delay", reconnect_delay),
