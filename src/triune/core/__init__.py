@@ -6,6 +6,16 @@ This is the core of the architecture of the thesis' chapter 3 (Figures 3.4 and
 
 from triune.core._coalition import Coalition, find_coalitions
 from triune.core._codelet import Codelet, CodeletFailure, MemorySpec
+from triune.core._events import (
+    EVENT_TYPES,
+    CodeletFailed,
+    CodeletRan,
+    CodeletSkipped,
+    Event,
+    EventBus,
+    StepBegun,
+    StepEnded,
+)
 from triune.core._function_codelet import FunctionCodelet, codelet
 from triune.core._groups import Group, GroupContents
 from triune.core._memory import Memory, Observer
@@ -20,11 +30,17 @@ from triune.core._trace import CycleRecord, Tracer, Write, format_cycle
 from triune.core._workspace import GlobalWorkspace, Spotlight
 
 __all__ = [
+    "EVENT_TYPES",
     "Clock",
     "Coalition",
     "Codelet",
+    "CodeletFailed",
     "CodeletFailure",
+    "CodeletRan",
+    "CodeletSkipped",
     "CycleRecord",
+    "Event",
+    "EventBus",
     "FunctionCodelet",
     "GlobalWorkspace",
     "Group",
@@ -42,6 +58,8 @@ __all__ = [
     "RedisStore",
     "SharedMemoryObject",
     "Spotlight",
+    "StepBegun",
+    "StepEnded",
     "Tracer",
     "Write",
     "choose",

@@ -17,6 +17,14 @@ from triune._jsonable import to_jsonable
 from triune._seeding import derive_rng
 from triune.core._coalition import Coalition, find_coalitions
 from triune.core._codelet import Codelet, CodeletFailure, MemorySpec, Phase, check_unit_interval
+from triune.core._events import (
+    CodeletFailed,
+    CodeletRan,
+    CodeletSkipped,
+    EventBus,
+    StepBegun,
+    StepEnded,
+)
 from triune.core._groups import Group, GroupContents
 from triune.core._memory import Memory, check_name
 from triune.core._memory_container import MemoryContainer
@@ -90,6 +98,10 @@ class Mind:
         self._memory_group: dict[str, str | None] = {}
         self._step = 0
         self._runner: RealTimeRunner | None = None
+        self.run_turn = self._execute
+        """Runs one codelet's turn: the plain turn, or the one that publishes events."""
+        self.events = EventBus(on_active=self._observe)
+        """What happens in the mind, as events: ``mind.events.subscribe(callback)``."""
         self._lingering: list[tuple[Codelet, threading.Thread]] = []
         self._errors: deque[CodeletFailure] = deque(maxlen=error_log)
         self._failure_count = 0
@@ -409,10 +421,16 @@ class Mind:
             raise StateError("the mind is running in real time; stop() it before stepping")
         self._step += 1
         step = self._step
-        execute = self._execute
+        execute = self.run_turn
+        events = self.events
+        observed = events.active
+        if observed:
+            events.publish(StepBegun, step)
         for c in self._order:
             if c._mind is self:
                 execute(c, step)
+        if observed:
+            events.publish(StepEnded, step)
         return step
 
     def run(self, steps: int) -> None:
@@ -445,7 +463,7 @@ class Mind:
                     f"cannot start: {names} still inside the run that outlasted the last stop(); "
                     "call stop() again to wait for it"
                 )
-            self._runner = RealTimeRunner(self._execute)
+            self._runner = RealTimeRunner(self)
             order = self._order
             runner = self._runner
         runner.start(order)
@@ -558,9 +576,43 @@ class Mind:
             if step is not None:
                 raise
 
+    def _observe(self, active: bool) -> None:
+        self.run_turn = self._execute_observed if active else self._execute
+
+    def _execute_observed(self, c: Codelet, step: int | None) -> None:
+        # _execute, publishing what happens: kept apart so that a mind nobody observes
+        # pays nothing for events.
+        publish = self.events.publish
+        if c._on_change:
+            changed = c._changed
+            if not changed.is_set():
+                publish(CodeletSkipped, step, codelet=c._name, reason="no new input")
+                return
+            changed.clear()
+        phase: Phase = "calculate_activation"
+        try:
+            if c._calc:
+                c._activation = check_unit_interval(c.calculate_activation(), c._name, "activation")
+            if c._activation < c._threshold:
+                publish(CodeletSkipped, step, codelet=c._name, reason="below threshold")
+                return
+            phase = "proc"
+            c.proc_count += 1
+            start = time.perf_counter()
+            c.proc()
+            publish(CodeletRan, step, codelet=c._name, seconds=time.perf_counter() - start)
+        except Exception as exc:
+            failure = self._record_failure(c, phase, exc, step)
+            publish(CodeletFailed, step, codelet=c._name, failure=failure)
+        except (SystemExit, KeyboardInterrupt) as exc:
+            failure = self._record_failure(c, phase, exc, step)
+            publish(CodeletFailed, step, codelet=c._name, failure=failure)
+            if step is not None:
+                raise
+
     def _record_failure(
         self, c: Codelet, phase: Phase, exc: BaseException, step: int | None
-    ) -> None:
+    ) -> CodeletFailure:
         failure = CodeletFailure(
             codelet=c.name,
             phase=phase,
@@ -580,6 +632,7 @@ class Mind:
             log.warning("%s", failure)
         else:
             log.debug("%s", failure)
+        return failure
 
     def _check_group(self, group: str | None, owner: str) -> None:
         if group is not None and group not in self._group_codelets:

@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
 
 from triune.core._codelet import Codelet
 from triune.errors import StopTimeoutError
 
-Execute = Callable[[Codelet, "int | None"], None]
+if TYPE_CHECKING:
+    from triune.core._mind import Mind
 
 _CHANGE_POLL = 0.25
 """Longest wait of an on-change codelet before it looks at its stop signal again (seconds)."""
@@ -25,8 +27,8 @@ class RealTimeRunner:
     :meth:`stop` wakes every thread at once.
     """
 
-    def __init__(self, execute: Execute) -> None:
-        self._execute = execute
+    def __init__(self, mind: Mind) -> None:
+        self._mind = mind
         self._threads: dict[Codelet, tuple[threading.Thread, threading.Event]] = {}
         self._lock = threading.Lock()
         self.lingering: list[tuple[Codelet, threading.Thread]] = []
@@ -88,13 +90,13 @@ class RealTimeRunner:
             )
 
     def _loop(self, codelet: Codelet, stop: threading.Event) -> None:
-        execute = self._execute
+        mind = self._mind  # mind.run_turn changes when someone subscribes to its events
         due = time.monotonic()
         while not stop.is_set():
             if codelet.on_change and not codelet._changed.is_set():
                 codelet._changed.wait(_CHANGE_POLL)
                 continue
-            execute(codelet, None)
+            mind.run_turn(codelet, None)
             period = codelet.period
             if period > 0.0:
                 due += period

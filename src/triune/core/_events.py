@@ -1,0 +1,170 @@
+"""What happens in a mind, published as small typed events that anyone may subscribe to.
+
+Every event carries a global sequence number (one counter per mind, so the events of a mind
+are totally ordered), the wall-clock time and, in stepped mode, the cycle it belongs to
+(``None`` in real time). With no subscriber nothing is built and nothing is published: a
+mind runs exactly as fast as without events.
+"""
+
+from __future__ import annotations
+
+import itertools
+import logging
+import threading
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, ClassVar
+
+if TYPE_CHECKING:
+    from triune.core._codelet import CodeletFailure
+
+log = logging.getLogger("triune.mind")
+
+
+@dataclass(frozen=True)
+class Event:
+    """Something that happened in a mind.
+
+    Attributes:
+        sequence: Its place among the mind's events, from 1.
+        time: When, in epoch seconds.
+        step: The cycle it belongs to in stepped mode; ``None`` in real time.
+    """
+
+    kind: ClassVar[str] = "event"
+    sequence: int
+    time: float
+    step: int | None
+
+
+@dataclass(frozen=True)
+class StepBegun(Event):
+    """A stepped cycle begins."""
+
+    kind: ClassVar[str] = "step_begun"
+
+
+@dataclass(frozen=True)
+class StepEnded(Event):
+    """A stepped cycle ended: every codelet had its turn."""
+
+    kind: ClassVar[str] = "step_ended"
+
+
+@dataclass(frozen=True)
+class CodeletRan(Event):
+    """A codelet's ``proc()`` ran and returned.
+
+    Attributes:
+        codelet: Its name.
+        seconds: How long ``proc()`` took.
+    """
+
+    kind: ClassVar[str] = "codelet_ran"
+    codelet: str
+    seconds: float
+
+
+@dataclass(frozen=True)
+class CodeletSkipped(Event):
+    """A codelet had its turn but did not run ``proc()``.
+
+    Attributes:
+        codelet: Its name.
+        reason: ``"no new input"`` (an on-change codelet whose inputs were not written) or
+            ``"below threshold"`` (its activation was below its threshold).
+    """
+
+    kind: ClassVar[str] = "codelet_skipped"
+    codelet: str
+    reason: str
+
+
+@dataclass(frozen=True)
+class CodeletFailed(Event):
+    """A codelet raised; the failure is recorded in the mind as well.
+
+    Attributes:
+        codelet: Its name.
+        failure: What was recorded: phase, type, message, traceback.
+    """
+
+    kind: ClassVar[str] = "codelet_failed"
+    codelet: str
+    failure: CodeletFailure
+
+
+EVENT_TYPES: tuple[type[Event], ...] = (
+    StepBegun,
+    StepEnded,
+    CodeletRan,
+    CodeletSkipped,
+    CodeletFailed,
+)
+"""Every kind of event a mind publishes."""
+
+Subscriber = Callable[[Event], None]
+
+
+class EventBus:
+    """A mind's events: subscribe to them, and the runtime publishes them.
+
+    Args:
+        on_active: Called with ``True`` when the first subscriber comes and with ``False``
+            when the last one leaves (the mind switches between its plain and its
+            observed turns there).
+    """
+
+    def __init__(self, on_active: Callable[[bool], None] | None = None) -> None:
+        self._subscribers: tuple[tuple[Subscriber, frozenset[type[Event]] | None], ...] = ()
+        self._lock = threading.Lock()
+        self._sequence = itertools.count(1)
+        self._on_active = on_active
+
+    @property
+    def active(self) -> bool:
+        """Whether anyone is subscribed."""
+        return bool(self._subscribers)
+
+    def subscribe(
+        self, subscriber: Subscriber, kinds: Iterable[type[Event]] | None = None
+    ) -> Callable[[], None]:
+        """Call ``subscriber`` with every event (of ``kinds`` only, when given).
+
+        Subscribers are called in the thread the event happens in, in the order they
+        subscribed; one that raises is logged and the others still get the event.
+
+        Returns:
+            A function that unsubscribes it (calling it twice does nothing).
+        """
+        entry = (subscriber, None if kinds is None else frozenset(kinds))
+        with self._lock:
+            was_active = bool(self._subscribers)
+            self._subscribers = (*self._subscribers, entry)
+        if not was_active and self._on_active is not None:
+            self._on_active(True)
+
+        def unsubscribe() -> None:
+            with self._lock:
+                if entry not in self._subscribers:
+                    return
+                self._subscribers = tuple(s for s in self._subscribers if s is not entry)
+                now_idle = not self._subscribers
+            if now_idle and self._on_active is not None:
+                self._on_active(False)
+
+        return unsubscribe
+
+    def publish(self, kind: type[Event], step: int | None, **fields: Any) -> None:
+        """Build an event of ``kind`` and hand it to every subscriber that wants it."""
+        subscribers = self._subscribers
+        if not subscribers:
+            return
+        event = kind(next(self._sequence), time.time(), step, **fields)
+        for subscriber, kinds in subscribers:
+            if kinds is None or kind in kinds:
+                try:
+                    subscriber(event)
+                except Exception:  # one subscriber must not silence the others
+                    log.exception("an event subscriber raised on %s", kind.kind)

@@ -1,0 +1,153 @@
+"""The runtime's events: what a mind publishes, in order, and nothing when nobody listens."""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+
+import pytest
+
+from triune import Codelet, Mind, codelet
+from triune.core import (
+    CodeletFailed,
+    CodeletRan,
+    CodeletSkipped,
+    Event,
+    StepBegun,
+    StepEnded,
+)
+
+
+class Quiet(Codelet):
+    """Never above its threshold."""
+
+    def calculate_activation(self) -> float:
+        return 0.2
+
+    def proc(self) -> None:
+        raise AssertionError("a codelet below its threshold does not run")
+
+
+def pipeline() -> Mind:
+    mind = Mind(seed=0)
+    mind.create_memory_object("x", 0)
+    mind.create_memory_object("y", 0)
+    mind.create_memory_object("z", 0)
+
+    @codelet(inputs=["x"], outputs=["x"])
+    def count(x: int) -> int:
+        return x + 1
+
+    @codelet(inputs=["y"], outputs=["z"], on_change=True)
+    def echo(y: int) -> int:
+        return y  # nobody writes y: after its first turn it waits
+
+    @codelet()
+    def broken() -> None:
+        raise ValueError("boom")
+
+    mind.insert_codelet(count)
+    mind.insert_codelet(echo)
+    mind.insert_codelet(Quiet("quiet", threshold=0.5))
+    mind.insert_codelet(broken)
+    return mind
+
+
+def describe(event: Event) -> tuple[object, ...]:
+    detail = getattr(event, "codelet", None)
+    extra = getattr(event, "reason", None)
+    return (event.kind, event.step, detail, extra)
+
+
+def test_a_stepped_cycle_publishes_every_turn_in_order() -> None:
+    mind = pipeline()
+    seen: list[Event] = []
+    mind.events.subscribe(seen.append)
+    mind.run(2)
+    assert [describe(e) for e in seen] == [
+        ("step_begun", 1, None, None),
+        ("codelet_ran", 1, "count", None),
+        ("codelet_ran", 1, "echo", None),  # an on-change codelet runs on its first turn
+        ("codelet_skipped", 1, "quiet", "below threshold"),
+        ("codelet_failed", 1, "broken", None),
+        ("step_ended", 1, None, None),
+        ("step_begun", 2, None, None),
+        ("codelet_ran", 2, "count", None),
+        ("codelet_skipped", 2, "echo", "no new input"),
+        ("codelet_skipped", 2, "quiet", "below threshold"),
+        ("codelet_failed", 2, "broken", None),
+        ("step_ended", 2, None, None),
+    ]
+    assert [e.sequence for e in seen] == list(range(1, len(seen) + 1))
+    assert all(isinstance(e.time, float) for e in seen)
+    ran = [e for e in seen if isinstance(e, CodeletRan)]
+    assert all(e.seconds >= 0 for e in ran)
+    failed = [e for e in seen if isinstance(e, CodeletFailed)]
+    assert [f.failure.message for f in failed] == ["boom", "boom"]
+    assert failed[0].failure is mind.errors[0]
+
+
+def test_kinds_filter_and_unsubscribing_stops_the_events() -> None:
+    mind = pipeline()
+    steps: list[Event] = []
+    unsubscribe = mind.events.subscribe(steps.append, kinds=[StepBegun, StepEnded])
+    mind.step()
+    assert [e.kind for e in steps] == ["step_begun", "step_ended"]
+    assert mind.events.active
+    unsubscribe()
+    unsubscribe()  # twice does nothing
+    mind.step()
+    assert len(steps) == 2 and not mind.events.active
+
+
+def test_events_change_nothing_in_the_run() -> None:
+    plain, observed = pipeline(), pipeline()
+    observed.events.subscribe(lambda event: None)
+    plain.run(5)
+    observed.run(5)
+    assert plain.snapshot()["memories"] == observed.snapshot()["memories"]
+    assert plain.failure_count == observed.failure_count == 5
+
+
+def test_a_subscriber_that_raises_is_logged_and_the_others_still_hear(
+    caplog: pytest.LogCaptureFixture,
+) -> None:
+    mind = pipeline()
+    heard: list[Event] = []
+
+    def broken(event: Event) -> None:
+        raise RuntimeError("subscriber bug")
+
+    mind.events.subscribe(broken)
+    mind.events.subscribe(heard.append)
+    with caplog.at_level(logging.ERROR, logger="triune.mind"):
+        mind.step()
+    assert "an event subscriber raised on step_begun" in caplog.text
+    assert heard[0].kind == "step_begun" and heard[-1].kind == "step_ended"
+
+
+def test_real_time_turns_publish_without_a_step() -> None:
+    mind = Mind()
+    mind.create_memory_object("x", 0)
+
+    @codelet(inputs=["x"], outputs=["x"], period=0.001)
+    def count(x: int) -> int:
+        return x + 1
+
+    mind.insert_codelet(count)
+    ran: list[Event] = []
+    lock = threading.Lock()
+
+    def keep(event: Event) -> None:
+        with lock:
+            ran.append(event)
+
+    mind.events.subscribe(keep, kinds=[CodeletRan])
+    with mind.running():
+        deadline = time.monotonic() + 10
+        while len(ran) < 5 and time.monotonic() < deadline:
+            time.sleep(0.005)
+    assert len(ran) >= 5 and all(isinstance(e, CodeletRan) for e in ran)
+    assert all(e.step is None and getattr(e, "codelet", None) == "count" for e in ran)
+    assert not any(isinstance(e, CodeletSkipped) for e in ran)
