@@ -14,6 +14,8 @@ from triune.core import (
     CodeletRan,
     CodeletSkipped,
     Event,
+    MemoryObject,
+    MemoryWritten,
     StepBegun,
     StepEnded,
 )
@@ -63,7 +65,8 @@ def describe(event: Event) -> tuple[object, ...]:
 def test_a_stepped_cycle_publishes_every_turn_in_order() -> None:
     mind = pipeline()
     seen: list[Event] = []
-    mind.events.subscribe(seen.append)
+    turns = [StepBegun, StepEnded, CodeletRan, CodeletSkipped, CodeletFailed]
+    mind.events.subscribe(seen.append, kinds=turns)
     mind.run(2)
     assert [describe(e) for e in seen] == [
         ("step_begun", 1, None, None),
@@ -79,13 +82,32 @@ def test_a_stepped_cycle_publishes_every_turn_in_order() -> None:
         ("codelet_failed", 2, "broken", None),
         ("step_ended", 2, None, None),
     ]
-    assert [e.sequence for e in seen] == list(range(1, len(seen) + 1))
+    assert [e.sequence for e in seen] == sorted(e.sequence for e in seen)
     assert all(isinstance(e.time, float) for e in seen)
     ran = [e for e in seen if isinstance(e, CodeletRan)]
     assert all(e.seconds >= 0 for e in ran)
     failed = [e for e in seen if isinstance(e, CodeletFailed)]
     assert [f.failure.message for f in failed] == ["boom", "boom"]
     assert failed[0].failure is mind.errors[0]
+
+
+def test_every_write_is_published_with_its_writer_and_value() -> None:
+    mind = pipeline()
+    writes: list[MemoryWritten] = []
+    mind.events.subscribe(lambda e: writes.append(e) if isinstance(e, MemoryWritten) else None)
+    y = mind.memory("y")
+    assert isinstance(y, MemoryObject)
+    y.set(41)  # outside any codelet's turn
+    mind.run(2)
+    late = mind.create_memory_object("late", "")  # created while observed: followed too
+    late.set("hello")
+    assert [(w.memory, w.version, w.writer, w.value, w.step) for w in writes] == [
+        ("y", 1, None, 41, 0),
+        ("x", 1, "count", 1, 1),
+        ("z", 1, "echo", 41, 1),
+        ("x", 2, "count", 2, 2),  # echo waits in step 2: y was not written after its first turn
+        ("late", 1, None, "hello", 2),
+    ]
 
 
 def test_kinds_filter_and_unsubscribing_stops_the_events() -> None:

@@ -13,6 +13,7 @@ from triune.core._events import (
     CodeletSkipped,
     Event,
     EventBus,
+    MemoryWritten,
     StepBegun,
     StepEnded,
 )
@@ -51,6 +52,7 @@ __all__ = [
     "MemoryObject",
     "MemorySpec",
     "MemoryStore",
+    "MemoryWritten",
     "Mind",
     "Observer",
     "Policy",

@@ -95,12 +95,33 @@ class CodeletFailed(Event):
     failure: CodeletFailure
 
 
+@dataclass(frozen=True)
+class MemoryWritten(Event):
+    """A memory object was written.
+
+    By a codelet, by code outside the mind's turns, or by another node of a shared store.
+
+    Attributes:
+        memory: Its name.
+        version: Its version after the write.
+        writer: The codelet whose turn wrote it, or ``None`` when no codelet's turn did.
+        value: The info it holds after the write (the object itself, not a copy).
+    """
+
+    kind: ClassVar[str] = "memory_written"
+    memory: str
+    version: int
+    writer: str | None
+    value: Any
+
+
 EVENT_TYPES: tuple[type[Event], ...] = (
     StepBegun,
     StepEnded,
     CodeletRan,
     CodeletSkipped,
     CodeletFailed,
+    MemoryWritten,
 )
 """Every kind of event a mind publishes."""
 

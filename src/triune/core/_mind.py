@@ -22,6 +22,7 @@ from triune.core._events import (
     CodeletRan,
     CodeletSkipped,
     EventBus,
+    MemoryWritten,
     StepBegun,
     StepEnded,
 )
@@ -100,6 +101,7 @@ class Mind:
         self._runner: RealTimeRunner | None = None
         self.run_turn = self._execute
         """Runs one codelet's turn: the plain turn, or the one that publishes events."""
+        self._writer = threading.local()
         self.events = EventBus(on_active=self._observe)
         """What happens in the mind, as events: ``mind.events.subscribe(callback)``."""
         self._lingering: list[tuple[Codelet, threading.Thread]] = []
@@ -158,6 +160,8 @@ class Mind:
             self._check_group(group, f"memory object {name!r}")
             memory = self._store.create_object(name, info, evaluation, self.now)
             self._file_memory(memory, group)
+        if self.events.active:
+            memory.add_observer(self._written)
         return memory
 
     def create_memory_container(
@@ -578,6 +582,21 @@ class Mind:
 
     def _observe(self, active: bool) -> None:
         self.run_turn = self._execute_observed if active else self._execute
+        for memory in self.memories:
+            if isinstance(memory, MemoryObject):
+                if active:
+                    memory.add_observer(self._written)
+                else:
+                    memory.remove_observer(self._written)
+
+    def _written(self, memory: Memory) -> None:
+        assert isinstance(memory, MemoryObject)
+        info, _, version, _ = memory.read()
+        step = None if self._runner is not None else self._step
+        writer = getattr(self._writer, "codelet", None)
+        self.events.publish(
+            MemoryWritten, step, memory=memory.name, version=version, writer=writer, value=info
+        )
 
     def _execute_observed(self, c: Codelet, step: int | None) -> None:
         # _execute, publishing what happens: kept apart so that a mind nobody observes
@@ -598,8 +617,12 @@ class Mind:
                 return
             phase = "proc"
             c.proc_count += 1
+            self._writer.codelet = c._name
             start = time.perf_counter()
-            c.proc()
+            try:
+                c.proc()
+            finally:
+                self._writer.codelet = None
             publish(CodeletRan, step, codelet=c._name, seconds=time.perf_counter() - start)
         except Exception as exc:
             failure = self._record_failure(c, phase, exc, step)
