@@ -8,7 +8,7 @@ import time
 
 import pytest
 
-from triune import Codelet, Mind, codelet
+from triune import Codelet, GlobalWorkspace, Mind, codelet
 from triune.core import (
     CodeletFailed,
     CodeletRan,
@@ -18,6 +18,7 @@ from triune.core import (
     MemoryWritten,
     StepBegun,
     StepEnded,
+    WorkspaceBroadcast,
 )
 
 
@@ -173,3 +174,22 @@ def test_real_time_turns_publish_without_a_step() -> None:
     assert len(ran) >= 5 and all(isinstance(e, CodeletRan) for e in ran)
     assert all(e.step is None and getattr(e, "codelet", None) == "count" for e in ran)
     assert not any(isinstance(e, CodeletSkipped) for e in ran)
+
+
+def test_the_workspace_publishes_each_broadcast() -> None:
+    mind = Mind(seed=0)
+    mind.create_memory_object("percept", 0)
+
+    @codelet(outputs=["percept"])
+    def sense() -> int:
+        return 1
+
+    mind.insert_codelet(sense)
+    mind.insert_codelet(GlobalWorkspace())
+    broadcasts: list[Event] = []
+    mind.events.subscribe(broadcasts.append, kinds=[WorkspaceBroadcast])
+    mind.run(2)
+    assert [e.step for e in broadcasts] == [1, 2]
+    first = broadcasts[0]
+    assert isinstance(first, WorkspaceBroadcast) and first.workspace == "global_workspace"
+    assert first.spotlight.coalition == ("sense",) and first.spotlight.contents == ("percept",)

@@ -16,6 +16,7 @@ from triune.core._events import (
     MemoryWritten,
     StepBegun,
     StepEnded,
+    WorkspaceBroadcast,
 )
 from triune.core._function_codelet import FunctionCodelet, codelet
 from triune.core._groups import Group, GroupContents
@@ -63,6 +64,7 @@ __all__ = [
     "StepBegun",
     "StepEnded",
     "Tracer",
+    "WorkspaceBroadcast",
     "Write",
     "choose",
     "codelet",

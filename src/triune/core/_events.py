@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 if TYPE_CHECKING:
     from triune.core._codelet import CodeletFailure
+    from triune.core._workspace import Spotlight
 
 log = logging.getLogger("triune.mind")
 
@@ -115,6 +116,20 @@ class MemoryWritten(Event):
     value: Any
 
 
+@dataclass(frozen=True)
+class WorkspaceBroadcast(Event):
+    """A global workspace picked a coalition and broadcast its outputs.
+
+    Attributes:
+        workspace: The workspace codelet's name.
+        spotlight: Its decision: the coalition, its activation, the memories broadcast.
+    """
+
+    kind: ClassVar[str] = "workspace_broadcast"
+    workspace: str
+    spotlight: Spotlight
+
+
 EVENT_TYPES: tuple[type[Event], ...] = (
     StepBegun,
     StepEnded,
@@ -122,6 +137,7 @@ EVENT_TYPES: tuple[type[Event], ...] = (
     CodeletSkipped,
     CodeletFailed,
     MemoryWritten,
+    WorkspaceBroadcast,
 )
 """Every kind of event a mind publishes."""
 

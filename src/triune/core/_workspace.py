@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from triune.core._codelet import Codelet
+from triune.core._events import WorkspaceBroadcast
 from triune.core._groups import Group
 from triune.core._policy import Policy, choose
 from triune.errors import StateError
@@ -99,5 +100,8 @@ class GlobalWorkspace(Codelet):
             contents=tuple(m.name for m in contents),
         )
         self.history.append(self.spotlight)
+        mind.events.publish(
+            WorkspaceBroadcast, self.spotlight.step, workspace=self.name, spotlight=self.spotlight
+        )
         if len(self.history) > self._history_size:
             del self.history[: len(self.history) - self._history_size]
