@@ -10,7 +10,16 @@ import numpy as np
 import pytest
 
 from tests.bn.reference import ReferenceNetwork
-from triune.bn import Behavior, BehaviorNetwork, Goals, Parameters, Recorder, explain, weaker
+from triune.bn import (
+    Behavior,
+    BehaviorNetwork,
+    Goals,
+    NetworkStepped,
+    Parameters,
+    Recorder,
+    explain,
+    weaker,
+)
 from triune.errors import StateError, ValidationError
 
 TOL = 1e-12
@@ -415,3 +424,16 @@ def test_a_recorder_keeps_only_the_recent_steps() -> None:
     assert recorder.activations().shape == (4, len(recorder.names))
     with pytest.raises(ValidationError, match=r"step 2 was not recorded; recorded: 6\.\.9"):
         recorder.explain(2, recorder.names[0])
+
+
+def test_a_following_recorder_keeps_every_step_whoever_runs_it() -> None:
+    net = explorer(soft=True)
+    heard: list[int] = []
+    net.events.subscribe(lambda e: heard.append(e.step or 0), kinds=[NetworkStepped])
+    following = Recorder(net, follow=True)
+    manual = [net.step() for _ in range(3)]  # stepped by hand, not through the recorder
+    following.step()
+    following.close()
+    net.step()  # after close, no longer kept
+    assert [r.step for r in following.results] == [0, 1, 2, 3] == heard[:4]
+    assert list(following.results)[:3] == manual and heard == [0, 1, 2, 3, 4]

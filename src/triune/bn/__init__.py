@@ -21,7 +21,7 @@ from triune.bn._explain import Contribution, Explanation, explain
 from triune.bn._files import load_network, parse_network, save_network
 from triune.bn._goals import Goals
 from triune.bn._links import Links, compile_links
-from triune.bn._network import BehaviorNetwork, StepResult, step_json
+from triune.bn._network import BehaviorNetwork, NetworkStepped, StepResult, step_json
 from triune.bn._parameters import THETA_DECAY, Parameters
 from triune.bn._recorder import Recorder
 from triune.bn._render import Link, Rendered, network_links, render, to_dot
@@ -39,6 +39,7 @@ __all__ = [
     "Link",
     "Links",
     "NetworkBinding",
+    "NetworkStepped",
     "Parameters",
     "Recorder",
     "Rendered",

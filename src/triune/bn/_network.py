@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -14,6 +14,7 @@ from triune.bn._dynamics import Terms, select, step_terms
 from triune.bn._goals import Goals
 from triune.bn._links import Bools, Floats, Links, compile_links
 from triune.bn._parameters import Parameters
+from triune.core import Event, EventBus
 from triune.errors import StateError, ValidationError, WiringError
 
 
@@ -104,6 +105,18 @@ def step_json(
     }
 
 
+@dataclass(frozen=True)
+class NetworkStepped(Event):
+    """A behavior network ran a step.
+
+    Attributes:
+        result: Everything the step computed: every term, the activations, the selection.
+    """
+
+    kind: ClassVar[str] = "network_stepped"
+    result: StepResult
+
+
 class BehaviorNetwork:
     """A soft-preconditions behavior network: behaviors, parameters, world state and goals.
 
@@ -149,6 +162,8 @@ class BehaviorNetwork:
         self._parameters = parameters if parameters is not None else Parameters(**parameter_values)
         self._behaviors: list[Behavior] = []
         self._activation: dict[str, float] = {}
+        self.events = EventBus()
+        """The network's steps as events (:class:`NetworkStepped`): ``events.subscribe(cb)``."""
         for b in behaviors:
             self.add_behavior(b)
         self._state: set[str] = _state_set(state)
@@ -317,6 +332,7 @@ class BehaviorNetwork:
             achieved=achieved,
         )
         self._step += 1
+        self.events.publish(NetworkStepped, result.step, result=result)
         return result
 
     def run(self, steps: int) -> list[StepResult]:

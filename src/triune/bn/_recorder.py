@@ -15,7 +15,8 @@ from triune._extras import require
 from triune._files import check_output
 from triune.bn._explain import Explanation, explain
 from triune.bn._links import Floats
-from triune.bn._network import BehaviorNetwork, StepResult
+from triune.bn._network import BehaviorNetwork, NetworkStepped, StepResult
+from triune.core import Event
 from triune.errors import ValidationError
 
 PLOT_FORMATS = (".png", ".svg", ".pdf")
@@ -30,6 +31,10 @@ RECORDER_KEEP = 100_000
 
 class Recorder:
     """Keeps the steps of a network: activations, each term, θ_now and the selection.
+
+    With ``follow=True`` it subscribes to the network's events and keeps every step the
+    network runs, whoever runs it (a scenario, a codelet binding, your own loop); otherwise
+    it keeps the steps run through :meth:`step` and those given to :meth:`append`.
 
     It keeps the most recent ``keep`` steps (100,000 by default), so that a network can be
     recorded for days in bounded memory.
@@ -49,20 +54,35 @@ class Recorder:
         results: Iterable[StepResult] = (),
         *,
         keep: int = RECORDER_KEEP,
+        follow: bool = False,
     ) -> None:
         keep = whole(keep, "recorder", "keep", 1)
         self.network = network
         self.results: deque[StepResult] = deque(results, maxlen=keep)
         """The most recent steps, at most ``keep`` of them (older ones are dropped)."""
+        self._unfollow = (
+            network.events.subscribe(self._stepped, kinds=[NetworkStepped]) if follow else None
+        )
+
+    def _stepped(self, event: Event) -> None:
+        assert isinstance(event, NetworkStepped)
+        self.results.append(event.result)
+
+    def close(self) -> None:
+        """Stop following the network (a recorder made with ``follow=True``)."""
+        if self._unfollow is not None:
+            self._unfollow()
+            self._unfollow = None
 
     def append(self, result: StepResult) -> None:
         """Keep ``result`` (for steps run elsewhere, for example by a scenario)."""
         self.results.append(result)
 
     def step(self) -> StepResult:
-        """Step the network and keep the result."""
+        """Step the network and keep the result (a following recorder keeps it as it follows)."""
         result = self.network.step()
-        self.results.append(result)
+        if self._unfollow is None:
+            self.results.append(result)
         return result
 
     def run(self, steps: int) -> None:

@@ -86,9 +86,10 @@ def add_parser(sub: Any) -> None:
 
 
 def _record(scenario: Scenario, steps: int) -> Recorder:
-    recorder = Recorder(scenario.network)
-    for result in scenario.run(steps):
-        recorder.append(result)
+    recorder = Recorder(scenario.network, follow=True)
+    for _ in scenario.run(steps):
+        pass
+    recorder.close()
     return recorder
 
 
