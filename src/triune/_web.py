@@ -80,9 +80,9 @@ def is_loopback(host: str) -> bool:
 class Guard:
     """ASGI middleware: the host check, the same-origin and token check, the headers."""
 
-    def __init__(self, app: ASGIApp, hosts: Callable[[], Iterable[str]], token: str) -> None:
+    def __init__(self, app: ASGIApp, hosts: Iterable[str], token: str) -> None:
         self.app = app
-        self.hosts = hosts
+        self.hosts = frozenset(hosts)
         self.token = token
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
@@ -91,8 +91,7 @@ class Guard:
             return
         headers = {k.decode("latin-1"): v.decode("latin-1") for k, v in scope["headers"]}
         host = headers.get("host", "")
-        allowed = set(self.hosts())
-        if host not in allowed:
+        if host not in self.hosts:
             await _refuse(send, 421, f"this server does not answer for the host {host[:80]!r}")
             return
         if scope["method"] not in SAFE_METHODS:
@@ -283,7 +282,7 @@ class WebServer:
         self.port = int(self._socket.getsockname()[1])
         self.app = Guard(
             Starlette(routes=routes, exception_handlers={404: _not_found, 405: _not_allowed}),
-            self.hosts,
+            self.hosts(),
             self.token,
         )
         self._server: Any = None

@@ -58,6 +58,8 @@ class CodeletFailure:
 
 def check_unit_interval(value: object, codelet: str, field: str) -> float:
     """Return ``value`` as a float in [0, 1], else raise naming the codelet, field and value."""
+    if type(value) is float and 0.0 <= value <= 1.0:  # every turn: no message built for it
+        return value
     return unit_interval(value, f"codelet {codelet!r}", field)
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import threading
 from abc import ABC, abstractmethod
 from collections.abc import Callable
@@ -84,4 +85,6 @@ def check_name(name: object, what: str) -> str:
 
 def check_evaluation(value: object, owner: str) -> float:
     """Return ``value`` as a finite float, else raise naming the memory ``owner``."""
+    if type(value) is float and math.isfinite(value):  # every write: no message built for it
+        return value
     return finite(value, f"memory {owner!r}", "evaluation")

@@ -218,7 +218,10 @@ def check_consistency(data: Mapping[str, Any], path: str, n_stimuli: int, n_acti
         if not is_number(event[2]):
             raise fail(where + "[2]", f"a reward is a number, got {brief(event[2])}")
     limits = (n_stimuli, n_actions)
-    tree = _tree(memories["tree"]["info"], path, "memories.tree.info", limits)
+    held = memories["tree"]["info"]
+    if held is not None and (not isinstance(held, dict) or set(held) != {"tree"}):
+        raise fail("memories.tree.info", 'must be null or {"tree": {...}}')
+    tree = _tree(None if held is None else held["tree"], path, "memories.tree.info.tree", limits)
     for name in ("stimulus", "action", "reward"):
         seen, version = data["builder"]["seen"][name], memories[name]["version"]
         if seen > version:
@@ -264,10 +267,6 @@ def check_consistency(data: Mapping[str, Any], path: str, n_stimuli: int, n_acti
 def _tree(value: Any, path: str, where: str, limits: tuple[int, int]) -> SolutionTree | None:
     if value is None:
         return None
-    if where == "memories.tree.info":
-        if not isinstance(value, dict) or set(value) != {"tree"}:
-            raise FileFormatError(f'{path}: {where}: must be null or {{"tree": {{...}}}}')
-        value, where = value["tree"], where + ".tree"
     tree = SolutionTree.from_json(value, f"{path}: {where}")
     for kind, codes, limit in (
         ("stimulus", tree.stimuli, limits[0]),
