@@ -37,6 +37,7 @@ plugins:
             docstring_style: google
             show_source: false
             members_order: source
+            inherited_members: true
             show_root_heading: true
             show_if_no_docstring: false
             filters: ["!^_"]

@@ -10,6 +10,7 @@ import pytest
 
 from triune import Codelet, GlobalWorkspace, Mind, codelet
 from triune.core import (
+    CoalitionsFormed,
     CodeletFailed,
     CodeletRan,
     CodeletSkipped,
@@ -193,3 +194,26 @@ def test_the_workspace_publishes_each_broadcast() -> None:
     first = broadcasts[0]
     assert isinstance(first, WorkspaceBroadcast) and first.workspace == "global_workspace"
     assert first.spotlight.coalition == ("sense",) and first.spotlight.contents == ("percept",)
+
+
+def test_coalitions_are_published_when_worked_out_afresh_only() -> None:
+    mind = Mind(seed=0)
+    mind.create_memory_object("percept", 0)
+    mind.create_memory_object("other", 0)
+
+    @codelet(outputs=["percept"])
+    def sense() -> int:
+        return 1
+
+    mind.insert_codelet(sense)
+    mind.insert_codelet(GlobalWorkspace())
+    formed: list[Event] = []
+    mind.events.subscribe(formed.append, kinds=[CoalitionsFormed])
+    mind.run(3)  # the wiring stays: worked out once, in the first broadcast
+    assert [e.step for e in formed] == [1]
+    mind.rewire("sense", outputs=["other"])
+    mind.run(2)
+    assert [e.step for e in formed] == [1, 4]
+    last = formed[-1]
+    assert isinstance(last, CoalitionsFormed)
+    assert [co.names for co in last.coalitions] == [("sense",), ("global_workspace",)]

@@ -10,9 +10,18 @@ import gymnasium as gym
 import pytest
 
 import triune.envs  # noqa: F401  # registers triune/OneTwoAX-v0
+from triune.core import Event
 from triune.envs import OneTwoAXEnv
 from triune.errors import ValidationError
-from triune.glas import AgentConfig, EpsilonGreedy, OnlineAgent, SolutionTree, Walker, walk
+from triune.glas import (
+    AgentConfig,
+    EpsilonGreedy,
+    OnlineAgent,
+    SolutionTree,
+    TreeLearned,
+    Walker,
+    walk,
+)
 
 
 def agent(
@@ -45,8 +54,13 @@ def test_events_match_the_environment_one_for_one() -> None:
 
 def test_the_learner_fires_exactly_every_n_e_events() -> None:
     a = agent(seed=1, every=40)
+    learned: list[Event] = []
+    a.mind.events.subscribe(learned.append, kinds=[TreeLearned])
     a.run(events=200)
     assert [i.events for i in a.iterations] == [40, 80, 120, 160, 200]
+    assert [e.iteration for e in learned if isinstance(e, TreeLearned)] == a.iterations
+    # an event is complete a cycle after its stimulus, so the 40th comes in cycle 41
+    assert learned[0].step == 41
     assert a.mind.memory("tree").version == 5
     assert [i.iteration for i in a.iterations] == [1, 2, 3, 4, 5]
 

@@ -4,10 +4,12 @@ This is the core of the architecture of the thesis' chapter 3 (Figures 3.4 and
 3.5). Everything else in triune is built from these pieces.
 """
 
+from triune.core._binding import Binding
 from triune.core._coalition import Coalition, find_coalitions
-from triune.core._codelet import Codelet, CodeletFailure, MemorySpec
+from triune.core._codelet import Codelet, MemorySpec
 from triune.core._events import (
     EVENT_TYPES,
+    CoalitionsFormed,
     CodeletFailed,
     CodeletRan,
     CodeletSkipped,
@@ -18,6 +20,7 @@ from triune.core._events import (
     StepEnded,
     WorkspaceBroadcast,
 )
+from triune.core._failure import CodeletFailure
 from triune.core._function_codelet import FunctionCodelet, codelet
 from triune.core._groups import Group, GroupContents
 from triune.core._memory import Memory, Observer
@@ -25,16 +28,21 @@ from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import Clock, MemoryObject, Reading
 from triune.core._mind import Mind
 from triune.core._policy import Policy, choose
+from triune.core._real_time import RealTimeScheduler
 from triune.core._redis_store import RedisStore
 from triune.core._shared_memory import SharedMemoryObject
+from triune.core._state_values import state_type
+from triune.core._stepped import SteppedScheduler
 from triune.core._store import InProcessStore, MemoryStore
 from triune.core._trace import CycleRecord, Tracer, Write, format_cycle
 from triune.core._workspace import GlobalWorkspace, Spotlight
 
 __all__ = [
     "EVENT_TYPES",
+    "Binding",
     "Clock",
     "Coalition",
+    "CoalitionsFormed",
     "Codelet",
     "CodeletFailed",
     "CodeletFailure",
@@ -58,11 +66,13 @@ __all__ = [
     "Observer",
     "Policy",
     "Reading",
+    "RealTimeScheduler",
     "RedisStore",
     "SharedMemoryObject",
     "Spotlight",
     "StepBegun",
     "StepEnded",
+    "SteppedScheduler",
     "Tracer",
     "WorkspaceBroadcast",
     "Write",
@@ -70,4 +80,5 @@ __all__ = [
     "codelet",
     "find_coalitions",
     "format_cycle",
+    "state_type",
 ]

@@ -4,63 +4,35 @@ from __future__ import annotations
 
 import math
 import numbers
-import threading
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Literal
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from triune._checks import unit_interval
 from triune._seeding import derive_rng
+from triune.core._failure import CodeletFailure, Phase
 from triune.core._memory import Memory, check_name
 from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import MemoryObject
-from triune.errors import ValidationError, WiringError
+from triune.core._turn import Turns, check_unit_interval
+from triune.errors import StateError, ValidationError, WiringError
 
 if TYPE_CHECKING:
+    from triune.core._binding import Binding
     from triune.core._mind import Mind
+
+__all__ = [
+    "Codelet",
+    "CodeletFailure",
+    "MemorySpec",
+    "Phase",
+    "check_period",
+    "check_unit_interval",
+]
 
 MemorySpec = str | Memory
 """A memory named by its name, or the memory itself."""
-
-Phase = Literal["calculate_activation", "proc"]
-
-
-@dataclass(frozen=True)
-class CodeletFailure:
-    """What a codelet raised: kept by the codelet and the mind, never swallowed.
-
-    Attributes:
-        codelet: The codelet's name.
-        phase: ``"proc"`` or ``"calculate_activation"``, where it was raised.
-        type: The exception's class name.
-        message: ``str(exception)``.
-        traceback: The formatted traceback.
-        step: The cognitive cycle it happened in (stepped mode), else ``None``.
-        time: Seconds since the epoch when it happened (real-time mode), else ``None``.
-    """
-
-    codelet: str
-    phase: Phase
-    type: str
-    message: str
-    traceback: str
-    step: int | None
-    time: float | None
-
-    def __str__(self) -> str:
-        when = f"step {self.step}" if self.step is not None else f"time {self.time:.3f}"
-        where = f"codelet {self.codelet!r} raised in {self.phase}() at {when}"
-        return f"{where}: {self.type}: {self.message}"
-
-
-def check_unit_interval(value: object, codelet: str, field: str) -> float:
-    """Return ``value`` as a float in [0, 1], else raise naming the codelet, field and value."""
-    if type(value) is float and 0.0 <= value <= 1.0:  # every turn: no message built for it
-        return value
-    return unit_interval(value, f"codelet {codelet!r}", field)
 
 
 def check_period(value: object, codelet: str) -> float:
@@ -77,7 +49,7 @@ def check_period(value: object, codelet: str) -> float:
     return float(value)
 
 
-class Codelet(ABC):
+class Codelet(Turns, ABC):
     """Base class of every codelet: subclass it and implement :meth:`proc`.
 
     A codelet has lists of input, output and broadcast memories, an activation
@@ -135,14 +107,10 @@ class Codelet(ABC):
         self._input_specs: tuple[MemorySpec, ...] = tuple(inputs)
         self._output_specs: tuple[MemorySpec, ...] = tuple(outputs)
         self.group: str | None = group if group is not None else self.default_group
-        self._inputs: tuple[Memory, ...] = ()
-        self._outputs: tuple[Memory, ...] = ()
+        self._mind_binding: Binding | None = None
         self._input_map: dict[str, Memory] = {}
         self._output_map: dict[str, Memory] = {}
         self._broadcast: tuple[Memory, ...] = ()
-        self._changed = threading.Event()
-        self._changed.set()
-        self._mind: Mind | None = None
         self._rng: np.random.Generator | None = None
         self._calc = type(self).calculate_activation is not Codelet.calculate_activation
         self.proc_count = 0
@@ -210,12 +178,22 @@ class Codelet(ABC):
     @property
     def inputs(self) -> tuple[Memory, ...]:
         """The memories it reads (resolved when inserted into a mind)."""
-        return self._inputs
+        return () if self._mind_binding is None else self._mind_binding.inputs
 
     @property
     def outputs(self) -> tuple[Memory, ...]:
         """The memories it writes (resolved when inserted into a mind)."""
-        return self._outputs
+        return () if self._mind_binding is None else self._mind_binding.outputs
+
+    @property
+    def input_specs(self) -> tuple[MemorySpec, ...]:
+        """The inputs as given, by name or as memories (what a mind resolves on insertion)."""
+        return self._input_specs if self._mind_binding is None else self._mind_binding.input_specs
+
+    @property
+    def output_specs(self) -> tuple[MemorySpec, ...]:
+        """The outputs as given, by name or as memories."""
+        return self._output_specs if self._mind_binding is None else self._mind_binding.output_specs
 
     @property
     def broadcast(self) -> tuple[Memory, ...]:
@@ -293,7 +271,12 @@ class Codelet(ABC):
     @property
     def mind(self) -> Mind | None:
         """The mind the codelet is inserted in, or ``None``."""
-        return self._mind
+        return None if self._mind_binding is None else self._mind_binding.mind
+
+    @property
+    def binding(self) -> Binding | None:
+        """What ties the codelet to its mind (``None`` outside a mind); the mind's to change."""
+        return self._mind_binding
 
     @property
     def rng(self) -> np.random.Generator:
@@ -301,9 +284,60 @@ class Codelet(ABC):
 
         Outside a mind it is seeded from 0 and the name, so it is reproducible too.
         """
+        if self._mind_binding is not None:
+            return self._mind_binding.rng
         if self._rng is None:
             self._rng = derive_rng(0, "codelet", self._name)
         return self._rng
+
+    def state(self) -> dict[str, Any]:
+        """Return what this codelet holds of its own that a saved mind must keep, as JSON data.
+
+        The mind saves everything else itself: the memories, the step, every generator, and
+        each codelet's activation and counts. Override this (and :meth:`restore`) in a
+        codelet that keeps state of its own between turns; the default holds nothing.
+        """
+        return {}
+
+    def restore(self, state: dict[str, Any]) -> None:
+        """Take back what :meth:`state` returned; called after the mind's memories are back.
+
+        Raises:
+            ValidationError: the state does not fit this codelet (the default takes only an
+                empty state).
+        """
+        if state:
+            raise ValidationError(
+                f"codelet {self._name!r}: keeps no state of its own, but the saved state has "
+                f"{', '.join(sorted(state))}"
+            )
+
+    # -- what a mind calls ----------------------------------------------------------------------
+
+    def attach(self, binding: Binding) -> None:
+        """Take the binding a mind made for this codelet (again after the mind rewires it).
+
+        Raises:
+            StateError: the codelet is bound to another mind.
+        """
+        if self._mind_binding is not None and self._mind_binding is not binding:
+            raise StateError(f"codelet {self._name!r} is already inserted in a mind")
+        self._mind_binding = binding
+        self._input_map = {m.name: m for m in binding.inputs}
+        self._output_map = {m.name: m for m in binding.outputs}
+
+    def detach(self) -> None:
+        """Leave the mind: keep the wiring as given, forget the memories it resolved to."""
+        binding = self._mind_binding
+        if binding is None:
+            return
+        self._input_specs, self._output_specs = binding.input_specs, binding.output_specs
+        self._mind_binding = None
+        self._input_map, self._output_map, self._broadcast = {}, {}, ()
+
+    def receive_broadcast(self, contents: tuple[Memory, ...]) -> None:
+        """Take the memories a global workspace broadcasts (see :attr:`broadcast`)."""
+        self._broadcast = contents
 
     def __repr__(self) -> str:
         return (
@@ -312,13 +346,10 @@ class Codelet(ABC):
         )
 
     def _missing(self, kind: str, name: str, available: dict[str, Memory]) -> WiringError:
-        if self._mind is None:
+        if self._mind_binding is None:
             return WiringError(
                 f"codelet {self._name!r} is not inserted in a mind, "
                 f"so its {kind}s are not wired yet"
             )
         names = ", ".join(available) or "none"
         return WiringError(f"codelet {self._name!r} has no {kind} {name!r}; its {kind}s: {names}")
-
-    def _mark_changed(self, _memory: Memory) -> None:
-        self._changed.set()

@@ -17,7 +17,8 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
 
 if TYPE_CHECKING:
-    from triune.core._codelet import CodeletFailure
+    from triune.core._coalition import Coalition
+    from triune.core._failure import CodeletFailure
     from triune.core._workspace import Spotlight
 
 log = logging.getLogger("triune.mind")
@@ -117,6 +118,21 @@ class MemoryWritten(Event):
 
 
 @dataclass(frozen=True)
+class CoalitionsFormed(Event):
+    """The coalitions were worked out afresh, the wiring having changed since the last time.
+
+    Published when someone asks for the coalitions (a global workspace does each turn), not
+    at every change of wiring.
+
+    Attributes:
+        coalitions: Every coalition: its codelets, their activation, the memories they write.
+    """
+
+    kind: ClassVar[str] = "coalitions_formed"
+    coalitions: tuple[Coalition, ...]
+
+
+@dataclass(frozen=True)
 class WorkspaceBroadcast(Event):
     """A global workspace picked a coalition and broadcast its outputs.
 
@@ -137,6 +153,7 @@ EVENT_TYPES: tuple[type[Event], ...] = (
     CodeletSkipped,
     CodeletFailed,
     MemoryWritten,
+    CoalitionsFormed,
     WorkspaceBroadcast,
 )
 """Every kind of event a mind publishes."""

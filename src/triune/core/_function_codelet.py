@@ -33,10 +33,10 @@ class FunctionCodelet(Codelet):
 
     def proc(self) -> None:
         """Call the function with the inputs' infos and write what it returns."""
-        result = self.function(*[memory.info for memory in self._inputs])
+        result = self.function(*[memory.info for memory in self.inputs])
         if result is None:
             return
-        outputs = self._outputs
+        outputs = self.outputs
         if len(outputs) == 1:
             self.write(outputs[0].name, result)
             return

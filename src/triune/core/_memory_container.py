@@ -10,7 +10,7 @@ import numpy as np
 
 from triune._seeding import derive_rng
 from triune.core._memory import Memory, Observer, check_name
-from triune.core._memory_object import Clock, MemoryObject
+from triune.core._memory_object import Clock, MemoryObject, Reading
 from triune.core._policy import Policy, choose
 from triune.errors import ValidationError, WiringError
 
@@ -200,6 +200,59 @@ class MemoryContainer(Memory):
             target.remove_observer(self._on_member_write)
             self._touch()
         self._notify()
+
+    def bookkeeping(self) -> dict[str, Any]:
+        """What a saved state needs besides the members' readings, as JSON data.
+
+        Version, timestamp, the generator's state, the iteration cursor, and the names of the
+        member a max/min pick holds and of the member read last.
+        """
+        with self._lock:
+            held = self._cache if self._cache_version == self._version else None
+            return {
+                "version": self._version,
+                "timestamp": self._timestamp,
+                "rng": self._rng.bit_generator.state,
+                "cursor": self._cursor,
+                "pick": None if held is None else held.name,
+                "last": None if self._last is None else self._last.name,
+            }
+
+    def restore(self, bookkeeping: dict[str, Any], members: list[tuple[str, Reading]]) -> None:
+        """Take back a saved state: these members' readings, then :meth:`bookkeeping`'s values.
+
+        Observers are not notified. A member that exists is kept and restored, one that is
+        missing is created (as a memory object), one that is not named is removed.
+
+        Raises:
+            WiringError: a named member exists but is not a memory object.
+        """
+        with self._lock:
+            existing = {m.name: m for m in self._members}
+            kept: list[Memory] = []
+            for name, reading in members:
+                member = existing.pop(name, None)
+                if member is None:
+                    member = MemoryObject(name, clock=self._clock)
+                    member.add_observer(self._on_member_write)
+                elif not isinstance(member, MemoryObject):
+                    raise WiringError(
+                        f"memory container {self._name!r}: member {name!r} is a {member.kind}, "
+                        "which a state cannot restore"
+                    )
+                member.restore(reading)
+                kept.append(member)
+            for dropped in existing.values():
+                dropped.remove_observer(self._on_member_write)
+            by_name = {m.name: m for m in kept}
+            self._members = kept
+            self._version = int(bookkeeping["version"])
+            self._timestamp = float(bookkeeping["timestamp"])
+            self._rng.bit_generator.state = bookkeeping["rng"]
+            self._cursor = int(bookkeeping["cursor"])
+            self._cache = by_name.get(bookkeeping["pick"])
+            self._cache_version = self._version if self._cache is not None else -1
+            self._last = by_name.get(bookkeeping["last"])
 
     def _add_locked(self, memory: Memory) -> None:
         if any(m.name == memory.name for m in self._members):

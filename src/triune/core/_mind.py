@@ -2,51 +2,41 @@
 
 from __future__ import annotations
 
-import json
-import logging
 import threading
-import time
-import traceback
-from collections import deque
-from collections.abc import Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Sequence
 from typing import Any, TypeVar
 
 from triune._checks import whole
-from triune._jsonable import to_jsonable
 from triune._seeding import derive_rng
-from triune.core._coalition import Coalition, find_coalitions
-from triune.core._codelet import Codelet, CodeletFailure, MemorySpec, Phase, check_unit_interval
-from triune.core._events import (
-    CodeletFailed,
-    CodeletRan,
-    CodeletSkipped,
-    EventBus,
-    MemoryWritten,
-    StepBegun,
-    StepEnded,
-)
-from triune.core._groups import Group, GroupContents
+from triune.core._binding import Binding
+from triune.core._coalition import Coalition
+from triune.core._codelet import Codelet, MemorySpec
+from triune.core._coderack import Coderack
+from triune.core._events import CoalitionsFormed, EventBus, MemoryWritten
+from triune.core._failure import FailureLog
+from triune.core._groups import GroupContents, Groups
 from triune.core._memory import Memory, check_name
 from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import MemoryObject
+from triune.core._mind_inspection import Inspection
+from triune.core._mind_modes import RunsInModes
 from triune.core._policy import Policy
-from triune.core._realtime import RealTimeRunner
-from triune.core._snapshot import describe_codelet, describe_memory
+from triune.core._real_time import RealTimeScheduler
+from triune.core._stepped import SteppedScheduler
 from triune.core._store import InProcessStore, MemoryStore
-from triune.errors import StateError, StopTimeoutError, ValidationError, WiringError
-
-log = logging.getLogger("triune.mind")
+from triune.core._wiring import resolve, unwire, wire
+from triune.errors import StateError, WiringError
 
 C = TypeVar("C", bound=Codelet)
 
 
-class Mind:
+class Mind(RunsInModes, Inspection):
     """A cognitive agent's mind: its raw memory, its coderack and its groups.
 
-    The mind is a description that runs in one of two modes:
+    The mind is a description: memories, codelets, groups. Two schedulers run it:
 
-    - **stepped** (the default): :meth:`step` runs one cognitive cycle, in which
+    - **stepped** (the default, a :class:`~triune.core.SteppedScheduler`): :meth:`step`
+      runs one cognitive cycle, in which
       each codelet of the coderack gets one turn, **in insertion order**. In its
       turn a codelet is skipped if it runs on change and no input changed; else
       its :meth:`~Codelet.calculate_activation` is called, and its
@@ -55,8 +45,9 @@ class Mind:
       cycle. Codelets inserted or removed during a cycle take part from the next
       one. Timestamps are cycle numbers. With the same seed, two runs are
       identical cycle for cycle.
-    - **real time**: :meth:`start` gives every codelet a thread that runs it at
-      its own period, until :meth:`stop` (or leave ``with mind.running():``).
+    - **real time** (a :class:`~triune.core.RealTimeScheduler`): :meth:`start` gives every
+      codelet a thread that runs it at its own period, until :meth:`stop` (or leave
+      ``with mind.running():``).
       Timestamps are seconds since the epoch.
 
     A codelet that raises does not stop the mind: the failure is recorded in
@@ -92,25 +83,15 @@ class Mind:
         error_log = whole(error_log, "mind", "error_log", 1)
         self._seed = seed
         self._store = store if store is not None else InProcessStore()
-        self._codelets: dict[str, Codelet] = {}
-        self._order: tuple[Codelet, ...] = ()
-        self._group_codelets: dict[str, list[Codelet]] = {g.value: [] for g in Group}
-        self._group_memories: dict[str, list[Memory]] = {g.value: [] for g in Group}
-        self._memory_group: dict[str, str | None] = {}
-        self._step = 0
-        self._runner: RealTimeRunner | None = None
-        self.run_turn = self._execute
-        """Runs one codelet's turn: the plain turn, or the one that publishes events."""
+        self._rack = Coderack()
+        self._groups = Groups()
+        self._stepper = SteppedScheduler(self)
+        self._real_time = RealTimeScheduler(self)
         self._writer = threading.local()
         self.events = EventBus(on_active=self._observe)
         """What happens in the mind, as events: ``mind.events.subscribe(callback)``."""
-        self._lingering: list[tuple[Codelet, threading.Thread]] = []
-        self._errors: deque[CodeletFailure] = deque(maxlen=error_log)
-        self._failure_count = 0
-        self._error_lock = threading.Lock()
+        self._failures = FailureLog(error_log)
         self._lock = threading.RLock()
-        self._wiring_version = 0
-        self._coalitions: tuple[int, tuple[Coalition, ...]] = (-1, ())
 
     # -- identity and time ------------------------------------------------------------------
 
@@ -118,25 +99,6 @@ class Mind:
     def seed(self) -> int | None:
         """The seed every generator of the mind derives from."""
         return self._seed
-
-    @property
-    def step_count(self) -> int:
-        """How many cognitive cycles have run in stepped mode."""
-        return self._step
-
-    @property
-    def is_running(self) -> bool:
-        """Whether the mind is in real-time mode."""
-        return self._runner is not None
-
-    @property
-    def mode(self) -> str:
-        """``"stepped"`` or ``"real_time"``."""
-        return "real_time" if self._runner is not None else "stepped"
-
-    def now(self) -> float:
-        """The mind's clock: the cycle number in stepped mode, epoch seconds in real time."""
-        return time.time() if self._runner is not None else float(self._step)
 
     # -- memories -------------------------------------------------------------------------------
 
@@ -157,9 +119,9 @@ class Mind:
         """
         check_name(name, "memory object")
         with self._lock:
-            self._check_group(group, f"memory object {name!r}")
+            self._groups.check(group, f"memory object {name!r}")
             memory = self._store.create_object(name, info, evaluation, self.now)
-            self._file_memory(memory, group)
+            self._groups.add_memory(memory, group)
         if self.events.active:
             memory.add_observer(self._written)
         return memory
@@ -178,10 +140,10 @@ class Mind:
         check_name(name, "memory container")
         parsed = Policy.parse(policy, f"memory container {name!r}")
         with self._lock:
-            self._check_group(group, f"memory container {name!r}")
+            self._groups.check(group, f"memory container {name!r}")
             rng = derive_rng(self._seed, "container", name)
             memory = self._store.create_container(name, parsed, rng, self.now)
-            self._file_memory(memory, group)
+            self._groups.add_memory(memory, group)
         return memory
 
     def memory(self, name: str) -> Memory:
@@ -206,7 +168,9 @@ class Mind:
         with self._lock:
             memory = self._store.memory(name)
             users = [
-                c.name for c in self._order if any(m is memory for m in (*c.inputs, *c.outputs))
+                c.name
+                for c in self._rack.order
+                if any(m is memory for m in (*c.inputs, *c.outputs))
             ]
             if users:
                 raise WiringError(
@@ -214,21 +178,19 @@ class Mind:
                     "remove or rewire them first"
                 )
             self._store.remove(name)
-            group = self._memory_group.pop(name, None)
-            if group is not None:
-                self._group_memories[group].remove(memory)
+            self._groups.remove_memory(memory)
 
     # -- codelets -------------------------------------------------------------------------------
 
     @property
     def coderack(self) -> tuple[Codelet, ...]:
         """Every codelet, in the order stepped mode runs them (insertion order)."""
-        return self._order
+        return self._rack.order
 
     @property
     def codelets(self) -> tuple[Codelet, ...]:
         """Every codelet, in the order stepped mode runs them (insertion order)."""
-        return self._order
+        return self._rack.order
 
     def codelet(self, name: str) -> Codelet:
         """Return the codelet called ``name``.
@@ -236,11 +198,7 @@ class Mind:
         Raises:
             WiringError: there is none; the message lists the codelets.
         """
-        try:
-            return self._codelets[name]
-        except KeyError:
-            known = ", ".join(self._codelets) or "none"
-            raise WiringError(f"there is no codelet {name!r}; codelets: {known}") from None
+        return self._rack.get(name)
 
     def insert_codelet(
         self, codelet: C, group: str | None = None, *, before: Codelet | str | None = None
@@ -262,38 +220,37 @@ class Mind:
             ValidationError: the group does not exist.
         """
         with self._lock:
-            if codelet._mind is not None:
+            if codelet.mind is not None:
                 raise StateError(f"codelet {codelet.name!r} is already inserted in a mind")
-            if codelet.name in self._codelets:
+            if codelet.name in self._rack:
                 raise WiringError(
                     f"the mind already has a codelet called {codelet.name!r}; "
                     "give the new one another name"
                 )
             chosen = group if group is not None else codelet.group
-            self._check_group(chosen, f"codelet {codelet.name!r}")
+            self._groups.check(chosen, f"codelet {codelet.name!r}")
             anchor = None
             if before is not None:
                 anchor = self.codelet(before if isinstance(before, str) else before.name)
-            inputs = self._resolve(codelet, codelet._input_specs, "input")
-            outputs = self._resolve(codelet, codelet._output_specs, "output")
-            self._wire(codelet, inputs, outputs)
+            specs = (tuple(codelet.input_specs), tuple(codelet.output_specs))
+            binding = Binding(
+                self,
+                specs=specs,
+                memories=(
+                    resolve(self._store, codelet, specs[0], "input"),
+                    resolve(self._store, codelet, specs[1], "output"),
+                ),
+                rng=derive_rng(self._seed, "codelet", codelet.name),
+                record_failure=self._failures.record,
+                events=self.events,
+                writer=self._writer,
+            )
             codelet.group = chosen
-            codelet._mind = self
-            codelet._rng = derive_rng(self._seed, "codelet", codelet.name)
-            if anchor is None:
-                self._codelets[codelet.name] = codelet
-            else:
-                items = list(self._codelets.items())
-                at = [name for name, _ in items].index(anchor.name)
-                items.insert(at, (codelet.name, codelet))
-                self._codelets = dict(items)
-            self._order = tuple(self._codelets.values())
-            if chosen is not None:
-                self._group_codelets[chosen].append(codelet)
-            self._wiring_version += 1
-            runner = self._runner
-        if runner is not None:
-            runner.add(codelet)
+            wire(codelet, binding)
+            self._rack.add(codelet, before=anchor)
+            self._groups.add_codelet(codelet)
+            if self._real_time.running:
+                self._real_time.add(codelet)
         return codelet
 
     def remove_codelet(self, codelet: Codelet | str) -> Codelet:
@@ -308,18 +265,12 @@ class Mind:
             target = self.codelet(codelet if isinstance(codelet, str) else codelet.name)
             if isinstance(codelet, Codelet) and target is not codelet:
                 raise WiringError(f"codelet {codelet.name!r} is not in this mind")
-            runner = self._runner
-        if runner is not None:
-            runner.remove(target)
+        self._real_time.remove(target)
         with self._lock:
-            self._unwire(target)
-            del self._codelets[target.name]
-            self._order = tuple(self._codelets.values())
-            if target.group is not None:
-                self._group_codelets[target.group].remove(target)
-            target._mind = None
-            target._broadcast = ()
-            self._wiring_version += 1
+            unwire(target)
+            self._rack.remove(target)
+            self._groups.remove_codelet(target)
+            target.detach()
         return target
 
     def rewire(
@@ -337,31 +288,34 @@ class Mind:
         """
         with self._lock:
             target = self.codelet(codelet if isinstance(codelet, str) else codelet.name)
+            binding = target.binding
+            assert binding is not None  # it is in this mind
             new_inputs = (
-                target._inputs if inputs is None else self._resolve(target, inputs, "input")
+                binding.inputs if inputs is None else resolve(self._store, target, inputs, "input")
             )
             new_outputs = (
-                target._outputs if outputs is None else self._resolve(target, outputs, "output")
+                binding.outputs
+                if outputs is None
+                else resolve(self._store, target, outputs, "output")
             )
-            self._unwire(target)
+            unwire(target)
             if inputs is not None:
-                target._input_specs = tuple(inputs)
+                binding.input_specs = tuple(inputs)
             if outputs is not None:
-                target._output_specs = tuple(outputs)
-            self._wire(target, new_inputs, new_outputs)
-            self._wiring_version += 1
+                binding.output_specs = tuple(outputs)
+            binding.inputs, binding.outputs = new_inputs, new_outputs
+            wire(target, binding)
+            self._rack.rewired()
 
     def coalitions(self) -> tuple[Coalition, ...]:
         """The coalitions: connected components of the codelet–memory graph.
 
         Computed on demand, and again only after the wiring changes.
         """
-        version, cached = self._coalitions
-        if version == self._wiring_version:
-            return cached
         with self._lock:
-            result = find_coalitions(self._order)
-            self._coalitions = (self._wiring_version, result)
+            result, fresh = self._rack.coalitions()
+        if fresh:
+            self.events.publish(CoalitionsFormed, self._event_step(), coalitions=result)
         return result
 
     # -- groups ---------------------------------------------------------------------------------
@@ -372,17 +326,13 @@ class Mind:
         Raises:
             WiringError: the group exists.
         """
-        check_name(name, "group")
         with self._lock:
-            if name in self._group_codelets:
-                raise WiringError(f"group {name!r} already exists")
-            self._group_codelets[name] = []
-            self._group_memories[name] = []
+            self._groups.create(name)
 
     @property
     def group_names(self) -> tuple[str, ...]:
         """The standard groups, then the user's, in creation order."""
-        return tuple(self._group_codelets)
+        return self._groups.names
 
     def group(self, name: str) -> GroupContents:
         """Return the codelets and memories of group ``name``.
@@ -390,198 +340,17 @@ class Mind:
         Raises:
             ValidationError: no such group; the message lists the groups.
         """
-        self._check_group(name, "group lookup")
-        return GroupContents(
-            name, tuple(self._group_codelets[name]), tuple(self._group_memories[name])
-        )
-
-    # -- failures -------------------------------------------------------------------------------
-
-    @property
-    def errors(self) -> tuple[CodeletFailure, ...]:
-        """The recorded failures, oldest first (at most ``error_log`` of them)."""
-        with self._error_lock:
-            return tuple(self._errors)
-
-    @property
-    def failure_count(self) -> int:
-        """How many failures were recorded in all (including those the log dropped)."""
-        return self._failure_count
-
-    def clear_errors(self) -> None:
-        """Empty the failure log (codelets keep their counts and last error)."""
-        with self._error_lock:
-            self._errors.clear()
-
-    # -- stepped mode ---------------------------------------------------------------------------
-
-    def step(self) -> int:
-        """Run one cognitive cycle and return its number (1 for the first).
-
-        Raises:
-            StateError: the mind is running in real time.
-        """
-        if self._runner is not None:
-            raise StateError("the mind is running in real time; stop() it before stepping")
-        self._step += 1
-        step = self._step
-        execute = self.run_turn
-        events = self.events
-        observed = events.active
-        if observed:
-            events.publish(StepBegun, step)
-        for c in self._order:
-            if c._mind is self:
-                execute(c, step)
-        if observed:
-            events.publish(StepEnded, step)
-        return step
-
-    def run(self, steps: int) -> None:
-        """Run ``steps`` cognitive cycles.
-
-        Raises:
-            ValidationError: ``steps`` is not a non-negative integer.
-            StateError: the mind is running in real time.
-        """
-        steps = whole(steps, "mind.run", "steps")
-        for _ in range(steps):
-            self.step()
-
-    # -- real-time mode -------------------------------------------------------------------------
-
-    def start(self) -> None:
-        """Start real-time mode: every codelet runs in its own thread at its own period.
-
-        Raises:
-            StateError: already running, or a codelet is still inside a run that outlasted
-                the last :meth:`stop` (starting now would run it twice at once).
-        """
-        with self._lock:
-            if self._runner is not None:
-                raise StateError("the mind is already running in real time")
-            self._lingering = [(c, t) for c, t in self._lingering if t.is_alive()]
-            if self._lingering:
-                names = ", ".join(c.name for c, _ in self._lingering)
-                raise StateError(
-                    f"cannot start: {names} still inside the run that outlasted the last stop(); "
-                    "call stop() again to wait for it"
-                )
-            self._runner = RealTimeRunner(self)
-            order = self._order
-            runner = self._runner
-        runner.start(order)
-
-    def stop(self, timeout: float = 1.0) -> None:
-        """Stop real-time mode and join every codelet thread, within ``timeout`` seconds.
-
-        Stopping a mind that is not running only waits for the codelets an earlier stop gave
-        up on (see :meth:`start`).
-
-        Raises:
-            StopTimeoutError: some codelets were still inside a run when the time
-                was up (they stop when that run returns); the mind is stopped anyway.
-        """
-        runner = self._runner
-        if runner is None:
-            self._wait_for_lingering(timeout)
-            return
-        try:
-            runner.stop(timeout)
-        finally:
-            with self._lock:
-                self._lingering = list(runner.lingering)
-                self._runner = None
-
-    def _wait_for_lingering(self, timeout: float) -> None:
-        deadline = time.monotonic() + timeout
-        for _, thread in self._lingering:
-            thread.join(max(0.0, deadline - time.monotonic()))
-        self._lingering = [(c, t) for c, t in self._lingering if t.is_alive()]
-        if self._lingering:
-            raise StopTimeoutError(
-                f"real-time mode: after {timeout:g} s these codelets were still inside a run: "
-                f"{', '.join(c.name for c, _ in self._lingering)}"
-            )
-
-    @contextmanager
-    def running(self, timeout: float = 1.0) -> Iterator[Mind]:
-        """Run in real time for the duration of a ``with`` block."""
-        self.start()
-        try:
-            yield self
-        finally:
-            self.stop(timeout)
-
-    # -- inspection -----------------------------------------------------------------------------
-
-    def snapshot(self) -> dict[str, Any]:
-        """Return the mind's state as JSON-compatible data; reading it changes nothing.
-
-        Memory infos that are not JSON data are given as their ``repr``. A
-        container shows its members, not a pick (a pick may draw at random).
-        """
-        with self._lock:
-            order = self._order
-            memories = self.memories
-            coalitions = self.coalitions()
-        return {
-            "mode": self.mode,
-            "seed": self._seed,
-            "step": self._step,
-            "memories": [describe_memory(m, self._memory_group.get(m.name)) for m in memories],
-            "codelets": [describe_codelet(c) for c in order],
-            "coalitions": [list(co.names) for co in coalitions],
-            "groups": {
-                name: {
-                    "codelets": [c.name for c in self._group_codelets[name]],
-                    "memories": [m.name for m in self._group_memories[name]],
-                }
-                for name in self._group_codelets
-            },
-            "failure_count": self._failure_count,
-            "errors": [to_jsonable(f) for f in self.errors],
-        }
-
-    def snapshot_json(self, indent: int | None = None) -> str:
-        """:meth:`snapshot` as a JSON string (keys in a fixed order)."""
-        return json.dumps(self.snapshot(), indent=indent)
+        return self._groups.contents(name)
 
     def __repr__(self) -> str:
         return (
-            f"<Mind seed={self._seed} {self.mode} step={self._step} "
-            f"codelets={len(self._order)} memories={len(self._store.names())}>"
+            f"<Mind seed={self._seed} {self.mode} step={self.step_count} "
+            f"codelets={len(self._rack.order)} memories={len(self._store.names())}>"
         )
 
     # -- internals ------------------------------------------------------------------------------
 
-    def _execute(self, c: Codelet, step: int | None) -> None:
-        if c._on_change:
-            changed = c._changed
-            if not changed.is_set():
-                return
-            changed.clear()
-        phase: Phase = "calculate_activation"
-        try:
-            if c._calc:
-                c._activation = check_unit_interval(c.calculate_activation(), c._name, "activation")
-            if c._activation < c._threshold:
-                return
-            phase = "proc"
-            c.proc_count += 1
-            c.proc()
-        except Exception as exc:
-            self._record_failure(c, phase, exc, step)
-        except (SystemExit, KeyboardInterrupt) as exc:
-            # Recorded like any failure. In stepped mode it then goes on up to the caller of
-            # step(), who asked to stop (the rest of that cycle does not run); in real time
-            # no one is there to stop, and the codelet's thread goes on.
-            self._record_failure(c, phase, exc, step)
-            if step is not None:
-                raise
-
     def _observe(self, active: bool) -> None:
-        self.run_turn = self._execute_observed if active else self._execute
         for memory in self.memories:
             if isinstance(memory, MemoryObject):
                 if active:
@@ -592,118 +361,19 @@ class Mind:
     def _written(self, memory: Memory) -> None:
         assert isinstance(memory, MemoryObject)
         info, _, version, _ = memory.read()
-        step = None if self._runner is not None else self._step
         writer = getattr(self._writer, "codelet", None)
         self.events.publish(
-            MemoryWritten, step, memory=memory.name, version=version, writer=writer, value=info
+            MemoryWritten,
+            self._event_step(),
+            memory=memory.name,
+            version=version,
+            writer=writer,
+            value=info,
         )
 
-    def _execute_observed(self, c: Codelet, step: int | None) -> None:
-        # _execute, publishing what happens: kept apart so that a mind nobody observes
-        # pays nothing for events.
-        publish = self.events.publish
-        if c._on_change:
-            changed = c._changed
-            if not changed.is_set():
-                publish(CodeletSkipped, step, codelet=c._name, reason="no new input")
-                return
-            changed.clear()
-        phase: Phase = "calculate_activation"
-        try:
-            if c._calc:
-                c._activation = check_unit_interval(c.calculate_activation(), c._name, "activation")
-            if c._activation < c._threshold:
-                publish(CodeletSkipped, step, codelet=c._name, reason="below threshold")
-                return
-            phase = "proc"
-            c.proc_count += 1
-            self._writer.codelet = c._name
-            start = time.perf_counter()
-            try:
-                c.proc()
-            finally:
-                self._writer.codelet = None
-            publish(CodeletRan, step, codelet=c._name, seconds=time.perf_counter() - start)
-        except Exception as exc:
-            failure = self._record_failure(c, phase, exc, step)
-            publish(CodeletFailed, step, codelet=c._name, failure=failure)
-        except (SystemExit, KeyboardInterrupt) as exc:
-            failure = self._record_failure(c, phase, exc, step)
-            publish(CodeletFailed, step, codelet=c._name, failure=failure)
-            if step is not None:
-                raise
+    def _event_step(self) -> int | None:
+        return None if self._real_time.running else self._stepper.step_count
 
-    def _record_failure(
-        self, c: Codelet, phase: Phase, exc: BaseException, step: int | None
-    ) -> CodeletFailure:
-        failure = CodeletFailure(
-            codelet=c.name,
-            phase=phase,
-            type=type(exc).__name__,
-            message=str(exc),
-            traceback="".join(traceback.format_exception(exc)),
-            step=step,
-            time=None if step is not None else time.time(),
-        )
-        with self._error_lock:
-            self._errors.append(failure)
-            self._failure_count += 1
-            c.error_count += 1
-            c.last_error = failure
-            first = c.error_count == 1
-        if first:
-            log.warning("%s", failure)
-        else:
-            log.debug("%s", failure)
-        return failure
-
-    def _check_group(self, group: str | None, owner: str) -> None:
-        if group is not None and group not in self._group_codelets:
-            known = ", ".join(self._group_codelets)
-            raise ValidationError(
-                f"{owner}: there is no group {group!r}; groups: {known} "
-                "(create your own with Mind.create_group)"
-            )
-
-    def _file_memory(self, memory: Memory, group: str | None) -> None:
-        self._memory_group[memory.name] = group
-        if group is not None:
-            self._group_memories[group].append(memory)
-
-    def _resolve(
-        self, codelet: Codelet, specs: Sequence[MemorySpec], kind: str
-    ) -> tuple[Memory, ...]:
-        resolved = []
-        for spec in specs:
-            name = spec if isinstance(spec, str) else spec.name
-            if name not in self._store:
-                known = ", ".join(self._store.names()) or "none"
-                raise WiringError(
-                    f"codelet {codelet.name!r} asks for {kind} {name!r}, but the mind has no "
-                    f"memory called {name!r}; memories: {known}"
-                )
-            memory = self._store.memory(name)
-            if not isinstance(spec, str) and spec is not memory:
-                raise WiringError(
-                    f"codelet {codelet.name!r}: {kind} {name!r} is not this mind's memory "
-                    f"of that name; create memories with the mind that runs the codelet"
-                )
-            resolved.append(memory)
-        return tuple(resolved)
-
-    def _wire(
-        self, codelet: Codelet, inputs: tuple[Memory, ...], outputs: tuple[Memory, ...]
-    ) -> None:
-        codelet._inputs = inputs
-        codelet._outputs = outputs
-        codelet._input_map = {m.name: m for m in inputs}
-        codelet._output_map = {m.name: m for m in outputs}
-        if codelet.on_change:
-            for m in inputs:
-                m.add_observer(codelet._mark_changed)
-            codelet._changed.set()
-
-    def _unwire(self, codelet: Codelet) -> None:
-        if codelet.on_change:
-            for m in codelet._inputs:
-                m.remove_observer(codelet._mark_changed)
+    def memory_group(self, name: str) -> str | None:
+        """The group of the memory called ``name``, or ``None`` if it has none."""
+        return self._groups.of_memory(name)

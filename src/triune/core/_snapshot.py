@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from triune._jsonable import to_jsonable
 from triune.core._codelet import Codelet
@@ -10,6 +10,31 @@ from triune.core._memory import Memory
 from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import MemoryObject
 from triune.core._workspace import GlobalWorkspace
+
+if TYPE_CHECKING:
+    from triune.core._mind import Mind
+
+
+def snapshot_mind(mind: Mind) -> dict[str, Any]:
+    """The whole mind as JSON data, as :meth:`Mind.snapshot` returns it."""
+    groups = {name: mind.group(name) for name in mind.group_names}
+    return {
+        "mode": mind.mode,
+        "seed": mind.seed,
+        "step": mind.step_count,
+        "memories": [describe_memory(m, mind.memory_group(m.name)) for m in mind.memories],
+        "codelets": [describe_codelet(c) for c in mind.codelets],
+        "coalitions": [list(co.names) for co in mind.coalitions()],
+        "groups": {
+            name: {
+                "codelets": [c.name for c in contents.codelets],
+                "memories": [m.name for m in contents.memories],
+            }
+            for name, contents in groups.items()
+        },
+        "failure_count": mind.failure_count,
+        "errors": [to_jsonable(f) for f in mind.errors],
+    }
 
 
 def describe_memory(m: Memory, group: str | None) -> dict[str, Any]:

@@ -9,7 +9,7 @@ from typing import Any
 
 from triune._checks import whole
 from triune._jsonable import to_jsonable
-from triune.core._codelet import CodeletFailure
+from triune.core._failure import CodeletFailure
 from triune.core._memory import Memory
 from triune.core._memory_container import MemoryContainer
 from triune.core._mind import Mind

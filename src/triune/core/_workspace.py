@@ -90,7 +90,7 @@ class GlobalWorkspace(Codelet):
         else:
             contents, names, activation = (), (), 0.0
         for c in mind.codelets:
-            c._broadcast = contents
+            c.receive_broadcast(contents)
         running = mind.is_running
         self.spotlight = Spotlight(
             step=None if running else mind.step_count,

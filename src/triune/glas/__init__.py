@@ -75,6 +75,7 @@ from triune.glas._executive import (
     Iteration,
     LearnerCodelet,
     SequenceBuilder,
+    TreeLearned,
     Walker,
 )
 from triune.glas._online import AgentConfig, OnlineAgent  # Gymnasium: only inside
@@ -90,5 +91,6 @@ __all__ += [
     "OnlineAgent",
     "Sensor",
     "SequenceBuilder",
+    "TreeLearned",
     "Walker",
 ]

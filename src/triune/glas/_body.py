@@ -155,6 +155,14 @@ class Actuator(Codelet):
         self.selector = selector
         self.sent = 0
 
+    def state(self) -> dict[str, Any]:
+        """What it keeps of its own: the version of the last action sent."""
+        return {"sent": self.sent}
+
+    def restore(self, state: dict[str, Any]) -> None:
+        """Take back a state of :meth:`state`."""
+        self.sent = int(state["sent"])
+
     def proc(self) -> None:
         """Act, once per action written."""
         action = self.input("action")

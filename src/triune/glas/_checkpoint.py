@@ -1,16 +1,18 @@
 """The on-line agent's checkpoint file: its shape, and a check of the whole before resuming.
 
-A checkpoint is one JSON object (format ``triune-glas-checkpoint``, version 1). It is
-checked in two passes, both before anything is restored: its shape against a JSON
-Schema (every key, type and lower bound), then its consistency with the environment it
-names (codes below the environment's counts, the sequence builder never ahead of the
-memories it reads, the walker's node inside the tree in use). An error names the
-checkpoint file and the field, such as ``memories.tree.version``.
+A checkpoint is one JSON object (format ``triune-glas-checkpoint``). Version 2 holds the
+environment link and the mind's own state; version 1, written before minds saved
+themselves, listed each codelet's state by hand, and still loads. A checkpoint is checked
+in two passes, both before anything is restored: its shape against a JSON Schema (every
+key, type and lower bound), then its consistency with the environment it names (codes
+below the environment's counts, the sequence builder never ahead of the memories it
+reads, the walker's node inside the tree in use). An error names the checkpoint file and
+the field, such as ``mind.memories.tree.version``.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from typing import Any
 
 from triune._checks import is_number, is_whole
@@ -18,134 +20,26 @@ from triune._extras import require
 from triune._files import parse_json, read_text
 from triune._limits import brief, clip
 from triune.errors import FileFormatError
+from triune.glas._checkpoint_schema import (
+    FORMAT,
+    MEMORIES,
+    SCHEMA_V1,
+    SCHEMA_V2,
+    TREE_TAG,
+    VERSIONS,
+)
 from triune.glas._tree import SolutionTree
 
-FORMAT = "triune-glas-checkpoint"
-VERSION = 1
-MEMORIES = ("stimulus", "reward", "action", "sequence", "tree")
+VERSION = VERSIONS[-1]
+"""The version this triune writes."""
+_CODELETS = {
+    "selector": "action_selection",
+    "builder": "sequence_builder",
+    "learner": "learner",
+}
+
 RNG_LIMIT = 2**128
 """The largest integer a checkpoint may hold: a PCG64 generator's state is 128 bits."""
-
-_INT = {"type": "integer"}
-_COUNT = {"type": "integer", "minimum": 0}
-_NUMBER = {"type": "number"}
-_CODE_OR_NONE = {"type": ["integer", "null"], "minimum": 0}
-
-
-def _object(properties: Mapping[str, Any], optional: Sequence[str] = ()) -> dict[str, Any]:
-    return {
-        "type": "object",
-        "properties": dict(properties),
-        "required": [k for k in properties if k not in optional],
-        "additionalProperties": False,
-    }
-
-
-_RNG = _object(
-    {
-        "bit_generator": {"const": "PCG64"},
-        "state": _object({"state": _COUNT, "inc": _COUNT}),
-        "has_uint32": {"enum": [0, 1]},
-        "uinteger": _COUNT,
-    }
-)
-_TREE = {"type": "object"}  # checked by SolutionTree.from_json
-_ITERATION = _object(
-    {
-        "iteration": {"type": "integer", "minimum": 1},
-        "events": _COUNT,
-        "normalized_fitness": _NUMBER,
-        "fitness": _NUMBER,
-        "nodes": {"type": "integer", "minimum": 1},
-        "exploration": {"type": "number", "minimum": 0, "maximum": 1},
-        "accuracy": {"type": ["number", "null"], "minimum": 0, "maximum": 1},
-        "target_accuracy": {"type": ["number", "null"], "minimum": 0, "maximum": 1},
-        "seconds": {"type": "number", "minimum": 0},
-        "tree": _TREE,
-    }
-)
-_LOG_ENTRY = _object(
-    {
-        "stimulus": _COUNT,
-        "action": _COUNT,
-        "greedy": _CODE_OR_NONE,
-        "reward": _NUMBER,
-        "info": {"type": "object"},
-    }
-)
-_MEMORY = _object({"info": {}, "evaluation": _NUMBER, "version": _COUNT, "timestamp": _NUMBER})
-_UNIT = {"type": "number", "minimum": 0, "maximum": 1}
-SCHEMA: dict[str, Any] = _object(
-    {
-        "format": {"const": FORMAT},
-        "version": {"const": VERSION},
-        "env_id": {"type": ["string", "null"]},
-        "env_kwargs": {"type": "object"},
-        "config": _object(
-            {
-                "seed": _COUNT,
-                "every": {"type": "integer", "minimum": 1},
-                "exploration": _object({"start": _UNIT, "decay": _UNIT, "floor": _UNIT}),
-                "evaluation_stimuli": {"type": "integer", "minimum": 1},
-                "first_nodes": {
-                    "type": "array",
-                    "items": {"type": "integer", "minimum": 1},
-                    "minItems": 1,
-                },
-            }
-        ),
-        "mind_step": _COUNT,
-        "link": _object(
-            {
-                "env": {},
-                "np_random": _RNG,
-                "started": {"type": "boolean"},
-                "pending": {
-                    "oneOf": [
-                        {"type": "null"},
-                        {
-                            "type": "array",
-                            "prefixItems": [_COUNT, _NUMBER],
-                            "items": False,
-                            "minItems": 2,
-                        },
-                    ]
-                },
-                "observation": _CODE_OR_NONE,
-                "steps": _COUNT,
-                "log": {"type": "array", "items": _LOG_ENTRY},
-            }
-        ),
-        "memories": _object({name: _MEMORY for name in MEMORIES}),
-        "selector": _object(
-            {
-                "rng": _RNG,
-                "history": {"type": "array", "items": _COUNT},
-                "trees_seen": _COUNT,
-                "stimuli_seen": _COUNT,
-                "last_greedy": _CODE_OR_NONE,
-                "node": _COUNT,
-            }
-        ),
-        "builder": _object(
-            {
-                "seen": _object({"stimulus": _COUNT, "action": _COUNT, "reward": _COUNT}),
-                "pending_stimulus": _CODE_OR_NONE,
-                "pending_action": _CODE_OR_NONE,
-            }
-        ),
-        "learner": _object(
-            {
-                "rng": _RNG,
-                "learned_at": _COUNT,
-                "previous": {"oneOf": [{"type": "null"}, _TREE]},
-                "iterations": {"type": "array", "items": _ITERATION},
-            }
-        ),
-        "actuator_sent": _COUNT,
-    }
-)
-"""The JSON Schema (draft 2020-12) of a checkpoint."""
 
 
 def read_checkpoint(path: str) -> dict[str, Any]:
@@ -161,12 +55,13 @@ def read_checkpoint(path: str) -> dict[str, Any]:
     data = parse_json(read_text(path), path, int_limit=RNG_LIMIT)
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise FileFormatError(f"{path}: not a checkpoint of triune's on-line GLAS")
-    if data.get("version") != VERSION:
+    if data.get("version") not in VERSIONS:
         raise FileFormatError(
             f"{path}: checkpoint format version {brief(data.get('version'))} is not known "
-            f"(this triune reads version {VERSION})"
+            f"(this triune reads versions {', '.join(map(str, VERSIONS))})"
         )
-    validator = jsonschema.Draft202012Validator(SCHEMA)
+    schema = SCHEMA_V1 if data["version"] == 1 else SCHEMA_V2
+    validator = jsonschema.Draft202012Validator(schema)
     error = jsonschema.exceptions.best_match(validator.iter_errors(data))
     if error is not None:
         where = ".".join(str(p) for p in error.absolute_path) or "the checkpoint"
@@ -190,9 +85,72 @@ def check_consistency(data: Mapping[str, Any], path: str, n_stimuli: int, n_acti
     Raises:
         FileFormatError: naming the file and the field.
     """
+    if data["version"] == 1:
+        _check(data, path, n_stimuli, n_actions, lambda where: where)
+    else:
+        _check(_version_1_view(data), path, n_stimuli, n_actions, _version_2_field)
 
+
+def _version_1_view(data: Mapping[str, Any]) -> dict[str, Any]:
+    """A version-2 checkpoint laid out as version 1, for the consistency check."""
+    mind = data["mind"]
+    memories = {name: dict(saved) for name, saved in mind["memories"].items()}
+    memories["sequence"]["info"] = [e["$tuple"] for e in memories["sequence"]["info"]]
+    tree = memories["tree"]["info"]
+    memories["tree"]["info"] = None if tree is None else {"tree": tree["json"]}
+    view = {key: mind["codelets"][name]["state"] for key, name in _CODELETS.items()}
+    return {**view, "memories": memories, "link": data["link"]}
+
+
+def _version_2_field(where: str) -> str:
+    """Where a field of :func:`_version_1_view` is in the version-2 file."""
+    head, _, rest = where.partition(".")
+    if head in _CODELETS:
+        return f"mind.codelets.{_CODELETS[head]}.state.{rest}"
+    if where.startswith("memories.sequence.info["):
+        index, _, element = where[len("memories.sequence.info") :].partition("]")
+        return f"mind.memories.sequence.info{index}].$tuple{element}"
+    if where.startswith("memories.tree.info.tree"):
+        return "mind.memories.tree.info.json" + where[len("memories.tree.info.tree") :]
+    return "mind." + where if head == "memories" else where
+
+
+def upgrade_version_1(data: Mapping[str, Any], state: dict[str, Any]) -> dict[str, Any]:
+    """The mind state a version-1 checkpoint describes, laid over a fresh agent's ``state``.
+
+    What version 1 did not save (activations, counts, the generators of codelets that never
+    draw) stays as the fresh agent has it.
+    """
+    memories = state["memories"]
+    for name in MEMORIES:
+        saved = dict(data["memories"][name])
+        info = saved["info"]
+        if name == "sequence":
+            info = [{"$tuple": list(event)} for event in info]
+        elif name == "tree" and info is not None:
+            info = {"$type": TREE_TAG, "json": info["tree"]}
+        memories[name] = {"kind": "object", **saved, "info": info}
+    codelets = state["codelets"]
+    for key, name in _CODELETS.items():
+        own = dict(data[key])
+        rng = own.pop("rng", None)
+        if rng is not None:
+            codelets[name]["rng"] = rng
+        codelets[name]["state"] = own
+    codelets["actuator"]["state"] = {"sent": data["actuator_sent"]}
+    state["step"] = data["mind_step"]
+    return state
+
+
+def _check(
+    data: Mapping[str, Any],
+    path: str,
+    n_stimuli: int,
+    n_actions: int,
+    field: Any,
+) -> None:
     def fail(where: str, problem: str) -> FileFormatError:
-        return FileFormatError(f"{path}: {where}: {problem}")
+        return FileFormatError(f"{path}: {field(where)}: {problem}")
 
     def code(value: Any, where: str, limit: int, kind: str) -> None:
         if value is not None and (not is_whole(value)):
@@ -221,7 +179,9 @@ def check_consistency(data: Mapping[str, Any], path: str, n_stimuli: int, n_acti
     held = memories["tree"]["info"]
     if held is not None and (not isinstance(held, dict) or set(held) != {"tree"}):
         raise fail("memories.tree.info", 'must be null or {"tree": {...}}')
-    tree = _tree(None if held is None else held["tree"], path, "memories.tree.info.tree", limits)
+    tree = _tree(
+        None if held is None else held["tree"], path, field("memories.tree.info.tree"), limits
+    )
     for name in ("stimulus", "action", "reward"):
         seen, version = data["builder"]["seen"][name], memories[name]["version"]
         if seen > version:
@@ -254,9 +214,9 @@ def check_consistency(data: Mapping[str, Any], path: str, n_stimuli: int, n_acti
             "learner.learned_at",
             f"{learner['learned_at']} is beyond the {len(sequence)} events of the sequence",
         )
-    _tree(learner["previous"], path, "learner.previous", limits)
+    _tree(learner["previous"], path, field("learner.previous"), limits)
     for i, iteration in enumerate(learner["iterations"]):
-        _tree(iteration["tree"], path, f"learner.iterations[{i}].tree", limits)
+        _tree(iteration["tree"], path, field(f"learner.iterations[{i}].tree"), limits)
         if iteration["events"] > len(sequence):
             raise fail(
                 f"learner.iterations[{i}].events",

@@ -12,12 +12,12 @@ import time
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
 from triune._jsonable import to_jsonable
-from triune.core import Codelet, Group
+from triune.core import Codelet, Event, Group
 from triune.errors import StateError, ValidationError
 from triune.glas._events import Events
 from triune.glas._incremental import IncrementalLearner, LearningStep
@@ -121,19 +121,18 @@ class ActionSelection(Codelet):
         self.write("action", action)
 
     def state(self) -> dict[str, Any]:
-        """For checkpoints."""
+        """What it keeps of its own between turns (its generator is the mind's to save)."""
         return {
-            "rng": self.rng.bit_generator.state,
-            "history": self.history,
+            "history": list(self.history),
             "trees_seen": self.trees_seen,
             "stimuli_seen": self.stimuli_seen,
             "last_greedy": self.last_greedy,
             "node": self.walker.node,
         }
 
-    def restore(self, state: dict[str, Any], tree: SolutionTree | None) -> None:
-        """Take back a state of :meth:`state`; ``tree`` is the tree in use."""
-        self.rng.bit_generator.state = state["rng"]
+    def restore(self, state: dict[str, Any]) -> None:
+        """Take back a state of :meth:`state`, walking the tree its ``tree`` input holds."""
+        tree = self.input("tree").info
         self.history = list(state["history"])
         self.trees_seen = int(state["trees_seen"])
         self.stimuli_seen = int(state["stimuli_seen"])
@@ -179,9 +178,9 @@ class SequenceBuilder(Codelet):
             self.pending_action = int(memories["action"].info)
 
     def state(self) -> dict[str, Any]:
-        """For checkpoints."""
+        """What it keeps of its own between turns."""
         return {
-            "seen": self.seen,
+            "seen": dict(self.seen),
             "pending_stimulus": self.pending_stimulus,
             "pending_action": self.pending_action,
         }
@@ -235,6 +234,18 @@ class Iteration:
             "target_accuracy": self.target_accuracy,
             "tree": self.tree.to_json(),
         }
+
+
+@dataclass(frozen=True)
+class TreeLearned(Event):
+    """A learner codelet learned a tree and wrote it (published on its mind's events).
+
+    Attributes:
+        iteration: The learning iteration: its events, fitness, accuracy, time and tree.
+    """
+
+    kind: ClassVar[str] = "tree_learned"
+    iteration: Iteration
 
 
 class LearnerCodelet(Codelet):
@@ -304,21 +315,24 @@ class LearnerCodelet(Codelet):
         accuracy, target_accuracy = (
             self.evaluate(step.tree) if self.evaluate is not None else (None, None)
         )
-        self.iterations.append(
-            Iteration(
-                iteration=len(self.iterations) + 1,
-                events=count,
-                normalized_fitness=step.normalized_fitness,
-                fitness=step.fitness,
-                nodes=step.tree.n,
-                exploration=exploration,
-                accuracy=accuracy,
-                target_accuracy=target_accuracy,
-                seconds=seconds,
-                tree=step.tree,
-            )
+        iteration = Iteration(
+            iteration=len(self.iterations) + 1,
+            events=count,
+            normalized_fitness=step.normalized_fitness,
+            fitness=step.fitness,
+            nodes=step.tree.n,
+            exploration=exploration,
+            accuracy=accuracy,
+            target_accuracy=target_accuracy,
+            seconds=seconds,
+            tree=step.tree,
         )
+        self.iterations.append(iteration)
         self.write("tree", step.tree, evaluation=step.normalized_fitness)
+        mind = self.mind
+        if mind is not None:
+            when = None if mind.is_running else mind.step_count
+            mind.events.publish(TreeLearned, when, iteration=iteration)
 
     def close(self) -> None:
         """Finish a background job (if any) and stop the worker thread."""
@@ -328,11 +342,10 @@ class LearnerCodelet(Codelet):
         self._job = None
 
     def state(self) -> dict[str, Any]:
-        """For checkpoints (stepped mode only: no background job may be running)."""
+        """What it keeps of its own (stepped mode only: no background job may be running)."""
         if self._job is not None:
             raise StateError("a learning job is running; checkpoint in stepped mode")
         return {
-            "rng": self.rng.bit_generator.state,
             "learned_at": self.learned_at,
             "previous": None if self.previous is None else self.previous.to_json(),
             "iterations": [
@@ -343,7 +356,6 @@ class LearnerCodelet(Codelet):
 
     def restore(self, state: dict[str, Any]) -> None:
         """Take back a state of :meth:`state`."""
-        self.rng.bit_generator.state = state["rng"]
         self.learned_at = int(state["learned_at"])
         self.previous = (
             None if state["previous"] is None else SolutionTree.from_json(state["previous"])

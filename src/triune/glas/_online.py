@@ -34,11 +34,13 @@ from typing import Any
 from triune._files import write_whole
 from triune._jsonable import to_jsonable
 from triune._limits import clip
-from triune.core import Group, MemoryObject, Mind, Reading
+from triune.core import Group, Mind
 from triune.errors import FileFormatError, StateError, ValidationError
 from triune.glas._body import Actuator, EnvironmentLink, Sensor
-from triune.glas._checkpoint import FORMAT as CHECKPOINT_FORMAT
-from triune.glas._checkpoint import MEMORIES, check_consistency, read_checkpoint
+from triune.glas._checkpoint import VERSION as CHECKPOINT_VERSION
+from triune.glas._checkpoint import check_consistency, read_checkpoint, upgrade_version_1
+from triune.glas._checkpoint_schema import FORMAT as CHECKPOINT_FORMAT
+from triune.glas._checkpoint_schema import MEMORIES
 from triune.glas._executive import (
     ActionSelection,
     EpsilonGreedy,
@@ -253,35 +255,23 @@ class OnlineAgent:
     # -- checkpoints -----------------------------------------------------------------------------
 
     def checkpoint(self, path: str | Path) -> None:
-        """Save everything a stepped run needs to continue exactly (written whole or not at all)."""
+        """Save everything a stepped run needs to continue exactly (written whole or not at all).
+
+        The file holds the configuration, the environment link and the mind's own state.
+
+        Raises:
+            StateError: the agent is running in real time.
+        """
         if self.mind.is_running:
             raise StateError("stop the agent before taking a checkpoint")
-        memories = {}
-        for name in MEMORIES:
-            memory = self.mind.memory(name)
-            assert isinstance(memory, MemoryObject)
-            info, evaluation, version, timestamp = memory.read()
-            if isinstance(info, SolutionTree):
-                info = {"tree": info.to_json()}
-            memories[name] = {
-                "info": to_jsonable(info),
-                "evaluation": evaluation,
-                "version": version,
-                "timestamp": timestamp,
-            }
         data = {
             "format": CHECKPOINT_FORMAT,
-            "version": 1,
+            "version": CHECKPOINT_VERSION,
             "env_id": self.env_id,
             "env_kwargs": to_jsonable(self.env_kwargs),
             "config": self.config.to_json(),
-            "mind_step": self.mind.step_count,
             "link": to_jsonable(self.link.state()),
-            "memories": memories,
-            "selector": to_jsonable(self.selector.state()),
-            "builder": self.builder.state(),
-            "learner": to_jsonable(self.learner.state()),
-            "actuator_sent": self.actuator.sent,
+            "mind": self.mind.state(),
         }
         write_whole(path, json.dumps(data) + "\n")
 
@@ -289,13 +279,16 @@ class OnlineAgent:
     def resume(cls, path: str | Path, env: Any = None) -> OnlineAgent:
         """Rebuild an agent from a checkpoint; it continues exactly where it was saved.
 
+        Checkpoints of the first version, written before minds saved themselves, load too.
+
         Args:
             path: The checkpoint file.
             env: The environment, when the checkpoint was of an environment object
                 rather than an id (it is restored to the saved state).
 
         Raises:
-            FileFormatError: not a checkpoint of triune's on-line GLAS.
+            FileFormatError: not a checkpoint of triune's on-line GLAS, or not one that fits
+                its environment; the message names the file and the field.
         """
         source = str(path)
         data = read_checkpoint(source)
@@ -311,24 +304,17 @@ class OnlineAgent:
                 ) from None
             raise
         check_consistency(data, source, agent.link.n_stimuli, agent.link.n_actions)
+        state = (
+            upgrade_version_1(data, agent.mind.state()) if data["version"] == 1 else data["mind"]
+        )
         try:
             agent.link.restore(data["link"])
         except (KeyError, TypeError, ValueError, IndexError) as exc:
             raise FileFormatError(
                 f"{path}: link: the environment cannot take this state: {clip(str(exc))}"
             ) from None
-        for name, saved in data["memories"].items():
-            info = saved["info"]
-            if name == "tree" and isinstance(info, dict):
-                info = SolutionTree.from_json(info["tree"])
-            elif name == "sequence":
-                info = [tuple(e) for e in info]
-            memory = agent.mind.memory(name)
-            assert isinstance(memory, MemoryObject)
-            memory.restore(Reading(info, saved["evaluation"], saved["version"], saved["timestamp"]))
-        agent.selector.restore(data["selector"], agent.tree)
-        agent.builder.restore(data["builder"])
-        agent.learner.restore(data["learner"])
-        agent.actuator.sent = int(data["actuator_sent"])
-        agent.mind._step = int(data["mind_step"])
+        try:
+            agent.mind.restore(state)
+        except ValidationError as exc:
+            raise FileFormatError(f"{path}: mind: {exc}") from None
         return agent

@@ -21,6 +21,7 @@ from numpy.typing import NDArray
 from triune._checks import is_whole
 from triune._files import parse_json, read_text, write_whole
 from triune._limits import brief
+from triune.core import state_type
 from triune.errors import FileFormatError, ValidationError
 
 Ints = NDArray[np.intp]
@@ -59,6 +60,7 @@ def _names(values: Sequence[str] | None, field: str, owner: str) -> tuple[str, .
     return tuple(values)
 
 
+@state_type("triune.glas.solution_tree")
 @dataclass(frozen=True, init=False)
 class SolutionTree:
     """A GLAS solution tree: parents (1-based), stimuli and actions, with optional names.

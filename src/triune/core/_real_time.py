@@ -8,7 +8,7 @@ from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from triune.core._codelet import Codelet
-from triune.errors import StopTimeoutError
+from triune.errors import StateError, StopTimeoutError
 
 if TYPE_CHECKING:
     from triune.core._mind import Mind
@@ -17,25 +17,49 @@ _CHANGE_POLL = 0.25
 """Longest wait of an on-change codelet before it looks at its stop signal again (seconds)."""
 
 
-class RealTimeRunner:
-    """Runs codelets concurrently, each at its own period, like CST's timers.
+class RealTimeScheduler:
+    """Runs a mind's codelets concurrently, each at its own period, like CST's timers.
 
     A codelet with period ``p`` runs at times ``t0, t0 + p, t0 + 2p, ...``; when
     a run overruns, the schedule restarts from the end of that run instead of
     bursting to catch up. Period 0 runs continuously. An on-change codelet
     waits for a write to one of its inputs. Waits are on events, so
-    :meth:`stop` wakes every thread at once.
+    :meth:`stop` wakes every thread at once. Timestamps are epoch seconds.
+
+    Args:
+        mind: The mind it runs.
     """
 
     def __init__(self, mind: Mind) -> None:
         self._mind = mind
         self._threads: dict[Codelet, tuple[threading.Thread, threading.Event]] = {}
         self._lock = threading.Lock()
+        self._running = False
         self.lingering: list[tuple[Codelet, threading.Thread]] = []
         """Codelets still inside a run when :meth:`stop` gave up on them, with their threads."""
 
+    @property
+    def running(self) -> bool:
+        """Whether it runs the mind now."""
+        return self._running
+
     def start(self, codelets: Iterable[Codelet]) -> None:
-        """Start a thread for each codelet."""
+        """Start a thread for each codelet.
+
+        Raises:
+            StateError: already running, or a codelet is still inside a run that outlasted
+                the last :meth:`stop` (starting now would run it twice at once).
+        """
+        if self._running:
+            raise StateError("the mind is already running in real time")
+        self.lingering = [(c, t) for c, t in self.lingering if t.is_alive()]
+        if self.lingering:
+            names = ", ".join(c.name for c, _ in self.lingering)
+            raise StateError(
+                f"cannot start: {names} still inside the run that outlasted the last stop(); "
+                "call stop() again to wait for it"
+            )
+        self._running = True
         for c in codelets:
             self.add(c)
 
@@ -57,12 +81,14 @@ class RealTimeRunner:
             return
         thread, stop = entry
         stop.set()
-        codelet._changed.set()
+        _wake(codelet)
         if thread is not threading.current_thread():
             thread.join(timeout)
 
     def stop(self, timeout: float = 1.0) -> None:
         """Signal every thread, then join them all within ``timeout`` seconds in total.
+
+        When not running, only wait for the codelets an earlier stop gave up on.
 
         Raises:
             StopTimeoutError: some codelets were still inside a run when the time
@@ -73,15 +99,17 @@ class RealTimeRunner:
             self._threads.clear()
         for c, (_, stop) in entries:
             stop.set()
-            c._changed.set()
+            _wake(c)
         deadline = time.monotonic() + timeout
         current = threading.current_thread()
-        for _, (thread, _) in entries:
-            if thread is not current:
-                thread.join(max(0.0, deadline - time.monotonic()))
-        self.lingering = [
-            (c, thread) for c, (thread, _) in entries if thread.is_alive() and thread is not current
-        ]
+        waiting = [(c, thread) for c, (thread, _) in entries] + self.lingering
+        try:
+            for _, thread in waiting:
+                if thread is not current:
+                    thread.join(max(0.0, deadline - time.monotonic()))
+        finally:
+            self._running = False  # after the joins: a last run still reads real time
+        self.lingering = [(c, t) for c, t in waiting if t.is_alive() and t is not current]
         stuck = [c.name for c, _ in self.lingering]
         if stuck:
             raise StopTimeoutError(
@@ -90,13 +118,21 @@ class RealTimeRunner:
             )
 
     def _loop(self, codelet: Codelet, stop: threading.Event) -> None:
-        mind = self._mind  # mind.run_turn changes when someone subscribes to its events
+        mind = self._mind
+        events = mind.events
+        binding = codelet.binding
+        if binding is None:  # removed before its thread began
+            return
+        changed = binding.changed
         due = time.monotonic()
         while not stop.is_set():
-            if codelet.on_change and not codelet._changed.is_set():
-                codelet._changed.wait(_CHANGE_POLL)
+            if codelet.on_change and not changed.is_set():
+                changed.wait(_CHANGE_POLL)
                 continue
-            mind.run_turn(codelet, None)
+            if events.active:
+                codelet.take_observed_turn(mind, None)
+            else:
+                codelet.take_turn(mind, None)
             period = codelet.period
             if period > 0.0:
                 due += period
@@ -105,3 +141,9 @@ class RealTimeRunner:
                     stop.wait(delay)
                 else:
                     due = time.monotonic()
+
+
+def _wake(codelet: Codelet) -> None:
+    binding = codelet.binding
+    if binding is not None:
+        binding.changed.set()
