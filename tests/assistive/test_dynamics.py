@@ -52,11 +52,13 @@ def test_at_hall1_the_first_suggestion_is_water_at_step_21() -> None:
     # is anyone's precondition).  θ decays as 0.9^t, so the first step with
     # (t + 1) / 180 >= 0.9^t is t = 21 (22/180 = 0.1222 >= 0.1094; at 20: 0.1167 < 0.1216);
     # the three are tied and WATER is declared first.
-    agent = Suggester(load_building())
+    agent = SuggestionAgent(load_building(), backend="engine")
     agent.controller.at("HALL1")
     made = []
     for t in range(22):
-        result, suggestion = agent.step()
+        suggestion = agent.step()
+        result = agent.last_result
+        assert result is not None
         if t == 0:
             assert result.activation_of("DO_WATER_AT_HALL1") == pytest.approx(1 / 180)
             assert result.activation_of("GO_COR1") == pytest.approx(0.1 / 6 / 5)
@@ -108,9 +110,9 @@ def test_at_elv2_with_nothing_no_do_behavior_moves_and_nothing_is_suggested() ->
 
 
 def test_the_agent_as_a_mind_is_the_engine_step_by_step() -> None:
-    stream = io.StringIO()
+    stream, engine_stream = io.StringIO(), io.StringIO()
     mind_agent = SuggestionAgent(stream=stream)
-    engine = Suggester(load_building())
+    engine = SuggestionAgent(backend="engine", stream=engine_stream)
     for a in (mind_agent.controller, engine.controller):
         a.at("ROOM3")
         a.plan_to("ROOM2")
@@ -124,16 +126,32 @@ def test_the_agent_as_a_mind_is_the_engine_step_by_step() -> None:
             for a in (mind_agent.controller, engine.controller):
                 a.at("ROOM2")
                 a.mark_done("WATER")
-        mind_agent.step()
-        result, suggestion = engine.step()
-        assert mind_agent.trace[-1]["activation"] == result.activations()
-        assert mind_agent.trace[-1]["selected"] == result.selected
-        assert mind_agent.trace[-1]["theta"] == result.theta
+        assert mind_agent.step() == (suggestion := engine.step())
+        result = engine.last_result
+        assert result is not None
+        assert mind_agent.trace[-1] == engine.trace[-1] == result.to_json() | {"step": t}
         if suggestion:
             made.append({"step": t, "suggestion": suggestion, "behavior": result.selected})
-    assert made and mind_agent.suggestions == made
+    assert made and mind_agent.suggestions == made == engine.suggestions
     assert [json.loads(line) for line in stream.getvalue().splitlines()] == made
+    assert engine_stream.getvalue() == stream.getvalue()
     assert mind_agent.mind.memory("suggestion").info == made[-1]["suggestion"]
     groups = {c.name: c.group for c in mind_agent.mind.codelets}
     assert groups["controller"] == "body_interface" == groups["suggestions"]
     assert groups["bn:DO_WATER_AT_HALL1"] == "central_executive"
+
+
+def test_an_unknown_backend_is_named() -> None:
+    with pytest.raises(ValidationError, match="backend must be one of mind, engine, got 'gpu'"):
+        SuggestionAgent(backend="gpu")
+
+
+def test_the_moved_names_still_work_for_a_release_with_a_warning() -> None:
+    with pytest.warns(DeprecationWarning, match="SuggestionAgent\\(building, backend='engine'\\)"):
+        old = Suggester(load_building())
+    new = SuggestionAgent(backend="engine")
+    for agent in (old.controller, new.controller):
+        agent.at("HALL1")
+    for _ in range(25):
+        result, suggestion = old.step()
+        assert suggestion == new.step() and result.to_json() == new.trace[-1]

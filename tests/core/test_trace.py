@@ -61,7 +61,11 @@ def test_tracing_does_not_change_the_run() -> None:
     Tracer(traced).run(10)
     plain.run(10)
     first, second = traced.snapshot(), plain.snapshot()
-    del first["errors"], second["errors"]  # tracebacks differ by the calling frames
+    for snapshot in (first, second):  # tracebacks differ by the calling frames
+        del snapshot["errors"]
+        for entry in snapshot["codelets"]:
+            if entry["last_error"] is not None:
+                del entry["last_error"]["traceback"]
     assert first == second
 
 

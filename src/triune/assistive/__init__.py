@@ -14,7 +14,8 @@ from triune.assistive._assembly import (
     time_for,
 )
 from triune.assistive._building import Building, Room, load_building, parse_building
-from triune.assistive._controller import Controller, Suggester
+from triune.assistive._controller import Controller
+from triune.assistive._deprecated import Suggester
 from triune.assistive._menu import (
     CHANNELS,
     MAIN_OPTIONS,

@@ -6,9 +6,9 @@ import datetime as dt
 from collections.abc import Iterable
 
 from triune.assistive._agenda import Agenda
-from triune.assistive._assembly import PERFORM_GOTO, assemble, at, done, on_path, suggestion_of
+from triune.assistive._assembly import PERFORM_GOTO, at, done, on_path
 from triune.assistive._building import Building
-from triune.bn import BehaviorNetwork, Goals, Parameters, StepResult
+from triune.bn import Goals
 from triune.errors import ValidationError
 
 
@@ -108,37 +108,3 @@ class ObjectiveFeed:
         fresh = [a for a in self.controller.objectives if a not in self._given]
         self._given.update(fresh)
         return [done(a) for a in fresh]
-
-
-class Suggester:
-    """The suggestion agent on the engine: the controller feeding the assembled network.
-
-    Each :meth:`step` gives the network the controller's state (and any new
-    objective) and runs one step; a selected DO_<action>_AT_<room> is the
-    suggestion SU_<action>.
-    """
-
-    def __init__(
-        self,
-        building: Building,
-        *,
-        agenda: Agenda | None = None,
-        parameters: Parameters | None = None,
-    ) -> None:
-        self.controller = Controller(building, agenda=agenda)
-        self.network: BehaviorNetwork = assemble(building, parameters)
-        self.objectives = ObjectiveFeed(self.controller)
-
-    def sync(self) -> None:
-        """Pass the controller's state and new objectives to the network."""
-        self.network.set_state(self.controller.state())
-        new = self.objectives.new()
-        if new:
-            self.network.goals.add(once_only=new)
-
-    def step(self) -> tuple[StepResult, str | None]:
-        """One step; returns its result and the suggestion made (``None`` if none)."""
-        self.sync()
-        result = self.network.step()
-        suggestion = suggestion_of(result.selected) if result.selected else None
-        return result, suggestion

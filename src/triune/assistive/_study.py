@@ -35,8 +35,8 @@ from typing import Literal
 import numpy as np
 
 from triune._seeding import derive_rng
+from triune.assistive._agent import SuggestionAgent
 from triune.assistive._building import Building
-from triune.assistive._controller import Suggester
 from triune.assistive._menu import MAIN_OPTIONS, MenuScreen
 from triune.errors import ValidationError
 
@@ -240,7 +240,7 @@ def simulate(
     moves: list[Move] = []
     offered = 0
     rooms = [room]
-    agent = Suggester(building) if suggestions else None
+    agent = SuggestionAgent(building, backend="engine") if suggestions else None
     if agent is not None:
         agent.controller.at(room)
         agent.controller.add_objectives(objectives)
@@ -261,7 +261,7 @@ def simulate(
             if agent is not None:
                 suggestion = None
                 for _ in range(deliberation):
-                    _, suggestion = agent.step()
+                    suggestion = agent.step()
                     if suggestion is not None:
                         break
                 offered += suggestion is not None

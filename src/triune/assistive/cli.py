@@ -137,10 +137,12 @@ def _suggest(args: argparse.Namespace) -> int:
     agent = _agent(args)
     with contextlib.ExitStack() as stack:
         if args.stream:
-            agent.output.stream = stack.enter_context(Path(args.stream).open("w", encoding="utf-8"))
+            agent.stream = stack.enter_context(Path(args.stream).open("w", encoding="utf-8"))
         agent.run(args.steps)
-    if agent.mind.failure_count:
-        failure = agent.mind.errors[0]
+    mind = agent.mind
+    assert mind is not None  # the command runs the agent in a mind
+    if mind.failure_count:
+        failure = mind.errors[0]
         print(f"triune: the agent failed: {failure}", file=sys.stderr)
         return EXIT_FAILED
     if args.json:

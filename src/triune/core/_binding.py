@@ -3,22 +3,16 @@
 from __future__ import annotations
 
 import threading
-from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from triune.core._events import EventBus
-from triune.core._failure import CodeletFailure, Phase
 from triune.core._memory import Memory
 
 if TYPE_CHECKING:
     from triune.core._codelet import MemorySpec
     from triune.core._mind import Mind
-    from triune.core._turn import Turns
-
-FailureRecorder = Callable[["Turns", Phase, BaseException, "int | None"], CodeletFailure]
-"""Records what a codelet raised in its mind, and returns the record."""
 
 
 class Binding:
@@ -36,7 +30,6 @@ class Binding:
         output_specs: The outputs as given.
         changed: Set when an input is written (on-change codelets wait for it).
         rng: The codelet's generator, derived from the mind's seed and the codelet's name.
-        record_failure: Records what the codelet raised in the mind's failure log.
         events: The mind's event bus.
         writer: Per thread, the name of the codelet whose ``proc()`` is running (for the
             writer of memory-written events).
@@ -50,7 +43,6 @@ class Binding:
         "mind",
         "output_specs",
         "outputs",
-        "record_failure",
         "rng",
         "writer",
     )
@@ -62,7 +54,6 @@ class Binding:
         specs: tuple[tuple[MemorySpec, ...], tuple[MemorySpec, ...]],
         memories: tuple[tuple[Memory, ...], tuple[Memory, ...]],
         rng: np.random.Generator,
-        record_failure: FailureRecorder,
         events: EventBus,
         writer: threading.local,
     ) -> None:
@@ -72,7 +63,6 @@ class Binding:
         self.changed = threading.Event()
         self.changed.set()
         self.rng = rng
-        self.record_failure = record_failure
         self.events = events
         self.writer = writer
 

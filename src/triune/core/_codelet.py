@@ -108,6 +108,7 @@ class Codelet(Turns, ABC):
         self._output_specs: tuple[MemorySpec, ...] = tuple(outputs)
         self.group: str | None = group if group is not None else self.default_group
         self._mind_binding: Binding | None = None
+        self._mind: Mind | None = None
         self._input_map: dict[str, Memory] = {}
         self._output_map: dict[str, Memory] = {}
         self._broadcast: tuple[Memory, ...] = ()
@@ -271,7 +272,7 @@ class Codelet(Turns, ABC):
     @property
     def mind(self) -> Mind | None:
         """The mind the codelet is inserted in, or ``None``."""
-        return None if self._mind_binding is None else self._mind_binding.mind
+        return self._mind
 
     @property
     def binding(self) -> Binding | None:
@@ -323,6 +324,7 @@ class Codelet(Turns, ABC):
         if self._mind_binding is not None and self._mind_binding is not binding:
             raise StateError(f"codelet {self._name!r} is already inserted in a mind")
         self._mind_binding = binding
+        self._mind = binding.mind
         self._input_map = {m.name: m for m in binding.inputs}
         self._output_map = {m.name: m for m in binding.outputs}
 
@@ -332,7 +334,7 @@ class Codelet(Turns, ABC):
         if binding is None:
             return
         self._input_specs, self._output_specs = binding.input_specs, binding.output_specs
-        self._mind_binding = None
+        self._mind_binding = self._mind = None
         self._input_map, self._output_map, self._broadcast = {}, {}, ()
 
     def receive_broadcast(self, contents: tuple[Memory, ...]) -> None:

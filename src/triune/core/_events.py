@@ -99,7 +99,7 @@ class CodeletFailed(Event):
 
 @dataclass(frozen=True)
 class MemoryWritten(Event):
-    """A memory object was written.
+    """A memory was written: a memory object, or a member or the membership of a container.
 
     By a codelet, by code outside the mind's turns, or by another node of a shared store.
 
@@ -107,7 +107,8 @@ class MemoryWritten(Event):
         memory: Its name.
         version: Its version after the write.
         writer: The codelet whose turn wrote it, or ``None`` when no codelet's turn did.
-        value: The info it holds after the write (the object itself, not a copy).
+        value: The info it holds after the write (the object itself, not a copy); for a
+            container, each member's info by name (no member is picked).
     """
 
     kind: ClassVar[str] = "memory_written"
@@ -175,11 +176,9 @@ class EventBus:
         self._lock = threading.Lock()
         self._sequence = itertools.count(1)
         self._on_active = on_active
-
-    @property
-    def active(self) -> bool:
-        """Whether anyone is subscribed."""
-        return bool(self._subscribers)
+        self.active = False
+        """Whether anyone is subscribed (a plain attribute: the runtime reads it every turn)."""
+        self._wanted: frozenset[type[Event]] | None = frozenset()
 
     def subscribe(
         self, subscriber: Subscriber, kinds: Iterable[type[Event]] | None = None
@@ -196,6 +195,8 @@ class EventBus:
         with self._lock:
             was_active = bool(self._subscribers)
             self._subscribers = (*self._subscribers, entry)
+            self.active = True
+            self._wanted = _wanted(self._subscribers)
         if not was_active and self._on_active is not None:
             self._on_active(True)
 
@@ -205,6 +206,8 @@ class EventBus:
                     return
                 self._subscribers = tuple(s for s in self._subscribers if s is not entry)
                 now_idle = not self._subscribers
+                self.active = not now_idle
+                self._wanted = _wanted(self._subscribers)
             if now_idle and self._on_active is not None:
                 self._on_active(False)
 
@@ -213,8 +216,9 @@ class EventBus:
     def publish(self, kind: type[Event], step: int | None, **fields: Any) -> None:
         """Build an event of ``kind`` and hand it to every subscriber that wants it."""
         subscribers = self._subscribers
-        if not subscribers:
-            return
+        wanted = self._wanted
+        if not subscribers or (wanted is not None and kind not in wanted):
+            return  # nobody wants it: nothing is built
         event = kind(next(self._sequence), time.time(), step, **fields)
         for subscriber, kinds in subscribers:
             if kinds is None or kind in kinds:
@@ -222,3 +226,15 @@ class EventBus:
                     subscriber(event)
                 except Exception:  # one subscriber must not silence the others
                     log.exception("an event subscriber raised on %s", kind.kind)
+
+
+def _wanted(
+    subscribers: tuple[tuple[Subscriber, frozenset[type[Event]] | None], ...],
+) -> frozenset[type[Event]] | None:
+    """The kinds some subscriber wants (``None``: all of them)."""
+    kinds: set[type[Event]] = set()
+    for _, wanted in subscribers:
+        if wanted is None:
+            return None
+        kinds |= wanted
+    return frozenset(kinds)

@@ -85,8 +85,8 @@ class Mind(RunsInModes, Inspection):
         self._store = store if store is not None else InProcessStore()
         self._rack = Coderack()
         self._groups = Groups()
-        self._stepper = SteppedScheduler(self)
         self._real_time = RealTimeScheduler(self)
+        self._stepper = SteppedScheduler(self, self._rack, self._real_time)
         self._writer = threading.local()
         self.events = EventBus(on_active=self._observe)
         """What happens in the mind, as events: ``mind.events.subscribe(callback)``."""
@@ -144,6 +144,8 @@ class Mind(RunsInModes, Inspection):
             rng = derive_rng(self._seed, "container", name)
             memory = self._store.create_container(name, parsed, rng, self.now)
             self._groups.add_memory(memory, group)
+        if self.events.active:
+            memory.add_observer(self._written)
         return memory
 
     def memory(self, name: str) -> Memory:
@@ -241,7 +243,6 @@ class Mind(RunsInModes, Inspection):
                     resolve(self._store, codelet, specs[1], "output"),
                 ),
                 rng=derive_rng(self._seed, "codelet", codelet.name),
-                record_failure=self._failures.record,
                 events=self.events,
                 writer=self._writer,
             )
@@ -352,15 +353,18 @@ class Mind(RunsInModes, Inspection):
 
     def _observe(self, active: bool) -> None:
         for memory in self.memories:
-            if isinstance(memory, MemoryObject):
-                if active:
-                    memory.add_observer(self._written)
-                else:
-                    memory.remove_observer(self._written)
+            if active:
+                memory.add_observer(self._written)
+            else:
+                memory.remove_observer(self._written)
 
     def _written(self, memory: Memory) -> None:
-        assert isinstance(memory, MemoryObject)
-        info, _, version, _ = memory.read()
+        if isinstance(memory, MemoryObject):
+            info, _, version, _ = memory.read()
+        else:
+            assert isinstance(memory, MemoryContainer)
+            version = memory.version
+            info = {m.name: m.info for m in memory.members if not isinstance(m, MemoryContainer)}
         writer = getattr(self._writer, "codelet", None)
         self.events.publish(
             MemoryWritten,

@@ -6,7 +6,7 @@ import json
 import threading
 from typing import TYPE_CHECKING, Any, cast
 
-from triune.core._failure import CodeletFailure, FailureLog
+from triune.core._failure import CodeletFailure, FailureLog, Phase
 from triune.core._mind_state import restore_mind, save_mind
 from triune.core._real_time import RealTimeScheduler
 from triune.core._snapshot import snapshot_mind
@@ -15,6 +15,7 @@ from triune.errors import StateError
 
 if TYPE_CHECKING:
     from triune.core._mind import Mind
+    from triune.core._turn import Turns
 
 
 class Inspection:
@@ -36,6 +37,22 @@ class Inspection:
     def failure_count(self) -> int:
         """How many failures were recorded in all (including those the log dropped)."""
         return self._failures.count
+
+    def record_failure(
+        self, codelet: Turns, phase: Phase, exc: BaseException, step: int | None
+    ) -> CodeletFailure:
+        """Record what ``codelet`` raised (a scheduler calls this), on the log and the codelet.
+
+        Args:
+            codelet: The codelet that raised.
+            phase: Where: ``"calculate_activation"`` or ``"proc"``.
+            exc: What it raised.
+            step: The cycle, in stepped mode; ``None`` in real time.
+
+        Returns:
+            The failure recorded.
+        """
+        return self._failures.record(codelet, phase, exc, step)
 
     def clear_errors(self) -> None:
         """Empty the failure log (codelets keep their counts and last error)."""

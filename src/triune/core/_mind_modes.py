@@ -8,7 +8,6 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import Self
 
-from triune._checks import whole
 from triune.core._coderack import Coderack
 from triune.core._real_time import RealTimeScheduler
 from triune.core._stepped import SteppedScheduler
@@ -58,9 +57,7 @@ class RunsInModes:
             ValidationError: ``steps`` is not a non-negative integer.
             StateError: the mind is running in real time.
         """
-        steps = whole(steps, "mind.run", "steps")
-        for _ in range(steps):
-            self.step()
+        self._stepper.run(steps)
 
     # -- real-time mode -------------------------------------------------------------------------
 

@@ -34,14 +34,10 @@ class RealTimeScheduler:
         self._mind = mind
         self._threads: dict[Codelet, tuple[threading.Thread, threading.Event]] = {}
         self._lock = threading.Lock()
-        self._running = False
+        self.running = False
+        """Whether it runs the mind now (a plain attribute: stepping reads it every cycle)."""
         self.lingering: list[tuple[Codelet, threading.Thread]] = []
         """Codelets still inside a run when :meth:`stop` gave up on them, with their threads."""
-
-    @property
-    def running(self) -> bool:
-        """Whether it runs the mind now."""
-        return self._running
 
     def start(self, codelets: Iterable[Codelet]) -> None:
         """Start a thread for each codelet.
@@ -50,7 +46,7 @@ class RealTimeScheduler:
             StateError: already running, or a codelet is still inside a run that outlasted
                 the last :meth:`stop` (starting now would run it twice at once).
         """
-        if self._running:
+        if self.running:
             raise StateError("the mind is already running in real time")
         self.lingering = [(c, t) for c, t in self.lingering if t.is_alive()]
         if self.lingering:
@@ -59,7 +55,7 @@ class RealTimeScheduler:
                 f"cannot start: {names} still inside the run that outlasted the last stop(); "
                 "call stop() again to wait for it"
             )
-        self._running = True
+        self.running = True
         for c in codelets:
             self.add(c)
 
@@ -108,7 +104,7 @@ class RealTimeScheduler:
                 if thread is not current:
                     thread.join(max(0.0, deadline - time.monotonic()))
         finally:
-            self._running = False  # after the joins: a last run still reads real time
+            self.running = False  # after the joins: a last run still reads real time
         self.lingering = [(c, t) for c, t in waiting if t.is_alive() and t is not current]
         stuck = [c.name for c, _ in self.lingering]
         if stuck:

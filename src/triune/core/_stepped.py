@@ -4,8 +4,11 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from triune._checks import whole
 from triune.core._codelet import Codelet
+from triune.core._coderack import Coderack
 from triune.core._events import StepBegun, StepEnded
+from triune.core._real_time import RealTimeScheduler
 from triune.errors import StateError
 
 if TYPE_CHECKING:
@@ -21,10 +24,14 @@ class SteppedScheduler:
 
     Args:
         mind: The mind it runs.
+        coderack: The mind's codelets.
+        real_time: The mind's other scheduler (stepping is refused while it runs).
     """
 
-    def __init__(self, mind: Mind) -> None:
+    def __init__(self, mind: Mind, coderack: Coderack, real_time: RealTimeScheduler) -> None:
         self.mind = mind
+        self._rack = coderack
+        self._real_time = real_time
         self.step_count = 0
         """How many cycles have run (a restored mind takes up its saved count)."""
 
@@ -34,19 +41,30 @@ class SteppedScheduler:
         Raises:
             StateError: the mind is running in real time.
         """
-        mind = self.mind
-        if mind.is_running:
+        if self._real_time.running:
             raise StateError("the mind is running in real time; stop() it before stepping")
+        mind = self.mind
         self.step_count += 1
         step = self.step_count
         events = mind.events
         if events.active:
             events.publish(StepBegun, step)
-            for c in mind.coderack:
+            for c in self._rack.order:
                 c.take_observed_turn(mind, step)
             events.publish(StepEnded, step)
         else:
             turn = Codelet.take_turn
-            for c in mind.coderack:
+            for c in self._rack.order:
                 turn(c, mind, step)
         return step
+
+    def run(self, steps: int) -> None:
+        """Run ``steps`` cycles.
+
+        Raises:
+            ValidationError: ``steps`` is not a non-negative integer.
+            StateError: the mind is running in real time.
+        """
+        step = self.step
+        for _ in range(whole(steps, "mind.run", "steps")):
+            step()

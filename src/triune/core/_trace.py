@@ -9,11 +9,19 @@ from typing import Any
 
 from triune._checks import whole
 from triune._jsonable import to_jsonable
+from triune.core._events import (
+    CodeletFailed,
+    CodeletRan,
+    CodeletSkipped,
+    Event,
+    MemoryWritten,
+    WorkspaceBroadcast,
+)
 from triune.core._failure import CodeletFailure
 from triune.core._memory import Memory
 from triune.core._memory_container import MemoryContainer
 from triune.core._mind import Mind
-from triune.core._workspace import GlobalWorkspace, Spotlight
+from triune.core._workspace import Spotlight
 
 
 @dataclass(frozen=True)
@@ -73,7 +81,7 @@ TRACE_KEEP = 10_000
 
 
 class Tracer:
-    """Steps a mind and records each cycle; reading the mind does not change it.
+    """Steps a mind and records each cycle from the events it publishes; it changes nothing.
 
     Examples:
         >>> from triune import Mind
@@ -92,30 +100,54 @@ class Tracer:
     def step(self) -> CycleRecord:
         """Run one cycle of the mind and return (and keep) its record."""
         mind = self.mind
-        counts = {c.name: c.proc_count for c in mind.codelets}
-        versions = {m.name: m.version for m in mind.memories}
-        failures_before = mind.failure_count
-        step = mind.step()
-        codelets = mind.codelets
-        ran = tuple(c.name for c in codelets if c.proc_count != counts.get(c.name, 0))
-        skipped = tuple(c.name for c in codelets if c.name in counts and c.name not in ran)
-        new_failures = mind.failure_count - failures_before
-        failures = mind.errors[-new_failures:] if new_failures else ()
-        writes = tuple(_write(m) for m in mind.memories if m.version != versions.get(m.name, -1))
-        spotlights = tuple(
-            c.spotlight
-            for c in codelets
-            if isinstance(c, GlobalWorkspace)
-            and c.spotlight is not None
-            and c.spotlight.step == step
-        )
-        record = CycleRecord(step, ran, skipped, tuple(failures), writes, spotlights)
+        heard = _Cycle()
+        unsubscribe = mind.events.subscribe(heard.hear)
+        try:
+            step = mind.step()
+        finally:
+            unsubscribe()
+        record = heard.record(step, mind)
         self.records.append(record)
         return record
 
     def run(self, steps: int) -> list[CycleRecord]:
         """Run ``steps`` cycles and return their records."""
         return [self.step() for _ in range(steps)]
+
+
+class _Cycle:
+    """What one cycle's events said."""
+
+    def __init__(self) -> None:
+        self.ran: list[str] = []
+        self.skipped: set[str] = set()
+        self.failures: list[CodeletFailure] = []
+        self.written: set[str] = set()
+        self.spotlights: list[Spotlight] = []
+
+    def hear(self, event: Event) -> None:
+        if isinstance(event, CodeletRan):
+            self.ran.append(event.codelet)
+        elif isinstance(event, CodeletSkipped):
+            self.skipped.add(event.codelet)
+        elif isinstance(event, CodeletFailed):
+            self.failures.append(event.failure)
+            if event.failure.phase == "proc":  # it ran, and raised
+                self.ran.append(event.codelet)
+            else:
+                self.skipped.add(event.codelet)
+        elif isinstance(event, MemoryWritten):
+            self.written.add(event.memory)
+        elif isinstance(event, WorkspaceBroadcast):
+            self.spotlights.append(event.spotlight)
+
+    def record(self, step: int, mind: Mind) -> CycleRecord:
+        """The cycle's record; codelets removed during the cycle are left out."""
+        present = {c.name for c in mind.codelets}
+        ran = tuple(name for name in self.ran if name in present)
+        skipped = tuple(c.name for c in mind.codelets if c.name in self.skipped)
+        writes = tuple(_write(m) for m in mind.memories if m.name in self.written)
+        return CycleRecord(step, ran, skipped, tuple(self.failures), writes, tuple(self.spotlights))
 
 
 def _write(m: Memory) -> Write:

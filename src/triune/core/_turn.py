@@ -25,6 +25,7 @@ class Turns:
     """The part of :class:`~triune.core.Codelet` that takes turns; a scheduler calls it."""
 
     _mind_binding: Binding | None
+    _mind: Mind | None
     _name: str
     _on_change: bool
     _calc: bool
@@ -50,11 +51,10 @@ class Turns:
         What it raises is recorded in the mind; ``SystemExit`` and ``KeyboardInterrupt`` are
         recorded too, and then go on up in stepped mode (``step`` given).
         """
-        binding = self._mind_binding
-        if binding is None or binding.mind is not mind:  # removed earlier in this cycle
+        if self._mind is not mind:  # removed earlier in this cycle
             return
         if self._on_change:
-            changed = binding.changed
+            changed = self._mind_bound().changed
             if not changed.is_set():
                 return
             changed.clear()
@@ -70,9 +70,9 @@ class Turns:
             self.proc_count += 1
             self.proc()
         except Exception as exc:
-            binding.record_failure(self, phase, exc, step)
+            mind.record_failure(self, phase, exc, step)
         except (SystemExit, KeyboardInterrupt) as exc:
-            binding.record_failure(self, phase, exc, step)
+            mind.record_failure(self, phase, exc, step)
             if step is not None:
                 raise
 
@@ -81,9 +81,9 @@ class Turns:
 
         Kept apart so that a mind nobody observes pays nothing for events.
         """
-        binding = self._mind_binding
-        if binding is None or binding.mind is not mind:
+        if self._mind is not mind:
             return
+        binding = self._mind_bound()
         publish = binding.events.publish
         if self._on_change:
             changed = binding.changed
@@ -110,10 +110,15 @@ class Turns:
                 binding.writer.codelet = None
             publish(CodeletRan, step, codelet=self._name, seconds=time.perf_counter() - start)
         except Exception as exc:
-            failure = binding.record_failure(self, phase, exc, step)
+            failure = mind.record_failure(self, phase, exc, step)
             publish(CodeletFailed, step, codelet=self._name, failure=failure)
         except (SystemExit, KeyboardInterrupt) as exc:
-            failure = binding.record_failure(self, phase, exc, step)
+            failure = mind.record_failure(self, phase, exc, step)
             publish(CodeletFailed, step, codelet=self._name, failure=failure)
             if step is not None:
                 raise
+
+    def _mind_bound(self) -> Binding:
+        binding = self._mind_binding
+        assert binding is not None  # a codelet in a mind is bound to it
+        return binding

@@ -6,7 +6,7 @@ import datetime as dt
 from collections.abc import Callable
 
 from triune.assistive import (
-    Suggester,
+    SuggestionAgent,
     load_building,
     parse_agenda,
 )
@@ -28,24 +28,24 @@ DURING_COFFEE = dt.datetime(2026, 3, 2, 10, 30)
 
 
 def record(
-    agent: Suggester, steps: int, before_step: Callable[[int], None] | None = None
+    agent: SuggestionAgent, steps: int, before_step: Callable[[int], None] | None = None
 ) -> tuple[Recorder, list[tuple[int, str]]]:
     """Run ``agent`` for ``steps``; return every step and the suggestions made (step, SU_...)."""
-    recorder = Recorder(agent.network)
+    recorder = Recorder(agent.network, follow=True)
     made = []
     for t in range(steps):
         if before_step is not None:
             before_step(t)
-        result, suggestion = agent.step()
-        recorder.append(result)
+        suggestion = agent.step()
         if suggestion:
             made.append((t, suggestion))
+    recorder.close()
     return recorder, made
 
 
 def hall1_run(steps: int = 120, coffee_at: int = 60) -> tuple[Recorder, list[tuple[int, str]]]:
     """Figure 4.8: at HALL1, no objectives; the agenda's COFFEE event begins at ``coffee_at``."""
-    agent = Suggester(load_building(), agenda=parse_agenda(COFFEE_AGENDA))
+    agent = SuggestionAgent(load_building(), backend="engine", agenda=parse_agenda(COFFEE_AGENDA))
     agent.controller.at("HALL1")
     agent.controller.set_time(BEFORE_COFFEE)
 
@@ -58,7 +58,7 @@ def hall1_run(steps: int = 120, coffee_at: int = 60) -> tuple[Recorder, list[tup
 
 def room3_run(steps: int = 300) -> tuple[Recorder, list[tuple[int, str]]]:
     """Figures 4.9 and 4.10: at ROOM3, objectives DO_WATER and DO_RADIO, path COR1 → HALL1."""
-    agent = Suggester(load_building())
+    agent = SuggestionAgent(load_building(), backend="engine")
     agent.controller.at("ROOM3")
     agent.controller.plan_to("HALL1")
     agent.controller.add_objectives(["WATER", "RADIO"])
@@ -67,7 +67,7 @@ def room3_run(steps: int = 300) -> tuple[Recorder, list[tuple[int, str]]]:
 
 def elv2_run(steps: int = 100) -> tuple[Recorder, list[tuple[int, str]]]:
     """Section 4.6.2: at ELV2 with no objective, path or event."""
-    agent = Suggester(load_building())
+    agent = SuggestionAgent(load_building(), backend="engine")
     agent.controller.at("ELV2")
     return record(agent, steps)
 
