@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import threading
 import time
 from pathlib import Path
@@ -154,8 +155,17 @@ def test_exploration_and_settings_are_checked() -> None:
     assert [policy.rate(i) for i in range(5)] == [1.0, 0.5, 0.25, 0.125, 0.1]
     with pytest.raises(ValidationError, match="decay must be in"):
         EpsilonGreedy(decay=1.5)
-    with pytest.raises(ValidationError, match=r"every \(N_e\) must be >= 1"):
+    with pytest.raises(ValidationError, match=r"every \(N_e\) must be a whole number >= 1"):
         agent(every=0)
+    with pytest.raises(ValidationError, match="first_nodes must be a whole number >= 1, got 0"):
+        AgentConfig(first_nodes=(2, 0))
+    with pytest.raises(ValidationError, match="exploration must be an EpsilonGreedy, got 0.5"):
+        AgentConfig(exploration=0.5)  # type: ignore[arg-type]
+    config = AgentConfig(seed=1, first_nodes=[2, 3])  # type: ignore[arg-type]
+    assert config.first_nodes == (2, 3)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        config.every = 5  # type: ignore[misc]
+    assert dataclasses.replace(config, every=5).every == 5 and config.every == 100
     with pytest.raises(ValidationError, match="discrete observations"):
         OnlineAgent(gym.make("CartPole-v1"))
 

@@ -16,6 +16,7 @@ from triune.core._memory import check_evaluation
 from triune.core._memory_object import Clock, MemoryObject
 from triune.core._redis_encoding import encode
 from triune.core._redis_listener import RedisListener, text
+from triune.core._redis_recovery import Recovery
 from triune.core._shared_memory import SharedMemoryObject
 from triune.core._store import InProcessStore
 from triune.errors import StoreError, ValidationError, WiringError
@@ -26,7 +27,7 @@ if TYPE_CHECKING:
 log = logging.getLogger("triune.redis")
 
 
-class RedisStore(InProcessStore):
+class RedisStore(Recovery, InProcessStore):
     """Memory objects shared by every mind that uses the same Redis server and namespace.
 
     Each mind (a *node*) keeps a local copy of every memory object it created; a write goes
@@ -290,73 +291,7 @@ class RedisStore(InProcessStore):
             f"memory {name!r}: Redis at {self.url} timed out and the write was not applied"
         )
 
-    def recover(self, name: str, reply: list[Any]) -> None:
-        """Act on a write that Redis sent back: a drop happened, or Redis lost data."""
-        kind = reply[0]
-        if kind == b"dropped":
-            self.restart(int(reply[1]))
-        elif kind in (b"lost", b"behind"):
-            log.warning(
-                "RedisStore node %s: Redis holds less than this node of %r (its data was lost "
-                "or flushed): putting this node's memories back",
-                self.node,
-                name,
-            )
-            self.resynchronize()
-        else:
-            raise StoreError(f"memory {name!r}: Redis answered {kind!r} to a write")
-
     # -- keeping in step -------------------------------------------------------------------
-
-    def resynchronize(self) -> None:
-        """Put every shared memory back in step with Redis: the highest version wins.
-
-        A memory Redis lost (or holds at a lower version) is put back from this node; one
-        Redis holds at a higher version is taken from Redis.
-        """
-        with self._recovering:
-            self.call(
-                "(resync)",
-                lambda: self.scripts["floor"](keys=[self._keys("nodes")], args=[self.node]),
-            )
-            for name in self.names():
-                if name not in self._objects:
-                    self._claim_local(name)
-            for name, memory in list(self._objects.items()):
-                self._republish(name, memory)
-                self._unsettled.discard(name)
-
-    def _republish(self, name: str, memory: SharedMemoryObject) -> None:
-        keys = [self.key(name), self.channel(name), self._keys("epoch"), self._keys("names:shared")]
-        version, info, evaluation = memory.state()
-        reply = self.call(
-            name,
-            lambda: self.scripts["republish"](
-                keys=keys, args=[version, info, evaluation, self.node, self.epoch, name]
-            ),
-        )
-        if reply[0] == b"dropped":
-            self.restart(int(reply[1]))
-            return
-        held = int(reply[1])
-        if int(reply[4]):
-            log.warning(
-                "RedisStore node %s: put memory %r back at version %s", self.node, name, held
-            )
-        memory.adopt(held, reply[2], reply[3], notify=held > version, force=held >= version)
-
-    def restart(self, epoch: int) -> None:
-        """The namespace was dropped: every memory starts again from version 0."""
-        with self._recovering:
-            if epoch <= self.epoch:
-                return
-            log.info("RedisStore node %s: the namespace was dropped; starting again", self.node)
-            self.epoch = epoch
-            for name, memory in list(self._objects.items()):
-                memory.forget_version()
-                _, info, evaluation = memory.state()
-                state = self._create(name, info, evaluation)
-                memory.adopt(int(state[1]), state[2], state[3], notify=True)
 
     def sync(self, timeout: float | None = None) -> None:
         """Return once every write published before this call has reached this mind.
@@ -426,21 +361,6 @@ class RedisStore(InProcessStore):
             raise StoreError(f"memory {name!r}: Redis at {self.url} failed: {exc}") from exc
 
     # -- what the listener hands over -------------------------------------------------------
-
-    def check_namespace(self) -> None:
-        """Check that Redis still holds the namespace; put this node's memories back if not."""
-        epoch, nodes = self._client.mget(self._keys("epoch"), self._keys("nodes"))
-        if nodes is None or int(nodes) < self.node:  # lost: a new node could take this number
-            self.scripts["floor"](keys=[self._keys("nodes")], args=[self.node])
-        if self._objects and epoch is None:
-            log.warning(
-                "RedisStore node %s: Redis at %s lost the namespace %r (flushed, or restarted "
-                "without persistence): putting this node's memories back",
-                self.node,
-                self.url,
-                self.namespace,
-            )
-            self.resynchronize()
 
     def apply(
         self, name: str, version: int, info: str, evaluation: str, writer: int, kind: int

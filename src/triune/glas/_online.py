@@ -31,9 +31,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from triune._checks import whole
 from triune._files import write_whole
 from triune._jsonable import to_jsonable
-from triune._limits import clip
+from triune._limits import brief, clip
 from triune.core import Group, Mind
 from triune.errors import FileFormatError, StateError, ValidationError
 from triune.glas._body import Actuator, EnvironmentLink, Sensor
@@ -53,9 +54,11 @@ from triune.glas._incremental import IncrementalLearner
 from triune.glas._tree import SolutionTree
 
 
-@dataclass
+@dataclass(frozen=True)
 class AgentConfig:
-    """What builds an agent, as saved in checkpoints.
+    """What builds an agent, as saved in checkpoints; checked when made, then frozen.
+
+    Vary one with :func:`dataclasses.replace`.
 
     Attributes:
         seed: Seeds the mind (exploration, learning) and the environment.
@@ -70,6 +73,21 @@ class AgentConfig:
     exploration: EpsilonGreedy = field(default_factory=EpsilonGreedy)
     evaluation_stimuli: int = 1000
     first_nodes: tuple[int, ...] = tuple(range(2, 10))
+
+    def __post_init__(self) -> None:
+        whole(self.seed, "on-line GLAS", "seed")
+        whole(self.every, "on-line GLAS", "every (N_e)", 1)
+        whole(self.evaluation_stimuli, "on-line GLAS", "evaluation_stimuli", 1)
+        if not isinstance(self.exploration, EpsilonGreedy):
+            raise ValidationError(
+                f"on-line GLAS: exploration must be an EpsilonGreedy, got {brief(self.exploration)}"
+            )
+        nodes = tuple(self.first_nodes)
+        if not nodes:
+            raise ValidationError("on-line GLAS: first_nodes must name at least one N")
+        for n in nodes:
+            whole(n, "on-line GLAS", "first_nodes", 1)
+        object.__setattr__(self, "first_nodes", nodes)  # a list given becomes a tuple
 
     def to_json(self) -> dict[str, Any]:
         """As JSON data."""
