@@ -126,7 +126,8 @@ def test_the_agent_as_a_mind_is_the_engine_step_by_step() -> None:
             for a in (mind_agent.controller, engine.controller):
                 a.at("ROOM2")
                 a.mark_done("WATER")
-        assert mind_agent.step() == (suggestion := engine.step())
+        suggestion = engine.step()
+        assert mind_agent.step() == suggestion
         result = engine.last_result
         assert result is not None
         assert mind_agent.trace[-1] == engine.trace[-1] == result.to_json() | {"step": t}
@@ -135,8 +136,10 @@ def test_the_agent_as_a_mind_is_the_engine_step_by_step() -> None:
     assert made and mind_agent.suggestions == made == engine.suggestions
     assert [json.loads(line) for line in stream.getvalue().splitlines()] == made
     assert engine_stream.getvalue() == stream.getvalue()
-    assert mind_agent.mind.memory("suggestion").info == made[-1]["suggestion"]
-    groups = {c.name: c.group for c in mind_agent.mind.codelets}
+    mind = mind_agent.mind
+    assert mind is not None and engine.mind is None
+    assert mind.memory("suggestion").info == made[-1]["suggestion"]
+    groups = {c.name: c.group for c in mind.codelets}
     assert groups["controller"] == "body_interface" == groups["suggestions"]
     assert groups["bn:DO_WATER_AT_HALL1"] == "central_executive"
 

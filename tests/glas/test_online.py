@@ -159,7 +159,7 @@ def test_exploration_and_settings_are_checked() -> None:
         agent(every=0)
     with pytest.raises(ValidationError, match="first_nodes must be a whole number >= 1, got 0"):
         AgentConfig(first_nodes=(2, 0))
-    with pytest.raises(ValidationError, match="exploration must be an EpsilonGreedy, got 0.5"):
+    with pytest.raises(ValidationError, match=r"exploration must be an EpsilonGreedy, got 0\.5"):
         AgentConfig(exploration=0.5)  # type: ignore[arg-type]
     config = AgentConfig(seed=1, first_nodes=[2, 3])  # type: ignore[arg-type]
     assert config.first_nodes == (2, 3)

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from triune.baselines._criterion import Criterion
+from triune.core import Event
 from triune.envs import ONE, TWO
 from triune.envs.onetwoax import OneTwoAXEnv
 
@@ -48,22 +49,22 @@ def standard_env() -> OneTwoAXEnv:
 
 def run_glas(seed: int, budget: int) -> RunResult:
     """The on-line GLAS agent (default settings) until the criterion or ``budget`` outer loops."""
-    from triune.glas import AgentConfig, OnlineAgent
+    from triune.glas import AgentConfig, EnvironmentStepped, OnlineAgent
 
     start = time.perf_counter()
     agent = OnlineAgent(standard_env(), AgentConfig(seed=seed))
     criterion = Criterion(LOOPS_PER_EPOCH)
-    seen = 0
     loop = 0
+
+    def stepped(event: Event) -> None:
+        nonlocal loop
+        assert isinstance(event, EnvironmentStepped)
+        loop = int(event.info["outer_loop"])
+        criterion.record(loop, event.greedy == event.info["correct_action"])
+
+    agent.mind.events.subscribe(stepped, kinds=[EnvironmentStepped])
     while not criterion.reached and loop < budget:
         agent.step()
-        log = agent.link.log
-        for back in range(agent.link.steps - seen, 0, -1):  # the steps since the last look
-            entry = log[-back]
-            info = entry["info"]
-            loop = int(info["outer_loop"])
-            criterion.record(loop, entry["greedy"] == info["correct_action"])
-        seen = agent.link.steps
     return _result("GLAS", seed, criterion, loop, start)
 
 

@@ -68,7 +68,7 @@ __all__ = [
     "walk_tables",
 ]
 
-from triune.glas._body import Actuator, EnvironmentLink, Sensor
+from triune.glas._body import Actuator, EnvironmentLink, EnvironmentStepped, Sensor
 from triune.glas._executive import (
     ActionSelection,
     EpsilonGreedy,
@@ -85,6 +85,7 @@ __all__ += [
     "Actuator",
     "AgentConfig",
     "EnvironmentLink",
+    "EnvironmentStepped",
     "EpsilonGreedy",
     "Iteration",
     "LearnerCodelet",

@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import threading
 from collections import deque
-from typing import TYPE_CHECKING, Any
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from triune._jsonable import to_jsonable
-from triune.core import Codelet, Group
+from triune.core import Codelet, Event, Group
 from triune.errors import StateError, ValidationError
 
 if TYPE_CHECKING:
@@ -61,8 +62,12 @@ class EnvironmentLink:
             self.observation = int(observation)
             return self.observation
 
-    def act(self, action: int, greedy: int | None = None) -> None:
-        """Step the environment with ``action``; keep the result for the sensor."""
+    def act(self, action: int, greedy: int | None = None) -> dict[str, Any]:
+        """Step the environment with ``action``; keep the result for the sensor.
+
+        Returns:
+            The step's entry in :attr:`log`.
+        """
         with self._lock:
             if self.observation is None:
                 raise StateError("the environment link was not started")
@@ -71,17 +76,17 @@ class EnvironmentLink:
             if terminated or truncated:
                 observation, _ = self.env.reset()
             self.steps += 1
-            self.log.append(
-                {
-                    "stimulus": answered,
-                    "action": int(action),
-                    "greedy": greedy,
-                    "reward": float(reward),
-                    "info": dict(info),
-                }
-            )
+            entry = {
+                "stimulus": answered,
+                "action": int(action),
+                "greedy": greedy,
+                "reward": float(reward),
+                "info": dict(info),
+            }
+            self.log.append(entry)
             self.observation = int(observation)
             self.pending = (int(observation), float(reward))
+            return entry
 
     def take(self) -> tuple[int, float] | None:
         """The (next observation, reward) of the last step, once."""
@@ -121,6 +126,26 @@ class EnvironmentLink:
         self.observation = state["observation"]
         self.steps = int(state["steps"])
         self.log = deque(state["log"], maxlen=self.log.maxlen)
+
+
+@dataclass(frozen=True)
+class EnvironmentStepped(Event):
+    """The actuator stepped the environment (published on its mind's events).
+
+    Attributes:
+        stimulus: The observation the action answered.
+        action: The action sent.
+        greedy: The action the tree in use would have taken (``None`` before the first tree).
+        reward: The reward the environment gave.
+        info: The environment's ``info`` for the step.
+    """
+
+    kind: ClassVar[str] = "environment_stepped"
+    stimulus: int
+    action: int
+    greedy: int | None
+    reward: float
+    info: dict[str, Any]
 
 
 class Sensor(Codelet):
@@ -168,4 +193,8 @@ class Actuator(Codelet):
         action = self.input("action")
         if action.version > self.sent:
             self.sent = action.version
-            self.link.act(int(action.info), self.selector.last_greedy)
+            entry = self.link.act(int(action.info), self.selector.last_greedy)
+            mind = self.mind
+            if mind is not None and mind.events.active:
+                step = None if mind.is_running else mind.step_count
+                mind.events.publish(EnvironmentStepped, step, **entry)
