@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import argparse
 import datetime
-import json
 import statistics
 import sys
 import time
@@ -34,7 +33,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from tests.bn.reference import ReferenceNetwork
 
-from benchmarks.core_throughput import machine
+from benchmarks.core_throughput import machine, printed_as_json
 from triune.bn import (
     Behavior,
     BehaviorNetwork,
@@ -149,11 +148,8 @@ def main() -> None:
             row["link_loop_speedup_over_straightforward"] = reference / loop
         rows.append(row)
     result = {"date": datetime.date.today().isoformat(), "machine": machine(), "rows": rows}
-    if args.json:
-        print(json.dumps(result, indent=2))
+    if printed_as_json(result, args.json):
         return
-    print(f"{result['date']}  {result['machine']}")
-    print()
     print(
         "| n | links | compile (ms) | engine (ms / step) | loop over links (ms / step) "
         "| straightforward (ms / step) | engine ÷ loop | loop ÷ straightforward |"

@@ -203,6 +203,16 @@ def machine() -> str:
     return f"{model}, {os.cpu_count()} cores, {platform.system()} {platform.machine()}"
 
 
+def printed_as_json(result: dict[str, Any], as_json: bool) -> bool:
+    """Print ``result`` as JSON and say so; else print the date and machine, to head a table."""
+    if as_json:
+        print(json.dumps(result, indent=2))
+        return True
+    print(f"{result['date']}  {result['machine']}")
+    print()
+    return False
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
     parser.add_argument("--repeats", type=int, default=5, help="interleaved rounds (default 5)")

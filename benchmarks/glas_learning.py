@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import datetime
-import json
 import statistics
 import sys
 import time
@@ -23,7 +22,7 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from benchmarks.core_throughput import machine
+from benchmarks.core_throughput import machine, printed_as_json
 from triune.experiments.glas_batch import table_5_3
 from triune.glas import METHODS, exhaustive, learn
 
@@ -88,11 +87,8 @@ def main() -> None:
         "exhaustive_seconds": exhaustive_seconds,
         "rows": rows,
     }
-    if args.json:
-        print(json.dumps(result, indent=2))
+    if printed_as_json(result, args.json):
         return
-    print(f"{result['date']}  {result['machine']}")
-    print()
     print(
         f"(a) the thesis' GA sweep N = 2..9: {sweep_seconds:.2f} s; best fitness "
         + ", ".join(f"{n}: {f:.4f}" for n, f in result["thesis_sweep_fitness"].items())

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import datetime
-import json
 import statistics
 import sys
 import time
@@ -21,7 +20,7 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from benchmarks.core_throughput import machine
+from benchmarks.core_throughput import machine, printed_as_json
 from triune.baselines import learners
 from triune.envs.onetwoax import OneTwoAXEnv
 from triune.glas import AgentConfig, OnlineAgent
@@ -75,11 +74,8 @@ def main() -> None:
         "from_scratch": scratch,
         "standard_task": summary,
     }
-    if args.json:
-        print(json.dumps(result, indent=2))
+    if printed_as_json(result, args.json):
         return
-    print(f"{result['date']}  {result['machine']}")
-    print()
     hits = [r for r in scratch if r["first_95"] is not None]
     targets = [r["first_all_targets"] for r in scratch if r["first_all_targets"] is not None]
     print(

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from triune import Codelet, Mind
-from triune.errors import ValidationError, WiringError
+from triune import Codelet, Mind, codelet
+from triune.errors import StateError, ValidationError, WiringError
 
 
 class Counter(Codelet):
@@ -152,3 +152,22 @@ def test_the_generator_is_seeded_by_the_mind_seed_and_the_name() -> None:
     assert draws(1, "a") != draws(2, "a")
     assert draws(1, "a") != draws(1, "b")
     assert list(Counter("a").rng.random(2)) == list(Counter("a").rng.random(2))
+
+
+def test_a_codelet_is_tied_to_its_mind_by_one_binding() -> None:
+    mind, other = Mind(seed=4), Mind()
+    for m in (mind, other):
+        m.create_memory_object("x", 1)
+    c = mind.insert_codelet(codelet(inputs=["x"], name="c")(lambda x: None))
+    binding = c.binding
+    assert binding is not None and binding.mind is mind and c.mind is mind
+    assert binding.inputs == (mind.memory("x"),) and c.inputs == binding.inputs
+    assert binding.rng is c.rng  # drawn from the mind's seed and the codelet's name
+    with pytest.raises(StateError, match="'c' is already inserted in a mind"):
+        other.insert_codelet(c)
+    mind.rewire(c, inputs=[])
+    assert c.binding is binding and c.inputs == () and c.input_specs == ()
+    mind.remove_codelet(c)
+    assert c.binding is None and c.mind is None and c.inputs == ()
+    other.insert_codelet(c)  # free again, and wired as it was last given
+    assert c.mind is other and c.inputs == ()

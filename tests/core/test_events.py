@@ -177,26 +177,7 @@ def test_real_time_turns_publish_without_a_step() -> None:
     assert not any(isinstance(e, CodeletSkipped) for e in ran)
 
 
-def test_the_workspace_publishes_each_broadcast() -> None:
-    mind = Mind(seed=0)
-    mind.create_memory_object("percept", 0)
-
-    @codelet(outputs=["percept"])
-    def sense() -> int:
-        return 1
-
-    mind.insert_codelet(sense)
-    mind.insert_codelet(GlobalWorkspace())
-    broadcasts: list[Event] = []
-    mind.events.subscribe(broadcasts.append, kinds=[WorkspaceBroadcast])
-    mind.run(2)
-    assert [e.step for e in broadcasts] == [1, 2]
-    first = broadcasts[0]
-    assert isinstance(first, WorkspaceBroadcast) and first.workspace == "global_workspace"
-    assert first.spotlight.coalition == ("sense",) and first.spotlight.contents == ("percept",)
-
-
-def test_coalitions_are_published_when_worked_out_afresh_only() -> None:
+def sense_and_spotlight() -> Mind:
     mind = Mind(seed=0)
     mind.create_memory_object("percept", 0)
     mind.create_memory_object("other", 0)
@@ -207,6 +188,22 @@ def test_coalitions_are_published_when_worked_out_afresh_only() -> None:
 
     mind.insert_codelet(sense)
     mind.insert_codelet(GlobalWorkspace())
+    return mind
+
+
+def test_the_workspace_publishes_each_broadcast() -> None:
+    mind = sense_and_spotlight()
+    broadcasts: list[Event] = []
+    mind.events.subscribe(broadcasts.append, kinds=[WorkspaceBroadcast])
+    mind.run(2)
+    assert [e.step for e in broadcasts] == [1, 2]
+    first = broadcasts[0]
+    assert isinstance(first, WorkspaceBroadcast) and first.workspace == "global_workspace"
+    assert first.spotlight.coalition == ("sense",) and first.spotlight.contents == ("percept",)
+
+
+def test_coalitions_are_published_when_worked_out_afresh_only() -> None:
+    mind = sense_and_spotlight()
     formed: list[Event] = []
     mind.events.subscribe(formed.append, kinds=[CoalitionsFormed])
     mind.run(3)  # the wiring stays: worked out once, in the first broadcast

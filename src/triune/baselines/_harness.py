@@ -68,48 +68,71 @@ def run_glas(seed: int, budget: int) -> RunResult:
     return _result("GLAS", seed, criterion, loop, start)
 
 
-def run_qlearning(seed: int, budget: int) -> RunResult:
-    """Tabular Q-learning on the current stimulus (ε = 0.1, α = 0.1)."""
-    from triune.baselines.qlearning import TabularQ
+Choose = Callable[[int], tuple[int, int]]
+"""A learner's answer to a stimulus: the action it takes and the one it thinks best."""
+Learn = Callable[[int, int, float, int, dict[str, Any]], None]
+"""What a learner takes from a step: stimulus, action, reward, next stimulus, ``info``."""
 
+
+def _run_tabular(
+    name: str, seed: int, budget: int, make: Callable[[OneTwoAXEnv], tuple[Choose, Learn]]
+) -> RunResult:
+    """Run a learner that answers one stimulus at a time until the criterion or the budget."""
     start = time.perf_counter()
     env = standard_env()
-    learner = TabularQ(env.n_stimuli, 3, seed)
+    choose, learn = make(env)
     criterion = Criterion(LOOPS_PER_EPOCH)
     observation, _ = env.reset(seed=seed)
     loop = 0
     while not criterion.reached and loop < budget:
         s = int(observation)
-        greedy = learner.greedy(s)
-        action = learner.act(s)
+        action, greedy = choose(s)
         observation, reward, _, _, info = env.step(action)
-        learner.learn(s, action, reward, int(observation))
+        learn(s, action, float(reward), int(observation), info)
         loop = int(info["outer_loop"])
         criterion.record(loop, greedy == info["correct_action"])
-    return _result("Q-learning", seed, criterion, loop, start)
+    return _result(name, seed, criterion, loop, start)
+
+
+def run_qlearning(seed: int, budget: int) -> RunResult:
+    """Tabular Q-learning on the current stimulus (ε = 0.1, α = 0.1)."""
+    from triune.baselines.qlearning import TabularQ
+
+    def make(env: OneTwoAXEnv) -> tuple[Choose, Learn]:
+        learner = TabularQ(env.n_stimuli, 3, seed)
+
+        def choose(s: int) -> tuple[int, int]:
+            greedy = learner.greedy(s)  # before act(), which may draw
+            return learner.act(s), greedy
+
+        def learn(s: int, action: int, reward: float, following: int, _: dict[str, Any]) -> None:
+            learner.learn(s, action, reward, following)
+
+        return choose, learn
+
+    return _run_tabular("Q-learning", seed, budget, make)
 
 
 def run_lstm(seed: int, budget: int) -> RunResult:
     """The supervised LSTM (needs torch): memory reset at each digit, one step per outer loop."""
     from triune.baselines.lstm import SupervisedLSTM
 
-    start = time.perf_counter()
-    env = standard_env()
-    learner = SupervisedLSTM(env.n_stimuli, 3, seed)
-    criterion = Criterion(LOOPS_PER_EPOCH)
-    observation, _ = env.reset(seed=seed)
-    loop = 0
-    while not criterion.reached and loop < budget:
-        s = int(observation)
-        if s in (ONE, TWO):  # an outer loop begins: learn from the last one, forget it
-            learner.end_loop()
-            learner.begin_loop()
-        greedy = learner.act(s)
-        observation, _, _, _, info = env.step(greedy)
-        learner.observe(s, int(info["correct_action"]))
-        loop = int(info["outer_loop"])
-        criterion.record(loop, greedy == info["correct_action"])
-    return _result("LSTM (supervised)", seed, criterion, loop, start)
+    def make(env: OneTwoAXEnv) -> tuple[Choose, Learn]:
+        learner = SupervisedLSTM(env.n_stimuli, 3, seed)
+
+        def choose(s: int) -> tuple[int, int]:
+            if s in (ONE, TWO):  # an outer loop begins: learn from the last one, forget it
+                learner.end_loop()
+                learner.begin_loop()
+            greedy = learner.act(s)
+            return greedy, greedy
+
+        def learn(s: int, _action: int, _reward: float, _next: int, info: dict[str, Any]) -> None:
+            learner.observe(s, int(info["correct_action"]))
+
+        return choose, learn
+
+    return _run_tabular("LSTM (supervised)", seed, budget, make)
 
 
 def _result(name: str, seed: int, criterion: Criterion, loop: int, start: float) -> RunResult:

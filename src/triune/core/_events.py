@@ -60,7 +60,7 @@ class CodeletRan(Event):
 
     Attributes:
         codelet: Its name.
-        seconds: How long ``proc()`` took.
+        seconds: How long its turn took: the activation and ``proc()``.
     """
 
     kind: ClassVar[str] = "codelet_ran"

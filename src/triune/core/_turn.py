@@ -21,6 +21,17 @@ def check_unit_interval(value: object, codelet: str, field: str) -> float:
     return unit_interval(value, f"codelet {codelet!r}", field)
 
 
+NO_NEW_INPUT = "no new input"
+"""Why an on-change codelet was skipped: no input was written since its last turn."""
+BELOW_THRESHOLD = "below threshold"
+"""Why a codelet was skipped: its activation was below its threshold."""
+NOT_HERE = "not in this mind"
+"""Why a codelet had no turn: it was removed earlier in the cycle."""
+
+Outcome = str | CodeletFailure | None
+"""How a turn went: ``None`` (proc ran), a reason it was skipped, or the failure recorded."""
+
+
 class Turns:
     """The part of :class:`~triune.core.Codelet` that takes turns; a scheduler calls it."""
 
@@ -44,19 +55,24 @@ class Turns:
 
         def proc(self) -> None: ...
 
-    def take_turn(self, mind: Mind, step: int | None) -> None:
+    def take_turn(self, mind: Mind, step: int | None) -> Outcome:
         """Run one turn in ``mind``: activation, threshold, then :meth:`proc` (schedulers call it).
 
         An on-change codelet whose inputs were not written since its last turn is skipped.
         What it raises is recorded in the mind; ``SystemExit`` and ``KeyboardInterrupt`` are
         recorded too, and then go on up in stepped mode (``step`` given).
+
+        Returns:
+            ``None`` when :meth:`proc` ran and returned; the reason it was skipped
+            (:data:`NO_NEW_INPUT`, :data:`BELOW_THRESHOLD`, :data:`NOT_HERE` when it is no
+            longer in ``mind``); or the failure recorded.
         """
         if self._mind is not mind:  # removed earlier in this cycle
-            return
+            return NOT_HERE
         if self._on_change:
             changed = self._mind_bound().changed
             if not changed.is_set():
-                return
+                return NO_NEW_INPUT
             changed.clear()
         phase: Phase = "calculate_activation"
         try:
@@ -65,58 +81,45 @@ class Turns:
                     self.calculate_activation(), self._name, "activation"
                 )
             if self._activation < self._threshold:
-                return
+                return BELOW_THRESHOLD
             phase = "proc"
             self.proc_count += 1
             self.proc()
         except Exception as exc:
-            mind.record_failure(self, phase, exc, step)
+            return mind.record_failure(self, phase, exc, step)
         except (SystemExit, KeyboardInterrupt) as exc:
-            mind.record_failure(self, phase, exc, step)
+            failure = mind.record_failure(self, phase, exc, step)
             if step is not None:
                 raise
+            return failure
+        return None
 
-    def take_observed_turn(self, mind: Mind, step: int | None) -> None:
-        """:meth:`take_turn`, publishing on the mind's events what happens in it.
+    def take_observed_turn(self, mind: Mind, step: int | None) -> Outcome:
+        """:meth:`take_turn`, publishing on the mind's events how it went.
 
-        Kept apart so that a mind nobody observes pays nothing for events.
+        Kept apart so that a mind nobody observes pays nothing for events. Memory writes
+        during the turn are published with this codelet as their writer.
         """
-        if self._mind is not mind:
-            return
-        binding = self._mind_bound()
-        publish = binding.events.publish
-        if self._on_change:
-            changed = binding.changed
-            if not changed.is_set():
-                publish(CodeletSkipped, step, codelet=self._name, reason="no new input")
-                return
-            changed.clear()
-        phase: Phase = "calculate_activation"
+        writer = self._mind_bound().writer if self._mind is mind else None
+        publish = mind.events.publish
+        if writer is not None:
+            writer.codelet = self._name
+        start = time.perf_counter()
         try:
-            if self._calc:
-                self._activation = check_unit_interval(
-                    self.calculate_activation(), self._name, "activation"
-                )
-            if self._activation < self._threshold:
-                publish(CodeletSkipped, step, codelet=self._name, reason="below threshold")
-                return
-            phase = "proc"
-            self.proc_count += 1
-            binding.writer.codelet = self._name
-            start = time.perf_counter()
-            try:
-                self.proc()
-            finally:
-                binding.writer.codelet = None
+            outcome = self.take_turn(mind, step)
+        except (SystemExit, KeyboardInterrupt):
+            publish(CodeletFailed, step, codelet=self._name, failure=self.last_error)
+            raise
+        finally:
+            if writer is not None:
+                writer.codelet = None
+        if outcome is None:
             publish(CodeletRan, step, codelet=self._name, seconds=time.perf_counter() - start)
-        except Exception as exc:
-            failure = mind.record_failure(self, phase, exc, step)
-            publish(CodeletFailed, step, codelet=self._name, failure=failure)
-        except (SystemExit, KeyboardInterrupt) as exc:
-            failure = mind.record_failure(self, phase, exc, step)
-            publish(CodeletFailed, step, codelet=self._name, failure=failure)
-            if step is not None:
-                raise
+        elif isinstance(outcome, CodeletFailure):
+            publish(CodeletFailed, step, codelet=self._name, failure=outcome)
+        elif outcome is not NOT_HERE:
+            publish(CodeletSkipped, step, codelet=self._name, reason=outcome)
+        return outcome
 
     def _mind_bound(self) -> Binding:
         binding = self._mind_binding
