@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from triune import Codelet, Mind, codelet
+from triune.core import Binding
 from triune.errors import StateError, ValidationError, WiringError
 
 
@@ -154,6 +155,10 @@ def test_the_generator_is_seeded_by_the_mind_seed_and_the_name() -> None:
     assert list(Counter("a").rng.random(2)) == list(Counter("a").rng.random(2))
 
 
+def bound(c: Codelet) -> tuple[Binding | None, Mind | None]:
+    return c.binding, c.mind  # read afresh: the type checker keeps no narrowing across calls
+
+
 def test_a_codelet_is_tied_to_its_mind_by_one_binding() -> None:
     mind, other = Mind(seed=4), Mind()
     for m in (mind, other):
@@ -161,13 +166,13 @@ def test_a_codelet_is_tied_to_its_mind_by_one_binding() -> None:
     c = mind.insert_codelet(codelet(inputs=["x"], name="c")(lambda x: None))
     binding = c.binding
     assert binding is not None and binding.mind is mind and c.mind is mind
-    assert binding.inputs == (mind.memory("x"),) and c.inputs == binding.inputs
+    assert list(binding.inputs) == [mind.memory("x")] and c.inputs is binding.inputs
     assert binding.rng is c.rng  # drawn from the mind's seed and the codelet's name
     with pytest.raises(StateError, match="'c' is already inserted in a mind"):
         other.insert_codelet(c)
     mind.rewire(c, inputs=[])
-    assert c.binding is binding and c.inputs == () and c.input_specs == ()
+    assert c.binding is binding and len(c.inputs) == 0 and len(c.input_specs) == 0
     mind.remove_codelet(c)
-    assert c.binding is None and c.mind is None and c.inputs == ()
+    assert bound(c) == (None, None) and len(c.inputs) == 0
     other.insert_codelet(c)  # free again, and wired as it was last given
-    assert c.mind is other and c.inputs == ()
+    assert c.mind is other and len(c.inputs) == 0
