@@ -11,6 +11,7 @@ import pytest
 
 from triune import __version__
 from triune.cli import build_parser, main
+from triune.core import TraceReader
 
 
 def run(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
@@ -126,6 +127,19 @@ def test_run_can_print_json_and_the_snapshot(
     first, snapshot = out.split("\n", 1)
     assert json.loads(first)["step"] == 1
     assert json.loads(snapshot)["codelets"][1]["last_error"]["type"] == "ZeroDivisionError"
+
+
+def test_run_can_record_the_run(
+    mind_file: Path, capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    trace = tmp_path / "run.sqlite"
+    code, _, _ = run(capsys, "run", f"{mind_file}:build", "--steps", "3", "--record", str(trace))
+    with TraceReader(trace) as reader:
+        assert code == 0 and reader.last_step == 3
+        assert [reader.value_at("x", t) for t in (1, 2, 3)] == [1, 2, 3]
+        assert [e.step for e in reader.events(kind="codelet_failed")] == [1, 2, 3]
+    code, _, err = run(capsys, "run", f"{mind_file}:build", "--record", str(tmp_path / "no" / "x"))
+    assert code == 2 and "x" in err
 
 
 @pytest.mark.parametrize(

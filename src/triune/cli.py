@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import importlib.util
 import inspect
@@ -15,7 +16,8 @@ from pathlib import Path
 
 from triune import __version__
 from triune._cli_tools import EXIT_FAILED, EXIT_USAGE, non_negative
-from triune.core import Mind, Tracer, format_cycle
+from triune._files import check_output
+from triune.core import Mind, Tracer, TraceRecorder, format_cycle
 from triune.errors import TriuneError
 
 EXIT_OK = 0
@@ -120,11 +122,16 @@ def load_mind(target: str, seed: int) -> Mind:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    if args.record:
+        check_output(args.record)
     mind = load_mind(args.target, args.seed)
     tracer = Tracer(mind)
-    for _ in range(args.steps):
-        record = tracer.step()
-        print(json.dumps(record.to_json()) if args.json else format_cycle(record))
+    with contextlib.ExitStack() as stack:
+        if args.record:
+            stack.enter_context(TraceRecorder.of_mind(args.record, mind))
+        for _ in range(args.steps):
+            record = tracer.step()
+            print(json.dumps(record.to_json()) if args.json else format_cycle(record))
     if args.snapshot:
         print(mind.snapshot_json(indent=2))
     errors = mind.errors
@@ -206,6 +213,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=non_negative, default=0, help="seed passed to the function")
     p.add_argument("--json", action="store_true", help="print one JSON object per cycle")
     p.add_argument("--snapshot", action="store_true", help="print the final snapshot as JSON")
+    p.add_argument(
+        "--record", metavar="FILE", help="record every event of the run in a trace store (SQLite)"
+    )
     p.add_argument(
         "--fail-on-error", action="store_true", help="exit with status 1 if any codelet raised"
     )

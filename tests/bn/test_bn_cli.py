@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from triune.cli import main
+from triune.core import TraceReader
 
 EXAMPLE = str(Path(__file__).resolve().parents[2] / "examples" / "networks" / "explorer.yaml")
 
@@ -99,3 +100,25 @@ def test_plot(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
         capsys, "bn", "plot", EXAMPLE, "--steps", "20", "-o", str(target), "--behaviors", "EAT"
     )
     assert code == 0 and target.stat().st_size > 5000 and "wrote" in out
+
+
+def test_run_can_record_every_step_with_its_terms(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    trace = tmp_path / "run.sqlite"
+    code, out, _ = run(
+        capsys, "bn", "run", EXAMPLE, "--steps", "12", "--json", "--record", str(trace)
+    )
+    printed = [json.loads(line) for line in out.splitlines()]
+    with TraceReader(trace) as reader:
+        steps = reader.events(kind="network_stepped")
+        assert code == 0 and [e.step for e in steps] == list(range(12))
+        for line, event in zip(printed, steps, strict=True):
+            assert {k: event.data[k] for k in line} == line  # what --json prints, and more
+        assert set(steps[0].data["terms"]) >= {"previous", "state", "goals", "take", "scaled"}
+        selected = [line["step"] for line in printed if line["selected"] == "EAT"]
+        assert reader.selections("EAT") == selected
+    text = tmp_path / "notes.txt"
+    text.write_text("keep me\n")
+    code, _, err = run(capsys, "bn", "run", EXAMPLE, "--record", str(text))
+    assert code == 2 and "not a triune trace store" in err and text.read_text() == "keep me\n"

@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from triune.cli import main
+from triune.core import TraceReader
 
 TABLE_5_3 = str(
     Path(__file__).resolve().parents[2] / "src" / "triune" / "data" / "table-5.3-events.csv"
@@ -156,9 +157,27 @@ def test_online_json_contract(capsys: pytest.CaptureFixture[str], tmp_path: Path
         "tree",
     }
     assert lines[1]["events"] == 200 and lines[0]["exploration"] == 1.0
+    trace = tmp_path / "run.sqlite"
     code, out, _ = run(
-        capsys, "glas", "online", "--resume", str(checkpoint), "--events", "300", "--json"
+        capsys,
+        "glas",
+        "online",
+        "--resume",
+        str(checkpoint),
+        "--events",
+        "300",
+        "--json",
+        "--record",
+        str(trace),
     )
     assert code == 0 and [json.loads(line)["iteration"] for line in out.splitlines()] == [3]
+    with TraceReader(trace) as reader:
+        (learned,) = reader.events(kind="tree_learned")
+        assert learned.data["iteration"]["events"] == 300
+        assert learned.data["iteration"]["tree"] == json.loads(out)["tree"]
+        steps = reader.events(kind="environment_stepped")
+        assert len(steps) == 100 and {"stimulus", "action", "greedy", "reward"} <= set(
+            steps[0].data
+        )
     code, out, _ = run(capsys, "glas", "online", "--events", "100", "--generator", "standard")
     assert code == 0 and "the tree in use after 100 events" in out

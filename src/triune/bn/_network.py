@@ -9,6 +9,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from triune._checks import whole
+from triune._jsonable import to_jsonable
 from triune.bn._behavior import Behavior
 from triune.bn._dynamics import Terms, select, step_terms
 from triune.bn._goals import Goals
@@ -115,6 +116,19 @@ class NetworkStepped(Event):
 
     kind: ClassVar[str] = "network_stepped"
     result: StepResult
+
+    def record(self) -> dict[str, Any]:
+        """The step as ``triune bn run --json`` prints it, with every term and the names."""
+        r = self.result
+        return {
+            **r.to_json(),
+            "names": list(r.names),
+            "theta_before": r.theta_before,
+            "terms": to_jsonable(r.terms),
+            "goals": sorted(r.goals),
+            "protected": sorted(r.protected),
+            "achieved": list(r.achieved),
+        }
 
 
 class BehaviorNetwork:

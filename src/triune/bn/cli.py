@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 from typing import Any
@@ -15,6 +16,7 @@ from triune.bn._files import load_network
 from triune.bn._recorder import PLOT_FORMATS, Recorder
 from triune.bn._render import FORMATS, render, to_dot
 from triune.bn._scenario import Scenario
+from triune.core import TraceRecorder
 from triune.errors import TriuneError
 
 WIDE = 8
@@ -43,6 +45,9 @@ def add_parser(sub: Any) -> None:
     p.add_argument("file", metavar="FILE", help="network file (.yaml, .yml or .json)")
     p.add_argument("--steps", type=non_negative, default=20, help="steps to run (default 20)")
     p.add_argument("--json", action="store_true", help="one JSON object per step")
+    p.add_argument(
+        "--record", metavar="FILE", help="record every step, with its terms, in a trace store"
+    )
     p.set_defaults(handler=_run)
 
     p = commands.add_parser(
@@ -94,12 +99,23 @@ def _record(scenario: Scenario, steps: int) -> Recorder:
 
 
 def _run(args: argparse.Namespace) -> int:
+    if args.record:
+        check_output(args.record)
     scenario = load_network(args.file)
+    with contextlib.ExitStack() as stack:
+        if args.record:
+            recorder = stack.enter_context(TraceRecorder(args.record))
+            recorder.follow(scenario.network.events, source="network")
+        _print_run(scenario, args.steps, args.json)
+    return 0
+
+
+def _print_run(scenario: Scenario, steps: int, as_json: bool) -> None:
     names = scenario.network.names
-    if not args.json:
+    if not as_json:
         print(_header(names))
-    for result in scenario.run(args.steps):
-        if args.json:
+    for result in scenario.run(steps):
+        if as_json:
             print(json.dumps(result.to_json()))
             continue
         won = (
@@ -116,7 +132,6 @@ def _run(args: argparse.Namespace) -> int:
             top = np.argsort(-result.activation, kind="stable")[:3]
             cells = "  " + ", ".join(f"{names[i]} {result.activation[i]:.4f}" for i in top)
         print(f"{result.step:>5}  {result.theta:>8.4f}  {won:<28}{cells}")
-    return 0
 
 
 def _header(names: tuple[str, ...]) -> str:

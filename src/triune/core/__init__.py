@@ -35,6 +35,8 @@ from triune.core._state_values import state_type
 from triune.core._stepped import SteppedScheduler
 from triune.core._store import InProcessStore, MemoryStore
 from triune.core._trace import CycleRecord, Tracer, Write, format_cycle
+from triune.core._trace_reader import RecordedEvent, TraceReader
+from triune.core._trace_recorder import TraceRecorder
 from triune.core._workspace import GlobalWorkspace, Spotlight
 
 __all__ = [
@@ -67,12 +69,15 @@ __all__ = [
     "Policy",
     "Reading",
     "RealTimeScheduler",
+    "RecordedEvent",
     "RedisStore",
     "SharedMemoryObject",
     "Spotlight",
     "StepBegun",
     "StepEnded",
     "SteppedScheduler",
+    "TraceReader",
+    "TraceRecorder",
     "Tracer",
     "WorkspaceBroadcast",
     "Write",

@@ -13,8 +13,10 @@ import logging
 import threading
 import time
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import TYPE_CHECKING, Any, ClassVar
+
+from triune._jsonable import to_jsonable
 
 if TYPE_CHECKING:
     from triune.core._coalition import Coalition
@@ -22,6 +24,9 @@ if TYPE_CHECKING:
     from triune.core._workspace import Spotlight
 
 log = logging.getLogger("triune.mind")
+
+_OWN_FIELDS: dict[type, tuple[str, ...]] = {}
+_PLAIN = (int, str, bool, type(None))  # JSON as they are (a float may be NaN)
 
 
 @dataclass(frozen=True)
@@ -35,9 +40,29 @@ class Event:
     """
 
     kind: ClassVar[str] = "event"
+    subject_field: ClassVar[str | None] = None
+    """The field naming what the event is about (a codelet, a memory), which a trace indexes."""
     sequence: int
     time: float
     step: int | None
+
+    @property
+    def subject(self) -> str | None:
+        """What the event is about: a codelet's or memory's name, or ``None``."""
+        return None if self.subject_field is None else str(getattr(self, self.subject_field))
+
+    def record(self) -> dict[str, Any]:
+        """The event's own fields (all but sequence, time and step) as JSON data."""
+        names = _OWN_FIELDS.get(type(self))
+        if names is None:
+            names = _OWN_FIELDS[type(self)] = tuple(
+                f.name for f in fields(self) if f.name not in ("sequence", "time", "step")
+            )
+        out = {}
+        for name in names:
+            value = getattr(self, name)
+            out[name] = value if type(value) in _PLAIN else to_jsonable(value)
+        return out
 
 
 @dataclass(frozen=True)
@@ -64,8 +89,13 @@ class CodeletRan(Event):
     """
 
     kind: ClassVar[str] = "codelet_ran"
+    subject_field: ClassVar[str | None] = "codelet"
     codelet: str
     seconds: float
+
+    def record(self) -> dict[str, Any]:
+        """The run as JSON data (spelled out for speed)."""
+        return {"codelet": self.codelet, "seconds": self.seconds}
 
 
 @dataclass(frozen=True)
@@ -79,6 +109,7 @@ class CodeletSkipped(Event):
     """
 
     kind: ClassVar[str] = "codelet_skipped"
+    subject_field: ClassVar[str | None] = "codelet"
     codelet: str
     reason: str
 
@@ -93,6 +124,7 @@ class CodeletFailed(Event):
     """
 
     kind: ClassVar[str] = "codelet_failed"
+    subject_field: ClassVar[str | None] = "codelet"
     codelet: str
     failure: CodeletFailure
 
@@ -112,10 +144,21 @@ class MemoryWritten(Event):
     """
 
     kind: ClassVar[str] = "memory_written"
+    subject_field: ClassVar[str | None] = "memory"
     memory: str
     version: int
     writer: str | None
     value: Any
+
+    def record(self) -> dict[str, Any]:
+        """The write as JSON data (the most frequent event: spelled out for speed)."""
+        value = self.value
+        return {
+            "memory": self.memory,
+            "version": self.version,
+            "writer": self.writer,
+            "value": value if type(value) in _PLAIN else to_jsonable(value),
+        }
 
 
 @dataclass(frozen=True)
@@ -132,6 +175,19 @@ class CoalitionsFormed(Event):
     kind: ClassVar[str] = "coalitions_formed"
     coalitions: tuple[Coalition, ...]
 
+    def record(self) -> dict[str, Any]:
+        """Each coalition's codelets, activation and the memories it writes, by name."""
+        return {
+            "coalitions": [
+                {
+                    "codelets": list(co.names),
+                    "activation": co.activation,
+                    "outputs": [m.name for m in co.outputs],
+                }
+                for co in self.coalitions
+            ]
+        }
+
 
 @dataclass(frozen=True)
 class WorkspaceBroadcast(Event):
@@ -143,6 +199,7 @@ class WorkspaceBroadcast(Event):
     """
 
     kind: ClassVar[str] = "workspace_broadcast"
+    subject_field: ClassVar[str | None] = "workspace"
     workspace: str
     spotlight: Spotlight
 

@@ -247,6 +247,11 @@ class TreeLearned(Event):
     kind: ClassVar[str] = "tree_learned"
     iteration: Iteration
 
+    def record(self) -> dict[str, Any]:
+        """The iteration as ``triune glas online --json`` prints it, with fitness and time."""
+        i = self.iteration
+        return {"iteration": {**i.to_json(), "fitness": i.fitness, "seconds": i.seconds}}
+
 
 class LearnerCodelet(Codelet):
     """Central executive (Algorithm 5): every ``every`` new events, learns a tree from all so far.

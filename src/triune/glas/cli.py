@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 from concurrent.futures import ProcessPoolExecutor
@@ -13,9 +14,11 @@ from triune._cli_tools import help_handler
 from triune._extras import require
 from triune._files import check_output, write_whole
 from triune._graphviz import FORMATS, render
+from triune.core import Event, TraceRecorder
 from triune.errors import ValidationError
 from triune.glas._alphabets import ALPHABETS, alphabet_names, parse_stimuli
 from triune.glas._events import load_events
+from triune.glas._executive import TreeLearned
 from triune.glas._exhaustive import exhaustive, tree_count
 from triune.glas._learn import NodeResult, learn, parse_nodes
 from triune.glas._methods import METHODS
@@ -136,6 +139,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--checkpoint", help="save the agent there at the end")
     p.add_argument("--resume", help="continue from a checkpoint (then --events counts in total)")
     p.add_argument("--json", action="store_true", help="one JSON object per iteration")
+    p.add_argument("--record", metavar="FILE", help="record every event in a trace store")
     p.set_defaults(handler=_online)
 
     p = commands.add_parser(
@@ -294,37 +298,47 @@ def _online(args: argparse.Namespace) -> int:
             if type(exc).__module__.startswith("gymnasium"):
                 raise ValidationError(f"--env {args.env}: {exc}") from exc
             raise
+    if args.record:
+        check_output(args.record)
     if not args.json:
         print(
             f"{'iteration':>9}  {'events':>6}  {'F_i':>6}  {'N':>3}  {'ε':>6}  "
             f"{'accuracy':>8}  {'targets':>7}  {'seconds':>7}"
         )
-    already = len(agent.iterations)
-    while agent.events < args.events:
-        agent.step()
-        if agent.mind.failure_count:
-            failure = agent.mind.errors[0]
-            print(f"triune: the agent failed: {failure}\n{failure.traceback}", file=sys.stderr)
-            return 1
-        for it in agent.iterations[already:]:
-            if args.json:
-                print(json.dumps(it.to_json()), flush=True)
-            else:
-                accuracy = "—" if it.accuracy is None else f"{it.accuracy:.1%}"
-                targets = "—" if it.target_accuracy is None else f"{it.target_accuracy:.0%}"
-                print(
-                    f"{it.iteration:>9}  {it.events:>6}  {it.normalized_fitness:>6.3f}  "
-                    f"{it.nodes:>3}  {it.exploration:>6.3f}  {accuracy:>8}  {targets:>7}  "
-                    f"{it.seconds:>7.2f}",
-                    flush=True,
-                )
-        already = len(agent.iterations)
+    agent.mind.events.subscribe(
+        lambda event: _print_iteration(event, args.json), kinds=[TreeLearned]
+    )
+    with contextlib.ExitStack() as stack:
+        if args.record:
+            stack.enter_context(TraceRecorder.of_mind(args.record, agent.mind))
+        while agent.events < args.events:
+            agent.step()
+            if agent.mind.failure_count:
+                failure = agent.mind.errors[0]
+                print(f"triune: the agent failed: {failure}\n{failure.traceback}", file=sys.stderr)
+                return 1
     if args.checkpoint:
         agent.checkpoint(args.checkpoint)
     if not args.json and agent.tree is not None:
         print()
         print(tree_text(agent.tree, f"the tree in use after {agent.events} events"))
     return 0
+
+
+def _print_iteration(event: Event, as_json: bool) -> None:
+    assert isinstance(event, TreeLearned)
+    it = event.iteration
+    if as_json:
+        print(json.dumps(it.to_json()), flush=True)
+        return
+    accuracy = "—" if it.accuracy is None else f"{it.accuracy:.1%}"
+    targets = "—" if it.target_accuracy is None else f"{it.target_accuracy:.0%}"
+    print(
+        f"{it.iteration:>9}  {it.events:>6}  {it.normalized_fitness:>6.3f}  "
+        f"{it.nodes:>3}  {it.exploration:>6.3f}  {accuracy:>8}  {targets:>7}  "
+        f"{it.seconds:>7.2f}",
+        flush=True,
+    )
 
 
 def _exhaustive(args: argparse.Namespace) -> int:
