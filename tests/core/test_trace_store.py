@@ -85,7 +85,8 @@ def test_sampling_keeps_every_kth_step_and_every_failure(tmp_path: Path) -> None
         recorder.follow(mind.events)
         mind.run(7)
     with TraceReader(path) as trace:
-        assert sorted({e.step for e in trace.events() if e.kind != "codelet_failed"}) == [3, 6]
+        steps = {e.step for e in trace.events() if e.kind != "codelet_failed"}
+        assert steps == {3, 6}
         assert [e.step for e in trace.events(kind="codelet_failed")] == list(range(1, 8))
     with pytest.raises(ValidationError, match="every must be a whole number >= 1"):
         TraceRecorder(tmp_path / "x.sqlite", every=0)
