@@ -3,9 +3,11 @@
 The three-codelet pipeline of ``core_throughput.py`` runs stepped for ``--seconds``, three
 ways in interleaved rounds: unobserved; observed by a subscriber that does nothing (the cost
 of the events alone); recorded into a trace store (each event turned into a row in the
-publishing thread, rows written by the recorder's thread once a second). Recorded events per
-second count every event that reached the file, over the whole time from the first step to
-the file closed (the last flush and the indexes included).
+publishing thread, rows written by the recorder's thread once a second). Two rates of the
+recorded run: while it runs (events published per second, the writer thread writing
+meanwhile), and overall (every event that reached the file, over the whole time from the first
+step to the file closed: the last flush, the indexes and folding the write-ahead log into the
+file included).
 
 Usage: ``python benchmarks/trace_store.py [--rounds 3] [--seconds 3] [--json]``
 """
@@ -48,7 +50,7 @@ def round_trip(seconds: float, folder: Path) -> dict[str, float]:
     start = time.perf_counter()
     recorder = TraceRecorder(path)
     recorder.follow(recorded.events)
-    steps_within(recorded, seconds)
+    recorded_steps, running = steps_within(recorded, seconds)
     recorder.close()
     total = time.perf_counter() - start
     with TraceReader(path) as reader:
@@ -56,7 +58,9 @@ def round_trip(seconds: float, folder: Path) -> dict[str, float]:
     return {
         "plain_steps_per_second": steps / elapsed,
         "observed_events_per_second": observed_steps * EVENTS_PER_STEP / observed_elapsed,
+        "recorded_events_per_second_while_running": recorded_steps * EVENTS_PER_STEP / running,
         "recorded_events_per_second": events / total,
+        "closing_seconds": total - running,
         "file_bytes_per_event": path.stat().st_size / events,
     }
 
@@ -82,7 +86,12 @@ def main() -> None:
     print(f"median of {args.rounds} rounds of {args.seconds:g} s")
     print(f"  unobserved mind        {medians['plain_steps_per_second']:>12,.0f} steps / s")
     print(f"  events, nobody keeping {medians['observed_events_per_second']:>12,.0f} events / s")
-    print(f"  events recorded        {medians['recorded_events_per_second']:>12,.0f} events / s")
+    print(
+        "  recorded, while running"
+        f"{medians['recorded_events_per_second_while_running']:>12,.0f} events / s"
+    )
+    print(f"  recorded, overall      {medians['recorded_events_per_second']:>12,.0f} events / s")
+    print(f"  closing the file       {medians['closing_seconds']:>12.2f} s")
     print(f"  file                   {medians['file_bytes_per_event']:>12.1f} bytes / event")
 
 

@@ -9,7 +9,9 @@ mind runs exactly as fast as without events.
 from __future__ import annotations
 
 import itertools
+import json
 import logging
+import math
 import threading
 import time
 from collections.abc import Callable, Iterable
@@ -27,6 +29,22 @@ log = logging.getLogger("triune.mind")
 
 _OWN_FIELDS: dict[type, tuple[str, ...]] = {}
 _PLAIN = (int, str, bool, type(None))  # JSON as they are (a float may be NaN)
+_ENCODE = json.JSONEncoder(separators=(",", ":"), check_circular=False).encode
+_TEXT = json.encoder.encode_basestring  # the C function
+
+
+def _scalar(value: Any) -> str:
+    """A value as JSON text: spelled out for the common scalars, else through the encoder."""
+    kind = type(value)
+    if kind is int:
+        return str(value)
+    if kind is str:
+        return str(_TEXT(value))
+    if value is None:
+        return "null"
+    if kind is float and math.isfinite(value):
+        return repr(value)
+    return _ENCODE(value if kind in _PLAIN else to_jsonable(value))
 
 
 @dataclass(frozen=True)
@@ -64,6 +82,11 @@ class Event:
             out[name] = value if type(value) in _PLAIN else to_jsonable(value)
         return out
 
+    def record_json(self) -> str:
+        """:meth:`record` as JSON text (what a trace store writes)."""
+        record = self.record()
+        return _ENCODE(record) if record else "{}"
+
 
 @dataclass(frozen=True)
 class StepBegun(Event):
@@ -96,6 +119,10 @@ class CodeletRan(Event):
     def record(self) -> dict[str, Any]:
         """The run as JSON data (spelled out for speed)."""
         return {"codelet": self.codelet, "seconds": self.seconds}
+
+    def record_json(self) -> str:
+        """The run as JSON text (spelled out for speed)."""
+        return f'{{"codelet":{_TEXT(self.codelet)},"seconds":{_scalar(self.seconds)}}}'
 
 
 @dataclass(frozen=True)
@@ -149,6 +176,13 @@ class MemoryWritten(Event):
     version: int
     writer: str | None
     value: Any
+
+    def record_json(self) -> str:
+        """The write as JSON text (the most frequent event: spelled out for speed)."""
+        return (
+            f'{{"memory":{_TEXT(self.memory)},"version":{self.version},'
+            f'"writer":{_scalar(self.writer)},"value":{_scalar(self.value)}}}'
+        )
 
     def record(self) -> dict[str, Any]:
         """The write as JSON data (the most frequent event: spelled out for speed)."""

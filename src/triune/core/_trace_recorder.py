@@ -1,9 +1,11 @@
 """Recording a run: every event of a mind (and of whatever else publishes) into SQLite.
 
 The subscriber turns each event into a row at once (its value as it is then), in the thread
-that published it; a background thread writes the rows in one transaction per flush interval.
-A process killed outright loses at most the rows of the last interval: what was committed
-before stays whole (SQLite's journal sees to it).
+that published it. Rows are written in one transaction per batch: by a background thread once
+per flush interval, or, when a mind publishes fast, by the publishing thread itself each
+:data:`BATCH` rows (so memory stays bounded, and no thread waits on another for the
+interpreter's lock). The file is in write-ahead-log mode: a process killed outright loses at
+most the rows not yet written; what was committed before stays whole.
 """
 
 from __future__ import annotations
@@ -28,8 +30,8 @@ if TYPE_CHECKING:
 
 Row = tuple[str, str, int | None, float, str | None, str]
 
-_ENCODER = json.JSONEncoder(separators=(",", ":"), check_circular=False)
-"""One encoder for every row: ``json.dumps`` with options builds a new one at each call."""
+BATCH = 20_000
+"""Rows the publishing thread writes itself, without waiting for the flush interval."""
 
 
 class TraceRecorder:
@@ -37,8 +39,8 @@ class TraceRecorder:
 
     Args:
         path: The SQLite file; an older trace there is replaced, any other file is refused.
-        flush_interval: Seconds between two writes to the file (at most this much is lost
-            when the process is killed).
+        flush_interval: Seconds between two writes of a slow mind's rows (at most this much
+            is lost when the process is killed).
         every: Record only the events of every ``every``-th step (and every failure, and
             every event of a real-time mind, which has no step): for minds that publish
             faster than the store writes.
@@ -70,18 +72,15 @@ class TraceRecorder:
         _replace_trace(self.path)
         self._rows: deque[Row] = deque()
         self._snapshots: list[tuple[str, int | None, str]] = []
-        self._lock = threading.Lock()
+        self._write_lock = threading.Lock()
         self._stop = threading.Event()
         self._unsubscribe: list[Any] = []
-        self._ready = threading.Event()
-        self._error: BaseException | None = None
+        self._error: sqlite3.Error | None = None
         self.recorded = 0
         """How many events were written to the file so far."""
+        self._db = _create(self.path)
         self._thread = threading.Thread(target=self._write_loop, name="triune:trace", daemon=True)
         self._thread.start()
-        self._ready.wait()
-        if self._error is not None:
-            raise self._error
 
     @classmethod
     def of_mind(cls, path: str | Path, mind: Mind, **options: Any) -> TraceRecorder:
@@ -101,31 +100,45 @@ class TraceRecorder:
         """Record every event ``bus`` publishes from now on, under ``source``."""
         every = self.every
         rows = self._rows
-
-        encode = _ENCODER.encode
+        flush = self._flush
 
         def heard(event: Event) -> None:
             step = event.step
             if every > 1 and step is not None and step % every and type(event) is not CodeletFailed:
                 return
-            record = event.record()
-            data = encode(record) if record else "{}"
-            rows.append((source, event.kind, step, event.time, event.subject, data))
+            rows.append((source, event.kind, step, event.time, event.subject, event.record_json()))
+            if len(rows) >= BATCH:
+                flush()
 
         self._unsubscribe.append(bus.subscribe(heard))
 
     def snapshot(self, data: dict[str, Any], step: int | None, source: str = "mind") -> None:
         """Keep a snapshot (such as ``Mind.snapshot()``): the values before any write."""
-        with self._lock:
-            self._snapshots.append((source, step, json.dumps(data)))
+        self._snapshots.append((source, step, json.dumps(data)))
 
     def close(self) -> None:
-        """Stop recording, write what is left, and close the file; idempotent."""
+        """Stop recording, write what is left, index the file and close it; idempotent.
+
+        Raises:
+            StateError: the file could not be written (the run itself went on).
+        """
         for unsubscribe in self._unsubscribe:
             unsubscribe()
         self._unsubscribe = []
+        if self._stop.is_set():
+            return
         self._stop.set()
         self._thread.join()
+        self._flush()
+        try:
+            with self._write_lock:
+                if self._error is None:
+                    self._db.executescript(INDEXES)
+                    self._db.execute("PRAGMA journal_mode = DELETE")  # one file to hand on
+        except sqlite3.Error as exc:
+            self._error = exc
+        finally:
+            self._db.close()
         if self._error is not None:
             error, self._error = self._error, None
             raise StateError(f"{self.path}: the trace could not be written: {error}") from error
@@ -142,53 +155,52 @@ class TraceRecorder:
         self.close()
 
     def _write_loop(self) -> None:
-        try:
-            connection = sqlite3.connect(self.path)
-            connection.execute("PRAGMA journal_mode = WAL")  # a killed writer loses no commit
-            connection.execute("PRAGMA synchronous = NORMAL")
-            connection.executescript(SCHEMA)
-            connection.executemany(
-                "INSERT INTO meta VALUES (?, ?)",
-                [
-                    ("format", FORMAT),
-                    ("schema_version", str(SCHEMA_VERSION)),
-                    ("created", str(time.time())),
-                ],
-            )
-            connection.commit()
-        except (sqlite3.Error, OSError) as exc:
-            self._error = exc
-            self._ready.set()
-            return
-        self._ready.set()
-        try:
-            while not self._stop.wait(self.flush_interval):
-                self._flush(connection)
-            self._flush(connection)
-            connection.executescript(INDEXES)
-            connection.execute("PRAGMA journal_mode = DELETE")  # one file to hand on
-        except (sqlite3.Error, OSError) as exc:
-            self._error = exc
-        finally:
-            connection.close()
+        while not self._stop.wait(self.flush_interval):
+            self._flush()
 
-    def _flush(self, connection: sqlite3.Connection) -> None:
-        queue = self._rows
-        rows = [queue.popleft() for _ in range(len(queue))]  # each pop atomic: none is lost
-        with self._lock:
+    def _flush(self) -> None:
+        with self._write_lock:
+            queue = self._rows
+            rows = [queue.popleft() for _ in range(len(queue))]  # each pop atomic: none lost
             snapshots, self._snapshots = self._snapshots, []
-        if not rows and not snapshots:
-            return
-        with connection:
-            connection.executemany(
-                "INSERT INTO snapshots (source, step, data) VALUES (?, ?, ?)", snapshots
-            )
-            connection.executemany(
-                "INSERT INTO events (source, kind, step, time, subject, data) "
-                "VALUES (?, ?, ?, ?, ?, ?)",
-                rows,
-            )
-        self.recorded += len(rows)
+            if self._error is not None or not (rows or snapshots):
+                return
+            try:
+                with self._db:
+                    self._db.executemany(
+                        "INSERT INTO snapshots (source, step, data) VALUES (?, ?, ?)", snapshots
+                    )
+                    self._db.executemany(
+                        "INSERT INTO events (source, kind, step, time, subject, data) "
+                        "VALUES (?, ?, ?, ?, ?, ?)",
+                        rows,
+                    )
+            except sqlite3.Error as exc:
+                self._error = exc  # said by close(); the run goes on
+                return
+            self.recorded += len(rows)
+
+
+def _create(path: Path) -> sqlite3.Connection:
+    """A new trace store file, in write-ahead-log mode, with its schema and format mark."""
+    db = sqlite3.connect(path, check_same_thread=False)
+    try:
+        db.execute("PRAGMA journal_mode = WAL")  # a killed writer loses no commit
+        db.execute("PRAGMA synchronous = NORMAL")
+        db.executescript(SCHEMA)
+        db.executemany(
+            "INSERT INTO meta VALUES (?, ?)",
+            [
+                ("format", FORMAT),
+                ("schema_version", str(SCHEMA_VERSION)),
+                ("created", str(time.time())),
+            ],
+        )
+        db.commit()
+    except sqlite3.Error:
+        db.close()
+        raise
+    return db
 
 
 def _replace_trace(path: Path) -> None:
