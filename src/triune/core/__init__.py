@@ -27,10 +27,12 @@ from triune.core._memory import Memory, Observer
 from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import Clock, MemoryObject, Reading
 from triune.core._mind import Mind
+from triune.core._persistent_memory import PersistentMemoryObject
 from triune.core._policy import Policy, choose
 from triune.core._real_time import RealTimeScheduler
 from triune.core._redis_store import RedisStore
 from triune.core._shared_memory import SharedMemoryObject
+from triune.core._sqlite_store import SqliteStore
 from triune.core._state_values import state_type
 from triune.core._stepped import SteppedScheduler
 from triune.core._store import InProcessStore, MemoryStore
@@ -66,6 +68,7 @@ __all__ = [
     "MemoryWritten",
     "Mind",
     "Observer",
+    "PersistentMemoryObject",
     "Policy",
     "Reading",
     "RealTimeScheduler",
@@ -73,6 +76,7 @@ __all__ = [
     "RedisStore",
     "SharedMemoryObject",
     "Spotlight",
+    "SqliteStore",
     "StepBegun",
     "StepEnded",
     "SteppedScheduler",
