@@ -13,6 +13,7 @@ nav:
       - The behavior network: bn.md
       - GLAS: glas.md
       - The assistive agent: assistive.md
+      - The inspector: inspector.md
       - Reliability: reliability.md
       - Reproduction: reproduction.md
       - Errata: errata.md
@@ -23,6 +24,7 @@ nav:
       - triune.glas: api/glas.md
       - triune.envs: api/envs.md
       - triune.assistive: api/assistive.md
+      - triune.inspector: api/inspector.md
       - triune.baselines: api/baselines.md
       - triune.experiments: api/experiments.md
       - triune.errors: api/errors.md

@@ -51,6 +51,7 @@ def main() -> int:
         (["glas", "online", "--events", "10"], "gym"),
         (["assistive", "suggest", "--at", "HALL1", "--agenda", AGENDA], "agenda"),
         (["assistive", "screen", "--at", "HALL1", "--port", "0"], "web"),
+        (["inspect", "triune.demo:build", "--port", "0"], "web"),
         (["reproduce", "--quick", "--quiet", "-o", str(folder / "all")], "gym"),
     ]
     wrong = []
@@ -60,12 +61,15 @@ def main() -> int:
         "a = resources.files('triune.assistive').joinpath('screen'); "
         "d = resources.files('triune.data'); "
         "assert all(a.joinpath(n).is_file() for n in ('screen.html', 'screen.js', 'screen.css')); "
+        "i = resources.files('triune.inspector').joinpath('page'); "
+        "assert all(i.joinpath(n).is_file() for n in "
+        "('inspector.html', 'inspector.js', 'inspector.css')); "
         "assert d.joinpath('table-5.3-events.csv').is_file(); "
         "assert d.joinpath('building-figure-4.4.json').is_file(); "
         "assert resources.files('triune').joinpath('py.typed').is_file()"
     )
     if subprocess.run([python, "-c", packaged], capture_output=True).returncode != 0:
-        wrong.append("the wheel lacks a package file (the screen's, the data, py.typed)")
+        wrong.append("the wheel lacks a package file (the pages', the data, py.typed)")
     for args in works:
         result = subprocess.run([triune, *args], capture_output=True, text=True, timeout=600)
         if result.returncode != 0:

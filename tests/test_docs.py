@@ -113,6 +113,7 @@ PUBLIC_MODULES = [
     "triune.envs",
     "triune.assistive",
     "triune.baselines",
+    "triune.inspector",
     "triune.experiments",
     "triune.errors",
 ]

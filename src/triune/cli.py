@@ -11,12 +11,15 @@ import json
 import logging
 import os
 import sys
+import threading
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any
 
 from triune import __version__
 from triune._cli_tools import EXIT_FAILED, EXIT_USAGE, non_negative
 from triune._files import check_output
+from triune._web import require_web
 from triune.core import Mind, Tracer, TraceRecorder, format_cycle
 from triune.errors import TriuneError
 
@@ -148,6 +151,64 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_inspect(args: argparse.Namespace) -> int:
+    require_web()  # before the user's function runs
+    from triune.inspector import InspectorServer
+
+    if args.duration is not None and args.duration < 0:
+        raise TriuneError(f"--duration must be >= 0 seconds, got {args.duration}")
+    if args.record:
+        check_output(args.record)
+    mind = load_mind(args.target, args.seed)
+    server = InspectorServer(
+        mind,
+        host=args.host,
+        port=args.port,
+        speed=args.speed,
+        limit=args.steps,
+        trace=args.record,
+        allow_remote=args.allow_remote,
+    )
+    with contextlib.ExitStack() as stack:
+        if args.record:
+            stack.enter_context(TraceRecorder.of_mind(args.record, mind))
+        stack.enter_context(server)
+        if args.run:
+            server.runner.run()
+        print(f"inspector at {server.url}; token {server.token}; Ctrl-C stops", flush=True)
+        with contextlib.suppress(KeyboardInterrupt):
+            threading.Event().wait(args.duration)
+    print(f"{mind.step_count} steps")
+    return EXIT_OK
+
+
+def _add_inspect(sub: Any) -> None:
+    p = sub.add_parser(
+        "inspect",
+        help="watch and step a mind in a web page (extra web)",
+        description=(
+            "Build a mind with TARGET (as triune run does) and serve a live inspector on "
+            "127.0.0.1: the mind as a graph, every codelet's activation and last turn, every "
+            "memory's value, version and writer, the spotlight; run, pause, one step, speed; "
+            "scrub back to any step kept (all of them with --record). GET /mind gives the mind "
+            "in the shape of CST's MindJson. Controls need the token printed at start-up."
+        ),
+    )
+    p.add_argument("target", metavar="TARGET", help="module:function or file.py:function")
+    p.add_argument("--seed", type=non_negative, default=0, help="seed passed to the function")
+    p.add_argument("--port", type=int, default=8766, help="port (default 8766; 0: any free one)")
+    p.add_argument("--host", default="127.0.0.1", help="address (default 127.0.0.1)")
+    p.add_argument(
+        "--allow-remote", action="store_true", help="allow an address other than loopback"
+    )
+    p.add_argument("--speed", type=float, default=10.0, help="steps a second when running")
+    p.add_argument("--steps", type=non_negative, help="stop running after this many steps")
+    p.add_argument("--run", action="store_true", help="start running at once")
+    p.add_argument("--record", metavar="FILE", help="record every event in a trace store")
+    p.add_argument("--duration", type=float, help="serve this many seconds, then stop")
+    p.set_defaults(handler=_cmd_inspect)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``triune`` command."""
     parser = argparse.ArgumentParser(
@@ -228,6 +289,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_bn(sub)
     add_glas(sub)
     add_assistive(sub)
+    _add_inspect(sub)
     return parser
 
 

@@ -1,0 +1,73 @@
+"""Stepping a mind for the inspector: run, pause, one step, and the speed, from the page."""
+
+from __future__ import annotations
+
+import threading
+
+from triune._checks import finite
+from triune.core import Mind
+
+
+class Runner:
+    """Steps a stepped mind in a thread of its own, at a set speed, until paused.
+
+    Every step, and every read of the mind the inspector makes, holds :attr:`lock`, so the
+    page never sees a step half done.
+
+    Args:
+        mind: The mind (stepped).
+        speed: Steps a second while running (0: as fast as it goes).
+        limit: Stop after this many steps in all (``None``: never).
+    """
+
+    def __init__(self, mind: Mind, speed: float = 10.0, limit: int | None = None) -> None:
+        self.mind = mind
+        self.speed = finite(speed, "inspector", "speed", 0.0, 1e6)
+        self.limit = limit
+        self.lock = threading.RLock()
+        self._running = threading.Event()
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._loop, name="triune:inspector", daemon=True)
+        self._thread.start()
+
+    @property
+    def running(self) -> bool:
+        """Whether it steps the mind now."""
+        return self._running.is_set()
+
+    def run(self) -> None:
+        """Step on, at :attr:`speed`."""
+        self._running.set()
+
+    def pause(self) -> None:
+        """Stop stepping (the step under way finishes)."""
+        self._running.clear()
+
+    def step(self) -> int:
+        """Run one step now (pausing first); return its number."""
+        self.pause()
+        with self.lock:
+            return self.mind.step()
+
+    def set_speed(self, speed: float) -> None:
+        """Steps a second while running (0: as fast as it goes)."""
+        self.speed = finite(speed, "inspector", "speed", 0.0, 1e6)
+
+    def close(self) -> None:
+        """Stop the thread."""
+        self._stop.set()
+        self._running.set()
+        self._thread.join()
+
+    def _loop(self) -> None:
+        while not self._stop.is_set():
+            self._running.wait()
+            if self._stop.is_set():
+                return
+            if self.limit is not None and self.mind.step_count >= self.limit:
+                self._running.clear()
+                continue
+            with self.lock:
+                self.mind.step()
+            if self.speed > 0:
+                self._stop.wait(1.0 / self.speed)

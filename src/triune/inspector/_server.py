@@ -1,0 +1,266 @@
+"""The inspector's web server: a live mind's page, its JSON API and its stream of steps.
+
+``GET /`` is the page (``/inspector.js``, ``/inspector.css``); ``GET /mind`` the mind in the
+shape of CST's ``MindJson``; ``GET /status`` the step, whether it runs, its speed and the
+steps kept; ``GET /steps/{t}`` a recorded step with every memory's value as it was then;
+``GET /events`` server-sent events, at most ten a second, each the latest step and the
+status. ``POST /control/run``, ``/control/pause``, ``/control/step`` and ``/speed/{s}`` drive
+the mind: they need the session's token and the page's own origin, as every state change
+on triune's web server does. Read-only otherwise; loopback unless ``allow_remote``.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+from collections.abc import AsyncIterator
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from triune._web import WebServer, require_web
+from triune.core import Mind, TraceReader
+from triune.errors import ValidationError
+from triune.inspector._mind_json import mind_json
+from triune.inspector._runner import Runner
+from triune.inspector._step_log import StepLog
+
+_FILES = {
+    "inspector.js": "text/javascript; charset=utf-8",
+    "inspector.css": "text/css; charset=utf-8",
+}
+UPDATES_PER_SECOND = 10
+"""How often the event stream sends the latest step while the mind runs."""
+
+
+class InspectorServer:
+    """Serve a live view of a stepped mind, and let the page step it.
+
+    Args:
+        mind: The mind to inspect.
+        host: The address to listen on (loopback unless ``allow_remote``).
+        port: The port (0: any free one; :attr:`url` says which).
+        speed: Steps a second when the page says run (0: as fast as it goes).
+        limit: Stop running after this many steps in all.
+        trace: A trace store file of this run, for steps older than the page keeps.
+        allow_remote: Allow listening on an address other than loopback.
+        token: The token controls need (default: a new random one, :attr:`token`).
+        keep: How many recent steps the server keeps in memory.
+
+    Use as a context manager, or :meth:`start` and :meth:`stop`.
+    """
+
+    def __init__(
+        self,
+        mind: Mind,
+        *,
+        host: str = "127.0.0.1",
+        port: int = 0,
+        speed: float = 10.0,
+        limit: int | None = None,
+        trace: str | Path | None = None,
+        allow_remote: bool = False,
+        token: str | None = None,
+        keep: int = 10_000,
+    ) -> None:
+        require_web()
+        self.mind = mind
+        self.trace = None if trace is None else Path(trace)
+        self.log = StepLog(mind, keep)
+        self.runner = Runner(mind, speed, limit)
+        files = resources.files("triune.inspector").joinpath("page")
+        self._page = files.joinpath("inspector.html").read_text("utf-8")
+        self._files = {name: files.joinpath(name).read_bytes() for name in _FILES}
+        self._web = WebServer(
+            self._routes(),
+            host=host,
+            port=port,
+            allow_remote=allow_remote,
+            token=token,
+            name="inspector",
+        )
+
+    @property
+    def url(self) -> str:
+        """Where the page is, for example ``http://127.0.0.1:8765/``."""
+        return self._web.url
+
+    @property
+    def token(self) -> str:
+        """The token a control must carry in the header ``X-Triune-Token``."""
+        return self._web.token
+
+    def start(self) -> InspectorServer:
+        """Start serving; return self."""
+        self._web.start()
+        return self
+
+    def stop(self) -> None:
+        """Stop stepping and serving; end every stream and join every thread."""
+        self.runner.close()
+        self._web.stopping.set()
+        with self.log.changed:
+            self.log.changed.notify_all()
+        self._web.stop()
+        self.log.close()
+
+    def __enter__(self) -> InspectorServer:
+        return self.start()
+
+    def __exit__(self, *exc_info: object) -> None:
+        self.stop()
+
+    # -- what the routes answer -------------------------------------------------------------
+
+    def status(self) -> dict[str, Any]:
+        """The step, whether it runs, the speed, and the first and last steps kept."""
+        with self.runner.lock:
+            step = self.mind.step_count
+        kept = list(self.log.steps)
+        return {
+            "step": step,
+            "running": self.runner.running,
+            "speed": self.runner.speed,
+            "first_kept": kept[0]["step"] if kept else None,
+            "last_kept": kept[-1]["step"] if kept else None,
+            "recorded": self.trace is not None,
+        }
+
+    def mind_view(self) -> dict[str, Any]:
+        """The mind as CST's ``MindJson``."""
+        with self.runner.lock:
+            return mind_json(self.mind)
+
+    def step_view(self, step: int) -> dict[str, Any] | None:
+        """Step ``step``'s summary and every memory's value at its end; ``None``: unknown."""
+        summary = self.log.at(step)
+        if summary is None and self.trace is not None and self.trace.exists():
+            with TraceReader(self.trace) as reader:
+                return _from_trace(reader, step, [m.name for m in self.mind.memories])
+        if summary is None:
+            return None
+        values: dict[str, Any] = {}
+        for kept in self.log.steps:
+            if kept["step"] > step:
+                break
+            for name, write in kept["writes"].items():
+                values[name] = write
+        return {**summary, "values": values}
+
+    # -- routes -------------------------------------------------------------------------------
+
+    def _routes(self) -> list[Any]:
+        from starlette.requests import Request
+        from starlette.responses import HTMLResponse, JSONResponse, Response, StreamingResponse
+        from starlette.routing import Route
+
+        async def page(request: Request) -> Response:
+            return HTMLResponse(self._page.replace("{{TOKEN}}", self.token))
+
+        def static(name: str) -> Any:
+            async def serve(request: Request) -> Response:
+                return Response(self._files[name], media_type=_FILES[name])
+
+            return serve
+
+        async def mind(request: Request) -> Response:
+            return JSONResponse(self.mind_view())
+
+        async def status(request: Request) -> Response:
+            return JSONResponse(self.status())
+
+        async def step(request: Request) -> Response:
+            text = request.path_params["step"]
+            view = self.step_view(int(text)) if text.isdigit() else None
+            if view is None:
+                return JSONResponse(
+                    {"error": f"step {text[:20]!r} is not kept (see /status for the steps kept)"},
+                    status_code=404,
+                )
+            return JSONResponse(view)
+
+        async def control(request: Request) -> Response:
+            action = request.path_params["action"]
+            if action == "run":
+                self.runner.run()
+            elif action == "pause":
+                self.runner.pause()
+            elif action == "step":
+                await asyncio.to_thread(self.runner.step)
+            else:
+                return JSONResponse(
+                    {"error": f"no control {action[:20]!r}; controls: run, pause, step"},
+                    status_code=404,
+                )
+            return JSONResponse(self.status())
+
+        async def speed(request: Request) -> Response:
+            try:
+                self.runner.set_speed(float(request.path_params["speed"]))
+            except (ValueError, ValidationError) as exc:
+                return JSONResponse({"error": str(exc)}, status_code=400)
+            return JSONResponse(self.status())
+
+        async def events(request: Request) -> Response:
+            return StreamingResponse(
+                self._stream(),
+                media_type="text/event-stream",
+                headers={"Cache-Control": "no-cache"},
+            )
+
+        return [
+            Route("/", page),
+            *(Route(f"/{name}", static(name)) for name in _FILES),
+            Route("/mind", mind),
+            Route("/status", status),
+            Route("/steps/{step}", step),
+            Route("/control/{action}", control, methods=["POST"]),
+            Route("/speed/{speed}", speed, methods=["POST"]),
+            Route("/events", events),
+        ]
+
+    async def _stream(self) -> AsyncIterator[bytes]:
+        stopping = self._web.stopping
+        sent = -1
+        while not stopping.is_set():
+            latest = self.log.latest()
+            if latest is not None and latest["step"] > sent:
+                sent = latest["step"]
+                message = {"status": self.status(), "step": latest, "mind": self.mind_view()}
+                yield b"data: " + json.dumps(message).encode("utf-8") + b"\n\n"
+                await asyncio.sleep(1.0 / UPDATES_PER_SECOND)
+            elif not await asyncio.to_thread(self.log.wait, sent, 1.0):
+                yield b": keep-alive\n\n"
+
+
+def _from_trace(reader: TraceReader, step: int, memories: list[str]) -> dict[str, Any] | None:
+    """A step's summary as the trace store holds it (for steps the page no longer keeps)."""
+    events = reader.events(step=step, source="mind")
+    if not events:
+        return None
+    summary: dict[str, Any] = {
+        "step": step,
+        "outcomes": {},
+        "seconds": {},
+        "writes": {},
+        "spotlights": [],
+    }
+    for e in events:
+        if e.kind == "codelet_ran":
+            summary["outcomes"][e.subject] = "ran"
+            summary["seconds"][e.subject] = e.data["seconds"]
+        elif e.kind == "codelet_skipped":
+            summary["outcomes"][e.subject] = e.data["reason"]
+        elif e.kind == "codelet_failed":
+            failure = e.data["failure"]
+            summary["outcomes"][e.subject] = f"failed: {failure['type']}: {failure['message']}"
+        elif e.kind == "memory_written":
+            summary["writes"][e.subject] = {k: e.data[k] for k in ("value", "version", "writer")}
+        elif e.kind == "workspace_broadcast":
+            summary["spotlights"].append(e.data["spotlight"])
+    values = {}
+    for name in memories:
+        write = reader.write_at(name, step)
+        if write is not None:
+            values[name] = {k: write.data[k] for k in ("value", "version", "writer")}
+    return {**summary, "values": values}

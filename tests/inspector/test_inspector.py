@@ -1,0 +1,166 @@
+"""The inspector: CST's MindJson shape, the JSON API and its controls, a real HTTP server."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import urllib.error
+import urllib.request
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from triune import GlobalWorkspace, Mind, codelet
+from triune.core import TraceRecorder
+from triune.inspector import InspectorServer, mind_json
+
+pytest.importorskip("starlette")
+
+
+def counting_mind(seed: int = 0) -> Mind:
+    mind = Mind(seed=seed)
+    mind.create_memory_object("x", 0, group="perception")
+    mind.create_memory_container("pool", "max")
+    mind.insert_codelet(
+        codelet(inputs=["x"], outputs=["x"], name="inc", group="perception")(lambda x: x + 1)
+    )
+    mind.insert_codelet(GlobalWorkspace())
+    return mind
+
+
+def get(url: str) -> tuple[int, Any]:
+    try:
+        with urllib.request.urlopen(url, timeout=5) as answer:
+            return answer.status, json.loads(answer.read())
+    except urllib.error.HTTPError as error:
+        return error.code, json.loads(error.read() or b"{}")
+
+
+def post(url: str, token: str | None = None) -> tuple[int, Any]:
+    headers = {} if token is None else {"X-Triune-Token": token}
+    request = urllib.request.Request(url, method="POST", data=b"", headers=headers)
+    try:
+        with urllib.request.urlopen(request, timeout=5) as answer:
+            return answer.status, json.loads(answer.read())
+    except urllib.error.HTTPError as error:
+        body = error.read()
+        return error.code, json.loads(body) if body.startswith(b"{") else body.decode()
+
+
+@pytest.fixture
+def server() -> Iterator[InspectorServer]:
+    with InspectorServer(counting_mind()) as running:
+        yield running
+
+
+def test_the_mind_is_given_in_the_shape_of_csts_mind_json() -> None:
+    mind = counting_mind()
+    mind.run(2)
+    view = mind_json(mind)
+    assert set(view) == {"memories", "codelets"}
+    x, pool = view["memories"]
+    assert {"name", "I", "evaluation", "timestamp", "group", "memories", "id"} <= set(x)
+    assert (x["name"], x["I"], x["group"], x["id"], x["version"]) == ("x", 2, "perception", 0, 2)
+    assert x["timestamp"] == 2 and pool["memories"] == [] and pool["id"] == 1
+    inc = view["codelets"][0]
+    assert {"name", "activation", "timestamp", "group", "broadcast", "inputs", "outputs"} <= set(
+        inc
+    )
+    assert inc["threshold"] == 0.0 and [m["name"] for m in inc["inputs"]] == ["x"]
+    assert [m["name"] for m in inc["broadcast"]] == ["x"]  # the workspace broadcast it
+
+
+def test_controls_need_the_token_and_step_the_mind(server: InspectorServer) -> None:
+    assert post(server.url + "control/step")[0] == 403
+    assert server.mind.step_count == 0
+    for _ in range(3):
+        code, status = post(server.url + "control/step", server.token)
+        assert code == 200
+    assert status["step"] == 3 and status["first_kept"] == 1 and status["last_kept"] == 3
+    code, step = get(server.url + "steps/2")
+    assert code == 200 and step["step"] == 2 and step["outcomes"]["inc"] == "ran"
+    assert step["writes"]["x"] == {"value": 2, "version": 2, "writer": "inc"}
+    assert step["values"]["x"]["value"] == 2 and step["spotlights"][0]["coalition"] == ["inc"]
+    assert get(server.url + "steps/9")[0] == 404
+    code, mind = get(server.url + "mind")
+    assert code == 200 and mind["memories"][0]["I"] == 3
+    assert post(server.url + "control/fly", server.token)[0] == 404
+    assert post(server.url + "speed/-1", server.token)[0] == 400
+
+
+def test_running_and_pausing_and_the_stream_of_steps(server: InspectorServer) -> None:
+    post(server.url + "speed/0", server.token)
+    post(server.url + "control/run", server.token)
+    with urllib.request.urlopen(server.url + "events", timeout=5) as stream:
+        line = b""
+        while not line.startswith(b"data: "):
+            line = stream.readline()
+        message = json.loads(line[6:])
+    code, status = post(server.url + "control/pause", server.token)
+    assert code == 200 and not status["running"] and status["step"] >= 1
+    assert message["step"]["outcomes"]["inc"] == "ran"
+    assert set(message["mind"]) == {"memories", "codelets"}
+
+
+def test_steps_older_than_the_page_keeps_come_from_the_trace_store(tmp_path: Path) -> None:
+    mind = counting_mind()
+    trace = tmp_path / "run.sqlite"
+    with (
+        TraceRecorder.of_mind(trace, mind, flush_interval=0.01),
+        InspectorServer(mind, trace=trace, keep=2) as server,
+    ):
+        for _ in range(5):
+            post(server.url + "control/step", server.token)
+        assert server.log.at(1) is None  # dropped from memory
+        server_step = server.step_view(4)
+        assert server_step is not None and server_step["values"]["x"]["value"] == 4
+    with InspectorServer(counting_mind(), trace=trace, keep=2) as reader:
+        old = reader.step_view(1)
+        assert old is not None and old["values"]["x"] == {"value": 1, "version": 1, "writer": "inc"}
+        assert old["outcomes"] == {"inc": "ran", "global_workspace": "ran"}
+
+
+MIND_FILE = """
+from triune import Mind, codelet
+
+def build(seed):
+    mind = Mind(seed=seed)
+    mind.create_memory_object("x", 0)
+    mind.insert_codelet(codelet(inputs=["x"], outputs=["x"], name="inc")(lambda v: v + 1))
+    return mind
+"""
+
+
+def test_the_command_serves_runs_and_stops(tmp_path: Path) -> None:
+    target = tmp_path / "my_mind.py"
+    target.write_text(MIND_FILE)
+    trace = tmp_path / "run.sqlite"
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "triune.cli",
+            "inspect",
+            f"{target}:build",
+            "--port",
+            "0",
+            "--run",
+            "--steps",
+            "5",
+            "--speed",
+            "0",
+            "--duration",
+            "1",
+            "--record",
+            str(trace),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.returncode == 0, done.stderr
+    assert "inspector at http://127.0.0.1:" in done.stdout and "token " in done.stdout
+    assert done.stdout.strip().endswith("5 steps")

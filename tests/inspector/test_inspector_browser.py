@@ -1,0 +1,71 @@
+"""The inspector's page in a real browser: headless Chromium driven by Playwright."""
+
+from __future__ import annotations
+
+import shutil
+from collections.abc import Iterator
+
+import pytest
+from playwright.sync_api import Page, expect, sync_playwright
+
+from tests.inspector.test_inspector import counting_mind
+from triune.inspector import InspectorServer
+
+CHROMIUM = shutil.which("chromium")
+pytestmark = pytest.mark.skipif(
+    CHROMIUM is None, reason="Chromium is not installed (CI installs it)"
+)
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run"]
+
+
+@pytest.fixture
+def page() -> Iterator[tuple[InspectorServer, Page]]:
+    with InspectorServer(counting_mind()) as server, sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        tab = browser.new_page()
+        errors: list[str] = []
+        tab.on("pageerror", lambda error: errors.append(str(error)))
+        tab.goto(server.url)
+        yield server, tab
+        browser.close()
+        assert errors == []
+
+
+def test_stepping_from_the_page_updates_the_graph_and_the_tables(
+    page: tuple[InspectorServer, Page],
+) -> None:
+    server, tab = page
+    expect(tab.locator("#codelets tbody tr")).to_have_count(2)
+    expect(tab.locator("#graph circle.codelet")).to_have_count(2)
+    expect(tab.locator("#graph rect.memory")).to_have_count(2)
+    for _ in range(3):
+        tab.click("#one")
+    expect(tab.locator("#step")).to_have_text("3")
+    expect(tab.locator('#memories tr[data-memory="x"] td.value')).to_have_text("3")
+    expect(tab.locator('#codelets tr[data-codelet="inc"] td').nth(4)).to_have_text("ran")
+    expect(tab.locator('#graph circle[data-codelet="inc"]')).to_have_class("codelet ran")
+    expect(tab.locator("#spotlight")).to_contain_text("Spotlight: [inc]")
+    assert server.mind.step_count == 3
+
+
+def test_scrubbing_shows_the_mind_as_it_was(page: tuple[InspectorServer, Page]) -> None:
+    server, tab = page
+    for _ in range(4):
+        tab.click("#one")
+    expect(tab.locator("#step")).to_have_text("4")
+    assert server.log.at(2) is not None
+    tab.locator("#scrubber").fill("2")
+    expect(tab.locator("#shown")).to_have_text("step 2")
+    expect(tab.locator('#memories tr[data-memory="x"] td.value')).to_have_text("2")
+    expect(tab.locator('#memories tr[data-memory="x"] td').nth(3)).to_have_text("inc")
+    tab.click("#live")
+    expect(tab.locator('#memories tr[data-memory="x"] td.value')).to_have_text("4")
+
+
+def test_run_and_pause_from_the_page(page: tuple[InspectorServer, Page]) -> None:
+    server, tab = page
+    tab.click("#run")
+    expect(tab.locator("#state")).to_have_text("running")
+    tab.click("#pause")
+    expect(tab.locator("#state")).to_have_text("paused")
+    assert server.mind.step_count >= 1
