@@ -365,13 +365,12 @@ class Mind(RunsInModes, Inspection):
             assert isinstance(memory, MemoryContainer)
             version = memory.version
             info = {m.name: m.info for m in memory.members if not isinstance(m, MemoryContainer)}
-        writer = getattr(self._writer, "codelet", None)
         self.events.publish(
             MemoryWritten,
-            self._event_step(),
+            None if self._real_time.running else self._stepper.step_count,
             memory=memory.name,
             version=version,
-            writer=writer,
+            writer=getattr(self._writer, "codelet", None),
             value=info,
         )
 

@@ -3,8 +3,9 @@
 ``GET /`` is the page (``/inspector.js``, ``/inspector.css``); ``GET /mind`` the mind in the
 shape of CST's ``MindJson``; ``GET /status`` the step, whether it runs, its speed and the
 steps kept; ``GET /steps/{t}`` a recorded step with every memory's value as it was then;
-``GET /events`` server-sent events, at most ten a second, each the latest step and the
-status. ``POST /control/run``, ``/control/pause``, ``/control/step`` and ``/speed/{s}`` drive
+``GET /events`` server-sent events, at most ten a second, each the status, the latest step,
+and every memory written since the last message (its value, version and writer).
+``POST /control/run``, ``/control/pause``, ``/control/step`` and ``/speed/{s}`` drive
 the mind: they need the session's token and the page's own origin, as every state change
 on triune's web server does. Read-only otherwise; loopback unless ``allow_remote``.
 """
@@ -225,8 +226,9 @@ class InspectorServer:
         while not stopping.is_set():
             latest = self.log.latest()
             if latest is not None and latest["step"] > sent:
+                writes = self.log.writes_between(sent, latest["step"])
                 sent = latest["step"]
-                message = {"status": self.status(), "step": latest, "mind": self.mind_view()}
+                message = {"status": self.status(), "step": latest, "writes": writes}
                 yield b"data: " + json.dumps(message).encode("utf-8") + b"\n\n"
                 await asyncio.sleep(1.0 / UPDATES_PER_SECOND)
             elif not await asyncio.to_thread(self.log.wait, sent, 1.0):

@@ -19,6 +19,8 @@ from triune.core import (
     WorkspaceBroadcast,
 )
 
+_PLAIN = (int, float, str, bool, type(None))
+
 KEEP = 10_000
 """How many recent steps a :class:`StepLog` keeps."""
 
@@ -74,9 +76,25 @@ class StepLog:
     def _fresh(self) -> dict[str, Any]:
         return {"outcomes": {}, "seconds": {}, "writes": {}, "spotlights": []}
 
+    def writes_between(self, after: int, last: int) -> dict[str, Any]:
+        """Every memory's last write in the steps after ``after`` up to ``last``, by name."""
+        merged: dict[str, Any] = {}
+        with self.changed:
+            for kept in self.steps:
+                if after < kept["step"] <= last:
+                    merged.update(kept["writes"])
+        return merged
+
     def _heard(self, event: Event) -> None:
         current = self._current
-        if isinstance(event, CodeletRan):
+        if type(event) is MemoryWritten:  # the commonest: tested first
+            value = event.value
+            current["writes"][event.memory] = {
+                "value": value if type(value) in _PLAIN else to_jsonable(value),
+                "version": event.version,
+                "writer": event.writer,
+            }
+        elif isinstance(event, CodeletRan):
             current["outcomes"][event.codelet] = "ran"
             current["seconds"][event.codelet] = event.seconds
         elif isinstance(event, CodeletSkipped):
@@ -85,8 +103,9 @@ class StepLog:
             failure = event.failure
             current["outcomes"][event.codelet] = f"failed: {failure.type}: {failure.message}"
         elif isinstance(event, MemoryWritten):
+            value = event.value
             current["writes"][event.memory] = {
-                "value": to_jsonable(event.value),
+                "value": value if type(value) in _PLAIN else to_jsonable(value),
                 "version": event.version,
                 "writer": event.writer,
             }

@@ -1,53 +1,59 @@
 "use strict";
-// The inspector's page: it follows the server's stream of steps, and asks for an older step
-// when the scrubber moves. Controls carry the session's token (the server refuses them
-// otherwise, so no other page can drive the mind).
+// The inspector's page. It draws the mind once (from /mind), then follows the server's
+// stream: each message carries the latest step and every memory written since the last
+// message, and only the cells that changed are touched. Moving the scrubber asks for an
+// older step. Controls carry the session's token (the server refuses them otherwise, so no
+// other page can drive the mind).
 const TOKEN = document.querySelector('meta[name="triune-token"]').content;
 const SVG = "http://www.w3.org/2000/svg";
-let latest = null;     // the last message of the stream: {status, step, mind}
+let structure = null;  // the mind as /mind gives it
+let values = {};       // memory name → {value, version, writer}, live
+let lastStep = null;   // the latest step's summary
 let scrubbing = null;  // the step shown when not live
+const rows = { codelets: {}, memories: {} };
+const dots = {};
 
 function text(value) {
   return value === undefined ? "—" : JSON.stringify(value);
 }
 
-function cell(row, content, className) {
-  const td = document.createElement("td");
-  td.textContent = content;
-  if (className) td.className = className;
-  row.appendChild(td);
+function set(cell, content) {
+  if (cell.textContent !== content) cell.textContent = content;
 }
 
-function drawGraph(mind, outcomes) {
+function build(mind) {
+  structure = mind;
+  values = {};
+  for (const m of mind.memories) values[m.name] = { value: m.I, version: m.version, writer: null };
   const svg = document.getElementById("graph");
   const width = svg.clientWidth || 600;
-  const codelets = mind.codelets, memories = mind.memories;
   const y = (i, n) => 20 + (i + 0.5) * (440 / Math.max(n, 1));
   const where = {};
-  memories.forEach((m, i) => { where[m.name] = [width * 0.72, y(i, memories.length)]; });
+  mind.memories.forEach((m, i) => { where[m.name] = [width * 0.72, y(i, mind.memories.length)]; });
   const nodes = [];
-  codelets.forEach((c, i) => {
-    const [cx, cy] = [width * 0.25, y(i, codelets.length)];
+  mind.codelets.forEach((c, i) => {
+    const [cx, cy] = [width * 0.25, y(i, mind.codelets.length)];
     for (const m of [...c.inputs, ...c.outputs]) {
       const target = where[m.name];
       if (!target) continue;
-      const path = document.createElementNS(SVG, "line");
-      path.setAttribute("class", "edge");
-      path.setAttribute("x1", cx); path.setAttribute("y1", cy);
-      path.setAttribute("x2", target[0]); path.setAttribute("y2", target[1]);
-      nodes.push(path);
+      const line = document.createElementNS(SVG, "line");
+      line.setAttribute("class", "edge");
+      line.setAttribute("x1", cx); line.setAttribute("y1", cy);
+      line.setAttribute("x2", target[0]); line.setAttribute("y2", target[1]);
+      nodes.push(line);
     }
     const dot = document.createElementNS(SVG, "circle");
-    dot.setAttribute("class", "codelet" + (outcomes[c.name] === "ran" ? " ran" : ""));
+    dot.setAttribute("class", "codelet");
     dot.setAttribute("cx", cx); dot.setAttribute("cy", cy); dot.setAttribute("r", 9);
     dot.dataset.codelet = c.name;
+    dots[c.name] = dot;
     const label = document.createElementNS(SVG, "text");
     label.setAttribute("x", cx - 14); label.setAttribute("y", cy + 4);
     label.setAttribute("text-anchor", "end");
     label.textContent = c.name;
     nodes.push(dot, label);
   });
-  memories.forEach(m => {
+  mind.memories.forEach(m => {
     const [x, yy] = where[m.name];
     const box = document.createElementNS(SVG, "rect");
     box.setAttribute("class", "memory");
@@ -59,43 +65,64 @@ function drawGraph(mind, outcomes) {
     nodes.push(box, label);
   });
   svg.replaceChildren(...nodes);
-}
-
-function show(mind, step, values) {
-  const outcomes = step ? step.outcomes : {};
-  drawGraph(mind, outcomes);
-  const activations = step && step.activations ? step.activations : {};
   document.querySelector("#codelets tbody").replaceChildren(...mind.codelets.map(c => {
     const row = document.createElement("tr");
-    const outcome = outcomes[c.name] || "no turn";
-    row.className = outcome === "ran" ? "ran" : outcome.startsWith("failed") ? "failed" : "";
     row.dataset.codelet = c.name;
-    const [activation, threshold] = activations[c.name] || [c.activation, c.threshold];
-    cell(row, c.name); cell(row, c.group || "—");
-    cell(row, activation.toFixed(3)); cell(row, threshold.toFixed(3)); cell(row, outcome);
+    for (const content of [c.name, c.group || "—", "", "", "no turn"]) {
+      const td = document.createElement("td");
+      td.textContent = content;
+      row.appendChild(td);
+    }
+    rows.codelets[c.name] = row;
     return row;
   }));
   document.querySelector("#memories tbody").replaceChildren(...mind.memories.map(m => {
     const row = document.createElement("tr");
     row.dataset.memory = m.name;
-    const known = values ? values[m.name] : undefined;
-    const value = values ? (known ? known.value : undefined) : m.I;
-    const version = values ? (known ? known.version : "—") : m.version;
-    const writer = values ? (known ? known.writer : "—") : "";
-    cell(row, m.name); cell(row, text(value), "value");
-    cell(row, String(version)); cell(row, writer || "—"); cell(row, String(m.evaluation));
+    for (const content of [m.name, "", "", "", String(m.evaluation)]) {
+      const td = document.createElement("td");
+      td.textContent = content;
+      row.appendChild(td);
+    }
+    row.children[1].className = "value";
+    rows.memories[m.name] = row;
     return row;
   }));
+}
+
+function show(step, shownValues) {
+  if (!structure) return;
+  const outcomes = step ? step.outcomes : {};
+  const activations = step && step.activations ? step.activations : {};
+  for (const c of structure.codelets) {
+    const row = rows.codelets[c.name];
+    const outcome = outcomes[c.name] || "no turn";
+    const kind = outcome === "ran" ? "ran" : outcome.startsWith("failed") ? "failed" : "";
+    if (row.className !== kind) row.className = kind;
+    const [activation, threshold] = activations[c.name] || [c.activation, c.threshold];
+    set(row.children[2], activation.toFixed(3));
+    set(row.children[3], threshold.toFixed(3));
+    set(row.children[4], outcome);
+    const dotClass = "codelet" + (outcome === "ran" ? " ran" : "");
+    if (dots[c.name].getAttribute("class") !== dotClass) dots[c.name].setAttribute("class", dotClass);
+  }
+  for (const m of structure.memories) {
+    const row = rows.memories[m.name];
+    const known = shownValues[m.name];
+    set(row.children[1], known ? text(known.value) : "—");
+    set(row.children[2], known ? String(known.version) : "—");
+    set(row.children[3], known && known.writer ? known.writer : "—");
+  }
   const spot = step && step.spotlights.length ? step.spotlights[step.spotlights.length - 1] : null;
-  document.getElementById("spotlight").textContent = spot
+  set(document.getElementById("spotlight"), spot
     ? `Spotlight: [${spot.coalition.join(", ")}] at ${spot.activation.toFixed(3)}; ` +
       `broadcast ${spot.contents.join(", ") || "nothing"}`
-    : "No broadcast yet.";
+    : "No broadcast yet.");
 }
 
 function showStatus(status) {
-  document.getElementById("step").textContent = status.step;
-  document.getElementById("state").textContent = status.running ? "running" : "paused";
+  set(document.getElementById("step"), String(status.step));
+  set(document.getElementById("state"), status.running ? "running" : "paused");
   const scrubber = document.getElementById("scrubber");
   if (status.first_kept !== null) {
     scrubber.min = status.recorded ? 1 : status.first_kept;
@@ -105,9 +132,10 @@ function showStatus(status) {
 }
 
 function onMessage(message) {
-  latest = message;
+  Object.assign(values, message.writes);
+  lastStep = message.step;
   showStatus(message.status);
-  if (scrubbing === null) show(message.mind, message.step, null);
+  if (scrubbing === null) show(lastStep, values);
 }
 
 async function post(path) {
@@ -122,14 +150,14 @@ async function showStep(step) {
   const body = await answer.json();
   if (!answer.ok) { document.getElementById("error").textContent = body.error; return; }
   scrubbing = step;
-  document.getElementById("shown").textContent = `step ${step}`;
-  show(latest ? latest.mind : { codelets: [], memories: [] }, body, body.values);
+  set(document.getElementById("shown"), `step ${step}`);
+  show(body, body.values);
 }
 
 function goLive() {
   scrubbing = null;
-  document.getElementById("shown").textContent = "live";
-  if (latest) onMessage(latest);
+  set(document.getElementById("shown"), "live");
+  show(lastStep, values);
 }
 
 document.getElementById("run").addEventListener("click", () => post("/control/run"));
@@ -140,7 +168,8 @@ document.getElementById("scrubber").addEventListener("input", e => showStep(e.ta
 document.getElementById("live").addEventListener("click", goLive);
 
 fetch("/mind").then(r => r.json()).then(mind => {
-  if (!latest) show(mind, null, null);
+  build(mind);
+  show(lastStep, values);
+  fetch("/status").then(r => r.json()).then(showStatus);
+  new EventSource("/events").onmessage = e => onMessage(JSON.parse(e.data));
 });
-fetch("/status").then(r => r.json()).then(showStatus);
-new EventSource("/events").onmessage = e => onMessage(JSON.parse(e.data));
