@@ -182,6 +182,23 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_replay(args: argparse.Namespace) -> int:
+    require_web()
+    from triune.inspector import ReplayServer
+
+    if args.duration is not None and args.duration < 0:
+        raise TriuneError(f"--duration must be >= 0 seconds, got {args.duration}")
+    server = ReplayServer(args.file, host=args.host, port=args.port, allow_remote=args.allow_remote)
+    with server:
+        print(
+            f"replay of {args.file} ({server.last_step} steps) at {server.url}; Ctrl-C stops",
+            flush=True,
+        )
+        with contextlib.suppress(KeyboardInterrupt):
+            threading.Event().wait(args.duration)
+    return EXIT_OK
+
+
 def _add_inspect(sub: Any) -> None:
     p = sub.add_parser(
         "inspect",
@@ -207,6 +224,23 @@ def _add_inspect(sub: Any) -> None:
     p.add_argument("--record", metavar="FILE", help="record every event in a trace store")
     p.add_argument("--duration", type=float, help="serve this many seconds, then stop")
     p.set_defaults(handler=_cmd_inspect)
+
+    p = sub.add_parser(
+        "replay",
+        help="show a recorded run in the inspector's page (extra web)",
+        description=(
+            "Serve the inspector's page for FILE, a trace store recorded with --record: the "
+            "mind as it was at any recorded step, read-only."
+        ),
+    )
+    p.add_argument("file", metavar="FILE", help="a trace store (.sqlite)")
+    p.add_argument("--port", type=int, default=8766, help="port (default 8766; 0: any free one)")
+    p.add_argument("--host", default="127.0.0.1", help="address (default 127.0.0.1)")
+    p.add_argument(
+        "--allow-remote", action="store_true", help="allow an address other than loopback"
+    )
+    p.add_argument("--duration", type=float, help="serve this many seconds, then stop")
+    p.set_defaults(handler=_cmd_replay)
 
 
 def build_parser() -> argparse.ArgumentParser:

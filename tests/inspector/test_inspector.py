@@ -15,7 +15,8 @@ import pytest
 
 from triune import GlobalWorkspace, Mind, codelet
 from triune.core import TraceRecorder
-from triune.inspector import InspectorServer, mind_json
+from triune.errors import FileFormatError
+from triune.inspector import InspectorServer, ReplayServer, mind_json
 
 pytest.importorskip("starlette")
 
@@ -164,3 +165,64 @@ def test_the_command_serves_runs_and_stops(tmp_path: Path) -> None:
     assert done.returncode == 0, done.stderr
     assert "inspector at http://127.0.0.1:" in done.stdout and "token " in done.stdout
     assert done.stdout.strip().endswith("5 steps")
+
+
+@pytest.fixture
+def recording(tmp_path: Path) -> Path:
+    mind = counting_mind()
+    trace = tmp_path / "run.sqlite"
+    with TraceRecorder.of_mind(trace, mind):
+        mind.run(6)
+    return trace
+
+
+def test_a_replay_serves_every_recorded_step_and_no_controls(recording: Path) -> None:
+    with ReplayServer(recording) as replay:
+        code, status = get(replay.url + "status")
+        assert code == 200 and status["replay"] and status["last_kept"] == 6
+        code, mind = get(replay.url + "mind")
+        assert [m["name"] for m in mind["memories"]] == ["x", "pool"]
+        assert mind["memories"][0]["I"] == 0  # as the snapshot had it, before any write
+        assert [m["name"] for m in mind["codelets"][0]["inputs"]] == ["x"]
+        code, step = get(replay.url + "steps/3")
+        assert code == 200 and step["values"]["x"] == {"value": 3, "version": 3, "writer": "inc"}
+        assert get(replay.url + "steps/7")[0] == 404
+        assert post(replay.url + "control/step", "any")[0] in (403, 404, 405)
+
+
+def test_a_recording_without_a_snapshot_is_refused(tmp_path: Path) -> None:
+    trace = tmp_path / "bare.sqlite"
+    mind = counting_mind()
+    with TraceRecorder(trace) as recorder:
+        recorder.follow(mind.events)
+        mind.run(1)
+    with pytest.raises(FileFormatError, match="has no snapshot of a mind"):
+        ReplayServer(trace)
+
+
+def test_the_replay_command_serves_and_stops(recording: Path) -> None:
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "triune.cli",
+            "replay",
+            str(recording),
+            "--port",
+            "0",
+            "--duration",
+            "0.5",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.returncode == 0, done.stderr
+    assert "(6 steps) at http://127.0.0.1:" in done.stdout
+    done = subprocess.run(
+        [sys.executable, "-m", "triune.cli", "replay", str(recording.with_name("none.sqlite"))],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.returncode == 2 and "no such trace store" in done.stderr

@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import shutil
 from collections.abc import Iterator
+from pathlib import Path
 
 import pytest
 from playwright.sync_api import Page, expect, sync_playwright
 
 from tests.inspector.test_inspector import counting_mind
-from triune.inspector import InspectorServer
+from triune.core import TraceRecorder
+from triune.inspector import InspectorServer, ReplayServer
 
 CHROMIUM = shutil.which("chromium")
 pytestmark = pytest.mark.skipif(
@@ -69,3 +71,20 @@ def test_run_and_pause_from_the_page(page: tuple[InspectorServer, Page]) -> None
     tab.click("#pause")
     expect(tab.locator("#state")).to_have_text("paused")
     assert server.mind.step_count >= 1
+
+
+def test_a_replay_shows_a_recorded_step_without_controls(tmp_path: Path) -> None:
+    mind = counting_mind()
+    trace = tmp_path / "run.sqlite"
+    with TraceRecorder.of_mind(trace, mind):
+        mind.run(5)
+    with ReplayServer(trace) as replay, sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        tab = browser.new_page()
+        tab.goto(replay.url)
+        expect(tab.locator("#state")).to_have_text("recorded")
+        expect(tab.locator("#controls")).to_be_hidden()
+        expect(tab.locator('#memories tr[data-memory="x"] td.value')).to_have_text("5")
+        tab.locator("#scrubber").fill("2")
+        expect(tab.locator('#memories tr[data-memory="x"] td.value')).to_have_text("2")
+        browser.close()

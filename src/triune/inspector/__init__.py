@@ -6,8 +6,17 @@ Needs the extra ``web``.
 """
 
 from triune.inspector._mind_json import codelet_json, memory_json, mind_json
+from triune.inspector._replay_server import ReplayServer
 from triune.inspector._runner import Runner
 from triune.inspector._server import InspectorServer
 from triune.inspector._step_log import StepLog
 
-__all__ = ["InspectorServer", "Runner", "StepLog", "codelet_json", "memory_json", "mind_json"]
+__all__ = [
+    "InspectorServer",
+    "ReplayServer",
+    "Runner",
+    "StepLog",
+    "codelet_json",
+    "memory_json",
+    "mind_json",
+]

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import secrets
 from collections.abc import AsyncIterator
 from importlib import resources
 from pathlib import Path
@@ -23,6 +24,7 @@ from triune._web import WebServer, require_web
 from triune.core import Mind, TraceReader
 from triune.errors import ValidationError
 from triune.inspector._mind_json import mind_json
+from triune.inspector._replay import step_from_trace
 from triune.inspector._runner import Runner
 from triune.inspector._step_log import StepLog
 
@@ -69,15 +71,13 @@ class InspectorServer:
         self.trace = None if trace is None else Path(trace)
         self.log = StepLog(mind, keep)
         self.runner = Runner(mind, speed, limit)
-        files = resources.files("triune.inspector").joinpath("page")
-        self._page = files.joinpath("inspector.html").read_text("utf-8")
-        self._files = {name: files.joinpath(name).read_bytes() for name in _FILES}
+        self._token = token or secrets.token_urlsafe(24)
         self._web = WebServer(
             self._routes(),
             host=host,
             port=port,
             allow_remote=allow_remote,
-            token=token,
+            token=self._token,
             name="inspector",
         )
 
@@ -137,7 +137,7 @@ class InspectorServer:
         summary = self.log.at(step)
         if summary is None and self.trace is not None and self.trace.exists():
             with TraceReader(self.trace) as reader:
-                return _from_trace(reader, step, [m.name for m in self.mind.memories])
+                return step_from_trace(reader, step, [m.name for m in self.mind.memories])
         if summary is None:
             return None
         values: dict[str, Any] = {}
@@ -152,17 +152,8 @@ class InspectorServer:
 
     def _routes(self) -> list[Any]:
         from starlette.requests import Request
-        from starlette.responses import HTMLResponse, JSONResponse, Response, StreamingResponse
+        from starlette.responses import JSONResponse, Response, StreamingResponse
         from starlette.routing import Route
-
-        async def page(request: Request) -> Response:
-            return HTMLResponse(self._page.replace("{{TOKEN}}", self.token))
-
-        def static(name: str) -> Any:
-            async def serve(request: Request) -> Response:
-                return Response(self._files[name], media_type=_FILES[name])
-
-            return serve
 
         async def mind(request: Request) -> Response:
             return JSONResponse(self.mind_view())
@@ -210,8 +201,7 @@ class InspectorServer:
             )
 
         return [
-            Route("/", page),
-            *(Route(f"/{name}", static(name)) for name in _FILES),
+            *page_routes(self._token),
             Route("/mind", mind),
             Route("/status", status),
             Route("/steps/{step}", step),
@@ -235,34 +225,23 @@ class InspectorServer:
                 yield b": keep-alive\n\n"
 
 
-def _from_trace(reader: TraceReader, step: int, memories: list[str]) -> dict[str, Any] | None:
-    """A step's summary as the trace store holds it (for steps the page no longer keeps)."""
-    events = reader.events(step=step, source="mind")
-    if not events:
-        return None
-    summary: dict[str, Any] = {
-        "step": step,
-        "outcomes": {},
-        "seconds": {},
-        "writes": {},
-        "spotlights": [],
-    }
-    for e in events:
-        if e.kind == "codelet_ran":
-            summary["outcomes"][e.subject] = "ran"
-            summary["seconds"][e.subject] = e.data["seconds"]
-        elif e.kind == "codelet_skipped":
-            summary["outcomes"][e.subject] = e.data["reason"]
-        elif e.kind == "codelet_failed":
-            failure = e.data["failure"]
-            summary["outcomes"][e.subject] = f"failed: {failure['type']}: {failure['message']}"
-        elif e.kind == "memory_written":
-            summary["writes"][e.subject] = {k: e.data[k] for k in ("value", "version", "writer")}
-        elif e.kind == "workspace_broadcast":
-            summary["spotlights"].append(e.data["spotlight"])
-    values = {}
-    for name in memories:
-        write = reader.write_at(name, step)
-        if write is not None:
-            values[name] = {k: write.data[k] for k in ("value", "version", "writer")}
-    return {**summary, "values": values}
+def page_routes(token: str) -> list[Any]:
+    """The routes of the page itself: ``/`` (with the session's token) and its script and style."""
+    from starlette.requests import Request
+    from starlette.responses import HTMLResponse, Response
+    from starlette.routing import Route
+
+    files = resources.files("triune.inspector").joinpath("page")
+    html = files.joinpath("inspector.html").read_text("utf-8").replace("{{TOKEN}}", token)
+    contents = {name: files.joinpath(name).read_bytes() for name in _FILES}
+
+    async def page(request: Request) -> Response:
+        return HTMLResponse(html)
+
+    def static(name: str) -> Any:
+        async def serve(request: Request) -> Response:
+            return Response(contents[name], media_type=_FILES[name])
+
+        return serve
+
+    return [Route("/", page), *(Route(f"/{name}", static(name)) for name in _FILES)]

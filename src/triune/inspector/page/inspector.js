@@ -121,8 +121,12 @@ function show(step, shownValues) {
 }
 
 function showStatus(status) {
+  if (status.replay) {
+    document.getElementById("controls").hidden = true;
+    set(document.getElementById("state"), "recorded");
+  }
   set(document.getElementById("step"), String(status.step));
-  set(document.getElementById("state"), status.running ? "running" : "paused");
+  if (!status.replay) set(document.getElementById("state"), status.running ? "running" : "paused");
   const scrubber = document.getElementById("scrubber");
   if (status.first_kept !== null) {
     scrubber.min = status.recorded ? 1 : status.first_kept;

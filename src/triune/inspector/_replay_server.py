@@ -1,0 +1,139 @@
+"""The inspector's page over a recording: ``triune replay FILE`` shows a run step by step."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+from collections.abc import AsyncIterator
+from pathlib import Path
+from typing import Any
+
+from triune._web import WebServer, require_web
+from triune.core import TraceReader
+from triune.errors import FileFormatError
+from triune.inspector._replay import mind_from_snapshot, step_from_trace
+from triune.inspector._server import page_routes
+
+
+class ReplayServer:
+    """Serve the inspector's page for a trace store file: every recorded step, read-only.
+
+    The page shows the mind as the recording's first snapshot describes it, and the slider
+    goes to any recorded step. Nothing can be changed: there are no controls.
+
+    Args:
+        path: The trace store file (recorded with the mind's snapshot, as ``--record`` does).
+        host: The address to listen on (loopback unless ``allow_remote``).
+        port: The port (0: any free one).
+        allow_remote: Allow listening on an address other than loopback.
+
+    Raises:
+        FileFormatError: not a trace store, or one without a snapshot of a mind.
+    """
+
+    def __init__(
+        self,
+        path: str | Path,
+        *,
+        host: str = "127.0.0.1",
+        port: int = 0,
+        allow_remote: bool = False,
+    ) -> None:
+        require_web()
+        self.path = Path(path)
+        with TraceReader(self.path) as reader:
+            snapshots = reader.snapshots()
+            self.last_step = reader.last_step
+        if not snapshots:
+            raise FileFormatError(
+                f"{self.path}: the recording has no snapshot of a mind to show (record with "
+                "--record, or TraceRecorder.of_mind)"
+            )
+        self.mind = mind_from_snapshot(snapshots[0][1])
+        self._names = [m["name"] for m in self.mind["memories"]]
+        self._web = WebServer(
+            self._routes(), host=host, port=port, allow_remote=allow_remote, name="replay"
+        )
+
+    @property
+    def url(self) -> str:
+        """Where the page is."""
+        return self._web.url
+
+    def start(self) -> ReplayServer:
+        """Start serving; return self."""
+        self._web.start()
+        return self
+
+    def stop(self) -> None:
+        """Stop serving; end every stream."""
+        self._web.stop()
+
+    def __enter__(self) -> ReplayServer:
+        return self.start()
+
+    def __exit__(self, *exc_info: object) -> None:
+        self.stop()
+
+    def status(self) -> dict[str, Any]:
+        """The last recorded step, and the steps that can be shown."""
+        return {
+            "step": self.last_step or 0,
+            "running": False,
+            "speed": 0.0,
+            "first_kept": 1 if self.last_step else None,
+            "last_kept": self.last_step,
+            "recorded": True,
+            "replay": True,
+        }
+
+    def step_view(self, step: int) -> dict[str, Any] | None:
+        """A recorded step with every memory's value at its end; ``None``: not recorded."""
+        with TraceReader(self.path) as reader:
+            return step_from_trace(reader, step, self._names)
+
+    def _routes(self) -> list[Any]:
+        from starlette.requests import Request
+        from starlette.responses import JSONResponse, Response, StreamingResponse
+        from starlette.routing import Route
+
+        async def mind(request: Request) -> Response:
+            return JSONResponse(self.mind)
+
+        async def status(request: Request) -> Response:
+            return JSONResponse(self.status())
+
+        async def step(request: Request) -> Response:
+            text = request.path_params["step"]
+            view = await asyncio.to_thread(self.step_view, int(text)) if text.isdigit() else None
+            if view is None:
+                return JSONResponse(
+                    {"error": f"step {text[:20]!r} is not recorded in {self.path.name}"},
+                    status_code=404,
+                )
+            return JSONResponse(view)
+
+        async def events(request: Request) -> Response:
+            return StreamingResponse(
+                self._stream(),
+                media_type="text/event-stream",
+                headers={"Cache-Control": "no-cache"},
+            )
+
+        return [
+            *page_routes(""),  # no token: a replay has no controls
+            Route("/mind", mind),
+            Route("/status", status),
+            Route("/steps/{step}", step),
+            Route("/events", events),
+        ]
+
+    async def _stream(self) -> AsyncIterator[bytes]:
+        last = self.last_step
+        view = None if last is None else await asyncio.to_thread(self.step_view, last)
+        if view is not None:
+            message = {"status": self.status(), "step": view, "writes": view["values"]}
+            yield b"data: " + json.dumps(message).encode("utf-8") + b"\n\n"
+        while not self._web.stopping.is_set():
+            await asyncio.sleep(1.0)
+            yield b": keep-alive\n\n"
