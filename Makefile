@@ -58,6 +58,7 @@ bench:
 	.venv-bench/bin/python benchmarks/glas_online.py
 	.venv-bench/bin/python benchmarks/store_sharing.py
 	.venv-bench/bin/python benchmarks/trace_store.py
+	.venv-bench/bin/python benchmarks/inspector_overhead.py
 
 clean:
 	rm -rf $(VENV) .venv-bench .mypy_cache .ruff_cache .pytest_cache .hypothesis report

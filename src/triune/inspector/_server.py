@@ -115,15 +115,13 @@ class InspectorServer:
 
     def status(self) -> dict[str, Any]:
         """The step, whether it runs, the speed, and the first and last steps kept."""
-        with self.runner.lock:
-            step = self.mind.step_count
-        kept = list(self.log.steps)
+        first, last = self.log.kept()
         return {
-            "step": step,
+            "step": self.mind.step_count,  # an int read: no lock (the runner holds it per step)
             "running": self.runner.running,
             "speed": self.runner.speed,
-            "first_kept": kept[0]["step"] if kept else None,
-            "last_kept": kept[-1]["step"] if kept else None,
+            "first_kept": first,
+            "last_kept": last,
             "recorded": self.trace is not None,
         }
 
@@ -212,15 +210,17 @@ class InspectorServer:
 
     async def _stream(self) -> AsyncIterator[bytes]:
         stopping = self._web.stopping
+        clock = asyncio.get_running_loop().time
         sent = -1
         while not stopping.is_set():
             latest = self.log.latest()
             if latest is not None and latest["step"] > sent:
+                due = clock() + 1.0 / UPDATES_PER_SECOND  # a schedule, not a pause after work
                 writes = self.log.writes_between(sent, latest["step"])
                 sent = latest["step"]
                 message = {"status": self.status(), "step": latest, "writes": writes}
                 yield b"data: " + json.dumps(message).encode("utf-8") + b"\n\n"
-                await asyncio.sleep(1.0 / UPDATES_PER_SECOND)
+                await asyncio.sleep(max(0.0, due - clock()))
             elif not await asyncio.to_thread(self.log.wait, sent, 1.0):
                 yield b": keep-alive\n\n"
 

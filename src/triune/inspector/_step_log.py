@@ -78,12 +78,24 @@ class StepLog:
 
     def writes_between(self, after: int, last: int) -> dict[str, Any]:
         """Every memory's last write in the steps after ``after`` up to ``last``, by name."""
-        merged: dict[str, Any] = {}
         with self.changed:
-            for kept in self.steps:
-                if after < kept["step"] <= last:
-                    merged.update(kept["writes"])
+            newest_first = []
+            for kept in reversed(self.steps):  # the newest are wanted: stop at the first older
+                if kept["step"] <= after:
+                    break
+                if kept["step"] <= last:
+                    newest_first.append(kept["writes"])
+        merged: dict[str, Any] = {}
+        for writes in reversed(newest_first):
+            merged.update(writes)
         return merged
+
+    def kept(self) -> tuple[int | None, int | None]:
+        """The first and last steps kept (``None`` before the first)."""
+        with self.changed:
+            if not self.steps:
+                return None, None
+            return self.steps[0]["step"], self.steps[-1]["step"]
 
     def _heard(self, event: Event) -> None:
         current = self._current
