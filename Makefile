@@ -51,7 +51,7 @@ docs: $(STAMP)
 bench:
 	$(PYTHON) -m venv .venv-bench
 	.venv-bench/bin/python -m pip install --quiet --disable-pip-version-check -e . -r benchmarks/requirements.txt
-	.venv-bench/bin/python -m pip install --quiet --disable-pip-version-check -e '.[plot,yaml,gym,baselines,redis]'
+	.venv-bench/bin/python -m pip install --quiet --disable-pip-version-check -e '.[plot,yaml,gym,baselines,redis,web]' 'playwright>=1.40'
 	.venv-bench/bin/python benchmarks/core_throughput.py
 	.venv-bench/bin/python benchmarks/bn_scaling.py
 	.venv-bench/bin/python benchmarks/glas_learning.py
