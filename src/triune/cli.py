@@ -159,7 +159,12 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
         raise TriuneError(f"--duration must be >= 0 seconds, got {args.duration}")
     if args.record:
         check_output(args.record)
-    mind = load_mind(args.target, args.seed)
+    if args.target.endswith((".yaml", ".yml", ".json")):
+        from triune.bn import load_network, scenario_mind
+
+        mind, _ = scenario_mind(load_network(args.target), args.seed)
+    else:
+        mind = load_mind(args.target, args.seed)
     server = InspectorServer(
         mind,
         host=args.host,
@@ -204,14 +209,17 @@ def _add_inspect(sub: Any) -> None:
         "inspect",
         help="watch and step a mind in a web page (extra web)",
         description=(
-            "Build a mind with TARGET (as triune run does) and serve a live inspector on "
-            "127.0.0.1: the mind as a graph, every codelet's activation and last turn, every "
-            "memory's value, version and writer, the spotlight; run, pause, one step, speed; "
-            "scrub back to any step kept (all of them with --record). GET /mind gives the mind "
-            "in the shape of CST's MindJson. Controls need the token printed at start-up."
+            "Build a mind with TARGET (module:function as triune run takes, or a network file, "
+            "run in a mind with its timeline) and serve a live inspector on 127.0.0.1: the mind "
+            "as a graph, every codelet's activation and last turn, every memory's value, "
+            "version and writer, the spotlight; run, pause, one step, speed; scrub back to any "
+            "step kept (all of them with --record). GET /mind gives the mind in the shape of "
+            "CST's MindJson. Controls need the token printed at start-up."
         ),
     )
-    p.add_argument("target", metavar="TARGET", help="module:function or file.py:function")
+    p.add_argument(
+        "target", metavar="TARGET", help="module:function, file.py:function or a network file"
+    )
     p.add_argument("--seed", type=non_negative, default=0, help="seed passed to the function")
     p.add_argument("--port", type=int, default=8766, help="port (default 8766; 0: any free one)")
     p.add_argument("--host", default="127.0.0.1", help="address (default 127.0.0.1)")

@@ -226,3 +226,30 @@ def test_the_replay_command_serves_and_stops(recording: Path) -> None:
         timeout=60,
     )
     assert done.returncode == 2 and "no such trace store" in done.stderr
+
+
+def test_a_network_file_is_inspected_in_a_mind_with_its_timeline() -> None:
+    example = Path(__file__).resolve().parents[2] / "examples" / "networks" / "explorer.yaml"
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "triune.cli",
+            "inspect",
+            str(example),
+            "--port",
+            "0",
+            "--run",
+            "--steps",
+            "8",
+            "--speed",
+            "0",
+            "--duration",
+            "1",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip().endswith("8 steps")

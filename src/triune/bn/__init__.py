@@ -26,6 +26,7 @@ from triune.bn._parameters import THETA_DECAY, Parameters
 from triune.bn._recorder import Recorder
 from triune.bn._render import Link, Rendered, network_links, render, to_dot
 from triune.bn._scenario import Scenario, TimelineEvent
+from triune.bn._scenario_mind import TimelineInput, scenario_mind
 
 __all__ = [
     "THETA_DECAY",
@@ -49,6 +50,7 @@ __all__ = [
     "StepResult",
     "Terms",
     "TimelineEvent",
+    "TimelineInput",
     "behavior_terms",
     "compile_links",
     "explain",
@@ -58,6 +60,7 @@ __all__ = [
     "parse_network",
     "render",
     "save_network",
+    "scenario_mind",
     "select",
     "step_json",
     "step_terms",
