@@ -30,7 +30,7 @@ import secrets
 import socket
 import threading
 from collections.abc import Awaitable, Callable, Iterable, MutableMapping
-from typing import Any
+from typing import Any, Self
 
 from triune._extras import require
 from triune.errors import StateError, ValidationError
@@ -336,3 +336,38 @@ class WebServer:
         if self._thread is not None:
             self._thread.join()
         self._socket.close()
+
+
+class ServesPages:
+    """The part of a page's server that every one has: where it is, its token, start and stop.
+
+    A subclass sets ``_web`` to its :class:`WebServer` and adds its own work to
+    :meth:`start` and :meth:`stop` (calling these).
+    """
+
+    _web: WebServer
+
+    @property
+    def url(self) -> str:
+        """Where the page is, for example ``http://127.0.0.1:8765/``."""
+        return self._web.url
+
+    @property
+    def token(self) -> str:
+        """The token a state-changing request must carry in the header ``X-Triune-Token``."""
+        return self._web.token
+
+    def start(self) -> Self:
+        """Start serving; return self."""
+        self._web.start()
+        return self
+
+    def stop(self) -> None:
+        """Stop serving: end every stream, close every connection, join the thread."""
+        self._web.stop()
+
+    def __enter__(self) -> Self:
+        return self.start()
+
+    def __exit__(self, *exc_info: object) -> None:
+        self.stop()

@@ -20,9 +20,9 @@ import json
 import threading
 from collections.abc import AsyncIterator
 from importlib import resources
-from typing import Any
+from typing import Any, Self
 
-from triune._web import WebServer, require_web
+from triune._web import ServesPages, WebServer, require_web
 from triune.assistive._menu import CHANNELS
 from triune.assistive._session import ScreenSession
 from triune.errors import ValidationError
@@ -33,7 +33,7 @@ _FILES = {
 }
 
 
-class ScreenServer:
+class ScreenServer(ServesPages):
     """Serve a session's screen over HTTP, and step the session in the background.
 
     Args:
@@ -98,19 +98,9 @@ class ScreenServer:
         )
         self._ticker: threading.Thread | None = None
 
-    @property
-    def url(self) -> str:
-        """Where the page is, for example ``http://127.0.0.1:8765/``."""
-        return self._web.url
-
-    @property
-    def token(self) -> str:
-        """The token a command must carry in the header ``X-Triune-Token``."""
-        return self._web.token
-
-    def start(self) -> ScreenServer:
+    def start(self) -> Self:
         """Start serving (and ticking, if ``rate`` > 0); return self."""
-        self._web.start()
+        super().start()
         if self.rate > 0:
             self._ticker = threading.Thread(target=self._tick, name="screen-ticker")
             self._ticker.start()
@@ -123,13 +113,7 @@ class ScreenServer:
             self._changed.notify_all()
         if self._ticker is not None:
             self._ticker.join()
-        self._web.stop()
-
-    def __enter__(self) -> ScreenServer:
-        return self.start()
-
-    def __exit__(self, *exc_info: object) -> None:
-        self.stop()
+        super().stop()
 
     def advance(self, steps: int = 1) -> None:
         """Step the session ``steps`` times now, and publish what changed."""

@@ -10,6 +10,7 @@ from collections.abc import Callable, Collection
 from typing import TYPE_CHECKING, Any
 
 from triune._checks import non_empty_text
+from triune._closing import Closing
 from triune._extras import require
 from triune.core import _redis_scripts as scripts
 from triune.core._memory import check_evaluation
@@ -27,7 +28,7 @@ if TYPE_CHECKING:
 log = logging.getLogger("triune.redis")
 
 
-class RedisStore(Recovery, InProcessStore):
+class RedisStore(Recovery, InProcessStore, Closing):
     """Memory objects shared by every mind that uses the same Redis server and namespace.
 
     Each mind (a *node*) keeps a local copy of every memory object it created; a write goes
@@ -344,12 +345,6 @@ class RedisStore(Recovery, InProcessStore):
         self._stop.set()
         self._listener.close()
         self._client.close()
-
-    def __enter__(self) -> RedisStore:
-        return self
-
-    def __exit__(self, *exc_info: object) -> None:
-        self.close()
 
     def call(self, name: str, command: Callable[[], Any]) -> Any:
         """Run a Redis command; a failure becomes a :class:`StoreError` naming the memory."""

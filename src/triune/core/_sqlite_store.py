@@ -8,10 +8,10 @@ import sqlite3
 import threading
 from collections.abc import Callable, Collection
 from pathlib import Path
-from types import TracebackType
 from typing import Any
 
 from triune._checks import finite
+from triune._closing import Closing
 from triune._limits import brief
 from triune.core._memory import check_evaluation
 from triune.core._memory_object import Clock, MemoryObject
@@ -33,7 +33,7 @@ CREATE TABLE memories (
 """
 
 
-class SqliteStore(InProcessStore):
+class SqliteStore(InProcessStore, Closing):
     """Memory objects kept in an SQLite file: a mind restarted on it goes on where it was.
 
     A memory object the store keeps is read from the file when it is created (creating is
@@ -193,17 +193,6 @@ class SqliteStore(InProcessStore):
         self._poller.join()
         with self._db_lock:
             self._db.close()
-
-    def __enter__(self) -> SqliteStore:
-        return self
-
-    def __exit__(
-        self,
-        kind: type[BaseException] | None,
-        value: BaseException | None,
-        traceback: TracebackType | None,
-    ) -> None:
-        self.close()
 
     def _data_version(self) -> int:
         with self._db_lock:

@@ -6,9 +6,9 @@ import json
 import sqlite3
 from dataclasses import dataclass
 from pathlib import Path
-from types import TracebackType
 from typing import Any
 
+from triune._closing import Closing
 from triune.core._trace_schema import check_trace
 from triune.errors import FileFormatError, WiringError
 
@@ -36,7 +36,7 @@ class RecordedEvent:
     data: dict[str, Any]
 
 
-class TraceReader:
+class TraceReader(Closing):
     """A trace store opened for reading (read-only: the file is never changed).
 
     Args:
@@ -60,17 +60,6 @@ class TraceReader:
     def close(self) -> None:
         """Close the file."""
         self._db.close()
-
-    def __enter__(self) -> TraceReader:
-        return self
-
-    def __exit__(
-        self,
-        kind: type[BaseException] | None,
-        value: BaseException | None,
-        traceback: TracebackType | None,
-    ) -> None:
-        self.close()
 
     @property
     def last_step(self) -> int | None:

@@ -16,10 +16,10 @@ import threading
 import time
 from collections import deque
 from pathlib import Path
-from types import TracebackType
 from typing import TYPE_CHECKING, Any
 
 from triune._checks import finite, whole
+from triune._closing import Closing
 from triune._files import check_output
 from triune.core._events import CodeletFailed, Event, EventBus
 from triune.core._trace_schema import FORMAT, INDEXES, SCHEMA, SCHEMA_VERSION, check_trace
@@ -34,7 +34,7 @@ BATCH = 20_000
 """Rows the publishing thread writes itself, without waiting for the flush interval."""
 
 
-class TraceRecorder:
+class TraceRecorder(Closing):
     """Writes the events of one or more event buses to a trace store file.
 
     Args:
@@ -71,7 +71,7 @@ class TraceRecorder:
         check_output(str(self.path))
         _replace_trace(self.path)
         self._rows: deque[Row] = deque()
-        self._snapshots: list[tuple[str, int | None, str]] = []
+        self._snapshots: deque[tuple[str, int | None, str]] = deque()
         self._write_lock = threading.Lock()
         self._stop = threading.Event()
         self._unsubscribe: list[Any] = []
@@ -143,17 +143,6 @@ class TraceRecorder:
             error, self._error = self._error, None
             raise StateError(f"{self.path}: the trace could not be written: {error}") from error
 
-    def __enter__(self) -> TraceRecorder:
-        return self
-
-    def __exit__(
-        self,
-        kind: type[BaseException] | None,
-        value: BaseException | None,
-        traceback: TracebackType | None,
-    ) -> None:
-        self.close()
-
     def _write_loop(self) -> None:
         while not self._stop.wait(self.flush_interval):
             self._flush()
@@ -162,7 +151,8 @@ class TraceRecorder:
         with self._write_lock:
             queue = self._rows
             rows = [queue.popleft() for _ in range(len(queue))]  # each pop atomic: none lost
-            snapshots, self._snapshots = self._snapshots, []
+            waiting = self._snapshots
+            snapshots = [waiting.popleft() for _ in range(len(waiting))]
             if self._error is not None or not (rows or snapshots):
                 return
             try:

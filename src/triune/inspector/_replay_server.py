@@ -8,14 +8,14 @@ from collections.abc import AsyncIterator
 from pathlib import Path
 from typing import Any
 
-from triune._web import WebServer, require_web
+from triune._web import ServesPages, WebServer, require_web
 from triune.core import TraceReader
 from triune.errors import FileFormatError
 from triune.inspector._replay import mind_from_snapshot, step_from_trace
-from triune.inspector._server import page_routes
+from triune.inspector._server import api_routes, page_routes
 
 
-class ReplayServer:
+class ReplayServer(ServesPages):
     """Serve the inspector's page for a trace store file: every recorded step, read-only.
 
     The page shows the mind as the recording's first snapshot describes it, and the slider
@@ -55,26 +55,6 @@ class ReplayServer:
             self._routes(), host=host, port=port, allow_remote=allow_remote, name="replay"
         )
 
-    @property
-    def url(self) -> str:
-        """Where the page is."""
-        return self._web.url
-
-    def start(self) -> ReplayServer:
-        """Start serving; return self."""
-        self._web.start()
-        return self
-
-    def stop(self) -> None:
-        """Stop serving; end every stream."""
-        self._web.stop()
-
-    def __enter__(self) -> ReplayServer:
-        return self.start()
-
-    def __exit__(self, *exc_info: object) -> None:
-        self.stop()
-
     def status(self) -> dict[str, Any]:
         """The last recorded step, and the steps that can be shown."""
         return {
@@ -93,39 +73,9 @@ class ReplayServer:
             return step_from_trace(reader, step, self._names)
 
     def _routes(self) -> list[Any]:
-        from starlette.requests import Request
-        from starlette.responses import JSONResponse, Response, StreamingResponse
-        from starlette.routing import Route
-
-        async def mind(request: Request) -> Response:
-            return JSONResponse(self.mind)
-
-        async def status(request: Request) -> Response:
-            return JSONResponse(self.status())
-
-        async def step(request: Request) -> Response:
-            text = request.path_params["step"]
-            view = await asyncio.to_thread(self.step_view, int(text)) if text.isdigit() else None
-            if view is None:
-                return JSONResponse(
-                    {"error": f"step {text[:20]!r} is not recorded in {self.path.name}"},
-                    status_code=404,
-                )
-            return JSONResponse(view)
-
-        async def events(request: Request) -> Response:
-            return StreamingResponse(
-                self._stream(),
-                media_type="text/event-stream",
-                headers={"Cache-Control": "no-cache"},
-            )
-
         return [
             *page_routes(""),  # no token: a replay has no controls
-            Route("/mind", mind),
-            Route("/status", status),
-            Route("/steps/{step}", step),
-            Route("/events", events),
+            *api_routes(lambda: self.mind, self.status, self.step_view, self._stream),
         ]
 
     async def _stream(self) -> AsyncIterator[bytes]:

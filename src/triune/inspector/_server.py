@@ -15,12 +15,12 @@ from __future__ import annotations
 import asyncio
 import json
 import secrets
-from collections.abc import AsyncIterator
+from collections.abc import AsyncIterator, Callable
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from triune._web import WebServer, require_web
+from triune._web import ServesPages, WebServer, require_web
 from triune.core import Mind, TraceReader
 from triune.errors import ValidationError
 from triune.inspector._mind_json import mind_json
@@ -36,7 +36,7 @@ UPDATES_PER_SECOND = 10
 """How often the event stream sends the latest step while the mind runs."""
 
 
-class InspectorServer:
+class InspectorServer(ServesPages):
     """Serve a live view of a stepped mind, and let the page step it.
 
     Args:
@@ -81,35 +81,14 @@ class InspectorServer:
             name="inspector",
         )
 
-    @property
-    def url(self) -> str:
-        """Where the page is, for example ``http://127.0.0.1:8765/``."""
-        return self._web.url
-
-    @property
-    def token(self) -> str:
-        """The token a control must carry in the header ``X-Triune-Token``."""
-        return self._web.token
-
-    def start(self) -> InspectorServer:
-        """Start serving; return self."""
-        self._web.start()
-        return self
-
     def stop(self) -> None:
         """Stop stepping and serving; end every stream and join every thread."""
         self.runner.close()
         self._web.stopping.set()
         with self.log.changed:
             self.log.changed.notify_all()
-        self._web.stop()
+        super().stop()
         self.log.close()
-
-    def __enter__(self) -> InspectorServer:
-        return self.start()
-
-    def __exit__(self, *exc_info: object) -> None:
-        self.stop()
 
     # -- what the routes answer -------------------------------------------------------------
 
@@ -150,24 +129,8 @@ class InspectorServer:
 
     def _routes(self) -> list[Any]:
         from starlette.requests import Request
-        from starlette.responses import JSONResponse, Response, StreamingResponse
+        from starlette.responses import JSONResponse, Response
         from starlette.routing import Route
-
-        async def mind(request: Request) -> Response:
-            return JSONResponse(self.mind_view())
-
-        async def status(request: Request) -> Response:
-            return JSONResponse(self.status())
-
-        async def step(request: Request) -> Response:
-            text = request.path_params["step"]
-            view = self.step_view(int(text)) if text.isdigit() else None
-            if view is None:
-                return JSONResponse(
-                    {"error": f"step {text[:20]!r} is not kept (see /status for the steps kept)"},
-                    status_code=404,
-                )
-            return JSONResponse(view)
 
         async def control(request: Request) -> Response:
             action = request.path_params["action"]
@@ -191,21 +154,11 @@ class InspectorServer:
                 return JSONResponse({"error": str(exc)}, status_code=400)
             return JSONResponse(self.status())
 
-        async def events(request: Request) -> Response:
-            return StreamingResponse(
-                self._stream(),
-                media_type="text/event-stream",
-                headers={"Cache-Control": "no-cache"},
-            )
-
         return [
             *page_routes(self._token),
-            Route("/mind", mind),
-            Route("/status", status),
-            Route("/steps/{step}", step),
+            *api_routes(self.mind_view, self.status, self.step_view, self._stream),
             Route("/control/{action}", control, methods=["POST"]),
             Route("/speed/{speed}", speed, methods=["POST"]),
-            Route("/events", events),
         ]
 
     async def _stream(self) -> AsyncIterator[bytes]:
@@ -245,3 +198,43 @@ def page_routes(token: str) -> list[Any]:
         return serve
 
     return [Route("/", page), *(Route(f"/{name}", static(name)) for name in _FILES)]
+
+
+def api_routes(
+    mind: Callable[[], dict[str, Any]],
+    status: Callable[[], dict[str, Any]],
+    step: Callable[[int], dict[str, Any] | None],
+    stream: Callable[[], AsyncIterator[bytes]],
+) -> list[Any]:
+    """The read-only API, live or replayed: ``/mind``, ``/status``, ``/steps/{t}``, ``/events``."""
+    from starlette.requests import Request
+    from starlette.responses import JSONResponse, Response, StreamingResponse
+    from starlette.routing import Route
+
+    async def get_mind(request: Request) -> Response:
+        return JSONResponse(await asyncio.to_thread(mind))
+
+    async def get_status(request: Request) -> Response:
+        return JSONResponse(status())
+
+    async def get_step(request: Request) -> Response:
+        text = request.path_params["step"]
+        view = await asyncio.to_thread(step, int(text)) if text.isdigit() else None
+        if view is None:
+            return JSONResponse(
+                {"error": f"step {text[:20]!r} is not kept or recorded (see /status)"},
+                status_code=404,
+            )
+        return JSONResponse(view)
+
+    async def get_events(request: Request) -> Response:
+        return StreamingResponse(
+            stream(), media_type="text/event-stream", headers={"Cache-Control": "no-cache"}
+        )
+
+    return [
+        Route("/mind", get_mind),
+        Route("/status", get_status),
+        Route("/steps/{step}", get_step),
+        Route("/events", get_events),
+    ]

@@ -114,13 +114,6 @@ class StepLog:
         elif isinstance(event, CodeletFailed):
             failure = event.failure
             current["outcomes"][event.codelet] = f"failed: {failure.type}: {failure.message}"
-        elif isinstance(event, MemoryWritten):
-            value = event.value
-            current["writes"][event.memory] = {
-                "value": value if type(value) in _PLAIN else to_jsonable(value),
-                "version": event.version,
-                "writer": event.writer,
-            }
         elif isinstance(event, WorkspaceBroadcast):
             current["spotlights"].append(to_jsonable(event.spotlight))
         elif isinstance(event, StepEnded):
