@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import functools
 import importlib
 import importlib.util
 import inspect
@@ -159,10 +160,12 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
         raise TriuneError(f"--duration must be >= 0 seconds, got {args.duration}")
     if args.record:
         check_output(args.record)
+    scenario = None
     if args.target.endswith((".yaml", ".yml", ".json")):
         from triune.bn import load_network, scenario_mind
 
         mind, _ = scenario_mind(load_network(args.target), args.seed)
+        scenario = functools.partial(load_network, args.target)
     else:
         mind = load_mind(args.target, args.seed)
     server = InspectorServer(
@@ -173,6 +176,7 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
         limit=args.steps,
         trace=args.record,
         allow_remote=args.allow_remote,
+        scenario=scenario,
     )
     with contextlib.ExitStack() as stack:
         if args.record:

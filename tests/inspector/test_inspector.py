@@ -253,3 +253,33 @@ def test_a_network_file_is_inspected_in_a_mind_with_its_timeline() -> None:
     )
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip().endswith("8 steps")
+
+
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "networks" / "explorer.yaml"
+
+
+def test_a_behavior_is_explained_with_the_numbers_of_bn_explain(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    from triune.bn import load_network, scenario_mind
+    from triune.cli import main
+
+    mind, _ = scenario_mind(load_network(EXAMPLE))
+    with InspectorServer(mind, scenario=lambda: load_network(EXAMPLE)) as server:
+        for _ in range(12):
+            post(server.url + "control/step", server.token)
+        assert get(server.url + "status")[1]["network"] is True
+        code, shown = get(server.url + "explain/EAT/11")  # the mind's step 11: engine step 10
+        assert code == 200
+        assert (
+            main(["bn", "explain", str(EXAMPLE), "--step", "10", "--behavior", "EAT", "--json"])
+            == 0
+        )
+        assert shown == json.loads(capsys.readouterr().out)
+        assert get(server.url + "explain/FLY/3")[0] == 404
+        assert get(server.url + "explain/EAT/0")[0] == 404
+        again = get(server.url + "explain/EAT/2")[1]  # an earlier step: the engine goes back
+        assert again["step"] == 1 and again["behavior"] == "EAT"
+    with InspectorServer(counting_mind()) as plain:
+        code, answer = get(plain.url + "explain/EAT/1")
+        assert code == 404 and "runs no network file" in answer["error"]

@@ -88,3 +88,31 @@ def test_a_replay_shows_a_recorded_step_without_controls(tmp_path: Path) -> None
         tab.locator("#scrubber").fill("2")
         expect(tab.locator('#memories tr[data-memory="x"] td.value')).to_have_text("2")
         browser.close()
+
+
+def test_a_network_file_shows_its_behaviors_and_explains_one(tmp_path: Path) -> None:
+    from triune.bn import load_network, scenario_mind
+
+    example = Path(__file__).resolve().parents[2] / "examples" / "networks" / "explorer.yaml"
+    mind, binding = scenario_mind(load_network(example))
+    with (
+        InspectorServer(mind, scenario=lambda: load_network(example)) as server,
+        sync_playwright() as playwright,
+    ):
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        tab = browser.new_page()
+        tab.goto(server.url)
+        for _ in range(6):
+            tab.click("#one")
+        expect(tab.locator("#step")).to_have_text("6")
+        expect(tab.locator("#network")).to_be_visible()
+        names = load_network(example).network.names
+        expect(tab.locator("#behaviors tbody tr")).to_have_count(len(names))
+        first = names[0]
+        activation = dict(binding.activation.info)[first]
+        expect(tab.locator(f'#behaviors tr[data-behavior="{first}"] td').nth(1)).to_have_text(
+            f"{activation:.4f}"
+        )
+        tab.click(f'#behaviors tr[data-behavior="{first}"]')
+        expect(tab.locator("#explanation")).to_contain_text(f"{first} at step 5")
+        browser.close()

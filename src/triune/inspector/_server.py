@@ -21,8 +21,10 @@ from pathlib import Path
 from typing import Any
 
 from triune._web import ServesPages, WebServer, require_web
+from triune.bn import Scenario
 from triune.core import Mind, TraceReader
 from triune.errors import ValidationError
+from triune.inspector._explainer import Explainer
 from triune.inspector._mind_json import mind_json
 from triune.inspector._replay import step_from_trace
 from triune.inspector._runner import Runner
@@ -49,6 +51,9 @@ class InspectorServer(ServesPages):
         allow_remote: Allow listening on an address other than loopback.
         token: The token controls need (default: a new random one, :attr:`token`).
         keep: How many recent steps the server keeps in memory.
+        scenario: For a network file run in the mind (``triune.bn.scenario_mind``), what makes
+            a fresh copy of its scenario: ``GET /explain/{behavior}/{t}`` then explains a
+            behavior at the mind's step t as ``triune bn explain`` does.
 
     Use as a context manager, or :meth:`start` and :meth:`stop`.
     """
@@ -65,12 +70,14 @@ class InspectorServer(ServesPages):
         allow_remote: bool = False,
         token: str | None = None,
         keep: int = 10_000,
+        scenario: Callable[[], Scenario] | None = None,
     ) -> None:
         require_web()
         self.mind = mind
         self.trace = None if trace is None else Path(trace)
         self.log = StepLog(mind, keep)
         self.runner = Runner(mind, speed, limit)
+        self.explainer = None if scenario is None else Explainer(scenario)
         self._token = token or secrets.token_urlsafe(24)
         self._web = WebServer(
             self._routes(),
@@ -102,6 +109,7 @@ class InspectorServer(ServesPages):
             "first_kept": first,
             "last_kept": last,
             "recorded": self.trace is not None,
+            "network": self.explainer is not None,
         }
 
     def mind_view(self) -> dict[str, Any]:
@@ -154,9 +162,22 @@ class InspectorServer(ServesPages):
                 return JSONResponse({"error": str(exc)}, status_code=400)
             return JSONResponse(self.status())
 
+        async def explain(request: Request) -> Response:
+            behavior, text = request.path_params["behavior"], request.path_params["step"]
+            if self.explainer is None:
+                return JSONResponse({"error": "this mind runs no network file"}, status_code=404)
+            if not text.isdigit() or int(text) < 1:
+                return JSONResponse({"error": f"step {text[:20]!r}: give a step >= 1"}, 404)
+            try:  # the mind's step t is the engine's step t - 1
+                answer = await asyncio.to_thread(self.explainer.explain, behavior, int(text) - 1)
+            except ValidationError as exc:
+                return JSONResponse({"error": str(exc)}, status_code=404)
+            return JSONResponse(answer)
+
         return [
             *page_routes(self._token),
             *api_routes(self.mind_view, self.status, self.step_view, self._stream),
+            Route("/explain/{behavior}/{step}", explain),
             Route("/control/{action}", control, methods=["POST"]),
             Route("/speed/{speed}", speed, methods=["POST"]),
         ]

@@ -113,6 +113,7 @@ function show(step, shownValues) {
     set(row.children[2], known ? String(known.version) : "—");
     set(row.children[3], known && known.writer ? known.writer : "—");
   }
+  showNetwork(step, shownValues);
   const spot = step && step.spotlights.length ? step.spotlights[step.spotlights.length - 1] : null;
   set(document.getElementById("spotlight"), spot
     ? `Spotlight: [${spot.coalition.join(", ")}] at ${spot.activation.toFixed(3)}; ` +
@@ -120,7 +121,58 @@ function show(step, shownValues) {
     : "No broadcast yet.");
 }
 
+let network = false;  // whether the mind runs a network file: the page can explain behaviors
+
+function showNetwork(step, shownValues) {
+  if (!network) return;
+  const activation = shownValues["bn.activation"], theta = shownValues["bn.theta"];
+  const selected = shownValues["bn.selected"];
+  set(document.getElementById("theta"), theta ? Number(theta.value).toFixed(4) : "—");
+  set(document.getElementById("selected"), selected && selected.value ? selected.value : "none");
+  if (!activation) return;
+  const body = document.querySelector("#behaviors tbody");
+  const names = Object.keys(activation.value);
+  if (body.children.length !== names.length) {
+    body.replaceChildren(...names.map(name => {
+      const row = document.createElement("tr");
+      row.dataset.behavior = name;
+      const label = document.createElement("td"), value = document.createElement("td");
+      label.textContent = name;
+      row.append(label, value);
+      row.addEventListener("click", () => explainBehavior(name));
+      return row;
+    }));
+  }
+  for (const row of body.children) {
+    const name = row.dataset.behavior;
+    set(row.children[1], Number(activation.value[name]).toFixed(4));
+    const kind = selected && selected.value === name ? "ran" : "";
+    if (row.className !== kind) row.className = kind;
+  }
+}
+
+async function explainBehavior(name) {
+  const step = scrubbing !== null ? scrubbing : (lastStep ? lastStep.step : 0);
+  const answer = await fetch(`/explain/${encodeURIComponent(name)}/${step}`);
+  const body = await answer.json();
+  const shown = document.getElementById("explanation");
+  if (!answer.ok) { shown.textContent = body.error; return; }
+  const lines = [`${body.behavior} at step ${body.step}: ${body.reason}`,
+    `previous ${body.previous}`,
+    ...Object.entries(body.terms).map(([k, v]) => `  ${k} ${v}`),
+    `raw ${body.raw}, clamped ${body.clamped}, scale ${body.scale}, scaled ${body.scaled}`,
+    `executable ${body.executable}; θ_now ${body.theta_now}; selected ${body.selected}`,
+    `final ${body.final}`];
+  shown.textContent = lines.join("\n");
+  shown.dataset.behavior = body.behavior;
+  shown.dataset.scaled = body.scaled;
+}
+
 function showStatus(status) {
+  if (status.network && !network) {
+    network = true;
+    document.getElementById("network").hidden = false;
+  }
   if (status.replay) {
     document.getElementById("controls").hidden = true;
     set(document.getElementById("state"), "recorded");
