@@ -283,3 +283,27 @@ def test_a_behavior_is_explained_with_the_numbers_of_bn_explain(
     with InspectorServer(counting_mind()) as plain:
         code, answer = get(plain.url + "explain/EAT/1")
         assert code == 404 and "runs no network file" in answer["error"]
+
+
+def test_a_glas_agent_shows_its_iterations_and_the_tree_in_use() -> None:
+    pytest.importorskip("gymnasium")
+    import triune.envs  # noqa: F401  # registers triune/OneTwoAX-v0
+    from triune.glas import AgentConfig, OnlineAgent
+
+    agent = OnlineAgent("triune/OneTwoAX-v0", AgentConfig(seed=0, every=50, first_nodes=(2, 3)))
+    with InspectorServer(agent.mind) as server:
+        code, view = get(server.url + "glas")
+        assert code == 200 and view["iterations"] == [] and view["tree"] is None
+        while agent.events < 100:
+            server.runner.step()
+        assert get(server.url + "status")[1]["glas"] is True
+        code, view = get(server.url + "glas")
+        assert [i["events"] for i in view["iterations"]] == [50, 100]
+        assert [i["normalized_fitness"] for i in view["iterations"]] == [
+            i.normalized_fitness for i in agent.iterations
+        ]
+        tree = agent.tree
+        assert tree is not None and view["tree"] == tree.to_json()
+        assert 1 <= view["node"] <= tree.n and f"walk is at node {view['node']}" in view["text"]
+    with InspectorServer(counting_mind()) as plain:
+        assert get(plain.url + "glas")[0] == 404

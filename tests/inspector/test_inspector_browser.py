@@ -116,3 +116,22 @@ def test_a_network_file_shows_its_behaviors_and_explains_one(tmp_path: Path) -> 
         tab.click(f'#behaviors tr[data-behavior="{first}"]')
         expect(tab.locator("#explanation")).to_contain_text(f"{first} at step 5")
         browser.close()
+
+
+def test_a_glas_agent_shows_its_learning_in_the_page() -> None:
+    pytest.importorskip("gymnasium")
+    import triune.envs  # noqa: F401  # registers triune/OneTwoAX-v0
+    from triune.glas import AgentConfig, OnlineAgent
+
+    agent = OnlineAgent("triune/OneTwoAX-v0", AgentConfig(seed=0, every=50, first_nodes=(2, 3)))
+    with InspectorServer(agent.mind) as server, sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        tab = browser.new_page()
+        tab.goto(server.url)
+        while agent.events < 100:
+            server.runner.step()
+        tab.click("#one")  # one more step, so that the page hears of the last ones
+        expect(tab.locator("#glas")).to_be_visible()
+        expect(tab.locator("#iterations tbody tr")).to_have_count(2)
+        expect(tab.locator("#tree")).to_contain_text("the walk is at node")
+        browser.close()

@@ -25,6 +25,7 @@ from triune.bn import Scenario
 from triune.core import Mind, TraceReader
 from triune.errors import ValidationError
 from triune.inspector._explainer import Explainer
+from triune.inspector._glas_view import GlasView
 from triune.inspector._mind_json import mind_json
 from triune.inspector._replay import step_from_trace
 from triune.inspector._runner import Runner
@@ -55,6 +56,9 @@ class InspectorServer(ServesPages):
             a fresh copy of its scenario: ``GET /explain/{behavior}/{t}`` then explains a
             behavior at the mind's step t as ``triune bn explain`` does.
 
+    A mind running on-line GLAS (an action selection codelet among its codelets) also gets
+    ``GET /glas``: each learning iteration, and the tree in use with the node the walk is at.
+
     Use as a context manager, or :meth:`start` and :meth:`stop`.
     """
 
@@ -78,6 +82,7 @@ class InspectorServer(ServesPages):
         self.log = StepLog(mind, keep)
         self.runner = Runner(mind, speed, limit)
         self.explainer = None if scenario is None else Explainer(scenario)
+        self.glas = GlasView(mind) if GlasView.applies(mind) else None
         self._token = token or secrets.token_urlsafe(24)
         self._web = WebServer(
             self._routes(),
@@ -96,6 +101,8 @@ class InspectorServer(ServesPages):
             self.log.changed.notify_all()
         super().stop()
         self.log.close()
+        if self.glas is not None:
+            self.glas.close()
 
     # -- what the routes answer -------------------------------------------------------------
 
@@ -110,6 +117,7 @@ class InspectorServer(ServesPages):
             "last_kept": last,
             "recorded": self.trace is not None,
             "network": self.explainer is not None,
+            "glas": self.glas is not None,
         }
 
     def mind_view(self) -> dict[str, Any]:
@@ -174,10 +182,22 @@ class InspectorServer(ServesPages):
                 return JSONResponse({"error": str(exc)}, status_code=404)
             return JSONResponse(answer)
 
+        async def glas(request: Request) -> Response:
+            if self.glas is None:
+                return JSONResponse({"error": "this mind runs no GLAS agent"}, status_code=404)
+            view = self.glas
+
+            def read() -> dict[str, Any]:
+                with self.runner.lock:
+                    return view.view()
+
+            return JSONResponse(await asyncio.to_thread(read))
+
         return [
             *page_routes(self._token),
             *api_routes(self.mind_view, self.status, self.step_view, self._stream),
             Route("/explain/{behavior}/{step}", explain),
+            Route("/glas", glas),
             Route("/control/{action}", control, methods=["POST"]),
             Route("/speed/{speed}", speed, methods=["POST"]),
         ]

@@ -168,7 +168,43 @@ async function explainBehavior(name) {
   shown.dataset.scaled = body.scaled;
 }
 
+let glas = false;  // whether the mind runs on-line GLAS
+let glasAsked = 0;
+let glasLater = null;
+
+async function showGlas() {
+  if (!glas) return;
+  const wait = 500 - (Date.now() - glasAsked);  // at most twice a second, and never stale:
+  if (wait > 0) {                                // a call too soon is made when it is due
+    if (glasLater === null) glasLater = setTimeout(() => { glasLater = null; showGlas(); }, wait);
+    return;
+  }
+  glasAsked = Date.now();
+  const answer = await fetch("/glas");
+  if (!answer.ok) return;
+  const body = await answer.json();
+  const rowsShown = document.querySelector("#iterations tbody");
+  if (rowsShown.children.length !== body.iterations.length) {
+    rowsShown.replaceChildren(...body.iterations.map(i => {
+      const row = document.createElement("tr");
+      const accuracy = i.accuracy === null ? "—" : `${(100 * i.accuracy).toFixed(1)}%`;
+      for (const content of [i.iteration, i.events, i.normalized_fitness.toFixed(3), i.nodes,
+                             i.exploration.toFixed(3), accuracy]) {
+        const td = document.createElement("td");
+        td.textContent = String(content);
+        row.appendChild(td);
+      }
+      return row;
+    }));
+  }
+  set(document.getElementById("tree"), body.text || "No tree yet.");
+}
+
 function showStatus(status) {
+  if (status.glas && !glas) {
+    glas = true;
+    document.getElementById("glas").hidden = false;
+  }
   if (status.network && !network) {
     network = true;
     document.getElementById("network").hidden = false;
@@ -191,6 +227,7 @@ function onMessage(message) {
   Object.assign(values, message.writes);
   lastStep = message.step;
   showStatus(message.status);
+  showGlas();
   if (scrubbing === null) show(lastStep, values);
 }
 
