@@ -214,3 +214,32 @@ def test_coalitions_are_published_when_worked_out_afresh_only() -> None:
     last = formed[-1]
     assert isinstance(last, CoalitionsFormed)
     assert [co.names for co in last.coalitions] == [("sense",), ("global_workspace",)]
+
+
+def observed(mind: Mind) -> bool:
+    return mind.observed_turns  # read afresh: the type checker keeps no narrowing across calls
+
+
+def test_a_mind_observes_its_turns_only_when_someone_wants_turn_or_write_events() -> None:
+    mind = pipeline()
+    ended: list[Event] = []
+    stop_steps = mind.events.subscribe(ended.append, kinds=[StepEnded])
+    assert mind.events.wants(StepEnded) and not mind.events.wants(CodeletRan)
+    assert not observed(mind)  # the plain turns run: nobody hears them
+    mind.run(2)
+    assert [e.step for e in ended] == [1, 2]
+    writes: list[Event] = []
+    stop_writes = mind.events.subscribe(writes.append, kinds=[MemoryWritten])
+    assert observed(mind)
+    mind.step()
+    # step 3: count writes x; echo waits (nobody writes y after its first turn)
+    assert [(e.memory, e.writer) for e in writes if isinstance(e, MemoryWritten)] == [
+        ("x", "count")
+    ]
+    stop_writes()
+    assert not observed(mind)
+    writes.clear()
+    mind.step()
+    assert writes == [] and ended[-1].step == 4
+    stop_steps()
+    assert not mind.events.active and not mind.events.wants(StepEnded)

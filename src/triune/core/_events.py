@@ -257,16 +257,15 @@ class EventBus:
     """A mind's events: subscribe to them, and the runtime publishes them.
 
     Args:
-        on_active: Called with ``True`` when the first subscriber comes and with ``False``
-            when the last one leaves (the mind switches between its plain and its
-            observed turns there).
+        on_change: Called after every subscription and unsubscription (the mind switches
+            between its plain and its observed turns there, as :meth:`wants` says).
     """
 
-    def __init__(self, on_active: Callable[[bool], None] | None = None) -> None:
+    def __init__(self, on_change: Callable[[], None] | None = None) -> None:
         self._subscribers: tuple[tuple[Subscriber, frozenset[type[Event]] | None], ...] = ()
         self._lock = threading.Lock()
         self._sequence = itertools.count(1)
-        self._on_active = on_active
+        self._on_change = on_change
         self.active = False
         """Whether anyone is subscribed (a plain attribute: the runtime reads it every turn)."""
         self._wanted: frozenset[type[Event]] | None = frozenset()
@@ -284,25 +283,30 @@ class EventBus:
         """
         entry = (subscriber, None if kinds is None else frozenset(kinds))
         with self._lock:
-            was_active = bool(self._subscribers)
             self._subscribers = (*self._subscribers, entry)
             self.active = True
             self._wanted = _wanted(self._subscribers)
-        if not was_active and self._on_active is not None:
-            self._on_active(True)
+        if self._on_change is not None:
+            self._on_change()
 
         def unsubscribe() -> None:
             with self._lock:
                 if entry not in self._subscribers:
                     return
                 self._subscribers = tuple(s for s in self._subscribers if s is not entry)
-                now_idle = not self._subscribers
-                self.active = not now_idle
+                self.active = bool(self._subscribers)
                 self._wanted = _wanted(self._subscribers)
-            if now_idle and self._on_active is not None:
-                self._on_active(False)
+            if self._on_change is not None:
+                self._on_change()
 
         return unsubscribe
+
+    def wants(self, *kinds: type[Event]) -> bool:
+        """Whether some subscriber wants an event of one of ``kinds``."""
+        wanted = self._wanted
+        if not self._subscribers:
+            return False
+        return wanted is None or any(kind in wanted for kind in kinds)
 
     def publish(self, kind: type[Event], step: int | None, **fields: Any) -> None:
         """Build an event of ``kind`` and hand it to every subscriber that wants it."""

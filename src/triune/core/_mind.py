@@ -12,7 +12,14 @@ from triune.core._binding import Binding
 from triune.core._coalition import Coalition
 from triune.core._codelet import Codelet, MemorySpec
 from triune.core._coderack import Coderack
-from triune.core._events import CoalitionsFormed, EventBus, MemoryWritten
+from triune.core._events import (
+    CoalitionsFormed,
+    CodeletFailed,
+    CodeletRan,
+    CodeletSkipped,
+    EventBus,
+    MemoryWritten,
+)
 from triune.core._failure import FailureLog
 from triune.core._groups import GroupContents, Groups
 from triune.core._memory import Memory, check_name
@@ -88,8 +95,12 @@ class Mind(RunsInModes, Inspection):
         self._real_time = RealTimeScheduler(self)
         self._stepper = SteppedScheduler(self, self._rack, self._real_time)
         self._writer = threading.local()
-        self.events = EventBus(on_active=self._observe)
+        self.events = EventBus(on_change=self._observe)
         """What happens in the mind, as events: ``mind.events.subscribe(callback)``."""
+        self.observed_turns = False
+        """Whether some subscriber wants turn or write events: the schedulers then run the
+        observed turns (nothing else costs anything until someone wants it)."""
+        self._watching_writes = False
         self._failures = FailureLog(error_log)
         self._lock = threading.RLock()
 
@@ -122,7 +133,7 @@ class Mind(RunsInModes, Inspection):
             self._groups.check(group, f"memory object {name!r}")
             memory = self._store.create_object(name, info, evaluation, self.now)
             self._groups.add_memory(memory, group)
-        if self.events.active:
+        if self._watching_writes:
             memory.add_observer(self._written)
         return memory
 
@@ -144,7 +155,7 @@ class Mind(RunsInModes, Inspection):
             rng = derive_rng(self._seed, "container", name)
             memory = self._store.create_container(name, parsed, rng, self.now)
             self._groups.add_memory(memory, group)
-        if self.events.active:
+        if self._watching_writes:
             memory.add_observer(self._written)
         return memory
 
@@ -351,9 +362,15 @@ class Mind(RunsInModes, Inspection):
 
     # -- internals ------------------------------------------------------------------------------
 
-    def _observe(self, active: bool) -> None:
+    def _observe(self) -> None:
+        events = self.events
+        writes = events.wants(MemoryWritten)
+        self.observed_turns = writes or events.wants(CodeletRan, CodeletSkipped, CodeletFailed)
+        if writes == self._watching_writes:
+            return
+        self._watching_writes = writes
         for memory in self.memories:
-            if active:
+            if writes:
                 memory.add_observer(self._written)
             else:
                 memory.remove_observer(self._written)

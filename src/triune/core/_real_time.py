@@ -115,7 +115,6 @@ class RealTimeScheduler:
 
     def _loop(self, codelet: Codelet, stop: threading.Event) -> None:
         mind = self._mind
-        events = mind.events
         binding = codelet.binding
         if binding is None:  # removed before its thread began
             return
@@ -125,7 +124,7 @@ class RealTimeScheduler:
             if codelet.on_change and not changed.is_set():
                 changed.wait(_CHANGE_POLL)
                 continue
-            if events.active:
+            if mind.observed_turns:
                 codelet.take_observed_turn(mind, None)
             else:
                 codelet.take_turn(mind, None)

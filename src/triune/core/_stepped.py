@@ -47,15 +47,16 @@ class SteppedScheduler:
         self.step_count += 1
         step = self.step_count
         events = mind.events
-        if events.active:
-            events.publish(StepBegun, step)
-            for c in self._rack.order:
-                c.take_observed_turn(mind, step)
-            events.publish(StepEnded, step)
-        else:
+        if not events.active:
             turn = Codelet.take_turn
             for c in self._rack.order:
                 turn(c, mind, step)
+            return step
+        events.publish(StepBegun, step)
+        turn = Codelet.take_observed_turn if mind.observed_turns else Codelet.take_turn
+        for c in self._rack.order:
+            turn(c, mind, step)
+        events.publish(StepEnded, step)
         return step
 
     def run(self, steps: int) -> None:
