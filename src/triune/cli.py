@@ -156,8 +156,7 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
     require_web()  # before the user's function runs
     from triune.inspector import InspectorServer
 
-    if args.duration is not None and args.duration < 0:
-        raise TriuneError(f"--duration must be >= 0 seconds, got {args.duration}")
+    _check_duration(args)
     if args.record:
         check_output(args.record)
     scenario = None
@@ -195,8 +194,7 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     require_web()
     from triune.inspector import ReplayServer
 
-    if args.duration is not None and args.duration < 0:
-        raise TriuneError(f"--duration must be >= 0 seconds, got {args.duration}")
+    _check_duration(args)
     server = ReplayServer(args.file, host=args.host, port=args.port, allow_remote=args.allow_remote)
     with server:
         print(
@@ -206,6 +204,21 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         with contextlib.suppress(KeyboardInterrupt):
             threading.Event().wait(args.duration)
     return EXIT_OK
+
+
+def _serving_options(p: argparse.ArgumentParser) -> None:
+    """Where a page is served, and for how long: the options of inspect and replay."""
+    p.add_argument("--port", type=int, default=8766, help="port (default 8766; 0: any free one)")
+    p.add_argument("--host", default="127.0.0.1", help="address (default 127.0.0.1)")
+    p.add_argument(
+        "--allow-remote", action="store_true", help="allow an address other than loopback"
+    )
+    p.add_argument("--duration", type=float, help="serve this many seconds, then stop")
+
+
+def _check_duration(args: argparse.Namespace) -> None:
+    if args.duration is not None and args.duration < 0:
+        raise TriuneError(f"--duration must be >= 0 seconds, got {args.duration}")
 
 
 def _add_inspect(sub: Any) -> None:
@@ -225,16 +238,11 @@ def _add_inspect(sub: Any) -> None:
         "target", metavar="TARGET", help="module:function, file.py:function or a network file"
     )
     p.add_argument("--seed", type=non_negative, default=0, help="seed passed to the function")
-    p.add_argument("--port", type=int, default=8766, help="port (default 8766; 0: any free one)")
-    p.add_argument("--host", default="127.0.0.1", help="address (default 127.0.0.1)")
-    p.add_argument(
-        "--allow-remote", action="store_true", help="allow an address other than loopback"
-    )
+    _serving_options(p)
     p.add_argument("--speed", type=float, default=10.0, help="steps a second when running")
     p.add_argument("--steps", type=non_negative, help="stop running after this many steps")
     p.add_argument("--run", action="store_true", help="start running at once")
     p.add_argument("--record", metavar="FILE", help="record every event in a trace store")
-    p.add_argument("--duration", type=float, help="serve this many seconds, then stop")
     p.set_defaults(handler=_cmd_inspect)
 
     p = sub.add_parser(
@@ -246,12 +254,7 @@ def _add_inspect(sub: Any) -> None:
         ),
     )
     p.add_argument("file", metavar="FILE", help="a trace store (.sqlite)")
-    p.add_argument("--port", type=int, default=8766, help="port (default 8766; 0: any free one)")
-    p.add_argument("--host", default="127.0.0.1", help="address (default 127.0.0.1)")
-    p.add_argument(
-        "--allow-remote", action="store_true", help="allow an address other than loopback"
-    )
-    p.add_argument("--duration", type=float, help="serve this many seconds, then stop")
+    _serving_options(p)
     p.set_defaults(handler=_cmd_replay)
 
 

@@ -133,13 +133,7 @@ class InspectorServer(ServesPages):
                 return step_from_trace(reader, step, [m.name for m in self.mind.memories])
         if summary is None:
             return None
-        values: dict[str, Any] = {}
-        for kept in self.log.steps:
-            if kept["step"] > step:
-                break
-            for name, write in kept["writes"].items():
-                values[name] = write
-        return {**summary, "values": values}
+        return {**summary, "values": self.log.writes_between(-1, step)}  # every kept write
 
     # -- routes -------------------------------------------------------------------------------
 
