@@ -62,6 +62,7 @@ def alone(seconds: float) -> float:
 
 
 def inspected(seconds: float) -> tuple[float, int]:
+    """Steps a second with the inspector and the page, and how many updates the page showed."""
     from playwright.sync_api import sync_playwright
 
     mind = large_mind()
@@ -72,16 +73,15 @@ def inspected(seconds: float) -> tuple[float, int]:
         page = browser.new_page()
         page.goto(server.url)
         page.wait_for_selector("#codelets tbody tr")
-        updates: list[float] = []
-        page.expose_function("tick", lambda: updates.append(time.perf_counter()))
-        page.evaluate("new EventSource('/events').onmessage = () => window.tick()")
-        start_steps, start = mind.step_count, time.perf_counter()
+        shown = "window.inspectorUpdates || 0"  # the messages the page has shown
+        start_steps, start, start_shown = mind.step_count, time.perf_counter(), page.evaluate(shown)
         server.runner.run()
         time.sleep(seconds)
         server.runner.pause()
         rate = (mind.step_count - start_steps) / (time.perf_counter() - start)
+        updates = page.evaluate(shown) - start_shown
         browser.close()
-    return rate, len(updates)
+    return rate, updates
 
 
 def main() -> None:

@@ -103,7 +103,9 @@ def test_running_and_pausing_and_the_stream_of_steps(server: InspectorServer) ->
     code, status = post(server.url + "control/pause", server.token)
     assert code == 200 and not status["running"] and status["step"] >= 1
     assert message["step"]["outcomes"]["inc"] == "ran"
-    assert message["writes"]["x"]["writer"] == "inc"  # every write since the last message
+    assert (
+        message["writes"]["x"][2] == "inc"
+    )  # every write since the last message: value, version, writer
 
 
 def test_steps_older_than_the_page_keeps_come_from_the_trace_store(tmp_path: Path) -> None:

@@ -18,13 +18,15 @@ from triune.core._events import (
     MemoryWritten,
     StepBegun,
     StepEnded,
+    Turn,
+    TurnsTaken,
     WorkspaceBroadcast,
 )
 from triune.core._failure import CodeletFailure
 from triune.core._function_codelet import FunctionCodelet, codelet
 from triune.core._groups import Group, GroupContents
 from triune.core._memory import Memory, Observer
-from triune.core._memory_container import MemoryContainer
+from triune.core._memory_container import MemoryContainer, written_value
 from triune.core._memory_object import Clock, MemoryObject, Reading
 from triune.core._mind import Mind
 from triune.core._persistent_memory import PersistentMemoryObject
@@ -83,6 +85,8 @@ __all__ = [
     "TraceReader",
     "TraceRecorder",
     "Tracer",
+    "Turn",
+    "TurnsTaken",
     "WorkspaceBroadcast",
     "Write",
     "choose",
@@ -90,4 +94,5 @@ __all__ = [
     "find_coalitions",
     "format_cycle",
     "state_type",
+    "written_value",
 ]

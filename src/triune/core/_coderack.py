@@ -18,6 +18,8 @@ class Coderack:
         self._by_name: dict[str, Codelet] = {}
         self.order: tuple[Codelet, ...] = ()
         """Every codelet, in insertion order (as placed with ``before``)."""
+        self.names: tuple[str, ...] = ()
+        """Their names, in the same order."""
         self._version = 0
         self._coalitions: tuple[int, tuple[Coalition, ...]] = (-1, ())
 
@@ -46,12 +48,14 @@ class Coderack:
             items.insert(at, (codelet.name, codelet))
             self._by_name = dict(items)
         self.order = tuple(self._by_name.values())
+        self.names = tuple(self._by_name)
         self.rewired()
 
     def remove(self, codelet: Codelet) -> None:
         """Take ``codelet`` out."""
         del self._by_name[codelet.name]
         self.order = tuple(self._by_name.values())
+        self.names = tuple(self._by_name)
         self.rewired()
 
     def rewired(self) -> None:

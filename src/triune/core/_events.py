@@ -16,7 +16,7 @@ import threading
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, fields
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar, NamedTuple
 
 from triune._jsonable import to_jsonable
 
@@ -60,6 +60,8 @@ class Event:
     kind: ClassVar[str] = "event"
     subject_field: ClassVar[str | None] = None
     """The field naming what the event is about (a codelet, a memory), which a trace indexes."""
+    digest: ClassVar[bool] = False
+    """Whether it sums up other events: then only subscribers that name its kind get it."""
     sequence: int
     time: float
     step: int | None
@@ -195,6 +197,72 @@ class MemoryWritten(Event):
         }
 
 
+class Turn(NamedTuple):
+    """One codelet's turn in a step, as :meth:`TurnsTaken.turns` gives it.
+
+    Attributes:
+        codelet: The codelet's name.
+        outcome: ``None`` when ``proc()`` ran, the reason it was skipped, or the failure.
+        seconds: How long the turn took.
+        activation: The codelet's activation at the end of the step.
+        threshold: Its threshold then.
+        wrote: The memories written during the turn, in order (a name may repeat).
+    """
+
+    codelet: str
+    outcome: str | CodeletFailure | None
+    seconds: float
+    activation: float
+    threshold: float
+    wrote: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class TurnsTaken(Event):
+    """Every turn of a stepped cycle, published once when its last turn is over.
+
+    A digest: it says in one event what the turn and write events say one by one, for
+    those who want a step's whole story at a small cost (the inspector). Only subscribers
+    that name it get it; a mind then times each turn and notes which memories it wrote,
+    without building an event per turn. The fields are columns, one entry per turn (the
+    first five) or per write (the last two); :meth:`turns` gives them a turn at a time.
+    A write from another thread during a turn counts as that turn's.
+
+    Attributes:
+        codelets: The codelets that had a turn, in the order they had it.
+        outcomes: How each turn went: ``None`` when ``proc()`` ran, the reason it was
+            skipped, or the failure.
+        seconds: How long each turn took.
+        activations: Each codelet's activation at the end of the step.
+        thresholds: Each codelet's threshold then.
+        written: Every memory written since the previous cycle ended, in order (a name may
+            repeat).
+        writers: For each of ``written``, the codelet whose turn wrote it; ``None`` for a
+            write outside any turn (between cycles, say).
+    """
+
+    kind: ClassVar[str] = "turns_taken"
+    digest: ClassVar[bool] = True
+    codelets: tuple[str, ...]
+    outcomes: tuple[str | CodeletFailure | None, ...]
+    seconds: tuple[float, ...]
+    activations: tuple[float, ...]
+    thresholds: tuple[float, ...]
+    written: tuple[str, ...]
+    writers: tuple[str | None, ...]
+
+    def turns(self) -> tuple[Turn, ...]:
+        """Each turn as a :class:`Turn`, with the memories it wrote."""
+        wrote: dict[str | None, list[str]] = {}
+        for name, writer in zip(self.written, self.writers, strict=True):
+            wrote.setdefault(writer, []).append(name)
+        columns = (self.codelets, self.outcomes, self.seconds, self.activations, self.thresholds)
+        return tuple(
+            Turn(codelet, outcome, seconds, activation, threshold, tuple(wrote.get(codelet, ())))
+            for codelet, outcome, seconds, activation, threshold in zip(*columns, strict=True)
+        )
+
+
 @dataclass(frozen=True)
 class CoalitionsFormed(Event):
     """The coalitions were worked out afresh, the wiring having changed since the last time.
@@ -247,6 +315,7 @@ EVENT_TYPES: tuple[type[Event], ...] = (
     MemoryWritten,
     CoalitionsFormed,
     WorkspaceBroadcast,
+    TurnsTaken,
 )
 """Every kind of event a mind publishes."""
 
@@ -255,6 +324,10 @@ Subscriber = Callable[[Event], None]
 
 class EventBus:
     """A mind's events: subscribe to them, and the runtime publishes them.
+
+    A subscriber of every event gets every kind but the digests (such as
+    :class:`TurnsTaken`, which says again what the turn events said): a digest goes only to
+    those who name it.
 
     Args:
         on_change: Called after every subscription and unsubscription (the mind switches
@@ -268,7 +341,7 @@ class EventBus:
         self._on_change = on_change
         self.active = False
         """Whether anyone is subscribed (a plain attribute: the runtime reads it every turn)."""
-        self._wanted: frozenset[type[Event]] | None = frozenset()
+        self._routes: dict[type[Event], tuple[Subscriber, ...]] = {}
 
     def subscribe(
         self, subscriber: Subscriber, kinds: Iterable[type[Event]] | None = None
@@ -285,7 +358,7 @@ class EventBus:
         with self._lock:
             self._subscribers = (*self._subscribers, entry)
             self.active = True
-            self._wanted = _wanted(self._subscribers)
+            self._routes = {}
         if self._on_change is not None:
             self._on_change()
 
@@ -295,7 +368,7 @@ class EventBus:
                     return
                 self._subscribers = tuple(s for s in self._subscribers if s is not entry)
                 self.active = bool(self._subscribers)
-                self._wanted = _wanted(self._subscribers)
+                self._routes = {}
             if self._on_change is not None:
                 self._on_change()
 
@@ -303,33 +376,29 @@ class EventBus:
 
     def wants(self, *kinds: type[Event]) -> bool:
         """Whether some subscriber wants an event of one of ``kinds``."""
-        wanted = self._wanted
-        if not self._subscribers:
-            return False
-        return wanted is None or any(kind in wanted for kind in kinds)
+        return any(self._route(kind) for kind in kinds)
 
     def publish(self, kind: type[Event], step: int | None, **fields: Any) -> None:
         """Build an event of ``kind`` and hand it to every subscriber that wants it."""
-        subscribers = self._subscribers
-        wanted = self._wanted
-        if not subscribers or (wanted is not None and kind not in wanted):
+        targets = self._routes.get(kind)
+        if targets is None:
+            targets = self._route(kind)
+        if not targets:
             return  # nobody wants it: nothing is built
         event = kind(next(self._sequence), time.time(), step, **fields)
-        for subscriber, kinds in subscribers:
-            if kinds is None or kind in kinds:
-                try:
-                    subscriber(event)
-                except Exception:  # one subscriber must not silence the others
-                    log.exception("an event subscriber raised on %s", kind.kind)
+        for subscriber in targets:
+            try:
+                subscriber(event)
+            except Exception:  # one subscriber must not silence the others
+                log.exception("an event subscriber raised on %s", kind.kind)
 
-
-def _wanted(
-    subscribers: tuple[tuple[Subscriber, frozenset[type[Event]] | None], ...],
-) -> frozenset[type[Event]] | None:
-    """The kinds some subscriber wants (``None``: all of them)."""
-    kinds: set[type[Event]] = set()
-    for _, wanted in subscribers:
-        if wanted is None:
-            return None
-        kinds |= wanted
-    return frozenset(kinds)
+    def _route(self, kind: type[Event]) -> tuple[Subscriber, ...]:
+        """The subscribers that get events of ``kind``, worked out once per subscription."""
+        routes = self._routes
+        targets = tuple(
+            subscriber
+            for subscriber, kinds in self._subscribers
+            if (kind in kinds if kinds is not None else not kind.digest)
+        )
+        routes[kind] = targets
+        return targets

@@ -5,7 +5,8 @@ from __future__ import annotations
 import math
 import threading
 from abc import ABC, abstractmethod
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
+from operator import attrgetter
 from typing import Any
 
 from triune._checks import finite
@@ -13,6 +14,8 @@ from triune.errors import ValidationError
 
 Observer = Callable[["Memory"], None]
 """Called with the memory after each write to it, in the writer's thread."""
+
+_NAME = attrgetter("_name")
 
 
 class Memory(ABC):
@@ -67,6 +70,11 @@ class Memory(ABC):
         """Stop calling ``observer`` (every registration of it); a missing one is ignored."""
         with self._lock:
             self._observers = tuple(o for o in self._observers if o != observer)
+
+    @staticmethod
+    def names_of(memories: Iterable[Memory]) -> tuple[str, ...]:
+        """The names of ``memories``, in their order."""
+        return tuple(map(_NAME, memories))
 
     def _notify(self) -> None:
         for observer in self._observers:

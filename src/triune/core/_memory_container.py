@@ -276,3 +276,17 @@ class MemoryContainer(Memory):
     def _notify(self) -> None:
         for observer in self._observers:
             observer(self)
+
+
+def written_value(memory: Memory) -> tuple[Any, int]:
+    """A memory's info and version as a write event carries them.
+
+    A memory object's info (the object itself); a container's, each member's info by name
+    (no member is picked).
+    """
+    if isinstance(memory, MemoryObject):
+        info, _, version, _ = memory.read()
+        return info, version
+    assert isinstance(memory, MemoryContainer)
+    members = {m.name: m.info for m in memory.members if not isinstance(m, MemoryContainer)}
+    return members, memory.version

@@ -4,10 +4,14 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from operator import attrgetter
 from typing import Any, NamedTuple
 
 from triune.core._memory import Memory, Observer, check_evaluation, check_name
+
+_INFO = attrgetter("_info")
+_VERSION = attrgetter("_version")
 
 Clock = Callable[[], float]
 """Returns the current time for timestamps: a cycle number in stepped mode, seconds otherwise."""
@@ -105,8 +109,8 @@ class MemoryObject(Memory):
                 self._evaluation = checked
             self._version += 1
             self._timestamp = now
-        if self._observers:
-            self._notify()
+        for observer in self._observers:  # the commonest write: no call to _notify
+            observer(self)
 
     def restore(self, reading: Reading) -> None:
         """Set info, evaluation, version and timestamp at once, without notifying observers.
@@ -120,6 +124,15 @@ class MemoryObject(Memory):
             self._evaluation = checked
             self._version = int(reading.version)
             self._timestamp = float(reading.timestamp)
+
+    @staticmethod
+    def values_of(objects: Sequence[MemoryObject]) -> tuple[tuple[Any, ...], tuple[int, ...]]:
+        """The infos and the versions of ``objects``, in their order.
+
+        Read one after the other without their locks: for a mind nobody else writes
+        meanwhile (stepped, between steps); otherwise :meth:`read` each.
+        """
+        return tuple(map(_INFO, objects)), tuple(map(_VERSION, objects))
 
     def read(self) -> Reading:
         """Return info, evaluation, version and timestamp from one and the same write."""

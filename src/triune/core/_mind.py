@@ -19,11 +19,12 @@ from triune.core._events import (
     CodeletSkipped,
     EventBus,
     MemoryWritten,
+    TurnsTaken,
 )
 from triune.core._failure import FailureLog
 from triune.core._groups import GroupContents, Groups
-from triune.core._memory import Memory, check_name
-from triune.core._memory_container import MemoryContainer
+from triune.core._memory import Memory, Observer, check_name
+from triune.core._memory_container import MemoryContainer, written_value
 from triune.core._memory_object import MemoryObject
 from triune.core._mind_inspection import Inspection
 from triune.core._mind_modes import RunsInModes
@@ -93,14 +94,18 @@ class Mind(RunsInModes, Inspection):
         self._rack = Coderack()
         self._groups = Groups()
         self._real_time = RealTimeScheduler(self)
-        self._stepper = SteppedScheduler(self, self._rack, self._real_time)
+        self._turn_writes: list[Memory] = []
+        self._stepper = SteppedScheduler(self, self._rack, self._real_time, self._turn_writes)
         self._writer = threading.local()
         self.events = EventBus(on_change=self._observe)
         """What happens in the mind, as events: ``mind.events.subscribe(callback)``."""
         self.observed_turns = False
         """Whether some subscriber wants turn or write events: the schedulers then run the
         observed turns (nothing else costs anything until someone wants it)."""
-        self._watching_writes = False
+        self.summarized_turns = False
+        """Whether some subscriber wants :class:`~triune.core.TurnsTaken`: the stepped
+        scheduler then times each turn and notes the memories it writes."""
+        self._memory_observers: tuple[Observer, ...] = ()
         self._failures = FailureLog(error_log)
         self._lock = threading.RLock()
 
@@ -133,8 +138,8 @@ class Mind(RunsInModes, Inspection):
             self._groups.check(group, f"memory object {name!r}")
             memory = self._store.create_object(name, info, evaluation, self.now)
             self._groups.add_memory(memory, group)
-        if self._watching_writes:
-            memory.add_observer(self._written)
+        for observer in self._memory_observers:
+            memory.add_observer(observer)
         return memory
 
     def create_memory_container(
@@ -155,8 +160,8 @@ class Mind(RunsInModes, Inspection):
             rng = derive_rng(self._seed, "container", name)
             memory = self._store.create_container(name, parsed, rng, self.now)
             self._groups.add_memory(memory, group)
-        if self._watching_writes:
-            memory.add_observer(self._written)
+        for observer in self._memory_observers:
+            memory.add_observer(observer)
         return memory
 
     def memory(self, name: str) -> Memory:
@@ -366,22 +371,21 @@ class Mind(RunsInModes, Inspection):
         events = self.events
         writes = events.wants(MemoryWritten)
         self.observed_turns = writes or events.wants(CodeletRan, CodeletSkipped, CodeletFailed)
-        if writes == self._watching_writes:
+        self.summarized_turns = events.wants(TurnsTaken)
+        observers = ((self._written,) if writes else ()) + (
+            (self._turn_writes.append,) if self.summarized_turns else ()
+        )
+        if observers == self._memory_observers:
             return
-        self._watching_writes = writes
         for memory in self.memories:
-            if writes:
-                memory.add_observer(self._written)
-            else:
-                memory.remove_observer(self._written)
+            for observer in self._memory_observers:
+                memory.remove_observer(observer)
+            for observer in observers:
+                memory.add_observer(observer)
+        self._memory_observers = observers
 
     def _written(self, memory: Memory) -> None:
-        if isinstance(memory, MemoryObject):
-            info, _, version, _ = memory.read()
-        else:
-            assert isinstance(memory, MemoryContainer)
-            version = memory.version
-            info = {m.name: m.info for m in memory.members if not isinstance(m, MemoryContainer)}
+        info, version = written_value(memory)
         self.events.publish(
             MemoryWritten,
             None if self._real_time.running else self._stepper.step_count,

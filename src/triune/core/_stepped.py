@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+import time
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from triune._checks import whole
 from triune.core._codelet import Codelet
 from triune.core._coderack import Coderack
-from triune.core._events import StepBegun, StepEnded
+from triune.core._events import StepBegun, StepEnded, TurnsTaken
+from triune.core._memory import Memory
 from triune.core._real_time import RealTimeScheduler
+from triune.core._turn import NOT_HERE, Outcome
 from triune.errors import StateError
 
 if TYPE_CHECKING:
@@ -26,12 +30,21 @@ class SteppedScheduler:
         mind: The mind it runs.
         coderack: The mind's codelets.
         real_time: The mind's other scheduler (stepping is refused while it runs).
+        turn_writes: The list each memory appends itself to when written, while someone
+            wants :class:`~triune.core.TurnsTaken` (the mind registers its ``append``).
     """
 
-    def __init__(self, mind: Mind, coderack: Coderack, real_time: RealTimeScheduler) -> None:
+    def __init__(
+        self,
+        mind: Mind,
+        coderack: Coderack,
+        real_time: RealTimeScheduler,
+        turn_writes: list[Memory],
+    ) -> None:
         self.mind = mind
         self._rack = coderack
         self._real_time = real_time
+        self._turn_writes = turn_writes
         self.step_count = 0
         """How many cycles have run (a restored mind takes up its saved count)."""
 
@@ -54,10 +67,60 @@ class SteppedScheduler:
             return step
         events.publish(StepBegun, step)
         turn = Codelet.take_observed_turn if mind.observed_turns else Codelet.take_turn
-        for c in self._rack.order:
-            turn(c, mind, step)
+        if mind.summarized_turns:
+            self._summarized(turn, step)
+        else:
+            for c in self._rack.order:
+                turn(c, mind, step)
         events.publish(StepEnded, step)
         return step
+
+    def _summarized(self, turn: Callable[[Codelet, Mind, int], Outcome], step: int) -> None:
+        """Every codelet's turn, timed and with the memories it wrote, then one digest of them.
+
+        What ``turn_writes`` gained during a turn, that turn wrote.
+        """
+        mind = self.mind
+        written = self._turn_writes
+        outside = len(written)
+        order, names = self._rack.order, self._rack.names
+        outcomes: list[Outcome] = []
+        ends: list[float] = []
+        counts: list[int] = []
+        add_outcome, add_end, add_count = outcomes.append, ends.append, counts.append
+        clock = time.perf_counter
+        start = clock()
+        for c in order:
+            add_outcome(turn(c, mind, step))
+            add_end(clock())
+            add_count(len(written))
+        writers: list[str | None] = [None] * outside
+        since = outside
+        for name, count in zip(names, counts, strict=True):
+            if count != since:
+                writers.extend([name] * (count - since))
+                since = count
+        seconds = [end - begin for begin, end in zip([start, *ends], ends, strict=False)]
+        memories = Memory.names_of(written)
+        written.clear()
+        if NOT_HERE in outcomes:  # removed earlier in the cycle: no turn to report
+            here = [i for i, o in enumerate(outcomes) if o is not NOT_HERE]
+            order = tuple(order[i] for i in here)
+            names = tuple(names[i] for i in here)
+            outcomes = [outcomes[i] for i in here]
+            seconds = [seconds[i] for i in here]
+        activations, thresholds = Codelet.levels_of(order)
+        mind.events.publish(
+            TurnsTaken,
+            step,
+            codelets=names,
+            outcomes=tuple(outcomes),
+            seconds=tuple(seconds),
+            activations=activations,
+            thresholds=thresholds,
+            written=memories,
+            writers=tuple(writers),
+        )
 
     def run(self, steps: int) -> None:
         """Run ``steps`` cycles.

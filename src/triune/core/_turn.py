@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
+from operator import attrgetter
 from typing import TYPE_CHECKING
 
 from triune._checks import unit_interval
@@ -30,6 +32,10 @@ NOT_HERE = "not in this mind"
 
 Outcome = str | CodeletFailure | None
 """How a turn went: ``None`` (proc ran), a reason it was skipped, or the failure recorded."""
+
+
+_ACTIVATION = attrgetter("_activation")
+_THRESHOLD = attrgetter("_threshold")
 
 
 class Turns:
@@ -120,6 +126,11 @@ class Turns:
         elif outcome is not NOT_HERE:
             publish(CodeletSkipped, step, codelet=self._name, reason=outcome)
         return outcome
+
+    @staticmethod
+    def levels_of(codelets: Sequence[Turns]) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """The activations and the thresholds of ``codelets``, in their order (read at once)."""
+        return tuple(map(_ACTIVATION, codelets)), tuple(map(_THRESHOLD, codelets))
 
     def _mind_bound(self) -> Binding:
         binding = self._mind_binding

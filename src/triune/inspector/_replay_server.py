@@ -82,7 +82,8 @@ class ReplayServer(ServesPages):
         last = self.last_step
         view = None if last is None else await asyncio.to_thread(self.step_view, last)
         if view is not None:
-            message = {"status": self.status(), "step": view, "writes": view["values"]}
+            writes = {n: [w["value"], w["version"], w["writer"]] for n, w in view["values"].items()}
+            message = {"status": self.status(), "step": view, "writes": writes}
             yield b"data: " + json.dumps(message).encode("utf-8") + b"\n\n"
         while not self._web.stopping.is_set():
             await asyncio.sleep(1.0)

@@ -3,7 +3,7 @@
 ``GET /`` is the page (``/inspector.js``, ``/inspector.css``); ``GET /mind`` the mind in the
 shape of CST's ``MindJson``; ``GET /status`` the step, whether it runs, its speed and the
 steps kept; ``GET /steps/{t}`` a recorded step with every memory's value as it was then;
-``GET /events`` server-sent events, at most ten a second, each the status, the latest step,
+``GET /events`` server-sent events, at most twelve a second, each the status, the latest step,
 and every memory written since the last message (its value, version and writer).
 ``POST /control/run``, ``/control/pause``, ``/control/step`` and ``/speed/{s}`` drive
 the mind: they need the session's token and the page's own origin, as every state change
@@ -29,14 +29,14 @@ from triune.inspector._glas_view import GlasView
 from triune.inspector._mind_json import mind_json
 from triune.inspector._replay import step_from_trace
 from triune.inspector._runner import Runner
-from triune.inspector._step_log import StepLog
+from triune.inspector._step_log import StepLog, write_json
 
 _FILES = {
     "inspector.js": "text/javascript; charset=utf-8",
     "inspector.css": "text/css; charset=utf-8",
 }
-UPDATES_PER_SECOND = 10
-"""How often the event stream sends the latest step while the mind runs."""
+UPDATES_PER_SECOND = 12
+"""How often the event stream sends the latest step while the mind runs (at most)."""
 
 
 class InspectorServer(ServesPages):
@@ -133,7 +133,8 @@ class InspectorServer(ServesPages):
                 return step_from_trace(reader, step, [m.name for m in self.mind.memories])
         if summary is None:
             return None
-        return {**summary, "values": self.log.writes_between(-1, step)}  # every kept write
+        values = self.log.writes_between(-1, step)  # every kept write
+        return {**summary, "values": {name: write_json(w) for name, w in values.items()}}
 
     # -- routes -------------------------------------------------------------------------------
 
@@ -199,15 +200,20 @@ class InspectorServer(ServesPages):
     async def _stream(self) -> AsyncIterator[bytes]:
         stopping = self._web.stopping
         clock = asyncio.get_running_loop().time
+        period = 1.0 / UPDATES_PER_SECOND
         sent = -1
+        due = clock()
         while not stopping.is_set():
-            latest = self.log.latest()
-            if latest is not None and latest["step"] > sent:
-                due = clock() + 1.0 / UPDATES_PER_SECOND  # a schedule, not a pause after work
+            last = self.log.last_step()
+            if last is not None and last > sent:
+                latest = self.log.latest(brief=True)
+                assert latest is not None
                 writes = self.log.writes_between(sent, latest["step"])
                 sent = latest["step"]
                 message = {"status": self.status(), "step": latest, "writes": writes}
                 yield b"data: " + json.dumps(message).encode("utf-8") + b"\n\n"
+                # A schedule, not a pause after the work (a late message is made up for once).
+                due = max(due + period, clock() - period)
                 await asyncio.sleep(max(0.0, due - clock()))
             elif not await asyncio.to_thread(self.log.wait, sent, 1.0):
                 yield b": keep-alive\n\n"

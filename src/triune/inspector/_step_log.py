@@ -1,22 +1,22 @@
-"""What each step of a mind did, heard from its events and kept for the inspector's page."""
+"""What each step of a mind did, kept for the inspector's page: its recent history in memory."""
 
 from __future__ import annotations
 
 import threading
+import time
 from collections import deque
-from typing import Any
+from typing import Any, NamedTuple
 
 from triune._checks import whole
 from triune._jsonable import to_jsonable
 from triune.core import (
-    CodeletFailed,
-    CodeletRan,
-    CodeletSkipped,
+    CodeletFailure,
     Event,
-    MemoryWritten,
+    MemoryObject,
     Mind,
-    StepEnded,
+    TurnsTaken,
     WorkspaceBroadcast,
+    written_value,
 )
 
 _PLAIN = (int, float, str, bool, type(None))
@@ -25,14 +25,126 @@ KEEP = 10_000
 """How many recent steps a :class:`StepLog` keeps."""
 
 
-class StepLog:
-    """The recent steps of a mind, one summary each, built from the events it publishes.
+def outcome_text(outcome: str | CodeletFailure | None) -> str:
+    """A turn's outcome as the page shows it: ``"ran"``, the reason, or ``"failed: ..."``."""
+    if outcome is None:
+        return "ran"
+    if isinstance(outcome, CodeletFailure):
+        return f"failed: {outcome.type}: {outcome.message}"
+    return outcome
 
-    A summary is JSON data: ``step``; ``outcomes`` (for each codelet that had its turn:
-    ``"ran"``, the reason it was skipped, or ``"failed: <type>: <message>"``);
-    ``seconds`` (how long each turn that ran took); ``writes`` (each memory written, with
-    ``value``, ``version`` and ``writer``); ``spotlights``; and ``activations`` (every
-    codelet's activation and threshold at the end of the step).
+
+def plain(value: Any) -> Any:
+    """A memory's value as JSON data, taken now (a mutable value may change later)."""
+    return value if type(value) in _PLAIN else to_jsonable(value)
+
+
+class Written(NamedTuple):
+    """The memories written in a step, as columns.
+
+    At the end of the step: each one's value, version, and the codelet whose turn wrote it
+    last (``None``: outside any turn).
+    """
+
+    names: tuple[str, ...]
+    values: tuple[Any, ...]
+    versions: tuple[int, ...]
+    writers: tuple[str | None, ...]
+
+    def by_name(self) -> dict[str, tuple[Any, int, str | None]]:
+        """Each memory's value, version and writer, by name."""
+        rows = zip(self.values, self.versions, self.writers, strict=True)
+        return dict(zip(self.names, rows, strict=True))
+
+
+class Kept:
+    """One step (or tick) as kept: what each codelet's turn did and what was written.
+
+    Attributes:
+        step: The step's number (a tick's, in real time).
+        time: When it ended, in epoch seconds.
+        codelets: The codelets that had a turn, in order; the next four are in that order.
+        outcomes: How each turn went: ``None`` when ``proc()`` ran, the reason it was
+            skipped, or the failure.
+        seconds: How long each turn took.
+        activations: Each codelet's activation at the end.
+        thresholds: Each codelet's threshold at the end.
+        written: The memories written.
+        spotlights: The global workspaces' decisions, in order, as JSON data.
+    """
+
+    __slots__ = (
+        "activations",
+        "codelets",
+        "outcomes",
+        "seconds",
+        "spotlights",
+        "step",
+        "thresholds",
+        "time",
+        "written",
+    )
+
+    def __init__(
+        self,
+        step: int,
+        turns: tuple[tuple[str, ...], tuple[str | CodeletFailure | None, ...], tuple[float, ...]],
+        levels: tuple[tuple[float, ...], tuple[float, ...]],
+        written: Written,
+        spotlights: list[Any],
+    ) -> None:
+        self.step = step
+        self.time = time.time()
+        self.codelets, self.outcomes, self.seconds = turns
+        self.activations, self.thresholds = levels
+        self.written = written
+        self.spotlights = spotlights
+
+    def summary(self, brief: bool = False) -> dict[str, Any]:
+        """The step as JSON data, in the shape :class:`StepLog` documents.
+
+        ``brief`` leaves out the writes and how long each turn took (the live stream sends
+        the writes of several steps at once).
+        """
+        summary = {
+            "step": self.step,
+            "time": self.time,
+            "outcomes": {
+                c: outcome_text(o) for c, o in zip(self.codelets, self.outcomes, strict=True)
+            },
+            "spotlights": list(self.spotlights),
+            "activations": {
+                c: [a, t]
+                for c, a, t in zip(self.codelets, self.activations, self.thresholds, strict=True)
+            },
+        }
+        if not brief:
+            summary["writes"] = {n: write_json(w) for n, w in self.written.by_name().items()}
+            summary["seconds"] = {
+                c: s
+                for c, o, s in zip(self.codelets, self.outcomes, self.seconds, strict=True)
+                if o is None
+            }
+        return summary
+
+
+def write_json(write: tuple[Any, int, str | None]) -> dict[str, Any]:
+    """A kept write as the page reads it."""
+    value, version, writer = write
+    return {"value": value, "version": version, "writer": writer}
+
+
+class StepLog:
+    """The recent steps of a stepped mind, one summary each, heard from its events.
+
+    It asks for the digest of each step (:class:`~triune.core.TurnsTaken`) and the
+    workspace broadcasts, not for an event per turn, so a mind it follows keeps nearly all
+    its speed. A summary (:meth:`latest`, :meth:`at`) is JSON data: ``step``; ``time``;
+    ``outcomes`` (for each codelet that had its turn: ``"ran"``, the reason it was skipped,
+    or ``"failed: <type>: <message>"``); ``seconds`` (how long each turn that ran took);
+    ``writes`` (each memory written, with its ``value``, ``version`` and ``writer`` at the end
+    of the step); ``spotlights``; and ``activations`` (each codelet's activation and
+    threshold at the end of the step).
 
     Args:
         mind: The mind to follow.
@@ -42,86 +154,142 @@ class StepLog:
 
     def __init__(self, mind: Mind, keep: int = KEEP) -> None:
         self.mind = mind
-        self.steps: deque[dict[str, Any]] = deque(maxlen=whole(keep, "step log", "keep", 1))
-        """The recent summaries, oldest first."""
+        self.steps: deque[Kept] = deque(maxlen=whole(keep, "step log", "keep", 1))
+        """The recent steps, oldest first."""
         self.changed = threading.Condition()
-        self._current = self._fresh()
-        self._unsubscribe = mind.events.subscribe(self._heard)
+        self._spotlights: list[Any] = []
+        self._objects: dict[str, MemoryObject] = {}  # the plain memory objects, by name
+        self._unsubscribe = self._follow()
+
+    def _follow(self) -> Any:
+        return self.mind.events.subscribe(self._heard, [TurnsTaken, WorkspaceBroadcast])
 
     def close(self) -> None:
         """Stop following the mind."""
         self._unsubscribe()
 
-    def latest(self) -> dict[str, Any] | None:
-        """The last step's summary, or ``None`` before the first."""
+    def latest(self, brief: bool = False) -> dict[str, Any] | None:
+        """The last step's summary (``brief``: see :meth:`Kept.summary`), or ``None``."""
         with self.changed:
-            return self.steps[-1] if self.steps else None
+            last = self.steps[-1] if self.steps else None
+        return None if last is None else last.summary(brief)
+
+    def last_step(self) -> int | None:
+        """The number of the last step kept (``None`` before the first)."""
+        with self.changed:
+            return self.steps[-1].step if self.steps else None
 
     def at(self, step: int) -> dict[str, Any] | None:
         """The summary of ``step`` if it is still kept, else ``None``."""
+        kept = self._kept_at(step)
+        return None if kept is None else kept.summary()
+
+    def _kept_at(self, step: int) -> Kept | None:
         with self.changed:
             if not self.steps:
                 return None
-            first = self.steps[0]["step"]
-            index = step - first
+            index = step - self.steps[0].step
             return self.steps[index] if 0 <= index < len(self.steps) else None
 
     def wait(self, after: int, timeout: float) -> bool:
         """Wait until a step after ``after`` is kept; ``False`` on timeout."""
         with self.changed:
             return self.changed.wait_for(
-                lambda: bool(self.steps) and self.steps[-1]["step"] > after, timeout
+                lambda: bool(self.steps) and self.steps[-1].step > after, timeout
             )
 
-    def _fresh(self) -> dict[str, Any]:
-        return {"outcomes": {}, "seconds": {}, "writes": {}, "spotlights": []}
+    def writes_between(self, after: int, last: int) -> dict[str, tuple[Any, int, str | None]]:
+        """Every memory's last write in the steps after ``after`` up to ``last``, by name.
 
-    def writes_between(self, after: int, last: int) -> dict[str, Any]:
-        """Every memory's last write in the steps after ``after`` up to ``last``, by name."""
+        Each write is a row: value, version, writer (:func:`write_json` names them).
+        """
         with self.changed:
             newest_first = []
             for kept in reversed(self.steps):  # the newest are wanted: stop at the first older
-                if kept["step"] <= after:
+                if kept.step <= after:
                     break
-                if kept["step"] <= last:
-                    newest_first.append(kept["writes"])
-        merged: dict[str, Any] = {}
-        for writes in reversed(newest_first):
-            merged.update(writes)
+                if kept.step <= last:
+                    newest_first.append(kept.written)
+        merged: dict[str, tuple[Any, int, str | None]] = {}
+        for w in reversed(newest_first):
+            merged.update(w.by_name())
         return merged
+
+    def memory_history(self, name: str) -> dict[str, list[Any]]:
+        """Every kept write of memory ``name``: the steps, values, versions and writers."""
+        with self.changed:
+            kept = list(self.steps)
+        history: dict[str, list[Any]] = {"steps": [], "values": [], "versions": [], "writers": []}
+        for k in kept:
+            w = k.written
+            try:
+                i = w.names.index(name)
+            except ValueError:
+                continue
+            history["steps"].append(k.step)
+            history["values"].append(w.values[i])
+            history["versions"].append(w.versions[i])
+            history["writers"].append(w.writers[i])
+        return history
+
+    def codelet_history(self, name: str) -> dict[str, list[Any]]:
+        """Codelet ``name``'s activation, threshold and outcome at every kept step it had a turn."""
+        history: dict[str, list[Any]] = {
+            "steps": [],
+            "activations": [],
+            "thresholds": [],
+            "outcomes": [],
+        }
+        with self.changed:
+            kept = list(self.steps)
+        for k in kept:
+            try:
+                i = k.codelets.index(name)
+            except ValueError:
+                continue
+            history["steps"].append(k.step)
+            history["activations"].append(k.activations[i])
+            history["thresholds"].append(k.thresholds[i])
+            history["outcomes"].append(outcome_text(k.outcomes[i]))
+        return history
 
     def kept(self) -> tuple[int | None, int | None]:
         """The first and last steps kept (``None`` before the first)."""
         with self.changed:
             if not self.steps:
                 return None, None
-            return self.steps[0]["step"], self.steps[-1]["step"]
+            return self.steps[0].step, self.steps[-1].step
+
+    def _keep(self, kept: Kept) -> None:
+        with self.changed:
+            self.steps.append(kept)
+            self.changed.notify_all()
 
     def _heard(self, event: Event) -> None:
-        current = self._current
-        if type(event) is MemoryWritten:  # the commonest: tested first
-            value = event.value
-            current["writes"][event.memory] = {
-                "value": value if type(value) in _PLAIN else to_jsonable(value),
-                "version": event.version,
-                "writer": event.writer,
-            }
-        elif isinstance(event, CodeletRan):
-            current["outcomes"][event.codelet] = "ran"
-            current["seconds"][event.codelet] = event.seconds
-        elif isinstance(event, CodeletSkipped):
-            current["outcomes"][event.codelet] = event.reason
-        elif isinstance(event, CodeletFailed):
-            failure = event.failure
-            current["outcomes"][event.codelet] = f"failed: {failure.type}: {failure.message}"
-        elif isinstance(event, WorkspaceBroadcast):
-            current["spotlights"].append(to_jsonable(event.spotlight))
-        elif isinstance(event, StepEnded):
-            current["step"] = event.step
-            current["activations"] = {
-                c.name: [c.activation, c.threshold] for c in self.mind.codelets
-            }
-            self._current = self._fresh()
-            with self.changed:
-                self.steps.append(current)
-                self.changed.notify_all()
+        if type(event) is WorkspaceBroadcast:
+            self._spotlights.append(to_jsonable(event.spotlight))
+            return
+        assert isinstance(event, TurnsTaken)
+        last_writer = dict(zip(event.written, event.writers, strict=True))  # the last counts
+        names, writers = tuple(last_writer), tuple(last_writer.values())
+        try:  # the commonest: plain memory objects, read together
+            objects = [self._objects[name] for name in names]
+            values, versions = MemoryObject.values_of(objects)
+        except KeyError:
+            self._objects = {m.name: m for m in self.mind.memories if type(m) is MemoryObject}
+            present = {m.name: m for m in self.mind.memories}
+            names = tuple(n for n in names if n in present)  # a removed one: nothing to show
+            writers = tuple(last_writer[n] for n in names)
+            read = [written_value(present[n]) for n in names]
+            values, versions = tuple([v for v, _ in read]), tuple([n for _, n in read])
+        if not all(type(v) in _PLAIN for v in values):  # taken now: a mutable one may change
+            values = tuple([v if type(v) in _PLAIN else to_jsonable(v) for v in values])
+        spotlights, self._spotlights = self._spotlights, []
+        kept = Kept(
+            event.step if event.step is not None else 0,
+            (event.codelets, event.outcomes, event.seconds),
+            (event.activations, event.thresholds),
+            Written(names, values, versions, writers),
+            spotlights,
+        )
+        self._keep(kept)

@@ -223,8 +223,13 @@ function showStatus(status) {
   }
 }
 
+let updates = 0;  // how many messages were shown (read by the benchmark: window.inspectorUpdates)
+
 function onMessage(message) {
-  Object.assign(values, message.writes);
+  window.inspectorUpdates = ++updates;
+  for (const [name, [value, version, writer]] of Object.entries(message.writes)) {
+    values[name] = { value, version, writer };
+  }
   lastStep = message.step;
   showStatus(message.status);
   showGlas();
