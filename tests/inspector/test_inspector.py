@@ -192,6 +192,47 @@ def test_a_replay_serves_every_recorded_step_and_no_controls(recording: Path) ->
         assert post(replay.url + "control/step", "any")[0] in (403, 404, 405)
 
 
+def test_histories_of_a_codelet_and_a_memory_over_the_steps_kept(
+    server: InspectorServer,
+) -> None:
+    for _ in range(3):
+        post(server.url + "control/step", server.token)
+    code, inc = get(server.url + "history/codelet/inc")
+    assert code == 200 and inc["steps"] == [1, 2, 3] and inc["outcomes"] == ["ran"] * 3
+    assert inc["activations"] == [0.0] * 3 and inc["thresholds"] == [0.0] * 3
+    code, x = get(server.url + "history/memory/x")
+    assert code == 200 and x == {
+        "steps": [1, 2, 3],
+        "values": [1, 2, 3],
+        "versions": [1, 2, 3],
+        "writers": ["inc"] * 3,
+    }
+    assert get(server.url + "history/memory/nothing")[0] == 404
+    assert get(server.url + "history/codelet/x")[0] == 404  # a memory, not a codelet
+    assert get(server.url + "history/other/x")[0] == 404
+
+
+def test_a_replay_gives_the_recorded_histories(recording: Path) -> None:
+    with ReplayServer(recording) as replay:
+        code, x = get(replay.url + "history/memory/x")
+        assert code == 200 and x["steps"] == [1, 2, 3, 4, 5, 6] and x["values"][-1] == 6
+        code, inc = get(replay.url + "history/codelet/inc")
+        assert code == 200 and inc["outcomes"] == ["ran"] * 6 and inc["activations"] == []
+        assert get(replay.url + "history/memory/nothing")[0] == 404
+
+
+def test_memories_kept_in_a_shared_store_say_which(tmp_path: Path) -> None:
+    from triune.core import SqliteStore
+
+    with SqliteStore(tmp_path / "memories.sqlite") as store:
+        mind = Mind(seed=0, store=store)
+        mind.create_memory_object("kept", 1)
+        plain = Mind(seed=0)
+        plain.create_memory_object("own", 1)
+        assert mind_json(mind)["memories"][0]["shared"] == "sqlite"
+        assert mind_json(plain)["memories"][0]["shared"] is None
+
+
 def test_a_recording_without_a_snapshot_is_refused(tmp_path: Path) -> None:
     trace = tmp_path / "bare.sqlite"
     mind = counting_mind()

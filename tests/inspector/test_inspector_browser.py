@@ -64,6 +64,28 @@ def test_scrubbing_shows_the_mind_as_it_was(page: tuple[InspectorServer, Page]) 
     expect(tab.locator('#memories tr[data-memory="x"] td.value')).to_have_text("4")
 
 
+def test_a_codelets_and_a_memorys_history_are_charted(
+    page: tuple[InspectorServer, Page],
+) -> None:
+    _, tab = page
+    for _ in range(3):
+        tab.click("#one")
+    expect(tab.locator("#step")).to_have_text("3")
+    tab.click('#codelets tr[data-codelet="inc"]')
+    chart = tab.locator("#codelet-chart")
+    expect(chart).to_be_visible()
+    expect(chart.locator('polyline[data-label="activation"]')).to_have_attribute("data-points", "3")
+    expect(chart.locator('polyline[data-label="threshold"]')).to_have_attribute("data-points", "3")
+    tab.click('#memories tr[data-memory="x"]')
+    memory = tab.locator("#memory-chart")
+    expect(memory).to_be_visible()
+    expect(chart).to_be_hidden()
+    expect(memory.locator('polyline[data-label="x"]')).to_have_attribute("data-points", "3")
+    expect(memory.locator("pre")).to_contain_text("step 3: 3 (version 3, inc)")
+    tab.click("#one")  # the chart follows the steps
+    expect(memory.locator('polyline[data-label="x"]')).to_have_attribute("data-points", "4")
+
+
 def test_run_and_pause_from_the_page(page: tuple[InspectorServer, Page]) -> None:
     server, tab = page
     tab.click("#run")
@@ -115,6 +137,12 @@ def test_a_network_file_shows_its_behaviors_and_explains_one(tmp_path: Path) -> 
         )
         tab.click(f'#behaviors tr[data-behavior="{first}"]')
         expect(tab.locator("#explanation")).to_contain_text(f"{first} at step 5")
+        chart = tab.locator("#network-chart")
+        expect(chart.locator("polyline")).to_have_count(len(names) + 1)  # and θ_now
+        expect(chart.locator(f'polyline[data-label="{first}"]')).to_have_attribute(
+            "data-points", "6"
+        )
+        expect(chart.locator('polyline[data-label="θ_now"]')).to_have_attribute("data-points", "6")
         browser.close()
 
 
@@ -134,4 +162,10 @@ def test_a_glas_agent_shows_its_learning_in_the_page() -> None:
         expect(tab.locator("#glas")).to_be_visible()
         expect(tab.locator("#iterations tbody tr")).to_have_count(2)
         expect(tab.locator("#tree")).to_contain_text("the walk is at node")
+        chart = tab.locator("#glas-chart")
+        expect(chart.locator('polyline[data-label="F_i"]')).to_have_attribute("data-points", "2")
+        view = server.glas.view() if server.glas is not None else {}
+        drawing = tab.locator("#tree-drawing")
+        expect(drawing.locator("circle")).to_have_count(len(view["tree"]["parents"]))
+        expect(drawing.locator("circle.at")).to_have_attribute("data-node", str(view["node"]))
         browser.close()

@@ -7,8 +7,9 @@ commit fe9cb48a281fdc29c7042eb2ecd5cbc271e149ef, ``MemoryJson`` at
 memory with ``name``, ``I``, ``evaluation``, ``timestamp``, ``group`` and, for a container,
 its ``memories``; a codelet with ``name``, ``activation``, ``timestamp``, ``group``,
 ``broadcast``, ``inputs`` and ``outputs``, these three lists of memories. triune adds a
-memory's ``id`` (its place in the mind's raw memory, from 0) and ``version``, and a codelet's
-``threshold``.
+memory's ``id`` (its place in the mind's raw memory, from 0), ``version`` and ``shared``
+(``"redis"`` or ``"sqlite"`` when other processes see it through that store, else ``null``),
+and a codelet's ``threshold``.
 """
 
 from __future__ import annotations
@@ -17,7 +18,15 @@ import time
 from typing import Any
 
 from triune._jsonable import to_jsonable
-from triune.core import Codelet, Memory, MemoryContainer, MemoryObject, Mind
+from triune.core import (
+    Codelet,
+    Memory,
+    MemoryContainer,
+    MemoryObject,
+    Mind,
+    PersistentMemoryObject,
+    SharedMemoryObject,
+)
 
 
 def mind_json(mind: Mind) -> dict[str, Any]:
@@ -47,7 +56,17 @@ def memory_json(m: Memory, ids: dict[str, int], group: str | None = None) -> dic
         "memories": members,
         "id": ids.get(m.name),
         "version": version,
+        "shared": shared_through(m),
     }
+
+
+def shared_through(m: Memory) -> str | None:
+    """``"redis"`` or ``"sqlite"`` for a memory other processes see; ``None`` for one of its own."""
+    if isinstance(m, SharedMemoryObject):
+        return "redis"
+    if isinstance(m, PersistentMemoryObject):
+        return "sqlite"
+    return None
 
 
 def codelet_json(c: Codelet, ids: dict[str, int]) -> dict[str, Any]:

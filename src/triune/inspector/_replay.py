@@ -19,6 +19,7 @@ def mind_from_snapshot(snapshot: dict[str, Any]) -> dict[str, Any]:
             "memories": [],
             "id": i,
             "version": m.get("version", 0),
+            "shared": None,  # a snapshot does not say
         }
         for i, m in enumerate(snapshot.get("memories", []))
     ]
@@ -56,14 +57,10 @@ def step_from_trace(reader: TraceReader, step: int, memories: list[str]) -> dict
         "spotlights": [],
     }
     for e in events:
-        if e.kind == "codelet_ran":
-            summary["outcomes"][e.subject] = "ran"
-            summary["seconds"][e.subject] = e.data["seconds"]
-        elif e.kind == "codelet_skipped":
-            summary["outcomes"][e.subject] = e.data["reason"]
-        elif e.kind == "codelet_failed":
-            failure = e.data["failure"]
-            summary["outcomes"][e.subject] = f"failed: {failure['type']}: {failure['message']}"
+        if e.kind in ("codelet_ran", "codelet_skipped", "codelet_failed"):
+            summary["outcomes"][e.subject] = _outcome(e.kind, e.data)
+            if e.kind == "codelet_ran":
+                summary["seconds"][e.subject] = e.data["seconds"]
         elif e.kind == "memory_written":
             summary["writes"][e.subject] = {k: e.data[k] for k in ("value", "version", "writer")}
         elif e.kind == "workspace_broadcast":
@@ -74,3 +71,41 @@ def step_from_trace(reader: TraceReader, step: int, memories: list[str]) -> dict
         if write is not None:
             values[name] = {k: write.data[k] for k in ("value", "version", "writer")}
     return {**summary, "values": values}
+
+
+def memory_history_from_trace(reader: TraceReader, name: str) -> dict[str, list[Any]]:
+    """Every recorded write of memory ``name``: the steps, values, versions and writers."""
+    writes = reader.events(kind="memory_written", subject=name, source="mind")
+    return {
+        "steps": [w.step for w in writes],
+        "values": [w.data["value"] for w in writes],
+        "versions": [w.data["version"] for w in writes],
+        "writers": [w.data["writer"] for w in writes],
+    }
+
+
+def codelet_history_from_trace(reader: TraceReader, name: str) -> dict[str, list[Any]]:
+    """Codelet ``name``'s recorded turns: the steps and outcomes.
+
+    A trace holds no activations (the turn events carry none): those lists are empty.
+    """
+    turns = [
+        e
+        for e in reader.events(subject=name, source="mind")
+        if e.kind in ("codelet_ran", "codelet_skipped", "codelet_failed")
+    ]
+    return {
+        "steps": [e.step for e in turns],
+        "activations": [],
+        "thresholds": [],
+        "outcomes": [_outcome(e.kind, e.data) for e in turns],
+    }
+
+
+def _outcome(kind: str, data: dict[str, Any]) -> str:
+    if kind == "codelet_ran":
+        return "ran"
+    if kind == "codelet_skipped":
+        return str(data["reason"])
+    failure = data["failure"]
+    return f"failed: {failure['type']}: {failure['message']}"

@@ -11,7 +11,12 @@ from typing import Any
 from triune._web import ServesPages, WebServer, require_web
 from triune.core import TraceReader
 from triune.errors import FileFormatError
-from triune.inspector._replay import mind_from_snapshot, step_from_trace
+from triune.inspector._replay import (
+    codelet_history_from_trace,
+    memory_history_from_trace,
+    mind_from_snapshot,
+    step_from_trace,
+)
 from triune.inspector._server import api_routes, page_routes
 
 
@@ -72,10 +77,20 @@ class ReplayServer(ServesPages):
         with TraceReader(self.path) as reader:
             return step_from_trace(reader, step, self._names)
 
+    def history(self, what: str, name: str) -> dict[str, list[Any]] | None:
+        """A codelet's or memory's recorded history; ``None``: the recording has no such one."""
+        kind = "codelets" if what == "codelet" else "memories"
+        if name not in {entry["name"] for entry in self.mind[kind]}:
+            return None
+        with TraceReader(self.path) as reader:
+            if what == "codelet":
+                return codelet_history_from_trace(reader, name)
+            return memory_history_from_trace(reader, name)
+
     def _routes(self) -> list[Any]:
         return [
             *page_routes(""),  # no token: a replay has no controls
-            *api_routes(lambda: self.mind, self.status, self.step_view, self._stream),
+            *api_routes(lambda: self.mind, self.status, self.step_view, self._stream, self.history),
         ]
 
     async def _stream(self) -> AsyncIterator[bytes]:

@@ -136,6 +136,14 @@ class InspectorServer(ServesPages):
         values = self.log.writes_between(-1, step)  # every kept write
         return {**summary, "values": {name: write_json(w) for name, w in values.items()}}
 
+    def history(self, what: str, name: str) -> dict[str, list[Any]] | None:
+        """A codelet's or memory's history over the kept steps; ``None``: no such one."""
+        if what == "codelet":
+            known = name in {c.name for c in self.mind.codelets}
+            return self.log.codelet_history(name) if known else None
+        known = name in {m.name for m in self.mind.memories}
+        return self.log.memory_history(name) if known else None
+
     # -- routes -------------------------------------------------------------------------------
 
     def _routes(self) -> list[Any]:
@@ -190,7 +198,7 @@ class InspectorServer(ServesPages):
 
         return [
             *page_routes(self._token),
-            *api_routes(self.mind_view, self.status, self.step_view, self._stream),
+            *api_routes(self.mind_view, self.status, self.step_view, self._stream, self.history),
             Route("/explain/{behavior}/{step}", explain),
             Route("/glas", glas),
             Route("/control/{action}", control, methods=["POST"]),
@@ -241,13 +249,22 @@ def page_routes(token: str) -> list[Any]:
     return [Route("/", page), *(Route(f"/{name}", static(name)) for name in _FILES)]
 
 
+History = Callable[[str, str], dict[str, list[Any]] | None]
+"""A codelet's (``"codelet"``) or memory's (``"memory"``) history by name; ``None``: unknown."""
+
+
 def api_routes(
     mind: Callable[[], dict[str, Any]],
     status: Callable[[], dict[str, Any]],
     step: Callable[[int], dict[str, Any] | None],
     stream: Callable[[], AsyncIterator[bytes]],
+    history: History,
 ) -> list[Any]:
-    """The read-only API, live or replayed: ``/mind``, ``/status``, ``/steps/{t}``, ``/events``."""
+    """The read-only API, live or replayed.
+
+    ``/mind``, ``/status``, ``/steps/{t}``, ``/history/{codelet|memory}/{name}`` and
+    ``/events``.
+    """
     from starlette.requests import Request
     from starlette.responses import JSONResponse, Response, StreamingResponse
     from starlette.routing import Route
@@ -268,6 +285,17 @@ def api_routes(
             )
         return JSONResponse(view)
 
+    async def get_history(request: Request) -> Response:
+        what, name = request.path_params["what"], request.path_params["name"]
+        answer = None
+        if what in ("codelet", "memory"):
+            answer = await asyncio.to_thread(history, what, name)
+        if answer is None:
+            return JSONResponse(
+                {"error": f"no {what[:20]} {name[:60]!r} in this mind"}, status_code=404
+            )
+        return JSONResponse(answer)
+
     async def get_events(request: Request) -> Response:
         return StreamingResponse(
             stream(), media_type="text/event-stream", headers={"Cache-Control": "no-cache"}
@@ -277,5 +305,6 @@ def api_routes(
         Route("/mind", get_mind),
         Route("/status", get_status),
         Route("/steps/{step}", get_step),
+        Route("/history/{what}/{name}", get_history),
         Route("/events", get_events),
     ]

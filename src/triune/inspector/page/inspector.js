@@ -73,18 +73,20 @@ function build(mind) {
       td.textContent = content;
       row.appendChild(td);
     }
+    row.addEventListener("click", () => select("codelet", c.name));
     rows.codelets[c.name] = row;
     return row;
   }));
   document.querySelector("#memories tbody").replaceChildren(...mind.memories.map(m => {
     const row = document.createElement("tr");
     row.dataset.memory = m.name;
-    for (const content of [m.name, "", "", "", String(m.evaluation)]) {
+    for (const content of [m.name, "", "", "", String(m.evaluation), m.shared || "no"]) {
       const td = document.createElement("td");
       td.textContent = content;
       row.appendChild(td);
     }
     row.children[1].className = "value";
+    row.addEventListener("click", () => select("memory", m.name));
     rows.memories[m.name] = row;
     return row;
   }));
@@ -169,17 +171,8 @@ async function explainBehavior(name) {
 }
 
 let glas = false;  // whether the mind runs on-line GLAS
-let glasAsked = 0;
-let glasLater = null;
-
-async function showGlas() {
+const showGlas = throttled(async () => {
   if (!glas) return;
-  const wait = 500 - (Date.now() - glasAsked);  // at most twice a second, and never stale:
-  if (wait > 0) {                                // a call too soon is made when it is due
-    if (glasLater === null) glasLater = setTimeout(() => { glasLater = null; showGlas(); }, wait);
-    return;
-  }
-  glasAsked = Date.now();
   const answer = await fetch("/glas");
   if (!answer.ok) return;
   const body = await answer.json();
@@ -196,9 +189,16 @@ async function showGlas() {
       }
       return row;
     }));
+    const steps = body.iterations.map(i => i.iteration);
+    const most = Math.max(1, ...body.iterations.map(i => i.nodes));
+    drawChart(document.getElementById("glas-chart"), [
+      { label: "F_i", steps, values: body.iterations.map(i => i.normalized_fitness) },
+      { label: `N / ${most}`, steps, values: body.iterations.map(i => i.nodes / most) },
+    ]);
   }
+  if (body.tree) drawTree(document.getElementById("tree-drawing"), body.tree, body.node);
   set(document.getElementById("tree"), body.text || "No tree yet.");
-}
+}, 500);
 
 function showStatus(status) {
   if (status.glas && !glas) {
@@ -233,6 +233,8 @@ function onMessage(message) {
   lastStep = message.step;
   showStatus(message.status);
   showGlas();
+  if (network) showNetworkChart();
+  if (selected) showHistory();
   if (scrubbing === null) show(lastStep, values);
 }
 
@@ -256,6 +258,147 @@ function goLive() {
   scrubbing = null;
   set(document.getElementById("shown"), "live");
   show(lastStep, values);
+}
+
+// -- charts: a codelet's or memory's history, the network's activations, GLAS's learning --
+
+function range(values) {
+  let lo = Infinity, hi = -Infinity;
+  for (const v of values) if (typeof v === "number" && isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+  return lo > hi ? null : (lo === hi ? [lo - 0.5, hi + 0.5] : [lo, hi]);
+}
+
+function svgElement(name, attributes, content) {
+  const element = document.createElementNS(SVG, name);
+  for (const [key, value] of Object.entries(attributes)) element.setAttribute(key, value);
+  if (content !== undefined) element.textContent = content;
+  return element;
+}
+
+// Draw series over steps: each {label, steps, values, cls}; y spans every value shown.
+function drawChart(svg, series) {
+  const width = svg.clientWidth || 560, height = svg.clientHeight || 160, pad = 34;
+  const xs = range(series.flatMap(s => s.steps)), ys = range(series.flatMap(s => s.values));
+  if (!xs || !ys) { svg.replaceChildren(svgElement("text", { x: pad, y: 20 }, "Nothing recorded yet.")); return; }
+  const X = x => pad + (x - xs[0]) / (xs[1] - xs[0]) * (width - 2 * pad);
+  const Y = y => height - pad + (ys[0] - y) / (ys[1] - ys[0]) * (height - 2 * pad);
+  const nodes = [
+    svgElement("line", { class: "axis", x1: pad, y1: height - pad, x2: width - pad, y2: height - pad }),
+    svgElement("line", { class: "axis", x1: pad, y1: pad, x2: pad, y2: height - pad }),
+    svgElement("text", { x: 2, y: pad + 4 }, ys[1].toPrecision(3)),
+    svgElement("text", { x: 2, y: height - pad + 4 }, ys[0].toPrecision(3)),
+    svgElement("text", { x: pad, y: height - pad + 14 }, String(xs[0])),
+    svgElement("text", { x: width - pad, y: height - pad + 14, "text-anchor": "end" }, String(xs[1])),
+  ];
+  series.forEach((s, i) => {
+    const points = [];
+    s.steps.forEach((x, j) => {
+      const y = s.values[j];
+      if (typeof y === "number" && isFinite(y)) points.push(`${X(x).toFixed(1)},${Y(y).toFixed(1)}`);
+    });
+    const line = svgElement("polyline", { class: s.cls || `s${i % 6}`, points: points.join(" ") });
+    line.dataset.label = s.label;
+    line.dataset.points = String(points.length);
+    nodes.push(line, svgElement("text", { class: s.cls || `s${i % 6}`, x: width - pad + 2, y: pad + 12 * i }, s.label));
+  });
+  svg.replaceChildren(...nodes);
+}
+
+let selected = null;  // [what, name]: the codelet or memory whose history is shown
+
+function select(what, name) {
+  if (selected) {
+    const old = rows[selected[0] === "codelet" ? "codelets" : "memories"][selected[1]];
+    if (old) old.classList.remove("selected");
+  }
+  selected = [what, name];
+  rows[what === "codelet" ? "codelets" : "memories"][name].classList.add("selected");
+  showHistory();
+}
+
+const showHistory = throttled(async () => {
+  if (!selected) return;
+  const [what, name] = selected;
+  const answer = await fetch(`/history/${what}/${encodeURIComponent(name)}`);
+  if (!answer.ok) return;
+  const h = await answer.json();
+  const figure = document.getElementById(`${what}-chart`);
+  figure.hidden = false;
+  for (const other of ["codelet", "memory"]) if (other !== what) document.getElementById(`${other}-chart`).hidden = true;
+  const svg = figure.querySelector("svg");
+  if (what === "codelet") {
+    set(figure.querySelector("figcaption"), h.activations.length
+      ? `${name}: activation and threshold over the steps kept`
+      : `${name}: the recording holds its turns (${h.steps.length}) but no activations`);
+    drawChart(svg, [{ label: "activation", steps: h.steps, values: h.activations },
+                    { label: "threshold", steps: h.steps, values: h.thresholds, cls: "theta" }]);
+  } else {
+    set(figure.querySelector("figcaption"), `${name}: ${h.steps.length} writes over the steps kept`);
+    drawChart(svg, [{ label: name, steps: h.steps, values: h.values }]);
+    const last = h.steps.slice(-10).map((step, i) => {
+      const j = h.steps.length - Math.min(10, h.steps.length) + i;
+      return `step ${step}: ${text(h.values[j])} (version ${h.versions[j]}, ${h.writers[j] || "no codelet"})`;
+    });
+    set(figure.querySelector("pre"), last.join("\n"));
+  }
+}, 1000);
+
+const showNetworkChart = throttled(async () => {
+  const [activation, theta] = await Promise.all(
+    ["bn.activation", "bn.theta"].map(n => fetch(`/history/memory/${n}`).then(r => r.ok ? r.json() : null)));
+  if (!activation || !theta) return;
+  const names = activation.values.length ? Object.keys(activation.values[activation.values.length - 1]) : [];
+  drawChart(document.getElementById("network-chart"), [
+    ...names.map(n => ({ label: n, steps: activation.steps, values: activation.values.map(v => v[n]) })),
+    { label: "θ_now", steps: theta.steps, values: theta.values, cls: "theta" },
+  ]);
+}, 1000);
+
+function drawTree(svg, tree, at) {
+  const n = tree.parents.length, children = Array.from({ length: n + 1 }, () => []);
+  tree.parents.forEach((p, i) => { if (i > 0) children[p].push(i + 1); });
+  const place = {}, depth = {};
+  let leaves = 0;
+  (function walk(node, d) {  // leaves left to right; a parent above the middle of its children
+    depth[node] = d;
+    if (!children[node].length) { place[node] = leaves++; return; }
+    for (const c of children[node]) walk(c, d + 1);
+    const xs = children[node].map(c => place[c]);
+    place[node] = (Math.min(...xs) + Math.max(...xs)) / 2;
+  })(1, 0);
+  const width = svg.clientWidth || 560, height = svg.clientHeight || 280;
+  const levels = Math.max(...Object.values(depth)) + 1;
+  const X = node => 20 + (place[node] + 0.5) * (width - 40) / Math.max(leaves, 1);
+  const Y = node => 20 + depth[node] * (height - 40) / Math.max(levels - 1, 1);
+  const name = (names, code) => names ? names[code] : String(code);
+  const nodes = [];
+  for (let k = 2; k <= n; k++) {
+    const p = tree.parents[k - 1];
+    nodes.push(svgElement("line", { x1: X(p), y1: Y(p), x2: X(k), y2: Y(k) }));
+  }
+  for (let k = 1; k <= n; k++) {
+    const circle = svgElement("circle", { cx: X(k), cy: Y(k), r: 7, class: k === at ? "at" : "" });
+    circle.dataset.node = String(k);
+    const label = k === 1 ? "root"
+      : `${name(tree.stimulus_names, tree.stimuli[k - 1])} → ${name(tree.action_names, tree.actions[k - 1])}`;
+    nodes.push(circle, svgElement("text", { x: X(k) + 9, y: Y(k) + 4 }, `${k} ${label}`));
+  }
+  svg.replaceChildren(...nodes);
+  svg.dataset.node = String(at);
+}
+
+// At most one call per `ms`, and never stale: a call too soon is made when it is due.
+function throttled(fn, ms) {
+  let asked = 0, later = null;
+  return function call() {
+    const wait = ms - (Date.now() - asked);
+    if (wait > 0) {
+      if (later === null) later = setTimeout(() => { later = null; call(); }, wait);
+      return;
+    }
+    asked = Date.now();
+    fn();
+  };
 }
 
 document.getElementById("run").addEventListener("click", () => post("/control/run"));
