@@ -157,10 +157,16 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
     from triune.inspector import InspectorServer
 
     _check_duration(args)
+    network = args.target.endswith((".yaml", ".yml", ".json"))
+    if args.real_time and (network or args.steps is not None):
+        what = "a network file runs stepped" if network else "--steps counts steps"
+        raise TriuneError(f"--real-time: {what}; inspect it without --real-time")
+    if args.tick <= 0 or args.tick > 3600:
+        raise TriuneError(f"--tick must be more than 0 and at most 3600 seconds, got {args.tick}")
     if args.record:
         check_output(args.record)
     scenario = None
-    if args.target.endswith((".yaml", ".yml", ".json")):
+    if network:
         from triune.bn import load_network, scenario_mind
 
         mind, _ = scenario_mind(load_network(args.target), args.seed)
@@ -176,6 +182,8 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
         trace=args.record,
         allow_remote=args.allow_remote,
         scenario=scenario,
+        real_time=args.real_time,
+        tick=args.tick,
     )
     with contextlib.ExitStack() as stack:
         if args.record:
@@ -186,7 +194,10 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
         print(f"inspector at {server.url}; token {server.token}; Ctrl-C stops", flush=True)
         with contextlib.suppress(KeyboardInterrupt):
             threading.Event().wait(args.duration)
-    print(f"{mind.step_count} steps")
+    if args.real_time:
+        print(f"{server.log.last_step() or 0} ticks of {args.tick:g} s")
+    else:
+        print(f"{mind.step_count} steps")
     return EXIT_OK
 
 
@@ -242,6 +253,15 @@ def _add_inspect(sub: Any) -> None:
     p.add_argument("--speed", type=float, default=10.0, help="steps a second when running")
     p.add_argument("--steps", type=non_negative, help="stop running after this many steps")
     p.add_argument("--run", action="store_true", help="start running at once")
+    p.add_argument(
+        "--real-time",
+        action="store_true",
+        help="run the mind in real time (each codelet in its thread): run starts it, pause "
+        "stops it, and the page goes back by tick",
+    )
+    p.add_argument(
+        "--tick", type=float, default=0.1, help="in real time, seconds a tick lasts (default 0.1)"
+    )
     p.add_argument("--record", metavar="FILE", help="record every event in a trace store")
     p.set_defaults(handler=_cmd_inspect)
 

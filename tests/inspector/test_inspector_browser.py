@@ -169,3 +169,34 @@ def test_a_glas_agent_shows_its_learning_in_the_page() -> None:
         expect(drawing.locator("circle")).to_have_count(len(view["tree"]["parents"]))
         expect(drawing.locator("circle.at")).to_have_attribute("data-node", str(view["node"]))
         browser.close()
+
+
+def test_a_real_time_mind_is_run_paused_and_scrubbed_by_tick() -> None:
+    from tests.inspector.test_real_time import NEVER, ticking_mind, wait_for
+
+    mind = ticking_mind()
+    with (
+        InspectorServer(mind, real_time=True, tick=NEVER) as server,
+        sync_playwright() as playwright,
+    ):
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        tab = browser.new_page()
+        tab.goto(server.url)
+        expect(tab.locator("#step-name")).to_have_text("Tick")
+        expect(tab.locator("#one")).to_be_hidden()
+        for tick in (1, 2):
+            tab.click("#run")
+            expect(tab.locator("#state")).to_have_text("running")
+            wait_for(lambda at_least=2 * tick: mind.memory("x").info >= at_least)
+            tab.click("#pause")
+            expect(tab.locator("#state")).to_have_text("paused")
+            assert server.log.end_tick() == tick
+        expect(tab.locator("#step")).to_have_text("2")
+        first = server.log.at(1)
+        assert first is not None
+        tab.locator("#scrubber").fill("1")
+        expect(tab.locator("#shown")).to_contain_text("tick 1, ended")
+        expect(tab.locator('#memories tr[data-memory="x"] td.value')).to_have_text(
+            str(first["writes"]["x"]["value"])
+        )
+        browser.close()

@@ -1,4 +1,4 @@
-"""A live web inspector of a mind: its graph, codelets and memories, stepped from the page.
+"""A live web inspector of a mind: its graph, codelets and memories, driven from the page.
 
 ``triune inspect TARGET`` serves it for a mind built by your function; the JSON API gives the
 mind in the shape of CST's ``MindJson`` (``mind_json``), so that CST's tools can read it.
@@ -7,15 +7,18 @@ Needs the extra ``web``.
 
 from triune.inspector._mind_json import codelet_json, memory_json, mind_json
 from triune.inspector._replay_server import ReplayServer
-from triune.inspector._runner import Runner
+from triune.inspector._runner import RealTimeRunner, Runner
 from triune.inspector._server import InspectorServer
 from triune.inspector._step_log import StepLog
+from triune.inspector._tick_log import TickLog
 
 __all__ = [
     "InspectorServer",
+    "RealTimeRunner",
     "ReplayServer",
     "Runner",
     "StepLog",
+    "TickLog",
     "codelet_json",
     "memory_json",
     "mind_json",

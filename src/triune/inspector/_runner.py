@@ -6,6 +6,7 @@ import threading
 
 from triune._checks import finite
 from triune.core import Mind
+from triune.errors import StateError
 
 
 class Runner:
@@ -71,3 +72,57 @@ class Runner:
                 self.mind.step()
             if self.speed > 0:
                 self._stop.wait(1.0 / self.speed)
+
+
+class RealTimeRunner:
+    """Starts and stops a mind in real time for the inspector (every codelet in its thread).
+
+    It has the stepped runner's controls where they mean something: run starts the mind,
+    pause stops it; a real-time mind has no single steps and no speed of its own.
+
+    Args:
+        mind: The mind.
+    """
+
+    speed = 0.0
+    """A real-time mind's codelets keep their own periods: there is no speed to set."""
+
+    def __init__(self, mind: Mind) -> None:
+        self.mind = mind
+        self.lock = threading.RLock()
+
+    @property
+    def running(self) -> bool:
+        """Whether the mind runs now."""
+        return self.mind.mode == "real_time"
+
+    def run(self) -> None:
+        """Start the mind (nothing happens if it runs)."""
+        with self.lock:
+            if not self.running:
+                self.mind.start()
+
+    def pause(self) -> None:
+        """Stop the mind, joining every codelet thread."""
+        with self.lock:
+            self.mind.stop()
+
+    def step(self) -> int:
+        """Refused: a real-time mind has no single steps.
+
+        Raises:
+            StateError: always, saying what to do instead.
+        """
+        raise StateError("a mind in real time has no single steps: run it, or pause it")
+
+    def set_speed(self, speed: float) -> None:
+        """Refused: a real-time mind's codelets keep their own periods.
+
+        Raises:
+            StateError: always.
+        """
+        raise StateError("a mind in real time runs at its codelets' own periods: no speed to set")
+
+    def close(self) -> None:
+        """Stop the mind if it runs."""
+        self.pause()

@@ -23,13 +23,14 @@ from typing import Any
 from triune._web import ServesPages, WebServer, require_web
 from triune.bn import Scenario
 from triune.core import Mind, TraceReader
-from triune.errors import ValidationError
+from triune.errors import StateError, ValidationError
 from triune.inspector._explainer import Explainer
 from triune.inspector._glas_view import GlasView
 from triune.inspector._mind_json import mind_json
 from triune.inspector._replay import step_from_trace
-from triune.inspector._runner import Runner
+from triune.inspector._runner import RealTimeRunner, Runner
 from triune.inspector._step_log import StepLog, write_json
+from triune.inspector._tick_log import TICK, TickLog
 
 _FILES = {
     "inspector.js": "text/javascript; charset=utf-8",
@@ -40,7 +41,7 @@ UPDATES_PER_SECOND = 12
 
 
 class InspectorServer(ServesPages):
-    """Serve a live view of a stepped mind, and let the page step it.
+    """Serve a live view of a mind, stepped or in real time, and let the page drive it.
 
     Args:
         mind: The mind to inspect.
@@ -55,6 +56,10 @@ class InspectorServer(ServesPages):
         scenario: For a network file run in the mind (``triune.bn.scenario_mind``), what makes
             a fresh copy of its scenario: ``GET /explain/{behavior}/{t}`` then explains a
             behavior at the mind's step t as ``triune bn explain`` does.
+        real_time: Run the mind in real time (run starts it, pause stops it; no single steps
+            and no speed): what happens is grouped into ticks of ``tick`` seconds, and the
+            page goes back by tick and time.
+        tick: The length of a tick in real time, in seconds (default 0.1).
 
     A mind running on-line GLAS (an action selection codelet among its codelets) also gets
     ``GET /glas``: each learning iteration, and the tree in use with the node the walk is at.
@@ -75,12 +80,17 @@ class InspectorServer(ServesPages):
         token: str | None = None,
         keep: int = 10_000,
         scenario: Callable[[], Scenario] | None = None,
+        real_time: bool = False,
+        tick: float = TICK,
     ) -> None:
         require_web()
         self.mind = mind
         self.trace = None if trace is None else Path(trace)
-        self.log = StepLog(mind, keep)
-        self.runner = Runner(mind, speed, limit)
+        self.real_time = real_time
+        self.log: StepLog = TickLog(mind, keep, tick) if real_time else StepLog(mind, keep)
+        self.runner: Runner | RealTimeRunner = (
+            RealTimeRunner(mind) if real_time else Runner(mind, speed, limit)
+        )
         self.explainer = None if scenario is None else Explainer(scenario)
         self.glas = GlasView(mind) if GlasView.applies(mind) else None
         self._token = token or secrets.token_urlsafe(24)
@@ -110,7 +120,9 @@ class InspectorServer(ServesPages):
         """The step, whether it runs, the speed, and the first and last steps kept."""
         first, last = self.log.kept()
         return {
-            "step": self.mind.step_count,  # an int read: no lock (the runner holds it per step)
+            # an int read: no lock (the runner holds it per step); in real time, the last tick
+            "step": (last or 0) if self.real_time else self.mind.step_count,
+            "mode": "real_time" if self.real_time else "stepped",
             "running": self.runner.running,
             "speed": self.runner.speed,
             "first_kept": first,
@@ -158,7 +170,10 @@ class InspectorServer(ServesPages):
             elif action == "pause":
                 self.runner.pause()
             elif action == "step":
-                await asyncio.to_thread(self.runner.step)
+                try:
+                    await asyncio.to_thread(self.runner.step)
+                except StateError as exc:
+                    return JSONResponse({"error": str(exc)}, status_code=409)
             else:
                 return JSONResponse(
                     {"error": f"no control {action[:20]!r}; controls: run, pause, step"},
@@ -169,6 +184,8 @@ class InspectorServer(ServesPages):
         async def speed(request: Request) -> Response:
             try:
                 self.runner.set_speed(float(request.path_params["speed"]))
+            except StateError as exc:
+                return JSONResponse({"error": str(exc)}, status_code=409)
             except (ValueError, ValidationError) as exc:
                 return JSONResponse({"error": str(exc)}, status_code=400)
             return JSONResponse(self.status())

@@ -200,7 +200,16 @@ const showGlas = throttled(async () => {
   set(document.getElementById("tree"), body.text || "No tree yet.");
 }, 500);
 
+let realTime = false;  // a real-time mind: ticks instead of steps, no single steps, no speed
+
 function showStatus(status) {
+  if (status.mode === "real_time" && !realTime) {
+    realTime = true;
+    document.getElementById("one").hidden = true;
+    document.getElementById("speed-control").hidden = true;
+    set(document.getElementById("step-name"), "Tick");
+    set(document.getElementById("unit"), "Show tick");
+  }
   if (status.glas && !glas) {
     glas = true;
     document.getElementById("glas").hidden = false;
@@ -250,7 +259,9 @@ async function showStep(step) {
   const body = await answer.json();
   if (!answer.ok) { document.getElementById("error").textContent = body.error; return; }
   scrubbing = step;
-  set(document.getElementById("shown"), `step ${step}`);
+  set(document.getElementById("shown"), realTime
+    ? `tick ${step}, ended ${new Date(body.time * 1000).toISOString().slice(11, 23)} UTC`
+    : `step ${step}`);
   show(body, body.values);
 }
 
