@@ -172,7 +172,7 @@ def test_a_glas_agent_shows_its_learning_in_the_page() -> None:
 
 
 def test_a_real_time_mind_is_run_paused_and_scrubbed_by_tick() -> None:
-    from tests.inspector.test_real_time import NEVER, ticking_mind, wait_for
+    from tests.inspector.test_real_time import NEVER, end_tick, ticking_mind, wait_for
 
     mind = ticking_mind()
     with (
@@ -187,10 +187,11 @@ def test_a_real_time_mind_is_run_paused_and_scrubbed_by_tick() -> None:
         for tick in (1, 2):
             tab.click("#run")
             expect(tab.locator("#state")).to_have_text("running")
-            wait_for(lambda at_least=2 * tick: mind.memory("x").info >= at_least)
+            at_least = 2 * tick
+            wait_for(lambda: mind.memory("x").info >= at_least)  # noqa: B023  # called at once
             tab.click("#pause")
             expect(tab.locator("#state")).to_have_text("paused")
-            assert server.log.end_tick() == tick
+            assert end_tick(server) == tick
         expect(tab.locator("#step")).to_have_text("2")
         first = server.log.at(1)
         assert first is not None

@@ -28,6 +28,11 @@ def ticking_mind() -> Mind:
     return mind
 
 
+def end_tick(server: InspectorServer) -> int | None:
+    assert isinstance(server.log, TickLog)
+    return server.log.end_tick()
+
+
 def wait_for(condition: Callable[[], bool], seconds: float = 10.0) -> None:
     """A watchdog, not a timing: wait until ``condition`` holds, failing after ``seconds``."""
     deadline = time.monotonic() + seconds
@@ -83,7 +88,7 @@ def test_the_server_runs_and_pauses_a_real_time_mind_and_refuses_steps() -> None
         assert code == 409 and "no single steps" in refusal["error"]
         code, refusal = post(server.url + "speed/5", server.token)
         assert code == 409 and "own periods" in refusal["error"]
-        assert server.log.end_tick() == 1
+        assert end_tick(server) == 1
         code, tick = get(server.url + "steps/1")
         assert code == 200 and tick["values"]["x"]["value"] == mind.memory("x").info
         assert get(server.url + "status")[1]["step"] == 1
