@@ -154,7 +154,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
 def _cmd_inspect(args: argparse.Namespace) -> int:
     require_web()  # before the user's function runs
-    from triune.inspector import InspectorServer
+    from triune.inspector import InspectorServer, keep_network_file
 
     _check_duration(args)
     network = args.target.endswith((".yaml", ".yml", ".json"))
@@ -187,7 +187,9 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
     )
     with contextlib.ExitStack() as stack:
         if args.record:
-            stack.enter_context(TraceRecorder.of_mind(args.record, mind))
+            recorder = stack.enter_context(TraceRecorder.of_mind(args.record, mind))
+            if network:
+                keep_network_file(recorder, args.target)
         stack.enter_context(server)
         if args.run:
             server.runner.run()

@@ -328,6 +328,36 @@ def test_a_behavior_is_explained_with_the_numbers_of_bn_explain(
         assert code == 404 and "runs no network file" in answer["error"]
 
 
+def test_a_replay_of_a_network_file_explains_with_the_numbers_of_bn_explain(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from triune.cli import main
+
+    trace = tmp_path / "run.sqlite"
+    command = ["inspect", str(EXAMPLE), "--port", "0", "--run", "--steps", "12", "--speed", "0"]
+    assert main([*command, "--duration", "1", "--record", str(trace)]) == 0
+    capsys.readouterr()
+    assert main(["bn", "explain", str(EXAMPLE), "--step", "10", "--behavior", "EAT", "--json"]) == 0
+    expected = json.loads(capsys.readouterr().out)
+    with ReplayServer(trace) as replay:
+        assert get(replay.url + "status")[1]["network"] is True
+        code, shown = get(replay.url + "explain/EAT/11")  # the mind's step 11: engine step 10
+        assert code == 200 and shown == expected
+        assert get(replay.url + "explain/FLY/3")[0] == 404
+
+
+def test_a_recording_whose_kept_network_is_broken_is_refused(tmp_path: Path) -> None:
+    from triune.inspector._explainer import NETWORK_FILE
+
+    trace = tmp_path / "run.sqlite"
+    mind = counting_mind()
+    with TraceRecorder.of_mind(trace, mind) as recorder:
+        recorder.snapshot({"source": "x.yaml", "network": {"behaviors": 3}}, None, NETWORK_FILE)
+        mind.run(2)
+    with pytest.raises(FileFormatError, match=r"run.sqlite: the recorded network x.yaml"):
+        ReplayServer(trace)
+
+
 def test_a_glas_agent_shows_its_iterations_and_the_tree_in_use() -> None:
     pytest.importorskip("gymnasium")
     import triune.envs  # noqa: F401  # registers triune/OneTwoAX-v0

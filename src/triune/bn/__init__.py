@@ -18,7 +18,7 @@ from triune.bn._dynamics import (
     weaker,
 )
 from triune.bn._explain import Contribution, Explanation, explain
-from triune.bn._files import load_network, parse_network, save_network
+from triune.bn._files import load_network, parse_network, read_network_data, save_network
 from triune.bn._goals import Goals
 from triune.bn._links import Links, compile_links
 from triune.bn._network import BehaviorNetwork, NetworkStepped, StepResult, step_json
@@ -58,6 +58,7 @@ __all__ = [
     "network_links",
     "normalize",
     "parse_network",
+    "read_network_data",
     "render",
     "save_network",
     "scenario_mind",

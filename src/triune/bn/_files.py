@@ -49,15 +49,24 @@ def load_network(path: str | Path) -> Scenario:
         FileFormatError: the file cannot be read or parsed, or does not follow
             the format; the message names the file, the entry and the field.
     """
+    return parse_network(read_network_data(path), str(path))
+
+
+def read_network_data(path: str | Path) -> Any:
+    """A network file's contents, parsed but not yet checked (:func:`parse_network` checks).
+
+    A recording keeps them, so that the file can be run again without the file.
+
+    Raises:
+        FileFormatError: the file cannot be read or parsed; the message names it.
+    """
     source = str(path)
-    file = Path(path)
-    suffix = file.suffix.lower()
+    suffix = Path(path).suffix.lower()
     if suffix not in (".json", ".yaml", ".yml"):
         raise FileFormatError(
             f"{source}: unknown kind of file {suffix or '(no suffix)'!r}; use .yaml, .yml or .json"
         )
-    text = read_text(path)
-    return parse_network(_parse(text, suffix, source), source)
+    return _parse(read_text(path), suffix, source)
 
 
 def _parse(text: str, suffix: str, source: str) -> Any:

@@ -5,6 +5,7 @@ mind in the shape of CST's ``MindJson`` (``mind_json``), so that CST's tools can
 Needs the extra ``web``.
 """
 
+from triune.inspector._explainer import Explainer, keep_network_file
 from triune.inspector._mind_json import codelet_json, memory_json, mind_json
 from triune.inspector._replay_server import ReplayServer
 from triune.inspector._runner import RealTimeRunner, Runner
@@ -13,6 +14,7 @@ from triune.inspector._step_log import StepLog
 from triune.inspector._tick_log import TickLog
 
 __all__ = [
+    "Explainer",
     "InspectorServer",
     "RealTimeRunner",
     "ReplayServer",
@@ -20,6 +22,7 @@ __all__ = [
     "StepLog",
     "TickLog",
     "codelet_json",
+    "keep_network_file",
     "memory_json",
     "mind_json",
 ]

@@ -9,10 +9,42 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
-from triune.bn import Recorder, Scenario
-from triune.errors import ValidationError
+from triune.bn import Recorder, Scenario, parse_network, read_network_data
+from triune.core import TraceReader, TraceRecorder
+from triune.errors import FileFormatError, ValidationError
+
+NETWORK_FILE = "network_file"
+"""The source under which a recording keeps the network file its mind runs."""
+
+
+def keep_network_file(recorder: TraceRecorder, path: str | Path) -> None:
+    """Keep a network file's contents in a recording: a replay then explains its behaviors.
+
+    Raises:
+        FileFormatError: the file cannot be read or parsed.
+    """
+    data = {"source": str(path), "network": read_network_data(path)}
+    recorder.snapshot(data, None, source=NETWORK_FILE)
+
+
+def recorded_network(reader: TraceReader) -> Callable[[], Scenario] | None:
+    """What makes a fresh copy of the network a recording kept (``None``: it kept none).
+
+    Raises:
+        FileFormatError: the kept network is not a valid network file; nothing is made.
+    """
+    kept = reader.snapshots(NETWORK_FILE)
+    if not kept:
+        return None
+    data = kept[-1][1]
+    if not isinstance(data, dict) or not isinstance(data.get("source"), str):
+        raise FileFormatError(f"{reader.path}: the network kept in the recording is malformed")
+    source = f"{reader.path}: the recorded network {data['source']}"
+    parse_network(data.get("network"), source)  # refused now, not at the first question
+    return lambda: parse_network(data["network"], source)
 
 
 class Explainer:

@@ -11,20 +11,23 @@ from typing import Any
 from triune._web import ServesPages, WebServer, require_web
 from triune.core import TraceReader
 from triune.errors import FileFormatError
+from triune.inspector._explainer import Explainer, recorded_network
 from triune.inspector._replay import (
     codelet_history_from_trace,
     memory_history_from_trace,
     mind_from_snapshot,
     step_from_trace,
 )
-from triune.inspector._server import api_routes, page_routes
+from triune.inspector._server import api_routes, explain_route, page_routes
 
 
 class ReplayServer(ServesPages):
     """Serve the inspector's page for a trace store file: every recorded step, read-only.
 
     The page shows the mind as the recording's first snapshot describes it, and the slider
-    goes to any recorded step. Nothing can be changed: there are no controls.
+    goes to any recorded step. Nothing can be changed: there are no controls. A recording
+    that kept its network file (as ``triune inspect FILE --record`` does) also explains any
+    behavior at any step (``GET /explain/{behavior}/{t}``), running the kept file again.
 
     Args:
         path: The trace store file (recorded with the mind's snapshot, as ``--record`` does).
@@ -49,6 +52,8 @@ class ReplayServer(ServesPages):
         with TraceReader(self.path) as reader:
             snapshots = reader.snapshots()
             self.last_step = reader.last_step
+            network = recorded_network(reader)
+        self.explainer = None if network is None else Explainer(network)
         if not snapshots:
             raise FileFormatError(
                 f"{self.path}: the recording has no snapshot of a mind to show (record with "
@@ -70,6 +75,7 @@ class ReplayServer(ServesPages):
             "last_kept": self.last_step,
             "recorded": True,
             "replay": True,
+            "network": self.explainer is not None,
         }
 
     def step_view(self, step: int) -> dict[str, Any] | None:
@@ -91,6 +97,7 @@ class ReplayServer(ServesPages):
         return [
             *page_routes(""),  # no token: a replay has no controls
             *api_routes(lambda: self.mind, self.status, self.step_view, self._stream, self.history),
+            explain_route(self.explainer),
         ]
 
     async def _stream(self) -> AsyncIterator[bytes]:

@@ -190,18 +190,6 @@ class InspectorServer(ServesPages):
                 return JSONResponse({"error": str(exc)}, status_code=400)
             return JSONResponse(self.status())
 
-        async def explain(request: Request) -> Response:
-            behavior, text = request.path_params["behavior"], request.path_params["step"]
-            if self.explainer is None:
-                return JSONResponse({"error": "this mind runs no network file"}, status_code=404)
-            if not text.isdigit() or int(text) < 1:
-                return JSONResponse({"error": f"step {text[:20]!r}: give a step >= 1"}, 404)
-            try:  # the mind's step t is the engine's step t - 1
-                answer = await asyncio.to_thread(self.explainer.explain, behavior, int(text) - 1)
-            except ValidationError as exc:
-                return JSONResponse({"error": str(exc)}, status_code=404)
-            return JSONResponse(answer)
-
         async def glas(request: Request) -> Response:
             if self.glas is None:
                 return JSONResponse({"error": "this mind runs no GLAS agent"}, status_code=404)
@@ -216,7 +204,7 @@ class InspectorServer(ServesPages):
         return [
             *page_routes(self._token),
             *api_routes(self.mind_view, self.status, self.step_view, self._stream, self.history),
-            Route("/explain/{behavior}/{step}", explain),
+            explain_route(self.explainer),
             Route("/glas", glas),
             Route("/control/{action}", control, methods=["POST"]),
             Route("/speed/{speed}", speed, methods=["POST"]),
@@ -264,6 +252,27 @@ def page_routes(token: str) -> list[Any]:
         return serve
 
     return [Route("/", page), *(Route(f"/{name}", static(name)) for name in _FILES)]
+
+
+def explain_route(explainer: Explainer | None) -> Any:
+    """``GET /explain/{behavior}/{t}``: a behavior at the mind's step t, as ``bn explain``."""
+    from starlette.requests import Request
+    from starlette.responses import JSONResponse, Response
+    from starlette.routing import Route
+
+    async def explain(request: Request) -> Response:
+        behavior, text = request.path_params["behavior"], request.path_params["step"]
+        if explainer is None:
+            return JSONResponse({"error": "this mind runs no network file"}, status_code=404)
+        if not text.isdigit() or int(text) < 1:
+            return JSONResponse({"error": f"step {text[:20]!r}: give a step >= 1"}, 404)
+        try:  # the mind's step t is the engine's step t - 1
+            answer = await asyncio.to_thread(explainer.explain, behavior, int(text) - 1)
+        except ValidationError as exc:
+            return JSONResponse({"error": str(exc)}, status_code=404)
+        return JSONResponse(answer)
+
+    return Route("/explain/{behavior}/{step}", explain)
 
 
 History = Callable[[str, str], dict[str, list[Any]] | None]
