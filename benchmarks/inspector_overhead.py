@@ -3,10 +3,13 @@
 A mind of 200 codelets, each doing about 20 µs of work (a busy loop on the clock) and writing
 its own memory object, and 1,000 memory objects in all (each codelet also reads one of the
 800 others) runs stepped for ``--seconds``, in interleaved
-rounds: alone; then with the inspector attached (its step log following the events, its
-server up) and a headless Chromium showing the page, which follows the event stream. The
-inspector steps the mind itself (its runner, at full speed). Our target: at least 90% of the
-throughput without it. Chromium is driven by Playwright (``executable_path=/usr/bin/chromium``).
+rounds: alone; then with the inspector attached (its step log following each step's digest,
+its server up) and a headless Chromium showing the page, which follows the event stream and
+counts the messages it shows. The inspector steps the mind itself (its runner, at full
+speed). Our targets: at least 90% of the throughput without it, and at least 10 page updates
+a second. Then the memory the step log holds for the 10,000 steps it keeps, measured with
+``tracemalloc`` on the same mind without the work. Chromium is driven by Playwright
+(``executable_path=/usr/bin/chromium``).
 
 Usage: ``python benchmarks/inspector_overhead.py [--rounds 3] [--seconds 5] [--json]``
 """
@@ -18,6 +21,7 @@ import datetime
 import statistics
 import sys
 import time
+import tracemalloc
 from pathlib import Path
 from typing import Any
 
@@ -25,7 +29,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from benchmarks.core_throughput import machine, printed_as_json
 from triune import Codelet, Mind
-from triune.inspector import InspectorServer
+from triune.inspector import InspectorServer, StepLog
+from triune.inspector._step_log import KEEP
 
 CODELETS = 200
 MEMORIES = 1000
@@ -33,10 +38,12 @@ WORK = 20e-6
 
 
 class Worker(Codelet):
-    """About 20 µs of work, then a write to its output."""
+    """About 20 µs of work (none when ``busy`` is false), then a write to its output."""
+
+    busy = True
 
     def proc(self) -> None:
-        until = time.perf_counter() + WORK
+        until = time.perf_counter() + (WORK if self.busy else 0.0)
         while time.perf_counter() < until:
             pass
         for memory in self.outputs:
@@ -84,6 +91,23 @@ def inspected(seconds: float) -> tuple[float, int]:
     return rate, updates
 
 
+def kept_memory(steps: int = KEEP) -> float:
+    """MiB the step log holds after ``steps`` steps of the large mind (the work left out)."""
+    Worker.busy = False
+    try:
+        mind = large_mind()
+        tracemalloc.start()
+        log = StepLog(mind)
+        for _ in range(steps):
+            mind.step()
+        held, _ = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        log.close()
+    finally:
+        Worker.busy = True
+    return held / 2**20
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
     parser.add_argument("--rounds", type=int, default=3)
@@ -104,6 +128,7 @@ def main() -> None:
         "steps_per_second_inspected": statistics.median(watched),
         "ratio": statistics.median(watched) / statistics.median(plain),
         "page_updates_per_second": statistics.median(updates),
+        "step_log_mib_for_10000_steps": kept_memory(),
     }
     if printed_as_json(result, args.json):
         return
@@ -114,6 +139,7 @@ def main() -> None:
         f"  inspected  {result['steps_per_second_inspected']:8.1f} steps / s  "
         f"({result['ratio']:.1%}), page updates {result['page_updates_per_second']:.1f} / s"
     )
+    print(f"  the step log holds {result['step_log_mib_for_10000_steps']:.0f} MiB for {KEEP} steps")
 
 
 if __name__ == "__main__":

@@ -380,3 +380,27 @@ def test_a_glas_agent_shows_its_iterations_and_the_tree_in_use() -> None:
         assert 1 <= view["node"] <= tree.n and f"walk is at node {view['node']}" in view["text"]
     with InspectorServer(counting_mind()) as plain:
         assert get(plain.url + "glas")[0] == 404
+
+
+def test_the_stream_says_only_what_changed_since_its_last_message() -> None:
+    from triune.inspector import StepLog
+    from triune.inspector._step_log import Shown
+
+    mind = counting_mind()
+    log = StepLog(mind)
+    shown = Shown()
+    mind.step()
+    first = log.latest_kept()
+    assert first is not None
+    news = shown.news(first)
+    assert news["outcomes"] == {"inc": "ran", "global_workspace": "ran"}
+    assert news["activations"] == {"inc": [0.0, 0.0], "global_workspace": [0.0, 0.0]}
+    assert news["spotlights"][0]["coalition"] == ["inc"]
+    mind.codelet("inc").activation = 0.25
+    mind.step()
+    second = log.latest_kept()
+    assert second is not None
+    news = shown.news(second)
+    assert news["outcomes"] == {} and news["activations"] == {"inc": [0.25, 0.0]}
+    assert news["step"] == 2
+    log.close()

@@ -3,8 +3,9 @@
 ``GET /`` is the page (``/inspector.js``, ``/inspector.css``); ``GET /mind`` the mind in the
 shape of CST's ``MindJson``; ``GET /status`` the step, whether it runs, its speed and the
 steps kept; ``GET /steps/{t}`` a recorded step with every memory's value as it was then;
-``GET /events`` server-sent events, at most twelve a second, each the status, the latest step,
-and every memory written since the last message (its value, version and writer).
+``GET /events`` server-sent events, at most twelve a second, each the status, what changed in
+the latest step since the last message, and every memory written since the last message
+(its value, version and writer).
 ``POST /control/run``, ``/control/pause``, ``/control/step`` and ``/speed/{s}`` drive
 the mind: they need the session's token and the page's own origin, as every state change
 on triune's web server does. Read-only otherwise; loopback unless ``allow_remote``.
@@ -29,7 +30,7 @@ from triune.inspector._glas_view import GlasView
 from triune.inspector._mind_json import mind_json
 from triune.inspector._replay import step_from_trace
 from triune.inspector._runner import RealTimeRunner, Runner
-from triune.inspector._step_log import StepLog, write_json
+from triune.inspector._step_log import Shown, StepLog, write_json
 from triune.inspector._tick_log import TICK, TickLog
 
 _FILES = {
@@ -214,16 +215,15 @@ class InspectorServer(ServesPages):
         stopping = self._web.stopping
         clock = asyncio.get_running_loop().time
         period = 1.0 / UPDATES_PER_SECOND
+        shown = Shown()
         sent = -1
         due = clock()
         while not stopping.is_set():
-            last = self.log.last_step()
-            if last is not None and last > sent:
-                latest = self.log.latest(brief=True)
-                assert latest is not None
-                writes = self.log.writes_between(sent, latest["step"])
-                sent = latest["step"]
-                message = {"status": self.status(), "step": latest, "writes": writes}
+            latest = self.log.latest_kept()
+            if latest is not None and latest.step > sent:
+                writes = self.log.writes_between(sent, latest.step)
+                sent = latest.step
+                message = {"status": self.status(), "step": shown.news(latest), "writes": writes}
                 yield b"data: " + json.dumps(message).encode("utf-8") + b"\n\n"
                 # A schedule, not a pause after the work (a late message is made up for once).
                 due = max(due + period, clock() - period)

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import threading
 import time
+from array import array
 from collections import deque
+from collections.abc import Sequence
 from typing import Any, NamedTuple
 
 from triune._checks import whole
@@ -48,7 +50,7 @@ class Written(NamedTuple):
 
     names: tuple[str, ...]
     values: tuple[Any, ...]
-    versions: tuple[int, ...]
+    versions: Sequence[int]
     writers: tuple[str | None, ...]
 
     def by_name(self) -> dict[str, tuple[Any, int, str | None]]:
@@ -88,7 +90,7 @@ class Kept:
     def __init__(
         self,
         step: int,
-        turns: tuple[tuple[str, ...], tuple[str | CodeletFailure | None, ...], tuple[float, ...]],
+        turns: tuple[tuple[str, ...], tuple[str | CodeletFailure | None, ...], Sequence[float]],
         levels: tuple[tuple[float, ...], tuple[float, ...]],
         written: Written,
         spotlights: list[Any],
@@ -100,13 +102,9 @@ class Kept:
         self.written = written
         self.spotlights = spotlights
 
-    def summary(self, brief: bool = False) -> dict[str, Any]:
-        """The step as JSON data, in the shape :class:`StepLog` documents.
-
-        ``brief`` leaves out the writes and how long each turn took (the live stream sends
-        the writes of several steps at once).
-        """
-        summary = {
+    def summary(self) -> dict[str, Any]:
+        """The step as JSON data, in the shape :class:`StepLog` documents."""
+        return {
             "step": self.step,
             "time": self.time,
             "outcomes": {
@@ -117,15 +115,45 @@ class Kept:
                 c: [a, t]
                 for c, a, t in zip(self.codelets, self.activations, self.thresholds, strict=True)
             },
-        }
-        if not brief:
-            summary["writes"] = {n: write_json(w) for n, w in self.written.by_name().items()}
-            summary["seconds"] = {
+            "writes": {n: write_json(w) for n, w in self.written.by_name().items()},
+            "seconds": {
                 c: s
                 for c, o, s in zip(self.codelets, self.outcomes, self.seconds, strict=True)
                 if o is None
-            }
-        return summary
+            },
+        }
+
+
+class Shown:
+    """What a live page was last sent of each codelet: the next message says only what changed."""
+
+    def __init__(self) -> None:
+        self._outcomes: dict[str, Any] = {}
+        self._levels: dict[str, tuple[float, float]] = {}
+
+    def news(self, kept: Kept) -> dict[str, Any]:
+        """``kept`` as the live stream sends it.
+
+        The turns and levels that changed since the last message (all of them the first
+        time), and the step's last spotlight.
+        """
+        shown_outcomes, shown_levels = self._outcomes, self._levels
+        outcomes, activations = {}, {}
+        turns = zip(kept.codelets, kept.outcomes, kept.activations, kept.thresholds, strict=True)
+        for c, o, a, t in turns:
+            if c not in shown_outcomes or shown_outcomes[c] is not o:
+                shown_outcomes[c] = o
+                outcomes[c] = outcome_text(o)
+            if shown_levels.get(c) != (a, t):
+                shown_levels[c] = (a, t)
+                activations[c] = [a, t]
+        return {
+            "step": kept.step,
+            "time": kept.time,
+            "outcomes": outcomes,
+            "activations": activations,
+            "spotlights": kept.spotlights[-1:],
+        }
 
 
 def write_json(write: tuple[Any, int, str | None]) -> dict[str, Any]:
@@ -168,11 +196,15 @@ class StepLog:
         """Stop following the mind."""
         self._unsubscribe()
 
-    def latest(self, brief: bool = False) -> dict[str, Any] | None:
-        """The last step's summary (``brief``: see :meth:`Kept.summary`), or ``None``."""
+    def latest(self) -> dict[str, Any] | None:
+        """The last step's summary, or ``None`` before the first."""
+        last = self.latest_kept()
+        return None if last is None else last.summary()
+
+    def latest_kept(self) -> Kept | None:
+        """The last step as kept, or ``None`` before the first."""
         with self.changed:
-            last = self.steps[-1] if self.steps else None
-        return None if last is None else last.summary(brief)
+            return self.steps[-1] if self.steps else None
 
     def last_step(self) -> int | None:
         """The number of the last step kept (``None`` before the first)."""
@@ -211,8 +243,9 @@ class StepLog:
                 if kept.step <= last:
                     newest_first.append(kept.written)
         merged: dict[str, tuple[Any, int, str | None]] = {}
-        for w in reversed(newest_first):
-            merged.update(w.by_name())
+        for w in reversed(newest_first):  # no dict per step: the pairs go straight in
+            rows = zip(w.values, w.versions, w.writers, strict=True)
+            merged.update(zip(w.names, rows, strict=True))
         return merged
 
     def memory_history(self, name: str) -> dict[str, list[Any]]:
@@ -287,9 +320,9 @@ class StepLog:
         spotlights, self._spotlights = self._spotlights, []
         kept = Kept(
             event.step if event.step is not None else 0,
-            (event.codelets, event.outcomes, event.seconds),
+            (event.codelets, event.outcomes, array("d", event.seconds)),  # a quarter the size
             (event.activations, event.thresholds),
-            Written(names, values, versions, writers),
+            Written(names, values, array("q", versions), writers),
             spotlights,
         )
         self._keep(kept)

@@ -1,7 +1,7 @@
 "use strict";
 // The inspector's page. It draws the mind once (from /mind), then follows the server's
-// stream: each message carries the latest step and every memory written since the last
-// message, and only the cells that changed are touched. Moving the scrubber asks for an
+// stream: each message carries what changed in the latest step and every memory written
+// since the last message, and only the cells that changed are touched. Moving the scrubber asks for an
 // older step. Controls carry the session's token (the server refuses them otherwise, so no
 // other page can drive the mind).
 const TOKEN = document.querySelector('meta[name="triune-token"]').content;
@@ -234,12 +234,16 @@ function showStatus(status) {
 
 let updates = 0;  // how many messages were shown (read by the benchmark: window.inspectorUpdates)
 
+const live = { outcomes: {}, activations: {} };  // each message says what changed
+
 function onMessage(message) {
   window.inspectorUpdates = ++updates;
   for (const [name, [value, version, writer]] of Object.entries(message.writes)) {
     values[name] = { value, version, writer };
   }
-  lastStep = message.step;
+  Object.assign(live.outcomes, message.step.outcomes);
+  Object.assign(live.activations, message.step.activations);
+  lastStep = { ...message.step, outcomes: live.outcomes, activations: live.activations };
   showStatus(message.status);
   showGlas();
   if (network) showNetworkChart();
@@ -288,7 +292,8 @@ function svgElement(name, attributes, content) {
 
 // Draw series over steps: each {label, steps, values, cls}; y spans every value shown.
 function drawChart(svg, series) {
-  const width = svg.clientWidth || 560, height = svg.clientHeight || 160, pad = 34;
+  const width = svg.clientWidth || 560, height = svg.clientHeight || 160;
+  const pad = 34 + 11 * Math.floor((series.length - 1) / Math.max(1, Math.floor((width - 68) / 110)));
   const xs = range(series.flatMap(s => s.steps)), ys = range(series.flatMap(s => s.values));
   if (!xs || !ys) { svg.replaceChildren(svgElement("text", { x: pad, y: 20 }, "Nothing recorded yet.")); return; }
   const X = x => pad + (x - xs[0]) / (xs[1] - xs[0]) * (width - 2 * pad);
@@ -307,10 +312,14 @@ function drawChart(svg, series) {
       const y = s.values[j];
       if (typeof y === "number" && isFinite(y)) points.push(`${X(x).toFixed(1)},${Y(y).toFixed(1)}`);
     });
-    const line = svgElement("polyline", { class: s.cls || `s${i % 6}`, points: points.join(" ") });
+    const cls = s.cls || `s${i % 6}`;
+    const line = svgElement("polyline", { class: cls, points: points.join(" ") });
     line.dataset.label = s.label;
     line.dataset.points = String(points.length);
-    nodes.push(line, svgElement("text", { class: s.cls || `s${i % 6}`, x: width - pad + 2, y: pad + 12 * i }, s.label));
+    const perRow = Math.max(1, Math.floor((width - 2 * pad) / 110));  // the legend, above
+    const x = pad + (i % perRow) * 110, y = 11 + 11 * Math.floor(i / perRow);
+    nodes.push(line, svgElement("line", { class: cls, x1: x, y1: y - 3, x2: x + 14, y2: y - 3 }),
+               svgElement("text", { x: x + 18, y }, s.label));
   });
   svg.replaceChildren(...nodes);
 }

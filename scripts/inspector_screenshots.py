@@ -1,0 +1,68 @@
+"""Take the inspector's screenshots for docs/inspector.md (headless Chromium, through Playwright).
+
+Usage: ``python scripts/inspector_screenshots.py`` (from the repository's root; needs the
+extras ``web`` and ``gym``, and Chromium at /usr/bin/chromium). Writes three PNG files to
+``docs/images/``: a mind stepped with a codelet's chart open, a network file with a behavior
+explained, and an on-line GLAS agent's learning and tree.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from playwright.sync_api import Page, expect, sync_playwright
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "examples"))
+
+from my_mind import build  # noqa: E402  # the example's own mind
+
+from triune.bn import load_network, scenario_mind  # noqa: E402
+from triune.inspector import InspectorServer  # noqa: E402
+
+IMAGES = ROOT / "docs" / "images"
+NETWORK = ROOT / "examples" / "networks" / "explorer.yaml"
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu"]
+
+
+def shoot(server: InspectorServer, steps: int, act: str, name: str, part: str) -> None:
+    with server, sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path="/usr/bin/chromium", args=FLAGS)
+        page: Page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        page.goto(server.url)
+        for _ in range(steps):
+            server.runner.step()
+        page.click("#one")
+        expect(page.locator("#step")).to_have_text(str(server.mind.step_count))
+        page.click(act)
+        page.wait_for_timeout(1500)  # the charts refresh at most once a second
+        page.locator(part).screenshot(path=str(IMAGES / name))
+        browser.close()
+        print(f"wrote {IMAGES / name}")
+
+
+def main() -> None:
+    IMAGES.mkdir(parents=True, exist_ok=True)
+    shoot(
+        InspectorServer(build(seed=0)),
+        19,
+        '#codelets tr[data-codelet="brightness"]',
+        "inspector-mind.png",
+        "body",
+    )
+    mind, _ = scenario_mind(load_network(NETWORK))
+    server = InspectorServer(mind, scenario=lambda: load_network(NETWORK))
+    first = load_network(NETWORK).network.names[0]
+    shoot(
+        server, 29, f'#behaviors tr[data-behavior="{first}"]', "inspector-network.png", "#network"
+    )
+    import triune.envs  # noqa: F401  # registers triune/OneTwoAX-v0
+    from triune.glas import AgentConfig, OnlineAgent
+
+    agent = OnlineAgent("triune/OneTwoAX-v0", AgentConfig(seed=0, every=100, first_nodes=(2, 4)))
+    shoot(InspectorServer(agent.mind), 600, "#glas h2", "inspector-glas.png", "#glas")
+
+
+if __name__ == "__main__":
+    main()
