@@ -8,19 +8,15 @@ explained, and an on-line GLAS agent's learning and tree.
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 from playwright.sync_api import Page, expect, sync_playwright
 
+from triune.bn import load_network, scenario_mind
+from triune.cli import load_mind
+from triune.inspector import InspectorServer
+
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "examples"))
-
-from my_mind import build  # noqa: E402  # the example's own mind
-
-from triune.bn import load_network, scenario_mind  # noqa: E402
-from triune.inspector import InspectorServer  # noqa: E402
-
 IMAGES = ROOT / "docs" / "images"
 NETWORK = ROOT / "examples" / "networks" / "explorer.yaml"
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu"]
@@ -51,8 +47,8 @@ def main() -> None:
         "inspector-mind.png",
         "body",
     )
-    mind, _ = scenario_mind(load_network(NETWORK))
-    server = InspectorServer(mind, scenario=lambda: load_network(NETWORK))
+    network_mind, _ = scenario_mind(load_network(NETWORK))
+    server = InspectorServer(network_mind, scenario=lambda: load_network(NETWORK))
     first = load_network(NETWORK).network.names[0]
     shoot(
         server, 29, f'#behaviors tr[data-behavior="{first}"]', "inspector-network.png", "#network"
