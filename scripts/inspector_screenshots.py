@@ -40,8 +40,9 @@ def shoot(server: InspectorServer, steps: int, act: str, name: str, part: str) -
 
 def main() -> None:
     IMAGES.mkdir(parents=True, exist_ok=True)
+    mind = load_mind(f"{ROOT / 'examples' / 'my_mind.py'}:build", 0)
     shoot(
-        InspectorServer(build(seed=0)),
+        InspectorServer(mind),
         19,
         '#codelets tr[data-codelet="brightness"]',
         "inspector-mind.png",
