@@ -23,6 +23,7 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu"]
 
 
 def shoot(server: InspectorServer, steps: int, act: str, name: str, part: str) -> None:
+    """Step ``server``'s mind, click ``act`` in the page, and save the element ``part``."""
     with server, sync_playwright() as playwright:
         browser = playwright.chromium.launch(executable_path="/usr/bin/chromium", args=FLAGS)
         page: Page = browser.new_page(viewport={"width": 1400, "height": 1000})
@@ -39,6 +40,7 @@ def shoot(server: InspectorServer, steps: int, act: str, name: str, part: str) -
 
 
 def main() -> None:
+    """Take the three screenshots."""
     IMAGES.mkdir(parents=True, exist_ok=True)
     mind = load_mind(f"{ROOT / 'examples' / 'my_mind.py'}:build", 0)
     shoot(
