@@ -61,7 +61,7 @@ def test_the_mind_is_given_in_the_shape_of_csts_mind_json() -> None:
     mind = counting_mind()
     mind.run(2)
     view = mind_json(mind)
-    assert set(view) == {"memories", "codelets"}
+    assert set(view) == {"memories", "codelets", "coalitions"}  # CST's two, and ours
     x, pool = view["memories"]
     assert {"name", "I", "evaluation", "timestamp", "group", "memories", "id"} <= set(x)
     assert (x["name"], x["I"], x["group"], x["id"], x["version"]) == ("x", 2, "perception", 0, 2)
@@ -71,6 +71,7 @@ def test_the_mind_is_given_in_the_shape_of_csts_mind_json() -> None:
         inc
     )
     assert inc["threshold"] == 0.0 and [m["name"] for m in inc["inputs"]] == ["x"]
+    assert inc["proc_count"] == 2 and view["coalitions"] == [["inc"], ["global_workspace"]]
     assert [m["name"] for m in inc["broadcast"]] == ["x"]  # the workspace broadcast it
 
 
@@ -392,7 +393,7 @@ def test_the_stream_says_only_what_changed_since_its_last_message() -> None:
     mind.step()
     first = log.latest_kept()
     assert first is not None
-    news = shown.news(first)
+    news = shown.news(first, {"inc": 1, "global_workspace": 1})
     assert news["outcomes"] == {"inc": "ran", "global_workspace": "ran"}
     assert news["activations"] == {"inc": [0.0, 0.0], "global_workspace": [0.0, 0.0]}
     assert news["spotlights"][0]["coalition"] == ["inc"]
@@ -400,7 +401,8 @@ def test_the_stream_says_only_what_changed_since_its_last_message() -> None:
     mind.step()
     second = log.latest_kept()
     assert second is not None
-    news = shown.news(second)
+    news = shown.news(second, {"inc": 2, "global_workspace": 1})
     assert news["outcomes"] == {} and news["activations"] == {"inc": [0.25, 0.0]}
+    assert news["counts"] == {"inc": 2} and set(news["micros"]) == {"inc", "global_workspace"}
     assert news["step"] == 2
     log.close()

@@ -47,6 +47,10 @@ def test_stepping_from_the_page_updates_the_graph_and_the_tables(
     expect(tab.locator('#codelets tr[data-codelet="inc"] td').nth(4)).to_have_text("ran")
     expect(tab.locator('#graph circle[data-codelet="inc"]')).to_have_class("codelet ran")
     expect(tab.locator("#spotlight")).to_contain_text("Spotlight: [inc]")
+    expect(tab.locator('#codelets tr[data-codelet="inc"] td').nth(5)).to_have_text("3")  # runs
+    expect(tab.locator("#coalitions")).to_have_text("Coalitions: [inc] [global_workspace]")
+    expect(tab.locator('#graph line.edge.read[data-codelet="inc"]')).to_have_count(1)
+    expect(tab.locator('#graph line.edge.write[data-memory="x"]')).to_have_count(1)
     assert server.mind.step_count == 3
 
 

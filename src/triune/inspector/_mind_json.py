@@ -9,7 +9,8 @@ its ``memories``; a codelet with ``name``, ``activation``, ``timestamp``, ``grou
 ``broadcast``, ``inputs`` and ``outputs``, these three lists of memories. triune adds a
 memory's ``id`` (its place in the mind's raw memory, from 0), ``version`` and ``shared``
 (``"redis"`` or ``"sqlite"`` when other processes see it through that store, else ``null``),
-and a codelet's ``threshold``.
+a codelet's ``threshold`` and ``proc_count`` (how often its ``proc()`` ran), and the mind's
+``coalitions`` (each a list of codelet names).
 """
 
 from __future__ import annotations
@@ -35,6 +36,7 @@ def mind_json(mind: Mind) -> dict[str, Any]:
     return {
         "memories": [memory_json(m, ids, mind.memory_group(m.name)) for m in mind.memories],
         "codelets": [codelet_json(c, ids) for c in mind.codelets],
+        "coalitions": [list(co.names) for co in mind.coalitions()],
     }
 
 
@@ -70,11 +72,12 @@ def shared_through(m: Memory) -> str | None:
 
 
 def codelet_json(c: Codelet, ids: dict[str, int]) -> dict[str, Any]:
-    """One codelet as CST's ``CodeletJson``, with its ``threshold``."""
+    """One codelet as CST's ``CodeletJson``, with its ``threshold`` and ``proc_count``."""
     return {
         "name": c.name,
         "activation": c.activation,
         "threshold": c.threshold,
+        "proc_count": c.proc_count,
         "timestamp": int(time.time() * 1000),
         "group": None if c.group is None else str(c.group),
         "broadcast": [memory_json(m, ids) for m in c.broadcast],

@@ -33,6 +33,7 @@ def mind_from_snapshot(snapshot: dict[str, Any]) -> dict[str, Any]:
             "name": c["name"],
             "activation": c.get("activation", 0.0),
             "threshold": c.get("threshold", 0.0),
+            "proc_count": c.get("proc_count"),
             "timestamp": 0,
             "group": c.get("group"),
             "broadcast": listed(c.get("broadcast", [])),
@@ -41,7 +42,11 @@ def mind_from_snapshot(snapshot: dict[str, Any]) -> dict[str, Any]:
         }
         for c in snapshot.get("codelets", [])
     ]
-    return {"memories": memories, "codelets": codelets}
+    return {
+        "memories": memories,
+        "codelets": codelets,
+        "coalitions": snapshot.get("coalitions", []),
+    }
 
 
 def step_from_trace(reader: TraceReader, step: int, memories: list[str]) -> dict[str, Any] | None:

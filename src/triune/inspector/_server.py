@@ -223,7 +223,9 @@ class InspectorServer(ServesPages):
             if latest is not None and latest.step > sent:
                 writes = self.log.writes_between(sent, latest.step)
                 sent = latest.step
-                message = {"status": self.status(), "step": shown.news(latest), "writes": writes}
+                counts = {c.name: c.proc_count for c in self.mind.codelets}
+                news = shown.news(latest, counts)
+                message = {"status": self.status(), "step": news, "writes": writes}
                 yield b"data: " + json.dumps(message).encode("utf-8") + b"\n\n"
                 # A schedule, not a pause after the work (a late message is made up for once).
                 due = max(due + period, clock() - period)

@@ -130,12 +130,14 @@ class Shown:
     def __init__(self) -> None:
         self._outcomes: dict[str, Any] = {}
         self._levels: dict[str, tuple[float, float]] = {}
+        self._counts: dict[str, int] = {}
 
-    def news(self, kept: Kept) -> dict[str, Any]:
-        """``kept`` as the live stream sends it.
+    def news(self, kept: Kept, counts: dict[str, int]) -> dict[str, Any]:
+        """``kept`` as the live stream sends it, with each codelet's ``proc()`` count now.
 
-        The turns and levels that changed since the last message (all of them the first
-        time), and the step's last spotlight.
+        The turns, levels and counts that changed since the last message (all of them the
+        first time); how long each turn that ran took, in whole microseconds; and the step's
+        last spotlight.
         """
         shown_outcomes, shown_levels = self._outcomes, self._levels
         outcomes, activations = {}, {}
@@ -147,11 +149,21 @@ class Shown:
             if shown_levels.get(c) != (a, t):
                 shown_levels[c] = (a, t)
                 activations[c] = [a, t]
+        shown_counts = self._counts
+        changed_counts = {c: n for c, n in counts.items() if shown_counts.get(c) != n}
+        shown_counts.update(changed_counts)
+        micros = {
+            c: round(s * 1e6)
+            for c, o, s in zip(kept.codelets, kept.outcomes, kept.seconds, strict=True)
+            if o is None
+        }
         return {
             "step": kept.step,
             "time": kept.time,
             "outcomes": outcomes,
             "activations": activations,
+            "counts": changed_counts,
+            "micros": micros,
             "spotlights": kept.spotlights[-1:],
         }
 

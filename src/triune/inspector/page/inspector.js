@@ -33,25 +33,24 @@ function build(mind) {
   const nodes = [];
   mind.codelets.forEach((c, i) => {
     const [cx, cy] = [width * 0.25, y(i, mind.codelets.length)];
-    for (const m of [...c.inputs, ...c.outputs]) {
-      const target = where[m.name];
-      if (!target) continue;
-      const line = document.createElementNS(SVG, "line");
-      line.setAttribute("class", "edge");
-      line.setAttribute("x1", cx); line.setAttribute("y1", cy);
-      line.setAttribute("x2", target[0]); line.setAttribute("y2", target[1]);
-      nodes.push(line);
+    for (const [kind, list] of [["read", c.inputs], ["write", c.outputs]]) {
+      for (const m of list) {
+        const target = where[m.name];
+        if (!target) continue;
+        const line = svgElement("line", { class: `edge ${kind}`, x1: cx, y1: cy, x2: target[0], y2: target[1] });
+        line.dataset.codelet = c.name;
+        line.dataset.memory = m.name;
+        nodes.push(line);
+      }
     }
     const dot = document.createElementNS(SVG, "circle");
     dot.setAttribute("class", "codelet");
     dot.setAttribute("cx", cx); dot.setAttribute("cy", cy); dot.setAttribute("r", 9);
     dot.dataset.codelet = c.name;
     dots[c.name] = dot;
-    const label = document.createElementNS(SVG, "text");
-    label.setAttribute("x", cx - 14); label.setAttribute("y", cy + 4);
-    label.setAttribute("text-anchor", "end");
-    label.textContent = c.name;
+    const label = svgElement("text", { x: cx - 14, y: cy + 4, "text-anchor": "end" }, c.name);
     nodes.push(dot, label);
+    if (c.group) nodes.push(svgElement("text", { class: "group", x: cx - 14, y: cy + 15, "text-anchor": "end" }, c.group));
   });
   mind.memories.forEach(m => {
     const [x, yy] = where[m.name];
@@ -65,10 +64,14 @@ function build(mind) {
     nodes.push(box, label);
   });
   svg.replaceChildren(...nodes);
+  set(document.getElementById("coalitions"), mind.coalitions.length
+    ? "Coalitions: " + mind.coalitions.map(c => `[${c.join(", ")}]`).join(" ")
+    : "No coalitions.");
   document.querySelector("#codelets tbody").replaceChildren(...mind.codelets.map(c => {
     const row = document.createElement("tr");
     row.dataset.codelet = c.name;
-    for (const content of [c.name, c.group || "—", "", "", "no turn"]) {
+    for (const content of [c.name, c.group || "—", "", "", "no turn",
+                           c.proc_count === null ? "—" : String(c.proc_count), "—"]) {
       const td = document.createElement("td");
       td.textContent = content;
       row.appendChild(td);
@@ -94,6 +97,7 @@ function build(mind) {
 
 function show(step, shownValues) {
   if (!structure) return;
+  const counts = step && step === lastStep ? live.counts : {};
   const outcomes = step ? step.outcomes : {};
   const activations = step && step.activations ? step.activations : {};
   for (const c of structure.codelets) {
@@ -105,6 +109,11 @@ function show(step, shownValues) {
     set(row.children[2], activation.toFixed(3));
     set(row.children[3], threshold.toFixed(3));
     set(row.children[4], outcome);
+    if (step !== lastStep) set(row.children[5], "—");  // a step gone by: its counts are not kept
+    else if (counts[c.name] !== undefined) set(row.children[5], String(counts[c.name]));
+    const took = step && step.micros ? step.micros[c.name]
+      : step && step.seconds && step.seconds[c.name] !== undefined ? Math.round(step.seconds[c.name] * 1e6) : undefined;
+    if (took !== undefined) set(row.children[6], String(took));
     const dotClass = "codelet" + (outcome === "ran" ? " ran" : "");
     if (dots[c.name].getAttribute("class") !== dotClass) dots[c.name].setAttribute("class", dotClass);
   }
@@ -234,7 +243,7 @@ function showStatus(status) {
 
 let updates = 0;  // how many messages were shown (read by the benchmark: window.inspectorUpdates)
 
-const live = { outcomes: {}, activations: {} };  // each message says what changed
+const live = { outcomes: {}, activations: {}, counts: {} };  // each message says what changed
 
 function onMessage(message) {
   window.inspectorUpdates = ++updates;
@@ -243,6 +252,7 @@ function onMessage(message) {
   }
   Object.assign(live.outcomes, message.step.outcomes);
   Object.assign(live.activations, message.step.activations);
+  Object.assign(live.counts, message.step.counts || {});
   lastStep = { ...message.step, outcomes: live.outcomes, activations: live.activations };
   showStatus(message.status);
   showGlas();
