@@ -131,6 +131,7 @@ def test_a_network_file_shows_its_behaviors_and_explains_one(tmp_path: Path) -> 
         for _ in range(6):
             tab.click("#one")
         expect(tab.locator("#step")).to_have_text("6")
+        expect(tab.locator("body")).to_have_attribute("data-shown-step", "6")  # heard, shown
         expect(tab.locator("#network")).to_be_visible()
         names = load_network(example).network.names
         expect(tab.locator("#behaviors tbody tr")).to_have_count(len(names))

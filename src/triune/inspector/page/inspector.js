@@ -98,6 +98,7 @@ function build(mind) {
 function show(step, shownValues) {
   if (!structure) return;
   const counts = step && step === lastStep ? live.counts : {};
+  document.body.dataset.shownStep = step ? String(step.step) : "0";  // the step the tables show
   const outcomes = step ? step.outcomes : {};
   const activations = step && step.activations ? step.activations : {};
   for (const c of structure.codelets) {
