@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from itertools import chain, repeat
+from operator import sub
 from typing import TYPE_CHECKING
 
 from triune._checks import whole
@@ -94,13 +96,13 @@ class SteppedScheduler:
             add_outcome(turn(c, mind, step))
             add_end(clock())
             add_count(len(written))
-        writers: list[str | None] = [None] * outside
-        since = outside
-        for name, count in zip(names, counts, strict=True):
-            if count != since:
-                writers.extend([name] * (count - since))
-                since = count
-        seconds = [end - begin for begin, end in zip([start, *ends], ends, strict=False)]
+        # Each turn's writes, and how long it took, as differences of what was noted after
+        # each turn: worked out by map and chain, not a loop of the interpreter's.
+        wrote = map(sub, counts, [outside, *counts[:-1]])
+        writers = tuple(
+            chain(repeat(None, outside), chain.from_iterable(map(repeat, names, wrote)))
+        )
+        seconds = list(map(sub, ends, [start, *ends[:-1]]))
         memories = Memory.names_of(written)
         written.clear()
         if NOT_HERE in outcomes:  # removed earlier in the cycle: no turn to report
@@ -119,7 +121,7 @@ class SteppedScheduler:
             activations=activations,
             thresholds=thresholds,
             written=memories,
-            writers=tuple(writers),
+            writers=writers,
         )
 
     def run(self, steps: int) -> None:

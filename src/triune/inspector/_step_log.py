@@ -22,6 +22,7 @@ from triune.core import (
 )
 
 _PLAIN = (int, float, str, bool, type(None))
+_PLAIN_TYPES = frozenset(_PLAIN)
 
 KEEP = 10_000
 """How many recent steps a :class:`StepLog` keeps."""
@@ -318,7 +319,7 @@ class StepLog:
         last_writer = dict(zip(event.written, event.writers, strict=True))  # the last counts
         names, writers = tuple(last_writer), tuple(last_writer.values())
         try:  # the commonest: plain memory objects, read together
-            objects = [self._objects[name] for name in names]
+            objects = list(map(self._objects.__getitem__, names))
             values, versions = MemoryObject.values_of(objects)
         except KeyError:
             self._objects = {m.name: m for m in self.mind.memories if type(m) is MemoryObject}
@@ -327,7 +328,7 @@ class StepLog:
             writers = tuple(last_writer[n] for n in names)
             read = [written_value(present[n]) for n in names]
             values, versions = tuple([v for v, _ in read]), tuple([n for _, n in read])
-        if not all(type(v) in _PLAIN for v in values):  # taken now: a mutable one may change
+        if not _PLAIN_TYPES.issuperset(map(type, values)):  # taken now: a mutable may change
             values = tuple([v if type(v) in _PLAIN else to_jsonable(v) for v in values])
         spotlights, self._spotlights = self._spotlights, []
         kept = Kept(
