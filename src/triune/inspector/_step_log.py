@@ -6,7 +6,7 @@ import threading
 import time
 from array import array
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple
 
 from triune._checks import whole
@@ -263,40 +263,46 @@ class StepLog:
 
     def memory_history(self, name: str) -> dict[str, list[Any]]:
         """Every kept write of memory ``name``: the steps, values, versions and writers."""
-        with self.changed:
-            kept = list(self.steps)
-        history: dict[str, list[Any]] = {"steps": [], "values": [], "versions": [], "writers": []}
-        for k in kept:
-            w = k.written
-            try:
-                i = w.names.index(name)
-            except ValueError:
-                continue
-            history["steps"].append(k.step)
-            history["values"].append(w.values[i])
-            history["versions"].append(w.versions[i])
-            history["writers"].append(w.writers[i])
-        return history
+        return self._history(
+            name,
+            lambda k: k.written.names,
+            {
+                "values": lambda k, i: k.written.values[i],
+                "versions": lambda k, i: k.written.versions[i],
+                "writers": lambda k, i: k.written.writers[i],
+            },
+        )
 
     def codelet_history(self, name: str) -> dict[str, list[Any]]:
         """Codelet ``name``'s activation, threshold and outcome at every kept step it had a turn."""
-        history: dict[str, list[Any]] = {
-            "steps": [],
-            "activations": [],
-            "thresholds": [],
-            "outcomes": [],
-        }
+        return self._history(
+            name,
+            lambda k: k.codelets,
+            {
+                "activations": lambda k, i: k.activations[i],
+                "thresholds": lambda k, i: k.thresholds[i],
+                "outcomes": lambda k, i: outcome_text(k.outcomes[i]),
+            },
+        )
+
+    def _history(
+        self,
+        name: str,
+        names: Callable[[Kept], Sequence[str]],
+        columns: dict[str, Callable[[Kept, int], Any]],
+    ) -> dict[str, list[Any]]:
+        """``columns`` of ``name`` at each kept step whose ``names`` list it, and the steps."""
         with self.changed:
             kept = list(self.steps)
+        history: dict[str, list[Any]] = {"steps": [], **{column: [] for column in columns}}
         for k in kept:
             try:
-                i = k.codelets.index(name)
+                i = names(k).index(name)
             except ValueError:
                 continue
             history["steps"].append(k.step)
-            history["activations"].append(k.activations[i])
-            history["thresholds"].append(k.thresholds[i])
-            history["outcomes"].append(outcome_text(k.outcomes[i]))
+            for column, read in columns.items():
+                history[column].append(read(k, i))
         return history
 
     def kept(self) -> tuple[int | None, int | None]:
