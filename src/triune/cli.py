@@ -161,8 +161,8 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
     if args.real_time and (network or args.steps is not None):
         what = "a network file runs stepped" if network else "--steps counts steps"
         raise TriuneError(f"--real-time: {what}; inspect it without --real-time")
-    if args.tick <= 0 or args.tick > 3600:
-        raise TriuneError(f"--tick must be more than 0 and at most 3600 seconds, got {args.tick}")
+    if not 0.001 <= args.tick <= 3600:  # the tick log's own bounds, said before any work
+        raise TriuneError(f"--tick must be from 0.001 to 3600 seconds, got {args.tick}")
     if args.record:
         check_output(args.record)
     scenario = None

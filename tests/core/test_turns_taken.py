@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 from triune import Codelet, Mind, codelet
 from triune.core import (
     CodeletFailure,
@@ -139,3 +141,19 @@ def test_summing_up_changes_nothing_in_the_run() -> None:
     plain.run(5)
     summed.run(5)
     assert plain.snapshot() == summed.snapshot()
+
+
+def test_no_write_is_noted_for_a_digest_while_the_mind_runs_in_real_time() -> None:
+    mind = Mind(seed=0)
+    mind.create_memory_object("x", 0)
+    mind.insert_codelet(
+        codelet(inputs=["x"], outputs=["x"], name="inc", period=0.001)(lambda v: v + 1)
+    )
+    heard = digests(mind)
+    with mind.running():
+        deadline = time.monotonic() + 10
+        while mind.memory("x").info < 50:  # a watchdog, not a timing
+            assert time.monotonic() < deadline
+            time.sleep(0.005)
+    mind.step()  # the writes of the real-time run are not this cycle's
+    assert heard[-1].written == ("x",) and heard[-1].writers == ("inc",)

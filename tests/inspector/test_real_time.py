@@ -109,7 +109,7 @@ def test_the_command_inspects_in_real_time(tmp_path: Path) -> None:
     assert ticks >= 1 and done.stdout.strip().endswith("ticks of 0.05 s")
     for extra, said in (
         (["--steps", "3"], "--steps counts steps"),
-        (["--tick", "0"], "--tick must be more than 0"),
+        (["--tick", "0"], "--tick must be from 0.001 to 3600 seconds"),
     ):
         refused = subprocess.run(
             [*command, "--real-time", *extra], capture_output=True, text=True, timeout=60

@@ -372,9 +372,12 @@ class Mind(RunsInModes, Inspection):
         writes = events.wants(MemoryWritten)
         self.observed_turns = writes or events.wants(CodeletRan, CodeletSkipped, CodeletFailed)
         self.summarized_turns = events.wants(TurnsTaken)
+        noting = self.summarized_turns and not self._real_time.running  # stepped cycles only
         observers = ((self._written,) if writes else ()) + (
-            (self._turn_writes.append,) if self.summarized_turns else ()
+            (self._turn_writes.append,) if noting else ()
         )
+        if not noting:
+            self._turn_writes.clear()
         if observers == self._memory_observers:
             return
         for memory in self.memories:

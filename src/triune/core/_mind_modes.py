@@ -6,7 +6,7 @@ import threading
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
-from typing import Self
+from typing import TYPE_CHECKING, Self
 
 from triune.core._coderack import Coderack
 from triune.core._real_time import RealTimeScheduler
@@ -19,6 +19,11 @@ class RunsInModes:
     _stepper: SteppedScheduler
     _real_time: RealTimeScheduler
     _rack: Coderack
+
+    if TYPE_CHECKING:  # the mind's own, documented there
+
+        def _observe(self) -> None: ...
+
     _lock: threading.RLock
 
     @property
@@ -70,6 +75,7 @@ class RunsInModes:
         """
         with self._lock:
             self._real_time.start(self._rack.order)
+        self._observe()  # a digest is of stepped cycles: in real time, no write is noted for one
 
     def stop(self, timeout: float = 1.0) -> None:
         """Stop real-time mode and join every codelet thread, within ``timeout`` seconds.
@@ -81,7 +87,10 @@ class RunsInModes:
             StopTimeoutError: some codelets were still inside a run when the time
                 was up (they stop when that run returns); the mind is stopped anyway.
         """
-        self._real_time.stop(timeout)
+        try:
+            self._real_time.stop(timeout)
+        finally:
+            self._observe()
 
     @contextmanager
     def running(self, timeout: float = 1.0) -> Iterator[Self]:
