@@ -167,9 +167,9 @@ class InspectorServer(ServesPages):
         async def control(request: Request) -> Response:
             action = request.path_params["action"]
             if action == "run":
-                self.runner.run()
-            elif action == "pause":
-                self.runner.pause()
+                await asyncio.to_thread(self.runner.run)
+            elif action == "pause":  # in real time, joins every codelet's thread: not here
+                await asyncio.to_thread(self.runner.pause)
             elif action == "step":
                 try:
                     await asyncio.to_thread(self.runner.step)
