@@ -49,6 +49,33 @@ def test_a_recorded_run_answers_what_each_memory_held_and_who_wrote_it(tmp_path:
             trace.value_at("y", 3)
 
 
+def test_a_recorded_run_answers_a_codelets_levels_at_any_step(tmp_path: Path) -> None:
+    from triune import Codelet
+
+    class Rising(Codelet):
+        """Its activation is a tenth of its turns, up to 0.3; it never changes its threshold."""
+
+        def calculate_activation(self) -> float:
+            return min(0.3, round(0.1 * (self.proc_count + 1), 1))
+
+        def proc(self) -> None:
+            pass
+
+    mind = Mind(seed=0)
+    mind.insert_codelet(Rising("rising", threshold=0.05))
+    trace = tmp_path / "run.sqlite"
+    with TraceRecorder.of_mind(trace, mind):
+        mind.run(5)
+    with TraceReader(trace) as reader:
+        rows = reader.events(kind="codelet_levels", subject="rising")
+        # levels 0.1, 0.2, 0.3 at steps 1, 2, 3; steps 4 and 5 change nothing: no row
+        assert [(r.step, r.data["activation"]) for r in rows] == [(1, 0.1), (2, 0.2), (3, 0.3)]
+        assert reader.levels_at("rising", 0) == (0.0, 0.05)  # the snapshot's, before
+        assert reader.levels_at("rising", 2) == (0.2, 0.05)
+        assert reader.levels_at("rising", 5) == (0.3, 0.05)
+        assert reader.levels_at("nobody", 3) is None
+
+
 def test_a_network_run_answers_when_a_behavior_was_selected(tmp_path: Path) -> None:
     # At HALL1 with nothing else the three DO behaviors there gain 1/180 a step and first
     # reach θ_now = 0.9^t at t = 21 (tests/assistive/test_dynamics.py derives it); they are

@@ -218,7 +218,10 @@ def test_a_replay_gives_the_recorded_histories(recording: Path) -> None:
         code, x = get(replay.url + "history/memory/x")
         assert code == 200 and x["steps"] == [1, 2, 3, 4, 5, 6] and x["values"][-1] == 6
         code, inc = get(replay.url + "history/codelet/inc")
-        assert code == 200 and inc["outcomes"] == ["ran"] * 6 and inc["activations"] == []
+        assert code == 200 and inc["outcomes"] == ["ran"] * 6
+        assert inc["activations"] == [0.0] * 6 and inc["thresholds"] == [0.0] * 6  # snapshot's
+        code, step = get(replay.url + "steps/4")
+        assert step["activations"] == {"inc": [0.0, 0.0], "global_workspace": [0.0, 0.0]}
         assert get(replay.url + "history/memory/nothing")[0] == 404
 
 

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from triune._closing import Closing
-from triune.core._trace_schema import check_trace
+from triune.core._trace_schema import LEVELS, check_trace
 from triune.errors import FileFormatError, WiringError
 
 
@@ -107,6 +107,25 @@ class TraceReader(Closing):
             (memory, step),
         ).fetchone()
         return None if row is None else _event(row)
+
+    def levels_at(self, codelet: str, step: int) -> tuple[float, float] | None:
+        """``codelet``'s activation and threshold at the end of ``step``.
+
+        The last levels recorded by then, else the first snapshot's; ``None`` when the trace
+        knows none (a recording without levels, of a mind in real time, or another codelet).
+        """
+        row = self._db.execute(
+            "SELECT data FROM events WHERE kind = ? AND subject = ? AND step <= ? "
+            "ORDER BY id DESC LIMIT 1",
+            (LEVELS, codelet, step),
+        ).fetchone()
+        if row is not None:
+            data = json.loads(row[0])
+            return float(data["activation"]), float(data["threshold"])
+        for entry in next(iter(self.snapshots()), (None, {}))[1].get("codelets", []):
+            if entry.get("name") == codelet and "activation" in entry and "threshold" in entry:
+                return float(entry["activation"]), float(entry["threshold"])
+        return None
 
     def value_at(self, memory: str, step: int) -> Any:
         """The value ``memory`` held at the end of ``step`` (as JSON data).

@@ -21,8 +21,16 @@ from typing import TYPE_CHECKING, Any
 from triune._checks import finite, whole
 from triune._closing import Closing
 from triune._files import check_output
-from triune.core._events import CodeletFailed, Event, EventBus
-from triune.core._trace_schema import FORMAT, INDEXES, SCHEMA, SCHEMA_VERSION, check_trace
+from triune.core._codelet import Codelet
+from triune.core._events import CodeletFailed, Event, EventBus, StepEnded
+from triune.core._trace_schema import (
+    FORMAT,
+    INDEXES,
+    LEVELS,
+    SCHEMA,
+    SCHEMA_VERSION,
+    check_trace,
+)
 from triune.errors import StateError
 
 if TYPE_CHECKING:
@@ -94,7 +102,35 @@ class TraceRecorder(Closing):
         recorder = cls(path, **options)
         recorder.snapshot(mind.snapshot(), mind.step_count)
         recorder.follow(mind.events)
+        recorder.follow_levels(mind)
         return recorder
+
+    def follow_levels(self, mind: Mind, source: str = "mind") -> None:
+        """Record every codelet's activation and threshold at the end of each step they changed in.
+
+        A row of kind ``codelet_levels`` per codelet whose levels differ from the last ones
+        recorded (the mind's snapshot holds them before), with ``activation`` and
+        ``threshold``: a replay shows them at any step. Steps left out by ``every`` are left
+        out here too; a mind in real time has no steps, and no such rows.
+        """
+        every = self.every
+        rows = self._rows
+        shown = {c.name: (c.activation, c.threshold) for c in mind.codelets}
+
+        def ended(event: Event) -> None:
+            step = event.step
+            if step is None or (every > 1 and step % every):
+                return
+            codelets = mind.codelets
+            activations, thresholds = Codelet.levels_of(codelets)
+            for c, a, t in zip(codelets, activations, thresholds, strict=True):
+                name = c.name
+                if shown.get(name) != (a, t):
+                    shown[name] = (a, t)
+                    data = json.dumps({"activation": a, "threshold": t})
+                    rows.append((source, LEVELS, step, event.time, name, data))
+
+        self._unsubscribe.append(mind.events.subscribe(ended, [StepEnded]))
 
     def follow(self, bus: EventBus, source: str = "mind") -> None:
         """Record every event ``bus`` publishes from now on, under ``source``."""

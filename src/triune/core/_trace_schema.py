@@ -30,6 +30,10 @@ CREATE TABLE snapshots (
 );
 """
 
+LEVELS = "codelet_levels"
+"""The kind of the rows a recorder writes of a codelet's activation and threshold (not an
+event: the recorder reads them off the mind at the end of a step)."""
+
 INDEXES = """
 CREATE INDEX IF NOT EXISTS events_by_subject ON events (kind, subject, step);
 CREATE INDEX IF NOT EXISTS events_by_step ON events (step);

@@ -49,8 +49,13 @@ def mind_from_snapshot(snapshot: dict[str, Any]) -> dict[str, Any]:
     }
 
 
-def step_from_trace(reader: TraceReader, step: int, memories: list[str]) -> dict[str, Any] | None:
-    """A step's summary as the trace store holds it (for steps the page no longer keeps)."""
+def step_from_trace(
+    reader: TraceReader, step: int, memories: list[str], codelets: list[str] | None = None
+) -> dict[str, Any] | None:
+    """A step's summary as the trace store holds it (for steps the page no longer keeps).
+
+    With ``codelets``, their activations and thresholds too, where the trace holds them.
+    """
     events = reader.events(step=step, source="mind")
     if not events:
         return None
@@ -70,6 +75,8 @@ def step_from_trace(reader: TraceReader, step: int, memories: list[str]) -> dict
             summary["writes"][e.subject] = {k: e.data[k] for k in ("value", "version", "writer")}
         elif e.kind == "workspace_broadcast":
             summary["spotlights"].append(e.data["spotlight"])
+    levels = {name: reader.levels_at(name, step) for name in codelets or []}
+    summary["activations"] = {name: list(both) for name, both in levels.items() if both}
     values = {}
     for name in memories:
         write = reader.write_at(name, step)
@@ -90,19 +97,22 @@ def memory_history_from_trace(reader: TraceReader, name: str) -> dict[str, list[
 
 
 def codelet_history_from_trace(reader: TraceReader, name: str) -> dict[str, list[Any]]:
-    """Codelet ``name``'s recorded turns: the steps and outcomes.
+    """Codelet ``name``'s recorded turns: the steps, its levels then, and the outcomes.
 
-    A trace holds no activations (the turn events carry none): those lists are empty.
+    The levels are those recorded by each step (or the first snapshot's); a trace without
+    any (of a mind in real time) gives empty lists of activations and thresholds.
     """
     turns = [
         e
         for e in reader.events(subject=name, source="mind")
         if e.kind in ("codelet_ran", "codelet_skipped", "codelet_failed")
     ]
+    levels = [reader.levels_at(name, e.step) if e.step is not None else None for e in turns]
+    known = all(both is not None for both in levels) and bool(levels)
     return {
         "steps": [e.step for e in turns],
-        "activations": [],
-        "thresholds": [],
+        "activations": [both[0] for both in levels if both] if known else [],
+        "thresholds": [both[1] for both in levels if both] if known else [],
         "outcomes": [_outcome(e.kind, e.data) for e in turns],
     }
 

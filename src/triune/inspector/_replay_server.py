@@ -61,6 +61,7 @@ class ReplayServer(ServesPages):
             )
         self.mind = mind_from_snapshot(snapshots[0][1])
         self._names = [m["name"] for m in self.mind["memories"]]
+        self._codelets = [c["name"] for c in self.mind["codelets"]]
         self._web = WebServer(
             self._routes(), host=host, port=port, allow_remote=allow_remote, name="replay"
         )
@@ -81,7 +82,7 @@ class ReplayServer(ServesPages):
     def step_view(self, step: int) -> dict[str, Any] | None:
         """A recorded step with every memory's value at its end; ``None``: not recorded."""
         with TraceReader(self.path) as reader:
-            return step_from_trace(reader, step, self._names)
+            return step_from_trace(reader, step, self._names, self._codelets)
 
     def history(self, what: str, name: str) -> dict[str, list[Any]] | None:
         """A codelet's or memory's recorded history; ``None``: the recording has no such one."""

@@ -143,7 +143,8 @@ class InspectorServer(ServesPages):
         summary = self.log.at(step)
         if summary is None and self.trace is not None and self.trace.exists():
             with TraceReader(self.trace) as reader:
-                return step_from_trace(reader, step, [m.name for m in self.mind.memories])
+                memories = [m.name for m in self.mind.memories]
+                return step_from_trace(reader, step, memories, [c.name for c in self.mind.codelets])
         if summary is None:
             return None
         values = self.log.writes_between(-1, step)  # every kept write

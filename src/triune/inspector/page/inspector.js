@@ -360,7 +360,7 @@ const showHistory = throttled(async () => {
   if (what === "codelet") {
     set(figure.querySelector("figcaption"), h.activations.length
       ? `${name}: activation and threshold over the steps kept`
-      : `${name}: the recording holds its turns (${h.steps.length}) but no activations`);
+      : `${name}: ${h.steps.length} turns, but no levels were recorded`);
     drawChart(svg, [{ label: "activation", steps: h.steps, values: h.activations },
                     { label: "threshold", steps: h.steps, values: h.thresholds, cls: "theta" }]);
   } else {
