@@ -3,7 +3,7 @@
 ``GET /`` is the page (``/inspector.js``, ``/inspector.css``); ``GET /mind`` the mind in the
 shape of CST's ``MindJson``; ``GET /status`` the step, whether it runs, its speed and the
 steps kept; ``GET /steps/{t}`` a recorded step with every memory's value as it was then;
-``GET /events`` server-sent events, at most twelve a second, each the status, what changed in
+``GET /events`` server-sent events, at most eleven a second, each the status, what changed in
 the latest step since the last message, and every memory written since the last message
 (its value, version and writer).
 ``POST /control/run``, ``/control/pause``, ``/control/step`` and ``/speed/{s}`` drive
@@ -37,7 +37,7 @@ _FILES = {
     "inspector.js": "text/javascript; charset=utf-8",
     "inspector.css": "text/css; charset=utf-8",
 }
-UPDATES_PER_SECOND = 12
+UPDATES_PER_SECOND = 11
 """How often the event stream sends the latest step while the mind runs (at most)."""
 
 
@@ -218,13 +218,22 @@ class InspectorServer(ServesPages):
         period = 1.0 / UPDATES_PER_SECOND
         shown = Shown()
         sent = -1
-        due = clock()
+        uncounted = False  # the last message left the counts and times out
+        due = counted = clock() - 1.0
         while not stopping.is_set():
             latest = self.log.latest_kept()
-            if latest is not None and latest.step > sent:
-                writes = self.log.writes_between(sent, latest.step)
+            fresh = latest is not None and latest.step > sent
+            if latest is not None and (fresh or uncounted):
+                # Counts and times change at every step: while the mind runs, once a second;
+                # else at once, and once more after a run, so that they end up right.
+                counting = not fresh or not self.runner.running or clock() >= counted + 1.0
+                writes = self.log.writes_between(sent, latest.step) if fresh else {}
                 sent = latest.step
-                counts = {c.name: c.proc_count for c in self.mind.codelets}
+                counts = None
+                if counting:
+                    counted = clock()
+                    counts = {c.name: c.proc_count for c in self.mind.codelets}
+                uncounted = not counting
                 news = shown.news(latest, counts)
                 message = {"status": self.status(), "step": news, "writes": writes}
                 yield b"data: " + json.dumps(message).encode("utf-8") + b"\n\n"

@@ -133,12 +133,13 @@ class Shown:
         self._levels: dict[str, tuple[float, float]] = {}
         self._counts: dict[str, int] = {}
 
-    def news(self, kept: Kept, counts: dict[str, int]) -> dict[str, Any]:
+    def news(self, kept: Kept, counts: dict[str, int] | None = None) -> dict[str, Any]:
         """``kept`` as the live stream sends it, with each codelet's ``proc()`` count now.
 
         The turns, levels and counts that changed since the last message (all of them the
         first time); how long each turn that ran took, in whole microseconds; and the step's
-        last spotlight.
+        last spotlight. Without ``counts``, neither counts nor times (they change at every
+        step, and the page shows them only so often).
         """
         shown_outcomes, shown_levels = self._outcomes, self._levels
         outcomes, activations = {}, {}
@@ -150,14 +151,17 @@ class Shown:
             if shown_levels.get(c) != (a, t):
                 shown_levels[c] = (a, t)
                 activations[c] = [a, t]
-        shown_counts = self._counts
-        changed_counts = {c: n for c, n in counts.items() if shown_counts.get(c) != n}
-        shown_counts.update(changed_counts)
-        micros = {
-            c: round(s * 1e6)
-            for c, o, s in zip(kept.codelets, kept.outcomes, kept.seconds, strict=True)
-            if o is None
-        }
+        changed_counts: dict[str, int] = {}
+        micros: dict[str, int] = {}
+        if counts is not None:
+            shown_counts = self._counts
+            changed_counts = {c: n for c, n in counts.items() if shown_counts.get(c) != n}
+            shown_counts.update(changed_counts)
+            micros = {
+                c: round(s * 1e6)
+                for c, o, s in zip(kept.codelets, kept.outcomes, kept.seconds, strict=True)
+                if o is None
+            }
         return {
             "step": kept.step,
             "time": kept.time,

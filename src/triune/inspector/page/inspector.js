@@ -95,7 +95,8 @@ function build(mind) {
   }));
 }
 
-function show(step, shownValues) {
+// Show a step: every row, or (live) only the memories just written (`written`, their names).
+function show(step, shownValues, written) {
   if (!structure) return;
   const counts = step && step === lastStep ? live.counts : {};
   document.body.dataset.shownStep = step ? String(step.step) : "0";  // the step the tables show
@@ -118,9 +119,10 @@ function show(step, shownValues) {
     const dotClass = "codelet" + (outcome === "ran" ? " ran" : "");
     if (dots[c.name].getAttribute("class") !== dotClass) dots[c.name].setAttribute("class", dotClass);
   }
-  for (const m of structure.memories) {
-    const row = rows.memories[m.name];
-    const known = shownValues[m.name];
+  for (const name of written || structure.memories.map(m => m.name)) {
+    const row = rows.memories[name];
+    if (!row) continue;
+    const known = shownValues[name];
     set(row.children[1], known ? text(known.value) : "—");
     set(row.children[2], known ? String(known.version) : "—");
     set(row.children[3], known && known.writer ? known.writer : "—");
@@ -259,7 +261,7 @@ function onMessage(message) {
   showGlas();
   if (network) showNetworkChart();
   if (selected) showHistory();
-  if (scrubbing === null) show(lastStep, values);
+  if (scrubbing === null) show(lastStep, values, Object.keys(message.writes));
 }
 
 async function post(path) {
