@@ -161,8 +161,7 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
     if args.real_time and (network or args.steps is not None):
         what = "a network file runs stepped" if network else "--steps counts steps"
         raise TriuneError(f"--real-time: {what}; inspect it without --real-time")
-    if not 0.001 <= args.tick <= 3600:  # the tick log's own bounds, said before any work
-        raise TriuneError(f"--tick must be from 0.001 to 3600 seconds, got {args.tick}")
+    _check_tick(args)
     if args.record:
         check_output(args.record)
     scenario = None
@@ -208,10 +207,14 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     from triune.inspector import ReplayServer
 
     _check_duration(args)
-    server = ReplayServer(args.file, host=args.host, port=args.port, allow_remote=args.allow_remote)
+    _check_tick(args)
+    server = ReplayServer(
+        args.file, host=args.host, port=args.port, allow_remote=args.allow_remote, tick=args.tick
+    )
     with server:
+        unit = "steps" if server.ticks_from is None else f"ticks of {args.tick:g} s"
         print(
-            f"replay of {args.file} ({server.last_step} steps) at {server.url}; Ctrl-C stops",
+            f"replay of {args.file} ({server.last_step} {unit}) at {server.url}; Ctrl-C stops",
             flush=True,
         )
         with contextlib.suppress(KeyboardInterrupt):
@@ -227,6 +230,11 @@ def _serving_options(p: argparse.ArgumentParser) -> None:
         "--allow-remote", action="store_true", help="allow an address other than loopback"
     )
     p.add_argument("--duration", type=float, help="serve this many seconds, then stop")
+
+
+def _check_tick(args: argparse.Namespace) -> None:
+    if not 0.001 <= args.tick <= 3600:  # the tick log's own bounds, said before any work
+        raise TriuneError(f"--tick must be from 0.001 to 3600 seconds, got {args.tick}")
 
 
 def _check_duration(args: argparse.Namespace) -> None:
@@ -277,6 +285,12 @@ def _add_inspect(sub: Any) -> None:
     )
     p.add_argument("file", metavar="FILE", help="a trace store (.sqlite)")
     _serving_options(p)
+    p.add_argument(
+        "--tick",
+        type=float,
+        default=0.1,
+        help="for a recording of a mind in real time, seconds a tick lasts (default 0.1)",
+    )
     p.set_defaults(handler=_cmd_replay)
 
 

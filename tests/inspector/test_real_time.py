@@ -116,3 +116,36 @@ def test_the_command_inspects_in_real_time(tmp_path: Path) -> None:
         )
         assert refused.returncode == 2 and said in refused.stderr
         assert len(refused.stderr.strip().splitlines()) == 1
+
+
+def test_a_recording_in_real_time_is_replayed_tick_by_tick(tmp_path: Path) -> None:
+    from triune.core import TraceRecorder
+    from triune.inspector import ReplayServer
+
+    mind = ticking_mind()
+    trace = tmp_path / "run.sqlite"
+    with TraceRecorder.of_mind(trace, mind), mind.running():
+        wait_for(lambda: mind.memory("x").info >= 5)
+    final = mind.memory("x")
+    with ReplayServer(trace, tick=NEVER) as replay:  # one tick holds the whole run
+        code, status = get(replay.url + "status")
+        assert code == 200 and status["mode"] == "real_time" and status["last_kept"] == 1
+        code, tick = get(replay.url + "steps/1")
+        assert code == 200 and tick["outcomes"] == {"inc": "ran"}
+        assert tick["values"]["x"] == {
+            "value": final.info,
+            "version": final.version,
+            "writer": "inc",
+        }
+        assert get(replay.url + "steps/2")[0] == 404
+    with ReplayServer(trace, tick=0.005) as replay:
+        last = get(replay.url + "status")[1]["last_kept"]
+        shown = [
+            get(replay.url + f"steps/{t}")[1]["values"].get("x", {}).get("value", 0)
+            for t in range(1, last + 1)
+        ]
+        assert shown == sorted(shown) and shown[-1] == final.info
+    cli = [sys.executable, "-m", "triune.cli", "replay", str(trace), "--port", "0"]
+    done = subprocess.run([*cli, "--duration", "0.2"], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert "ticks of 0.1 s) at http://127.0.0.1:" in done.stdout

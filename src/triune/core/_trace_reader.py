@@ -91,6 +91,35 @@ class TraceReader(Closing):
         )
         return [_event(row) for row in rows]
 
+    def time_span(self, source: str = "mind") -> tuple[float, float] | None:
+        """When the first and the last event of ``source`` happened (``None``: none did)."""
+        first, last = self._db.execute(
+            "SELECT MIN(time), MAX(time) FROM events WHERE source = ?", (source,)
+        ).fetchone()
+        return None if first is None else (float(first), float(last))
+
+    def events_between(self, start: float, end: float, source: str = "mind") -> list[RecordedEvent]:
+        """The events of ``source`` from time ``start`` up to, not including, ``end``, in order.
+
+        For a mind in real time, which has no steps.
+        """
+        rows = self._db.execute(
+            "SELECT id, source, kind, step, time, subject, data FROM events "
+            "WHERE source = ? AND time >= ? AND time < ? ORDER BY id",
+            (source, start, end),
+        )
+        return [_event(row) for row in rows]
+
+    def write_before(self, memory: str, end: float) -> RecordedEvent | None:
+        """The last write to ``memory`` before time ``end`` (``None``: none was recorded)."""
+        row = self._db.execute(
+            "SELECT id, source, kind, step, time, subject, data FROM events "
+            "WHERE kind = 'memory_written' AND subject = ? AND time < ? "
+            "ORDER BY id DESC LIMIT 1",
+            (memory, end),
+        ).fetchone()
+        return None if row is None else _event(row)
+
     def snapshots(self, source: str = "mind") -> list[tuple[int | None, dict[str, Any]]]:
         """The snapshots kept (step, data), in the order they were taken."""
         rows = self._db.execute(

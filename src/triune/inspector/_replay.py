@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from triune.core import TraceReader
+from triune.core import RecordedEvent, TraceReader
 
 
 def mind_from_snapshot(snapshot: dict[str, Any]) -> dict[str, Any]:
@@ -59,6 +59,44 @@ def step_from_trace(
     events = reader.events(step=step, source="mind")
     if not events:
         return None
+    summary = summary_of(step, events)
+    levels = {name: reader.levels_at(name, step) for name in codelets or []}
+    summary["activations"] = {name: list(both) for name, both in levels.items() if both}
+    values = {}
+    for name in memories:
+        write = reader.write_at(name, step)
+        if write is not None:
+            values[name] = _write(write.data)
+    return {**summary, "values": values}
+
+
+def tick_from_trace(
+    reader: TraceReader, tick: int, start: float, period: float, memories: list[str]
+) -> dict[str, Any] | None:
+    """Tick ``tick`` (from 1) of a recording of a mind in real time, as the live ticks are.
+
+    The tick spans ``period`` seconds from ``start`` + (``tick`` − 1) · ``period``: each
+    codelet's last turn in it, each memory's last write in it, and every memory's value at its
+    end. ``None`` past the last event.
+    """
+    span = reader.time_span()
+    begin = start + (tick - 1) * period
+    if span is None or tick < 1 or begin > span[1]:
+        return None
+    end = begin + period
+    summary = summary_of(tick, reader.events_between(begin, end))
+    summary["time"] = end
+    summary["activations"] = {}
+    values = {}
+    for name in memories:
+        write = reader.write_before(name, end)
+        if write is not None:
+            values[name] = _write(write.data)
+    return {**summary, "values": values}
+
+
+def summary_of(step: int, events: list[RecordedEvent]) -> dict[str, Any]:
+    """Recorded events as a step's (or tick's) summary: turns, writes and broadcasts."""
     summary: dict[str, Any] = {
         "step": step,
         "outcomes": {},
@@ -72,17 +110,14 @@ def step_from_trace(
             if e.kind == "codelet_ran":
                 summary["seconds"][e.subject] = e.data["seconds"]
         elif e.kind == "memory_written":
-            summary["writes"][e.subject] = {k: e.data[k] for k in ("value", "version", "writer")}
+            summary["writes"][e.subject] = _write(e.data)
         elif e.kind == "workspace_broadcast":
             summary["spotlights"].append(e.data["spotlight"])
-    levels = {name: reader.levels_at(name, step) for name in codelets or []}
-    summary["activations"] = {name: list(both) for name, both in levels.items() if both}
-    values = {}
-    for name in memories:
-        write = reader.write_at(name, step)
-        if write is not None:
-            values[name] = {k: write.data[k] for k in ("value", "version", "writer")}
-    return {**summary, "values": values}
+    return summary
+
+
+def _write(data: dict[str, Any]) -> dict[str, Any]:
+    return {k: data[k] for k in ("value", "version", "writer")}
 
 
 def memory_history_from_trace(reader: TraceReader, name: str) -> dict[str, list[Any]]:

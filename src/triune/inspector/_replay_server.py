@@ -8,6 +8,7 @@ from collections.abc import AsyncIterator
 from pathlib import Path
 from typing import Any
 
+from triune._checks import finite
 from triune._web import ServesPages, WebServer, require_web
 from triune.core import TraceReader
 from triune.errors import FileFormatError
@@ -17,15 +18,19 @@ from triune.inspector._replay import (
     memory_history_from_trace,
     mind_from_snapshot,
     step_from_trace,
+    tick_from_trace,
 )
 from triune.inspector._server import api_routes, explain_route, page_routes
+from triune.inspector._tick_log import TICK
 
 
 class ReplayServer(ServesPages):
     """Serve the inspector's page for a trace store file: every recorded step, read-only.
 
     The page shows the mind as the recording's first snapshot describes it, and the slider
-    goes to any recorded step. Nothing can be changed: there are no controls. A recording
+    goes to any recorded step; a recording of a mind in real time (its events have no step)
+    is shown in ticks of ``tick`` seconds from its first event, as the live inspector shows
+    one. Nothing can be changed: there are no controls. A recording
     that kept its network file (as ``triune inspect FILE --record`` does) also explains any
     behavior at any step (``GET /explain/{behavior}/{t}``), running the kept file again.
 
@@ -34,6 +39,7 @@ class ReplayServer(ServesPages):
         host: The address to listen on (loopback unless ``allow_remote``).
         port: The port (0: any free one).
         allow_remote: Allow listening on an address other than loopback.
+        tick: For a recording of a mind in real time, the length of a tick, in seconds.
 
     Raises:
         FileFormatError: not a trace store, or one without a snapshot of a mind.
@@ -46,13 +52,22 @@ class ReplayServer(ServesPages):
         host: str = "127.0.0.1",
         port: int = 0,
         allow_remote: bool = False,
+        tick: float = TICK,
     ) -> None:
         require_web()
         self.path = Path(path)
+        self.tick = finite(tick, "replay", "tick", 0.001, 3600.0)
         with TraceReader(self.path) as reader:
             snapshots = reader.snapshots()
             self.last_step = reader.last_step
             network = recorded_network(reader)
+            span = reader.time_span()
+        # A recording without steps is of a mind in real time: shown tick by tick.
+        self.ticks_from = None if self.last_step is not None or span is None else span[0]
+        """For a recording of a mind in real time, when its first event happened (its ticks
+        count from then); ``None`` for a stepped one."""
+        if self.ticks_from is not None and span is not None:
+            self.last_step = int((span[1] - span[0]) // self.tick) + 1
         self.explainer = None if network is None else Explainer(network)
         if not snapshots:
             raise FileFormatError(
@@ -76,12 +91,15 @@ class ReplayServer(ServesPages):
             "last_kept": self.last_step,
             "recorded": True,
             "replay": True,
+            "mode": "stepped" if self.ticks_from is None else "real_time",
             "network": self.explainer is not None,
         }
 
     def step_view(self, step: int) -> dict[str, Any] | None:
-        """A recorded step with every memory's value at its end; ``None``: not recorded."""
+        """A recorded step (or tick) with every memory's value at its end; ``None``: none."""
         with TraceReader(self.path) as reader:
+            if self.ticks_from is not None:
+                return tick_from_trace(reader, step, self.ticks_from, self.tick, self._names)
             return step_from_trace(reader, step, self._names, self._codelets)
 
     def history(self, what: str, name: str) -> dict[str, list[Any]] | None:
