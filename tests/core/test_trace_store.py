@@ -74,6 +74,9 @@ def test_a_recorded_run_answers_a_codelets_levels_at_any_step(tmp_path: Path) ->
         assert reader.levels_at("rising", 2) == (0.2, 0.05)
         assert reader.levels_at("rising", 5) == (0.3, 0.05)
         assert reader.levels_at("nobody", 3) is None
+    with sqlite3.connect(trace) as db:  # every event has a step: no index by time is made
+        indexes = {row[0] for row in db.execute("SELECT name FROM sqlite_master")}
+    assert "events_by_step" in indexes and "events_by_time" not in indexes
 
 
 def test_a_network_run_answers_when_a_behavior_was_selected(tmp_path: Path) -> None:

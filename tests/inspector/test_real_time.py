@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sqlite3
 import subprocess
 import sys
 import time
@@ -127,6 +128,9 @@ def test_a_recording_in_real_time_is_replayed_tick_by_tick(tmp_path: Path) -> No
     with TraceRecorder.of_mind(trace, mind), mind.running():
         wait_for(lambda: mind.memory("x").info >= 5)
     final = mind.memory("x")
+    with sqlite3.connect(trace) as db:  # looked up by time: indexed so when recording ends
+        indexes = {row[0] for row in db.execute("SELECT name FROM sqlite_master")}
+    assert "events_by_time" in indexes
     with ReplayServer(trace, tick=NEVER) as replay:  # one tick holds the whole run
         code, status = get(replay.url + "status")
         assert code == 200 and status["mode"] == "real_time" and status["last_kept"] == 1

@@ -29,6 +29,7 @@ from triune.core._trace_schema import (
     LEVELS,
     SCHEMA,
     SCHEMA_VERSION,
+    TIME_INDEX,
     check_trace,
 )
 from triune.errors import StateError
@@ -170,6 +171,10 @@ class TraceRecorder(Closing):
             with self._write_lock:
                 if self._error is None:
                     self._db.executescript(INDEXES)
+                    if self._db.execute(
+                        "SELECT 1 FROM events WHERE step IS NULL LIMIT 1"
+                    ).fetchone():
+                        self._db.execute(TIME_INDEX)
                     self._db.execute("PRAGMA journal_mode = DELETE")  # one file to hand on
         except sqlite3.Error as exc:
             self._error = exc

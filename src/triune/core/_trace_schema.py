@@ -37,9 +37,12 @@ event: the recorder reads them off the mind at the end of a step)."""
 INDEXES = """
 CREATE INDEX IF NOT EXISTS events_by_subject ON events (kind, subject, step);
 CREATE INDEX IF NOT EXISTS events_by_step ON events (step);
-CREATE INDEX IF NOT EXISTS events_by_time ON events (time);
 """
 """Made when recording ends: a file cut short by a crash reads the same, only slower."""
+
+TIME_INDEX = "CREATE INDEX IF NOT EXISTS events_by_time ON events (time)"
+"""Made when recording ends, only if some event has no step (a mind in real time), which a
+replay looks up by time."""
 
 
 def check_trace(connection: sqlite3.Connection, path: str | Path) -> None:
