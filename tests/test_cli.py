@@ -212,7 +212,13 @@ def test_the_console_script_runs() -> None:
 def test_a_reader_that_goes_away_leaves_no_traceback(tmp_path: Path) -> None:
     network = tmp_path / "net.json"
     network.write_text(
-        json.dumps({"behaviors": [{"name": "a", "preconditions": ["p"]}], "state": ["p"]})
+        json.dumps(  # a network bn check finds nothing in: standard error stays empty
+            {
+                "behaviors": [{"name": "a", "preconditions": ["p"], "add": ["q"]}],
+                "state": ["p"],
+                "goals": {"permanent": ["q"]},
+            }
+        )
     )
     process = subprocess.Popen(
         [sys.executable, "-m", "triune.cli", "bn", "run", str(network), "--steps", "100000"],

@@ -6,6 +6,7 @@ one codelet per behavior.
 """
 
 from triune.bn._behavior import Behavior
+from triune.bn._check import NetworkCheck, NetworkWarning, check_network, network_warnings
 from triune.bn._codelets import BehaviorCodelet, NetworkBinding, SelectionCodelet
 from triune.bn._dynamics import (
     TIE_TOLERANCE,
@@ -40,7 +41,9 @@ __all__ = [
     "Link",
     "Links",
     "NetworkBinding",
+    "NetworkCheck",
     "NetworkStepped",
+    "NetworkWarning",
     "Parameters",
     "Recorder",
     "Rendered",
@@ -52,10 +55,12 @@ __all__ = [
     "TimelineEvent",
     "TimelineInput",
     "behavior_terms",
+    "check_network",
     "compile_links",
     "explain",
     "load_network",
     "network_links",
+    "network_warnings",
     "normalize",
     "parse_network",
     "read_network_data",

@@ -12,7 +12,8 @@ import numpy as np
 
 from triune._cli_tools import help_handler, non_negative
 from triune._files import check_output
-from triune.bn._files import load_network
+from triune.bn._check import check_network, network_warnings
+from triune.bn._files import load_network, parse_network, read_network_data
 from triune.bn._recorder import PLOT_FORMATS, Recorder
 from triune.bn._render import FORMATS, render, to_dot
 from triune.bn._scenario import Scenario
@@ -27,7 +28,7 @@ def add_parser(sub: Any) -> None:
     """Add ``bn`` and its subcommands to the ``triune`` command's subparsers."""
     bn = sub.add_parser(
         "bn",
-        help="behavior networks: run, render, explain, plot",
+        help="behavior networks: run, check, render, explain, plot",
         description="Run, draw and question soft-preconditions behavior networks "
         "described in YAML or JSON files.",
     )
@@ -49,6 +50,20 @@ def add_parser(sub: Any) -> None:
         "--record", metavar="FILE", help="record every step, with its terms, in a trace store"
     )
     p.set_defaults(handler=_run)
+
+    p = commands.add_parser(
+        "check",
+        help="list a network file's errors, then what is likely a mistake",
+        description="Check the network of FILE: every error at once (loading stops at the "
+        "first), then, if it loads, warnings: a goal or precondition that no behavior adds and "
+        "that is not true at the start (nor set by the timeline); a behavior that can never "
+        "become executable (deletes aside); a proposition named only once in the whole file, "
+        "with the closest other name; a behavior with no effects; a protected goal no behavior "
+        "deletes. Exit status 0 with warnings only, 2 with errors.",
+    )
+    p.add_argument("file", metavar="FILE", help="network file (.yaml, .yml or .json)")
+    p.add_argument("--json", action="store_true", help="one JSON object: errors and warnings")
+    p.set_defaults(handler=_check)
 
     p = commands.add_parser(
         "render",
@@ -98,10 +113,27 @@ def _record(scenario: Scenario, steps: int) -> Recorder:
     return recorder
 
 
+def _check(args: argparse.Namespace) -> int:
+    report = check_network(args.file)
+    if args.json:
+        print(json.dumps(report.to_json()))
+    else:
+        for error in report.errors:
+            print(f"error: {error}")
+        for warning in report.warnings:
+            print(f"warning: {args.file}: {warning.message}")
+        if not report.errors and not report.warnings:
+            print(f"{args.file}: no errors, no warnings")
+    return 2 if report.errors else 0
+
+
 def _run(args: argparse.Namespace) -> int:
     if args.record:
         check_output(args.record)
-    scenario = load_network(args.file)
+    data = read_network_data(args.file)
+    scenario = parse_network(data, args.file)
+    for warning in network_warnings(scenario, data):  # once, before the run
+        print(f"warning: {args.file}: {warning.message}", file=sys.stderr)
     with contextlib.ExitStack() as stack:
         if args.record:
             recorder = stack.enter_context(TraceRecorder(args.record))

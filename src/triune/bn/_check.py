@@ -1,0 +1,250 @@
+"""Checking a network file: every error at once, then what is likely a mistake.
+
+Loading a file stops at its first error; :func:`check_network` reads it part by part with
+the same rules, so that every error shows, and when the file loads it warns of what is
+legal but probably wrong: a goal or precondition that nothing can make true, a behavior that
+can never become executable, a proposition named only once (a typo?), a behavior with no
+effects, a protected goal nothing threatens.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections import Counter
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from triune.bn._behavior import Behavior
+from triune.bn._files import TOP_KEYS, parse_network, read_network_data
+from triune.bn._scenario import GOAL_KEYS, Scenario
+from triune.errors import FileFormatError
+
+MOST_NAMES_COMPARED = 2_000
+"""Above this many propositions, a name used once is not compared with all the others."""
+
+
+@dataclass(frozen=True)
+class NetworkWarning:
+    """Something legal in a network that is likely a mistake.
+
+    Attributes:
+        kind: ``unreachable`` (a goal or precondition nothing makes true), ``never_executable``
+            (a behavior whose preconditions can never all hold), ``named_once`` (a
+            proposition that appears once in the whole file), ``no_effects`` (a behavior
+            that adds and deletes nothing) or ``unthreatened`` (a protected goal no
+            behavior deletes).
+        subject: The proposition or behavior it is about.
+        message: One line, for people.
+    """
+
+    kind: str
+    subject: str
+    message: str
+
+    def to_json(self) -> dict[str, str]:
+        """The warning as JSON data."""
+        return {"kind": self.kind, "subject": self.subject, "message": self.message}
+
+
+@dataclass(frozen=True)
+class NetworkCheck:
+    """What :func:`check_network` found.
+
+    Attributes:
+        source: The file checked.
+        errors: Every error, one line each (a file with errors does not load).
+        warnings: What is likely a mistake (only when the file has no errors).
+    """
+
+    source: str
+    errors: tuple[str, ...]
+    warnings: tuple[NetworkWarning, ...]
+
+    def to_json(self) -> dict[str, Any]:
+        """The report as JSON data (what ``triune bn check --json`` prints)."""
+        return {
+            "file": self.source,
+            "errors": list(self.errors),
+            "warnings": [w.to_json() for w in self.warnings],
+        }
+
+
+def check_network(path: str | Path) -> NetworkCheck:
+    """Check the network file at ``path``: every error, or (if it loads) every warning.
+
+    A file that cannot be read or parsed as YAML or JSON gives that one error.
+    """
+    source = str(path)
+    try:
+        data = read_network_data(path)
+    except FileFormatError as exc:
+        return NetworkCheck(source, (str(exc),), ())
+    errors = _errors(data, source)
+    if errors:
+        return NetworkCheck(source, tuple(errors), ())
+    return NetworkCheck(source, (), tuple(network_warnings(parse_network(data, source), data)))
+
+
+def _errors(data: Any, source: str) -> list[str]:
+    """Every error in ``data``: each part parsed alone by the loader's own rules."""
+    if not isinstance(data, Mapping):
+        return [str(_message(data, source))]
+    found: list[str | None] = [
+        _message({key: data[key], "behaviors": []}, source) for key in data if key not in TOP_KEYS
+    ]
+    behaviors = data.get("behaviors")
+    if not isinstance(behaviors, list):
+        found.append(_message({k: v for k, v in data.items() if k == "behaviors"}, source))
+    else:
+        first: dict[str, int] = {}
+        for i, entry in enumerate(behaviors):
+            problem = _message({"behaviors": [entry]}, source, i, "behaviors")
+            found.append(problem)
+            if problem is None and first.setdefault(entry["name"], i) != i:
+                found.append(
+                    f"{source}: behaviors[{i}] ({entry['name']}): duplicate behavior name "
+                    f"{entry['name']!r} (first at behaviors[{first[entry['name']]}])"
+                )
+    for key in ("name", "description", "parameters", "state", "goals"):
+        if key in data:
+            found.append(_message({key: data[key], "behaviors": []}, source))
+    timeline = data.get("timeline", [])
+    if not isinstance(timeline, list):
+        found.append(_message({"timeline": timeline, "behaviors": []}, source))
+    else:
+        for i, event in enumerate(timeline):
+            found.append(_message({"timeline": [event], "behaviors": []}, source, i, "timeline"))
+    errors = [e for e in found if e is not None]
+    if not errors:  # every part loads alone: whatever ties them together is checked whole
+        whole = _message(data, source)
+        errors = [whole] if whole is not None else []
+    return errors
+
+
+def _message(part: Any, source: str, index: int = 0, listed: str = "") -> str | None:
+    """The loader's error for ``part`` alone (``None`` when it loads), its index put back."""
+    try:
+        parse_network(part, source)
+    except FileFormatError as exc:
+        text = str(exc)
+        return text.replace(f"{listed}[0]", f"{listed}[{index}]", 1) if listed else text
+    return None
+
+
+def network_warnings(scenario: Scenario, data: Any = None) -> list[NetworkWarning]:
+    """What is likely a mistake in a network that loads (``data``: the file's contents)."""
+    network = scenario.network
+    behaviors = network.behaviors
+    goals = network.goals
+    initial = set(network.state)
+    for event in scenario.timeline:
+        initial |= set(event.set)
+    added = {p for b in behaviors for p in b.add}
+    deleted = {p for b in behaviors for p in b.delete}
+    goal_names = goals.permanent | goals.once_only | goals.protected
+    for event in scenario.timeline:
+        for names in event.goals.values():
+            goal_names |= set(names)
+    found: list[NetworkWarning] = []
+    needed = {p for b in behaviors for p in b.preconditions} | goal_names
+    for p in sorted(needed - added - initial):
+        what = "a goal" if p in goal_names else "a precondition"
+        found.append(
+            NetworkWarning(
+                "unreachable",
+                p,
+                f"{p}: {what} that no behavior adds and that is not true at the start",
+            )
+        )
+    reachable = _reachable(behaviors, initial)
+    for b in behaviors:
+        missing = sorted(set(b.preconditions) - reachable)
+        if missing:
+            found.append(
+                NetworkWarning(
+                    "never_executable",
+                    b.name,
+                    f"{b.name}: can never become executable: nothing makes {', '.join(missing)} "
+                    "true",
+                )
+            )
+    for b in behaviors:
+        if not b.add and not b.delete:
+            found.append(
+                NetworkWarning("no_effects", b.name, f"{b.name}: adds nothing and deletes nothing")
+            )
+    for p in sorted(goals.protected - deleted):
+        found.append(
+            NetworkWarning(
+                "unthreatened",
+                p,
+                f"{p}: a protected goal that no behavior deletes (protecting it does nothing)",
+            )
+        )
+    counts = _mentions(scenario, data)
+    for p in sorted(name for name, n in counts.items() if n == 1):
+        hint = ""
+        if len(counts) <= MOST_NAMES_COMPARED:  # each against all: a bound keeps it quick
+            others = {name.lower(): name for name in counts if name != p}  # case aside
+            close = difflib.get_close_matches(p.lower(), list(others), n=1, cutoff=0.5)
+            hint = f": did you mean {others[close[0]]}?" if close else ""
+        found.append(
+            NetworkWarning(
+                "named_once", p, f"{p}: named only once in the whole file (a typo?){hint}"
+            )
+        )
+    return found
+
+
+def _reachable(behaviors: Sequence[Behavior], initial: set[str]) -> set[str]:
+    """Every proposition that could ever be true, deletes aside, from ``initial``.
+
+    A behavior whose preconditions are all reachable adds its add list; each proposition is
+    taken up once, and each behavior counts down its missing preconditions (linear in the
+    links, for networks of any size).
+    """
+    waiting: dict[str, list[int]] = {}
+    missing = []
+    for i, b in enumerate(behaviors):
+        needs = set(b.preconditions)
+        missing.append(len(needs))
+        for p in needs:
+            waiting.setdefault(p, []).append(i)
+    reachable: set[str] = set()
+    todo = list(initial)
+    todo.extend(p for b, n in zip(behaviors, missing, strict=True) if n == 0 for p in b.add)
+    while todo:
+        p = todo.pop()
+        if p in reachable:
+            continue
+        reachable.add(p)
+        for i in waiting.get(p, ()):
+            missing[i] -= 1
+            if missing[i] == 0:
+                todo.extend(behaviors[i].add)
+    return reachable
+
+
+def _mentions(scenario: Scenario, data: Any) -> Counter[str]:
+    """How often each proposition is named in the file (or, without it, in the network)."""
+    counts: Counter[str] = Counter()
+    network = scenario.network
+    for b in network.behaviors:
+        for field in ("preconditions", "soft_preconditions", "add", "delete"):
+            counts.update(getattr(b, field))
+    counts.update(network.state)
+    if isinstance(data, Mapping):  # the goals as the file names them (a goal may repeat)
+        goals = data.get("goals") or {}
+        for key in GOAL_KEYS:
+            counts.update(goals.get(key, []))
+    else:
+        counts.update(network.goals.permanent | network.goals.once_only | network.goals.protected)
+    for event in scenario.timeline:
+        counts.update(event.set)
+        counts.update(event.unset)
+        counts.update(event.remove_goals)
+        for names in event.goals.values():
+            counts.update(names)
+    return counts
