@@ -45,10 +45,10 @@ timeline:
     )
     errors = check_network(path).errors
     assert errors == (
-        f"{path}: the file: unknown key 'colour'; allowed: name, description, parameters, "
-        "behaviors, state, goals, timeline",
+        f"{path}: the file: unknown key 'colour'; allowed: version, name, description, "
+        "parameters, behaviors, state, goals, timeline",
         f"{path}: behaviors[1] (B): unknown key 'adds'; allowed: name, preconditions, "
-        "soft_preconditions, add, delete, description",
+        "soft_preconditions, add, delete, description, world",
         f"{path}: behaviors[2]: field 'name' must be a non-empty text, got nothing",
         f"{path}: behaviors[3] (A): duplicate behavior name 'A' (first at behaviors[0])",
         f"{path}: parameters: field 'phi': must be a number, got the text 'fast'",
@@ -64,7 +64,7 @@ def test_the_command_prints_errors_and_exits_2_and_warnings_exit_0(
     out = capsys.readouterr().out.splitlines()
     assert out == [
         f"error: {broken}: behaviors[0] (A): unknown key 'adds'; allowed: name, "
-        "preconditions, soft_preconditions, add, delete, description"
+        "preconditions, soft_preconditions, add, delete, description, world"
     ]
     lonely = write(tmp_path, "behaviors: [{name: A, add: [x]}]\n", "lonely.yaml")
     assert main(["bn", "check", str(lonely), "--json"]) == 0
@@ -184,3 +184,16 @@ def test_bn_run_prints_the_warnings_once_to_stderr(
         f"warning: {path}: x: named only once in the whole file (a typo?)",
     ]
     assert len(captured.out.splitlines()) == 3
+
+
+def test_the_example_with_typos_shows_each_of_them() -> None:
+    path = EXAMPLE.parent / "typos.yaml"
+    found = {(w.kind, w.subject) for w in check_network(path).warnings}
+    assert {
+        ("unreachable", "foodfound"),
+        ("unreachable", "ful"),
+        ("never_executable", "EAT"),
+        ("no_effects", "IDLE"),
+        ("named_once", "foodfound"),
+        ("named_once", "ful"),
+    } <= found

@@ -101,7 +101,10 @@ def broken(change: Any) -> dict[str, Any]:
 
 
 CASES = [
-    (lambda d: d.update(extra=1), "the file: unknown key 'extra'; allowed: name, description"),
+    (
+        lambda d: d.update(extra=1),
+        "the file: unknown key 'extra'; allowed: version, name, description",
+    ),
     (lambda d: d.pop("behaviors"), "the file: has no 'behaviors' list"),
     (lambda d: d["parameters"].update(beta=1), "parameters: unknown key 'beta'"),
     (

@@ -26,8 +26,9 @@ from triune.bn._network import BehaviorNetwork, NetworkStepped, StepResult, step
 from triune.bn._parameters import THETA_DECAY, Parameters
 from triune.bn._recorder import Recorder
 from triune.bn._render import Link, Rendered, network_links, render, to_dot
-from triune.bn._scenario import Scenario, TimelineEvent
+from triune.bn._scenario import Scenario, TimelineEvent, World
 from triune.bn._scenario_mind import TimelineInput, scenario_mind
+from triune.bn._simulation import SimulatedStep, Simulation
 
 __all__ = [
     "THETA_DECAY",
@@ -50,10 +51,13 @@ __all__ = [
     "Scenario",
     "Selection",
     "SelectionCodelet",
+    "SimulatedStep",
+    "Simulation",
     "StepResult",
     "Terms",
     "TimelineEvent",
     "TimelineInput",
+    "World",
     "behavior_terms",
     "check_network",
     "compile_links",

@@ -34,11 +34,31 @@ from triune.bn._behavior import Behavior
 from triune.bn._goals import Goals
 from triune.bn._network import BehaviorNetwork
 from triune.bn._parameters import Parameters
-from triune.bn._scenario import GOAL_KEYS, PARAMETER_KEYS, Scenario, TimelineEvent
+from triune.bn._scenario import GOAL_KEYS, MAX_DELAY, PARAMETER_KEYS, Scenario, TimelineEvent, World
 from triune.errors import FileFormatError, ValidationError
 
-TOP_KEYS = ("name", "description", "parameters", "behaviors", "state", "goals", "timeline")
-BEHAVIOR_KEYS = ("name", "preconditions", "soft_preconditions", "add", "delete", "description")
+TOP_KEYS = (
+    "version",
+    "name",
+    "description",
+    "parameters",
+    "behaviors",
+    "state",
+    "goals",
+    "timeline",
+)
+BEHAVIOR_KEYS = (
+    "name",
+    "preconditions",
+    "soft_preconditions",
+    "add",
+    "delete",
+    "description",
+    "world",
+)
+WORLD_KEYS = ("success", "delay")
+FILE_VERSION = 1
+"""The version of the network file format this triune writes and reads."""
 EVENT_KEYS = ("step", "set", "unset", "goals", "remove_goals")
 
 
@@ -81,17 +101,52 @@ def parse_network(data: Any, source: str = "<network>") -> Scenario:
     """
     fail = _Failer(source)
     top = fail.mapping(data, "the file", TOP_KEYS)
+    _version(fail, top.get("version", FILE_VERSION))
     if "behaviors" not in top:
         raise fail.error("the file", "has no 'behaviors' list")
     name = fail.optional_text(top.get("name"), "name")
     description = fail.optional_text(top.get("description"), "description")
     parameters = _parameters(fail, top.get("parameters", {}))
     behaviors = _behaviors(fail, top["behaviors"])
+    worlds = _worlds(fail, top["behaviors"])
     state = fail.names(top.get("state", []), "state")
     goals = _goals(fail, top.get("goals", {}), "goals")
     timeline = _timeline(fail, top.get("timeline", []))
     network = BehaviorNetwork(behaviors, parameters, state=state, goals=goals)
-    return Scenario(network, timeline, name=name, description=description, source=source)
+    return Scenario(
+        network, timeline, name=name, description=description, source=source, worlds=worlds
+    )
+
+
+def _version(fail: _Failer, value: Any) -> None:
+    if not is_whole(value) or value < 1:
+        raise fail.error("field 'version'", f"must be a whole number >= 1, got {_kind(value)}")
+    if value > FILE_VERSION:
+        raise fail.error(
+            "field 'version'",
+            f"network file version {value} is newer than this triune reads ({FILE_VERSION}); "
+            "upgrade triune to read it",
+        )
+
+
+def _worlds(fail: _Failer, entries: list[Any]) -> dict[str, World]:
+    """What the world does when each behavior runs, for those whose entry says (``world``)."""
+    worlds = {}
+    for i, entry in enumerate(entries):
+        if "world" not in entry:
+            continue
+        where = f"behaviors[{i}] ({clip(entry['name'])}): field 'world'"
+        raw = fail.mapping(entry["world"], where, WORLD_KEYS)
+        success = raw.get("success", 1.0)
+        if not is_number(success) or not 0.0 <= success <= 1.0:
+            problem = f"'success' must be a probability in [0, 1], got {_kind(success)}"
+            raise fail.error(where, problem)
+        delay = raw.get("delay", 0)
+        if not is_whole(delay) or not 0 <= delay <= MAX_DELAY:
+            problem = f"'delay' must be whole steps from 0 to {MAX_DELAY}, got {_kind(delay)}"
+            raise fail.error(where, problem)
+        worlds[entry["name"]] = World(float(success), int(delay))
+    return worlds
 
 
 class _Failer:

@@ -51,6 +51,23 @@ class TimelineEvent:
         return out
 
 
+MAX_DELAY = 1_000_000
+"""The most steps a behavior's effects may wait before they happen."""
+
+
+@dataclass(frozen=True)
+class World:
+    """What the world does when a behavior runs, in a simulation (``bn run --simulate``).
+
+    Attributes:
+        success: The probability that its effects happen (drawn from the simulation's seed).
+        delay: Steps before they happen: 0 at the end of the step that selected it.
+    """
+
+    success: float = 1.0
+    delay: int = 0
+
+
 class Scenario:
     """A network with its world's timeline: what a network file describes.
 
@@ -66,8 +83,11 @@ class Scenario:
         name: str | None = None,
         description: str | None = None,
         source: str | None = None,
+        worlds: Mapping[str, World] | None = None,
     ) -> None:
         self.network = network
+        self.worlds: dict[str, World] = dict(worlds or {})
+        """What the world does when a behavior runs, where the file says (else :class:`World`)."""
         self.timeline = tuple(sorted(timeline, key=lambda e: e.step))
         self.name = name
         self.description = description
@@ -104,6 +124,11 @@ class Scenario:
                 "soft_preconditions": list(b.soft_preconditions),
                 "add": list(b.add),
                 "delete": list(b.delete),
+                **(
+                    {"world": {"success": w.success, "delay": w.delay}}
+                    if (w := self.worlds.get(b.name)) is not None
+                    else {}
+                ),
             }
             for b in net.behaviors
         ]

@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from triune._checks import whole
 from triune._cli_tools import help_handler, non_negative
 from triune._files import check_output
 from triune.bn._check import check_network, network_warnings
@@ -17,6 +18,7 @@ from triune.bn._files import load_network, parse_network, read_network_data
 from triune.bn._recorder import PLOT_FORMATS, Recorder
 from triune.bn._render import FORMATS, render, to_dot
 from triune.bn._scenario import Scenario
+from triune.bn._simulation import Simulation
 from triune.core import TraceRecorder
 from triune.errors import TriuneError
 
@@ -48,6 +50,15 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="one JSON object per step")
     p.add_argument(
         "--record", metavar="FILE", help="record every step, with its terms, in a trace store"
+    )
+    p.add_argument(
+        "--simulate",
+        action="store_true",
+        help="close the loop: after each step the world applies the selected behavior's add "
+        "and delete lists (with its 'world' entry's success and delay); prints state_after",
+    )
+    p.add_argument(
+        "--seed", type=non_negative, default=0, help="with --simulate, seeds success (default 0)"
     )
     p.set_defaults(handler=_run)
 
@@ -138,17 +149,33 @@ def _run(args: argparse.Namespace) -> int:
         if args.record:
             recorder = stack.enter_context(TraceRecorder(args.record))
             recorder.follow(scenario.network.events, source="network")
-        _print_run(scenario, args.steps, args.json)
+        _print_run(
+            scenario,
+            args.steps,
+            args.json,
+            Simulation(scenario, args.seed) if args.simulate else None,
+        )
     return 0
 
 
-def _print_run(scenario: Scenario, steps: int, as_json: bool) -> None:
+def _print_run(
+    scenario: Scenario, steps: int, as_json: bool, simulation: Simulation | None = None
+) -> None:
     names = scenario.network.names
     if not as_json:
-        print(_header(names))
-    for result in scenario.run(steps):
+        print(_header(names) + ("  | state after" if simulation else ""))
+    for _ in range(whole(steps, "bn run", "steps")):
+        after = None
+        if simulation is None:
+            result = scenario.step()
+        else:
+            simulated = simulation.step()
+            result, after = simulated.result, simulated.state_after
         if as_json:
-            print(json.dumps(result.to_json()))
+            line = result.to_json()
+            if after is not None:
+                line["state_after"] = sorted(after)
+            print(json.dumps(line))
             continue
         won = (
             "-"
@@ -163,7 +190,8 @@ def _print_run(scenario: Scenario, steps: int, as_json: bool) -> None:
         else:
             top = np.argsort(-result.activation, kind="stable")[:3]
             cells = "  " + ", ".join(f"{names[i]} {result.activation[i]:.4f}" for i in top)
-        print(f"{result.step:>5}  {result.theta:>8.4f}  {won:<28}{cells}")
+        tail = "" if after is None else "  | " + (", ".join(sorted(after)) or "-")
+        print(f"{result.step:>5}  {result.theta:>8.4f}  {won:<28}{cells}{tail}")
 
 
 def _header(names: tuple[str, ...]) -> str:

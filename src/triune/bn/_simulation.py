@@ -1,0 +1,74 @@
+"""Closing the loop in a file: the world applies each selected behavior's effects.
+
+Without it a network file's world changes only by its timeline, so a network that selects a
+behavior goes on selecting it. A :class:`Simulation` steps the scenario and then, as the
+file's ``world`` entries say, makes the selected behavior's add list true and its delete list
+false: with the entry's ``success`` probability (drawn from the seed), ``delay`` steps later.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+from triune._checks import whole
+from triune._seeding import derive_rng
+from triune.bn._network import StepResult
+from triune.bn._scenario import Scenario, World
+
+
+@dataclass(frozen=True)
+class SimulatedStep:
+    """One step of a simulation.
+
+    Attributes:
+        result: The network's step (it saw the state after the timeline's events).
+        state_after: The world state once the effects due at this step have happened.
+        effects: The behaviors whose effects happened at this step, in the order selected.
+    """
+
+    result: StepResult
+    state_after: frozenset[str]
+    effects: tuple[str, ...]
+
+
+class Simulation:
+    """A scenario whose world answers the network.
+
+    Each step: the timeline's events, then the network's step, then the effects due.
+
+    A selected behavior's effects happen with its ``world`` entry's ``success`` probability
+    (a draw from the seed's generator, only for a success below 1) and ``delay`` steps after
+    the step that selected it (0: at the end of that very step). Effects due at the same step
+    happen in the order the behaviors were selected.
+
+    Args:
+        scenario: The scenario (its network is stepped and its state changed).
+        seed: Seeds the draws of success.
+    """
+
+    def __init__(self, scenario: Scenario, seed: int = 0) -> None:
+        self.scenario = scenario
+        self._rng = derive_rng(whole(seed, "simulation", "seed"), "bn", "simulate")
+        self._pending: list[tuple[int, str]] = []  # (the step it happens at, the behavior)
+
+    def step(self) -> SimulatedStep:
+        """Run one step and apply the effects due."""
+        network = self.scenario.network
+        result = self.scenario.step()
+        if result.selected is not None:
+            world = self.scenario.worlds.get(result.selected, World())
+            if world.success >= 1.0 or self._rng.random() < world.success:
+                self._pending.append((result.step + world.delay, result.selected))
+        due = [name for at, name in self._pending if at <= result.step]
+        self._pending = [(at, name) for at, name in self._pending if at > result.step]
+        by_name = {b.name: b for b in network.behaviors}
+        for name in due:
+            behavior = by_name[name]
+            network.update_state(set=behavior.add, unset=behavior.delete)
+        return SimulatedStep(result, network.state, tuple(due))
+
+    def run(self, steps: int) -> Iterator[SimulatedStep]:
+        """Run ``steps`` steps, yielding each."""
+        for _ in range(whole(steps, "simulation", "steps")):
+            yield self.step()
