@@ -54,3 +54,19 @@ def test_goals_added_and_removed_by_the_timeline_run_alike() -> None:
     mind.run(4)
     assert mind.codelet("timeline").steps == 4  # type: ignore[attr-defined]
     assert mind.codelet("timeline").group == "body_interface"
+
+
+def test_a_binding_given_a_file_runs_its_timeline_first_in_each_cycle() -> None:
+    from triune import Mind
+    from triune.bn import NetworkBinding, TimelineInput
+
+    mind = Mind(seed=0)
+    binding = NetworkBinding(mind, load_network(EXAMPLE), prefix="ex")
+    assert isinstance(binding.timeline, TimelineInput)
+    assert mind.codelets[0] is binding.timeline and binding.timeline.prefix == "ex"
+    engine = [r.to_json() for r in load_network(EXAMPLE).run(40)]
+    for t in range(40):
+        mind.step()
+        assert dict(binding.activation.info) == engine[t]["activation"], t
+    given_a_network = NetworkBinding(Mind(seed=0), load_network(EXAMPLE).network)
+    assert given_a_network.timeline is None  # a network alone has no timeline to run

@@ -27,8 +27,9 @@ from triune.bn._parameters import THETA_DECAY, Parameters
 from triune.bn._recorder import Recorder
 from triune.bn._render import Link, Rendered, network_links, render, to_dot
 from triune.bn._scenario import Scenario, TimelineEvent, World
-from triune.bn._scenario_mind import TimelineInput, scenario_mind
+from triune.bn._scenario_mind import scenario_mind
 from triune.bn._simulation import SimulatedStep, Simulation
+from triune.bn._timeline_input import TimelineInput
 
 __all__ = [
     "THETA_DECAY",

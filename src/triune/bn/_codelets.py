@@ -38,6 +38,8 @@ from triune.bn._dynamics import behavior_terms, normalize, select
 from triune.bn._goals import Goals
 from triune.bn._links import Bools, Links
 from triune.bn._network import BehaviorNetwork
+from triune.bn._scenario import Scenario
+from triune.bn._timeline_input import TimelineInput
 from triune.core import Codelet, Group, MemoryContainer, MemoryObject, Mind
 
 
@@ -145,11 +147,14 @@ class NetworkBinding:
     """Puts ``network`` into ``mind``: memory objects and codelets (see the module's documentation).
 
     The binding takes the network's behaviors, parameters, state, goals and
-    activations as they are; later changes to ``network`` do not reach it.
+    activations as they are; later changes to ``network`` do not reach it. Given a
+    :class:`~triune.bn.Scenario` (a network file), it also inserts the file's timeline as a
+    body-interface codelet (:class:`~triune.bn.TimelineInput`, :attr:`timeline`) that runs
+    first in each cycle, so that the file runs in the mind as ``triune bn run`` runs it.
 
     Args:
         mind: The mind to insert into (stepped or real time).
-        network: The behavior network.
+        network: The behavior network, or a scenario (a network with its timeline).
         prefix: Prefix of the memory and codelet names.
         group: The group of the codelets and memories.
     """
@@ -157,12 +162,16 @@ class NetworkBinding:
     def __init__(
         self,
         mind: Mind,
-        network: BehaviorNetwork,
+        network: BehaviorNetwork | Scenario,
         *,
         prefix: str = "bn",
         group: str = Group.CENTRAL_EXECUTIVE,
         keep: int = HISTORY_KEEP,
     ) -> None:
+        scenario = network if isinstance(network, Scenario) else None
+        if scenario is not None:
+            network = scenario.network
+        assert isinstance(network, BehaviorNetwork)
         self.prefix = prefix
         self.links = network.links
         self.parameters = network.parameters
@@ -192,6 +201,11 @@ class NetworkBinding:
             mind.insert_codelet(BehaviorCodelet(self, i), group=group) for i in range(self.links.n)
         ]
         self.codelets.append(mind.insert_codelet(SelectionCodelet(self), group=group))
+        self.timeline: TimelineInput | None = None
+        """The file's timeline, first in each cycle (given a scenario; else ``None``)."""
+        if scenario is not None:
+            self.timeline = TimelineInput(scenario.timeline, prefix)
+            mind.insert_codelet(self.timeline, before=self.codelets[0])
 
     def set_state(self, propositions: Iterable[str]) -> None:
         """Write the world state (a convenience for ``binding.state.set(frozenset(...))``)."""

@@ -2,58 +2,9 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from typing import Any
-
 from triune.bn._codelets import NetworkBinding
-from triune.bn._goals import Goals
-from triune.bn._scenario import Scenario, TimelineEvent
-from triune.core import Codelet, Group, Mind
-
-
-class TimelineInput(Codelet):
-    """Body interface: the world's timeline of a scenario, written into the network's memories.
-
-    At its n-th turn it applies the timeline events of step n (from 0) to the state and goals
-    memories, as :meth:`Scenario.step` applies them to the engine before step n.
-
-    Args:
-        timeline: The scenario's events.
-        prefix: The network's memories' prefix.
-    """
-
-    default_group = Group.BODY_INTERFACE
-
-    def __init__(self, timeline: Sequence[TimelineEvent], prefix: str = "bn") -> None:
-        super().__init__("timeline", outputs=[f"{prefix}.state", f"{prefix}.goals"])
-        self.prefix = prefix
-        self.timeline = tuple(sorted(timeline, key=lambda e: e.step))
-        self.steps = 0
-        """How many steps it has applied the timeline for."""
-
-    def proc(self) -> None:
-        """Apply the events due at this step."""
-        due = [e for e in self.timeline if e.step == self.steps]
-        self.steps += 1
-        for event in due:
-            if event.set or event.unset:
-                state = set(self.read(f"{self.prefix}.state")) | set(event.set)
-                self.write(f"{self.prefix}.state", frozenset(state - set(event.unset)))
-            if event.goals or event.remove_goals:
-                goals: Goals = self.read(f"{self.prefix}.goals").copy()
-                if event.goals:
-                    goals.add(**event.goals)
-                if event.remove_goals:
-                    goals.remove(event.remove_goals)
-                self.write(f"{self.prefix}.goals", goals)
-
-    def state(self) -> dict[str, Any]:
-        """What it keeps of its own: the steps applied."""
-        return {"steps": self.steps}
-
-    def restore(self, state: dict[str, Any]) -> None:
-        """Take back a state of :meth:`state`."""
-        self.steps = int(state["steps"])
+from triune.bn._scenario import Scenario
+from triune.core import Mind
 
 
 def scenario_mind(scenario: Scenario, seed: int = 0) -> tuple[Mind, NetworkBinding]:
@@ -62,6 +13,4 @@ def scenario_mind(scenario: Scenario, seed: int = 0) -> tuple[Mind, NetworkBindi
     Cycle n + 1 of the mind is step n of the engine, with the same terms and selections.
     """
     mind = Mind(seed=seed)
-    binding = NetworkBinding(mind, scenario.network)
-    mind.insert_codelet(TimelineInput(scenario.timeline), before=binding.codelets[0])
-    return mind, binding
+    return mind, NetworkBinding(mind, scenario)
