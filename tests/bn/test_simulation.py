@@ -126,7 +126,7 @@ def test_a_world_entry_is_written_back(tmp_path: Path) -> None:
     scenario = load_network(dock(tmp_path, "world: {success: 0.25, delay: 3}"))
     data = scenario.to_json()
     assert data["behaviors"][2]["world"] == {"success": 0.25, "delay": 3}
-    assert parse_network(data).worlds["GO_DOCK"].delay == 3
+    assert parse_network(data).effects["GO_DOCK"].delay == 3
 
 
 def test_the_dock_example_cleans_again_and_again_only_when_simulated() -> None:

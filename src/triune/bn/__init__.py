@@ -26,7 +26,7 @@ from triune.bn._network import BehaviorNetwork, NetworkStepped, StepResult, step
 from triune.bn._parameters import THETA_DECAY, Parameters
 from triune.bn._recorder import Recorder
 from triune.bn._render import Link, Rendered, network_links, render, to_dot
-from triune.bn._scenario import Scenario, TimelineEvent, World
+from triune.bn._scenario import Effect, Scenario, TimelineEvent
 from triune.bn._scenario_mind import scenario_mind
 from triune.bn._simulation import SimulatedStep, Simulation
 from triune.bn._timeline_input import TimelineInput
@@ -38,6 +38,7 @@ __all__ = [
     "BehaviorCodelet",
     "BehaviorNetwork",
     "Contribution",
+    "Effect",
     "Explanation",
     "Goals",
     "Link",
@@ -58,7 +59,6 @@ __all__ = [
     "Terms",
     "TimelineEvent",
     "TimelineInput",
-    "World",
     "behavior_terms",
     "check_network",
     "compile_links",

@@ -34,7 +34,14 @@ from triune.bn._behavior import Behavior
 from triune.bn._goals import Goals
 from triune.bn._network import BehaviorNetwork
 from triune.bn._parameters import Parameters
-from triune.bn._scenario import GOAL_KEYS, MAX_DELAY, PARAMETER_KEYS, Scenario, TimelineEvent, World
+from triune.bn._scenario import (
+    GOAL_KEYS,
+    MAX_DELAY,
+    PARAMETER_KEYS,
+    Effect,
+    Scenario,
+    TimelineEvent,
+)
 from triune.errors import FileFormatError, ValidationError
 
 TOP_KEYS = (
@@ -108,13 +115,13 @@ def parse_network(data: Any, source: str = "<network>") -> Scenario:
     description = fail.optional_text(top.get("description"), "description")
     parameters = _parameters(fail, top.get("parameters", {}))
     behaviors = _behaviors(fail, top["behaviors"])
-    worlds = _worlds(fail, top["behaviors"])
+    effects = _effects(fail, top["behaviors"])
     state = fail.names(top.get("state", []), "state")
     goals = _goals(fail, top.get("goals", {}), "goals")
     timeline = _timeline(fail, top.get("timeline", []))
     network = BehaviorNetwork(behaviors, parameters, state=state, goals=goals)
     return Scenario(
-        network, timeline, name=name, description=description, source=source, worlds=worlds
+        network, timeline, name=name, description=description, source=source, effects=effects
     )
 
 
@@ -129,9 +136,9 @@ def _version(fail: _Failer, value: Any) -> None:
         )
 
 
-def _worlds(fail: _Failer, entries: list[Any]) -> dict[str, World]:
+def _effects(fail: _Failer, entries: list[Any]) -> dict[str, Effect]:
     """What the world does when each behavior runs, for those whose entry says (``world``)."""
-    worlds = {}
+    effects = {}
     for i, entry in enumerate(entries):
         if "world" not in entry:
             continue
@@ -145,8 +152,8 @@ def _worlds(fail: _Failer, entries: list[Any]) -> dict[str, World]:
         if not is_whole(delay) or not 0 <= delay <= MAX_DELAY:
             problem = f"'delay' must be whole steps from 0 to {MAX_DELAY}, got {_kind(delay)}"
             raise fail.error(where, problem)
-        worlds[entry["name"]] = World(float(success), int(delay))
-    return worlds
+        effects[entry["name"]] = Effect(float(success), int(delay))
+    return effects
 
 
 class _Failer:

@@ -56,7 +56,7 @@ MAX_DELAY = 1_000_000
 
 
 @dataclass(frozen=True)
-class World:
+class Effect:
     """What the world does when a behavior runs, in a simulation (``bn run --simulate``).
 
     Attributes:
@@ -83,11 +83,11 @@ class Scenario:
         name: str | None = None,
         description: str | None = None,
         source: str | None = None,
-        worlds: Mapping[str, World] | None = None,
+        effects: Mapping[str, Effect] | None = None,
     ) -> None:
         self.network = network
-        self.worlds: dict[str, World] = dict(worlds or {})
-        """What the world does when a behavior runs, where the file says (else :class:`World`)."""
+        self.effects: dict[str, Effect] = dict(effects or {})
+        """What the world does when a behavior runs, where the file says (else :class:`Effect`)."""
         self.timeline = tuple(sorted(timeline, key=lambda e: e.step))
         self.name = name
         self.description = description
@@ -126,7 +126,7 @@ class Scenario:
                 "delete": list(b.delete),
                 **(
                     {"world": {"success": w.success, "delay": w.delay}}
-                    if (w := self.worlds.get(b.name)) is not None
+                    if (w := self.effects.get(b.name)) is not None
                     else {}
                 ),
             }

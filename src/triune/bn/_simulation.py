@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from triune._checks import whole
 from triune._seeding import derive_rng
 from triune.bn._network import StepResult
-from triune.bn._scenario import Scenario, World
+from triune.bn._scenario import Effect, Scenario
 
 
 @dataclass(frozen=True)
@@ -57,9 +57,9 @@ class Simulation:
         network = self.scenario.network
         result = self.scenario.step()
         if result.selected is not None:
-            world = self.scenario.worlds.get(result.selected, World())
-            if world.success >= 1.0 or self._rng.random() < world.success:
-                self._pending.append((result.step + world.delay, result.selected))
+            effect = self.scenario.effects.get(result.selected, Effect())
+            if effect.success >= 1.0 or self._rng.random() < effect.success:
+                self._pending.append((result.step + effect.delay, result.selected))
         due = [name for at, name in self._pending if at <= result.step]
         self._pending = [(at, name) for at, name in self._pending if at > result.step]
         by_name = {b.name: b for b in network.behaviors}
