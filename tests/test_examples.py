@@ -105,3 +105,9 @@ def test_assistive_screen() -> None:
     # 4 moves and 2 selections for the trip, 5 moves and a selection to accept
     assert lines[-2] == "done: ['COFFEE']; interactions: 11"
     assert lines[-1] == "accepting the suggestion: 6 interactions; through the Do menu: 7"
+
+
+def test_closed_loop() -> None:
+    out = run_example("closed_loop.py")
+    delivered = int(out.split("parcels delivered: ")[1].split(";")[0])
+    assert delivered >= 1 and "GO_OUT, GO_OUT, GO_OUT, GO_OUT, PICK, GO_HOME" in out

@@ -30,10 +30,12 @@ from triune.bn._scenario import Effect, Scenario, TimelineEvent
 from triune.bn._scenario_mind import scenario_mind
 from triune.bn._simulation import SimulatedStep, Simulation
 from triune.bn._timeline_input import TimelineInput
+from triune.bn._world import ActionCodelet, GymWorld, World
 
 __all__ = [
     "THETA_DECAY",
     "TIE_TOLERANCE",
+    "ActionCodelet",
     "Behavior",
     "BehaviorCodelet",
     "BehaviorNetwork",
@@ -41,6 +43,7 @@ __all__ = [
     "Effect",
     "Explanation",
     "Goals",
+    "GymWorld",
     "Link",
     "Links",
     "NetworkBinding",
@@ -59,6 +62,7 @@ __all__ = [
     "Terms",
     "TimelineEvent",
     "TimelineInput",
+    "World",
     "behavior_terms",
     "check_network",
     "compile_links",

@@ -40,6 +40,7 @@ from triune.bn._links import Bools, Links
 from triune.bn._network import BehaviorNetwork
 from triune.bn._scenario import Scenario
 from triune.bn._timeline_input import TimelineInput
+from triune.bn._world import ActionCodelet, World
 from triune.core import Codelet, Group, MemoryContainer, MemoryObject, Mind
 
 
@@ -155,6 +156,10 @@ class NetworkBinding:
     Args:
         mind: The mind to insert into (stepped or real time).
         network: The behavior network, or a scenario (a network with its timeline).
+        world: A world to act on (:class:`~triune.bn.World`): an
+            :class:`~triune.bn.ActionCodelet` (:attr:`action`) then runs after the selection
+            in each cycle, hands the selected behavior to the world and writes what is true
+            in it into the state memory, which starts as the world is.
         prefix: Prefix of the memory and codelet names.
         group: The group of the codelets and memories.
     """
@@ -167,6 +172,7 @@ class NetworkBinding:
         prefix: str = "bn",
         group: str = Group.CENTRAL_EXECUTIVE,
         keep: int = HISTORY_KEEP,
+        world: World | None = None,
     ) -> None:
         scenario = network if isinstance(network, Scenario) else None
         if scenario is not None:
@@ -206,6 +212,12 @@ class NetworkBinding:
         if scenario is not None:
             self.timeline = TimelineInput(scenario.timeline, prefix)
             mind.insert_codelet(self.timeline, before=self.codelets[0])
+        self.action: ActionCodelet | None = None
+        """The codelet that hands each selection to ``world`` (given one; else ``None``)."""
+        if world is not None:
+            self.action = ActionCodelet(world, prefix)
+            self.state.set(frozenset(world.propositions()))  # the first cycle sees the world
+            mind.insert_codelet(self.action)
 
     def set_state(self, propositions: Iterable[str]) -> None:
         """Write the world state (a convenience for ``binding.state.set(frozenset(...))``)."""
