@@ -29,6 +29,7 @@ def test_every_error_is_listed_at_once_each_as_loading_says_it(tmp_path: Path) -
     path = write(
         tmp_path,
         """
+version: 2
 colour: red
 parameters: {phi: fast}
 behaviors:
@@ -51,6 +52,8 @@ timeline:
         "soft_preconditions, add, delete, description, world",
         f"{path}: behaviors[2]: field 'name' must be a non-empty text, got nothing",
         f"{path}: behaviors[3] (A): duplicate behavior name 'A' (first at behaviors[0])",
+        f"{path}: field 'version': network file version 2 is newer than this triune reads (1); "
+        "upgrade triune to read it",
         f"{path}: parameters: field 'phi': must be a number, got the text 'fast'",
         f"{path}: timeline[0]: field 'step' must be an integer >= 0, got the number -1",
     )

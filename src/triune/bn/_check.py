@@ -107,7 +107,7 @@ def _errors(data: Any, source: str) -> list[str]:
                     f"{source}: behaviors[{i}] ({entry['name']}): duplicate behavior name "
                     f"{entry['name']!r} (first at behaviors[{first[entry['name']]}])"
                 )
-    for key in ("name", "description", "parameters", "state", "goals"):
+    for key in ("version", "name", "description", "parameters", "state", "goals"):
         if key in data:
             found.append(_message({key: data[key], "behaviors": []}, source))
     timeline = data.get("timeline", [])
