@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from triune.core import RecordedEvent, TraceReader
@@ -62,12 +63,7 @@ def step_from_trace(
     summary = summary_of(step, events)
     levels = {name: reader.levels_at(name, step) for name in codelets or []}
     summary["activations"] = {name: list(both) for name, both in levels.items() if both}
-    values = {}
-    for name in memories:
-        write = reader.write_at(name, step)
-        if write is not None:
-            values[name] = _write(write.data)
-    return {**summary, "values": values}
+    return {**summary, "values": _values(memories, lambda name: reader.write_at(name, step))}
 
 
 def tick_from_trace(
@@ -87,12 +83,7 @@ def tick_from_trace(
     summary = summary_of(tick, reader.events_between(begin, end))
     summary["time"] = end
     summary["activations"] = {}
-    values = {}
-    for name in memories:
-        write = reader.write_before(name, end)
-        if write is not None:
-            values[name] = _write(write.data)
-    return {**summary, "values": values}
+    return {**summary, "values": _values(memories, lambda name: reader.write_before(name, end))}
 
 
 def summary_of(step: int, events: list[RecordedEvent]) -> dict[str, Any]:
@@ -114,6 +105,18 @@ def summary_of(step: int, events: list[RecordedEvent]) -> dict[str, Any]:
         elif e.kind == "workspace_broadcast":
             summary["spotlights"].append(e.data["spotlight"])
     return summary
+
+
+def _values(
+    memories: list[str], last_write: Callable[[str], RecordedEvent | None]
+) -> dict[str, dict[str, Any]]:
+    """Each memory's value, version and writer as its last recorded write says."""
+    values = {}
+    for name in memories:
+        write = last_write(name)
+        if write is not None:
+            values[name] = _write(write.data)
+    return values
 
 
 def _write(data: dict[str, Any]) -> dict[str, Any]:
