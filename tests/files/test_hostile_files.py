@@ -25,7 +25,7 @@ from hypothesis import strategies as st
 
 from tests.files.strategies import json_text, mutated_bytes, mutated_data
 from triune.assistive import load_agenda, load_building
-from triune.bn import load_network
+from triune.bn import check_network, load_network
 from triune.errors import FileFormatError, ValidationError
 from triune.glas import SolutionTree, load_events
 
@@ -96,6 +96,12 @@ def _resume(path: Path) -> object:
     return OnlineAgent.resume(path)
 
 
+def _checked(path: Path) -> None:
+    """bn check never raises: every error it finds is one line that names the file."""
+    for error in check_network(path).errors:
+        assert error.startswith(f"{path}: ") and "\n" not in error, error
+
+
 def _read(relative: str) -> Callable[[], bytes]:
     return lambda: (ROOT / relative).read_bytes()
 
@@ -122,6 +128,20 @@ FORMATS = [
         lambda: json.dumps(yaml.safe_load(_read("examples/networks/explorer.yaml")())).encode(),
         load_network,
         lambda data: json_text(data).encode("utf-8"),
+    ),
+    Format(
+        "network-simulated",
+        ".yaml",
+        _read("examples/networks/dock.yaml"),  # a version and world entries
+        load_network,
+        lambda data: yaml.safe_dump(data).encode("utf-8"),
+    ),
+    Format(
+        "network-check",
+        ".yaml",
+        _read("examples/networks/typos.yaml"),  # warnings of every kind the file has
+        _checked,
+        lambda data: yaml.safe_dump(data).encode("utf-8"),
     ),
     Format(
         "building",
