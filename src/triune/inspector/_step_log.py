@@ -7,13 +7,14 @@ import time
 from array import array
 from collections import deque
 from collections.abc import Callable, Sequence
-from typing import Any, NamedTuple
+from typing import Any, NamedTuple, cast
 
 from triune._checks import whole
 from triune._jsonable import to_jsonable
 from triune.core import (
     CodeletFailure,
     Event,
+    Memory,
     MemoryObject,
     Mind,
     TurnsTaken,
@@ -203,7 +204,8 @@ class StepLog:
         """The recent steps, oldest first."""
         self.changed = threading.Condition()
         self._spotlights: list[Any] = []
-        self._objects: dict[str, MemoryObject] = {}  # the plain memory objects, by name
+        self._memories: dict[str, Memory] = {}  # every memory by name, looked up again on a miss
+        self._plain: frozenset[str] = frozenset()  # those that are plain memory objects
         self._unsubscribe = self._follow()
 
     def _follow(self) -> Any:
@@ -328,15 +330,16 @@ class StepLog:
         assert isinstance(event, TurnsTaken)
         last_writer = dict(zip(event.written, event.writers, strict=True))  # the last counts
         names, writers = tuple(last_writer), tuple(last_writer.values())
-        try:  # the commonest: plain memory objects, read together
-            objects = list(map(self._objects.__getitem__, names))
-            values, versions = MemoryObject.values_of(objects)
-        except KeyError:
-            self._objects = {m.name: m for m in self.mind.memories if type(m) is MemoryObject}
-            present = {m.name: m for m in self.mind.memories}
-            names = tuple(n for n in names if n in present)  # a removed one: nothing to show
+        if not self._memories.keys() >= last_writer.keys():  # one made since: look again
+            self._memories = {m.name: m for m in self.mind.memories}
+            self._plain = frozenset(n for n, m in self._memories.items() if type(m) is MemoryObject)
+            names = tuple(n for n in names if n in self._memories)  # a removed one: not shown
             writers = tuple(last_writer[n] for n in names)
-            read = [written_value(present[n]) for n in names]
+        memories = list(map(self._memories.__getitem__, names))
+        if self._plain.issuperset(names):  # the commonest: plain memory objects, read together
+            values, versions = MemoryObject.values_of(cast(list[MemoryObject], memories))
+        else:
+            read = [written_value(m) for m in memories]
             values, versions = tuple([v for v, _ in read]), tuple([n for _, n in read])
         if not _PLAIN_TYPES.issuperset(map(type, values)):  # taken now: a mutable may change
             values = tuple([v if type(v) in _PLAIN else to_jsonable(v) for v in values])
