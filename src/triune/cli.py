@@ -232,6 +232,13 @@ def _serving_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--duration", type=float, help="serve this many seconds, then stop")
 
 
+def _tick_option(p: argparse.ArgumentParser, when: str) -> None:
+    """``--tick``: how long a tick of a mind in real time lasts (checked by :func:`_check_tick`)."""
+    p.add_argument(
+        "--tick", type=float, default=0.1, help=f"{when}, seconds a tick lasts (default 0.1)"
+    )
+
+
 def _check_tick(args: argparse.Namespace) -> None:
     if not 0.001 <= args.tick <= 3600:  # the tick log's own bounds, said before any work
         raise TriuneError(f"--tick must be from 0.001 to 3600 seconds, got {args.tick}")
@@ -269,9 +276,7 @@ def _add_inspect(sub: Any) -> None:
         help="run the mind in real time (each codelet in its thread): run starts it, pause "
         "stops it, and the page goes back by tick",
     )
-    p.add_argument(
-        "--tick", type=float, default=0.1, help="in real time, seconds a tick lasts (default 0.1)"
-    )
+    _tick_option(p, "in real time")
     p.add_argument("--record", metavar="FILE", help="record every event in a trace store")
     p.set_defaults(handler=_cmd_inspect)
 
@@ -285,12 +290,7 @@ def _add_inspect(sub: Any) -> None:
     )
     p.add_argument("file", metavar="FILE", help="a trace store (.sqlite)")
     _serving_options(p)
-    p.add_argument(
-        "--tick",
-        type=float,
-        default=0.1,
-        help="for a recording of a mind in real time, seconds a tick lasts (default 0.1)",
-    )
+    _tick_option(p, "for a recording of a mind in real time")
     p.set_defaults(handler=_cmd_replay)
 
 

@@ -32,6 +32,13 @@ def counting_mind(seed: int = 0) -> Mind:
     return mind
 
 
+def triune(*args: str) -> subprocess.CompletedProcess[str]:
+    """Run the ``triune`` command in a process of its own, as a user would."""
+    return subprocess.run(
+        [sys.executable, "-m", "triune.cli", *args], capture_output=True, text=True, timeout=60
+    )
+
+
 def get(url: str) -> tuple[int, Any]:
     try:
         with urllib.request.urlopen(url, timeout=5) as answer:
@@ -142,28 +149,20 @@ def test_the_command_serves_runs_and_stops(tmp_path: Path) -> None:
     target = tmp_path / "my_mind.py"
     target.write_text(MIND_FILE)
     trace = tmp_path / "run.sqlite"
-    done = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "triune.cli",
-            "inspect",
-            f"{target}:build",
-            "--port",
-            "0",
-            "--run",
-            "--steps",
-            "5",
-            "--speed",
-            "0",
-            "--duration",
-            "1",
-            "--record",
-            str(trace),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=60,
+    done = triune(
+        "inspect",
+        f"{target}:build",
+        "--port",
+        "0",
+        "--run",
+        "--steps",
+        "5",
+        "--speed",
+        "0",
+        "--duration",
+        "1",
+        "--record",
+        str(trace),
     )
     assert done.returncode == 0, done.stderr
     assert "inspector at http://127.0.0.1:" in done.stdout and "token " in done.stdout
@@ -248,55 +247,27 @@ def test_a_recording_without_a_snapshot_is_refused(tmp_path: Path) -> None:
 
 
 def test_the_replay_command_serves_and_stops(recording: Path) -> None:
-    done = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "triune.cli",
-            "replay",
-            str(recording),
-            "--port",
-            "0",
-            "--duration",
-            "0.5",
-        ],
-        capture_output=True,
-        text=True,
-        timeout=60,
-    )
+    done = triune("replay", str(recording), "--port", "0", "--duration", "0.5")
     assert done.returncode == 0, done.stderr
     assert "(6 steps) at http://127.0.0.1:" in done.stdout
-    done = subprocess.run(
-        [sys.executable, "-m", "triune.cli", "replay", str(recording.with_name("none.sqlite"))],
-        capture_output=True,
-        text=True,
-        timeout=60,
-    )
+    done = triune("replay", str(recording.with_name("none.sqlite")))
     assert done.returncode == 2 and "no such trace store" in done.stderr
 
 
 def test_a_network_file_is_inspected_in_a_mind_with_its_timeline() -> None:
     example = Path(__file__).resolve().parents[2] / "examples" / "networks" / "explorer.yaml"
-    done = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "triune.cli",
-            "inspect",
-            str(example),
-            "--port",
-            "0",
-            "--run",
-            "--steps",
-            "8",
-            "--speed",
-            "0",
-            "--duration",
-            "1",
-        ],
-        capture_output=True,
-        text=True,
-        timeout=60,
+    done = triune(
+        "inspect",
+        str(example),
+        "--port",
+        "0",
+        "--run",
+        "--steps",
+        "8",
+        "--speed",
+        "0",
+        "--duration",
+        "1",
     )
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip().endswith("8 steps")

@@ -3,15 +3,13 @@
 from __future__ import annotations
 
 import sqlite3
-import subprocess
-import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
 
 import pytest
 
-from tests.inspector.test_inspector import MIND_FILE, get, post
+from tests.inspector.test_inspector import MIND_FILE, get, post, triune
 from triune import Mind, codelet
 from triune.inspector import InspectorServer, TickLog
 
@@ -98,13 +96,8 @@ def test_the_server_runs_and_pauses_a_real_time_mind_and_refuses_steps() -> None
 def test_the_command_inspects_in_real_time(tmp_path: Path) -> None:
     target = tmp_path / "my_mind.py"
     target.write_text(MIND_FILE)
-    command = [sys.executable, "-m", "triune.cli", "inspect", f"{target}:build", "--port", "0"]
-    done = subprocess.run(
-        [*command, "--real-time", "--run", "--duration", "1", "--tick", "0.05"],
-        capture_output=True,
-        text=True,
-        timeout=60,
-    )
+    command = ["inspect", f"{target}:build", "--port", "0"]
+    done = triune(*command, "--real-time", "--run", "--duration", "1", "--tick", "0.05")
     assert done.returncode == 0, done.stderr
     ticks = int(done.stdout.strip().splitlines()[-1].split()[0])
     assert ticks >= 1 and done.stdout.strip().endswith("ticks of 0.05 s")
@@ -112,9 +105,7 @@ def test_the_command_inspects_in_real_time(tmp_path: Path) -> None:
         (["--steps", "3"], "--steps counts steps"),
         (["--tick", "0"], "--tick must be from 0.001 to 3600 seconds"),
     ):
-        refused = subprocess.run(
-            [*command, "--real-time", *extra], capture_output=True, text=True, timeout=60
-        )
+        refused = triune(*command, "--real-time", *extra)
         assert refused.returncode == 2 and said in refused.stderr
         assert len(refused.stderr.strip().splitlines()) == 1
 
@@ -149,7 +140,6 @@ def test_a_recording_in_real_time_is_replayed_tick_by_tick(tmp_path: Path) -> No
             for t in range(1, last + 1)
         ]
         assert shown == sorted(shown) and shown[-1] == final.info
-    cli = [sys.executable, "-m", "triune.cli", "replay", str(trace), "--port", "0"]
-    done = subprocess.run([*cli, "--duration", "0.2"], capture_output=True, text=True, timeout=60)
+    done = triune("replay", str(trace), "--port", "0", "--duration", "0.2")
     assert done.returncode == 0, done.stderr
     assert "ticks of 0.1 s) at http://127.0.0.1:" in done.stdout
