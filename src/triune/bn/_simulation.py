@@ -61,11 +61,12 @@ class Simulation:
             if effect.success >= 1.0 or self._rng.random() < effect.success:
                 self._pending.append((result.step + effect.delay, result.selected))
         due = [name for at, name in self._pending if at <= result.step]
-        self._pending = [(at, name) for at, name in self._pending if at > result.step]
-        by_name = {b.name: b for b in network.behaviors}
-        for name in due:
-            behavior = by_name[name]
-            network.update_state(set=behavior.add, unset=behavior.delete)
+        if due:
+            self._pending = [(at, name) for at, name in self._pending if at > result.step]
+            by_name = {b.name: b for b in network.behaviors}
+            for name in due:
+                behavior = by_name[name]
+                network.update_state(set=behavior.add, unset=behavior.delete)
         return SimulatedStep(result, network.state, tuple(due))
 
     def run(self, steps: int) -> Iterator[SimulatedStep]:

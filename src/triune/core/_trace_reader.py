@@ -46,6 +46,9 @@ class TraceReader(Closing):
         FileFormatError: no such file, not a trace store, or a newer schema version.
     """
 
+    LEVELS = LEVELS
+    """The kind of the rows that hold a codelet's activation and threshold."""
+
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
         if not self.path.is_file():

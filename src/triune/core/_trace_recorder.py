@@ -117,6 +117,7 @@ class TraceRecorder(Closing):
         every = self.every
         rows = self._rows
         shown = {c.name: (c.activation, c.threshold) for c in mind.codelets}
+        last: list[Any] = [None]  # the codelets and their levels at the last step recorded
 
         def ended(event: Event) -> None:
             step = event.step
@@ -124,6 +125,10 @@ class TraceRecorder(Closing):
                 return
             codelets = mind.codelets
             activations, thresholds = Codelet.levels_of(codelets)
+            now = (codelets, activations, thresholds)
+            if now == last[0]:  # the commonest: nothing changed, seen at C speed
+                return
+            last[0] = now
             for c, a, t in zip(codelets, activations, thresholds, strict=True):
                 name = c.name
                 if shown.get(name) != (a, t):

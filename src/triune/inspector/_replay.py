@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from bisect import bisect_right
 from collections.abc import Callable
 from typing import Any
 
@@ -140,12 +141,19 @@ def codelet_history_from_trace(reader: TraceReader, name: str) -> dict[str, list
     The levels are those recorded by each step (or the first snapshot's); a trace without
     any (of a mind in real time) gives empty lists of activations and thresholds.
     """
-    turns = [
-        e
-        for e in reader.events(subject=name, source="mind")
-        if e.kind in ("codelet_ran", "codelet_skipped", "codelet_failed")
-    ]
-    levels = [reader.levels_at(name, e.step) if e.step is not None else None for e in turns]
+    events = reader.events(subject=name, source="mind")  # its turns and its levels, at once
+    turns = [e for e in events if e.kind in ("codelet_ran", "codelet_skipped", "codelet_failed")]
+    rows = [e for e in events if e.kind == TraceReader.LEVELS and e.step is not None]
+    start = reader.levels_at(name, -1)  # the snapshot's, before any step
+    steps = [int(e.step or 0) for e in rows]
+    levels: list[tuple[float, float] | None] = []
+    for e in turns:
+        if e.step is None:
+            levels.append(None)
+            continue
+        at = bisect_right(steps, e.step)  # the last levels recorded by the end of its step
+        data = rows[at - 1].data if at else None
+        levels.append(start if data is None else (data["activation"], data["threshold"]))
     known = all(both is not None for both in levels) and bool(levels)
     return {
         "steps": [e.step for e in turns],
