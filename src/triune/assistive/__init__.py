@@ -17,6 +17,7 @@ from triune.assistive._bci import BciUser, wolpaw_bits
 from triune.assistive._building import Building, Room, load_building, parse_building
 from triune.assistive._controller import Controller
 from triune.assistive._deprecated import Suggester
+from triune.assistive._learning_agent import LearningAgent
 from triune.assistive._menu import (
     CHANNELS,
     MAIN_OPTIONS,
@@ -26,8 +27,16 @@ from triune.assistive._menu import (
     Selection,
     World,
 )
-from triune.assistive._profile import Phase, UserProfile, load_profile, parse_profile
+from triune.assistive._profile import (
+    SHIPPED_PROFILES,
+    Phase,
+    UserProfile,
+    load_profile,
+    parse_profile,
+    shipped_profile,
+)
 from triune.assistive._render import building_dot, network_dot
+from triune.assistive._routine import Prediction, RoutineLearner
 from triune.assistive._screen_server import ScreenServer
 from triune.assistive._session import ScreenSession
 from triune.assistive._study import (
@@ -61,6 +70,7 @@ __all__ = [
     "MAIN_OPTIONS",
     "PERFORM_GOTO",
     "SCENARIOS",
+    "SHIPPED_PROFILES",
     "SIMULATED_AGENTS",
     "Agenda",
     "BciUser",
@@ -70,6 +80,7 @@ __all__ = [
     "Cost",
     "Day",
     "Event",
+    "LearningAgent",
     "Markov1Agent",
     "Menu",
     "MenuScreen",
@@ -80,7 +91,9 @@ __all__ = [
     "Option",
     "OracleAgent",
     "Phase",
+    "Prediction",
     "Room",
+    "RoutineLearner",
     "Scenario",
     "ScreenCosts",
     "ScreenServer",
@@ -111,6 +124,7 @@ __all__ = [
     "parse_building",
     "parse_profile",
     "reach",
+    "shipped_profile",
     "simulate_days",
     "study",
     "suggestion_of",

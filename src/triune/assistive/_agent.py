@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 import warnings
 from collections import deque
+from collections.abc import Mapping
 from typing import Any, TextIO
 
 from triune._limits import brief
@@ -207,6 +208,17 @@ class SuggestionAgent:
             self.network.step()
         self._steps += 1
         return self.suggestions[-1]["suggestion"] if len(self.suggestions) > made else None
+
+    def advise(self, weights: Mapping[str, float]) -> None:
+        """A learner's advice for the network, from the next step on (``{}`` withdraws it).
+
+        Each advised proposition (``DO_<action>``) is goal energy for the behaviors that add
+        it, on either backend (see ``docs/bn.md``).
+        """
+        if self.binding is not None:
+            self.binding.advise(weights)
+        else:
+            self.network.advise(weights)
 
     def run(self, steps: int) -> None:
         """Run ``steps`` steps."""

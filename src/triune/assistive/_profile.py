@@ -23,6 +23,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -32,7 +33,7 @@ from triune._checks import is_number, is_whole
 from triune._files import parse_json, read_text
 from triune._limits import brief, clip, value_kind
 from triune.assistive._building import Building
-from triune.errors import FileFormatError
+from triune.errors import FileFormatError, ValidationError
 
 PROFILE_VERSION = 1
 """The version of the profile format this triune reads."""
@@ -135,6 +136,27 @@ def load_profile(path: str | Path, building: Building) -> UserProfile:
     """
     source = str(path)
     return parse_profile(parse_json(read_text(path), source), building, source, Path(path).parent)
+
+
+SHIPPED_PROFILES = ("first-order", "two-history", "routine-change")
+"""The profiles that come with triune: a first-order routine, one whose wants depend on the two
+wants before, and one whose routine changes on day 16."""
+
+
+def shipped_profile(name: str, building: Building) -> UserProfile:
+    """One of :data:`SHIPPED_PROFILES`, checked against ``building``.
+
+    Raises:
+        ValidationError: an unknown name.
+    """
+    if name not in SHIPPED_PROFILES:
+        raise ValidationError(
+            f"user profile: no shipped profile {brief(name)}; "
+            f"shipped: {', '.join(SHIPPED_PROFILES)}"
+        )
+    source = f"users/{name}.json"
+    text = resources.files("triune.data").joinpath(source).read_text("utf-8")
+    return parse_profile(parse_json(text, source), building, source)
 
 
 def parse_profile(

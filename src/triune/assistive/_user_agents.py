@@ -5,6 +5,8 @@
   it knows the user's room, the time and the agenda, and deliberates until it suggests;
 - ``markov1`` suggests the want that has most often followed the last one (the first want
   of a day: the most frequent first want), counted over every day so far;
+- ``learning`` is GLAS and the thesis' network together
+  (:class:`~triune.assistive.LearningAgent`);
 - ``oracle`` suggests the true next want: an upper bound.
 """
 
@@ -19,6 +21,7 @@ from typing import Protocol
 from triune.assistive._agenda import Agenda
 from triune.assistive._agent import SuggestionAgent
 from triune.assistive._building import Building
+from triune.assistive._learning_agent import LearningAgent
 
 DELIBERATION = 50
 """The most steps the thesis' agent deliberates before each want."""
@@ -162,6 +165,10 @@ def _markov1(building: Building, agenda: Agenda | None) -> UserAgent:
     return Markov1Agent()
 
 
+def _learning(building: Building, agenda: Agenda | None) -> UserAgent:
+    return LearningAgent(building, agenda)
+
+
 def _oracle(building: Building, agenda: Agenda | None) -> UserAgent:
     return OracleAgent()
 
@@ -170,6 +177,7 @@ SIMULATED_AGENTS: dict[str, Callable[[Building, Agenda | None], UserAgent]] = {
     "none": _none,
     "thesis": _thesis,
     "markov1": _markov1,
+    "learning": _learning,
     "oracle": _oracle,
 }
 """Each agent a simulation can use, by name: made from the building and the user's agenda."""

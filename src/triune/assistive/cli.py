@@ -19,13 +19,15 @@ from triune.assistive._agenda import load_agenda
 from triune.assistive._agent import SuggestionAgent
 from triune.assistive._bci import wolpaw_bits
 from triune.assistive._building import load_building
-from triune.assistive._profile import load_profile
+from triune.assistive._learning_agent import LearningAgent
+from triune.assistive._profile import SHIPPED_PROFILES, load_profile, shipped_profile
 from triune.assistive._render import building_dot, network_dot
 from triune.assistive._screen_server import ScreenServer
 from triune.assistive._session import ScreenSession
 from triune.assistive._user_agents import SIMULATED_AGENTS
 from triune.assistive._user_simulation import LAST_DAYS, simulate_days, summary
 from triune.errors import ValidationError
+from triune.glas import tree_text
 
 
 def add_parser(sub: Any) -> None:
@@ -96,12 +98,18 @@ def add_parser(sub: Any) -> None:
         description="Simulate days of the user of a profile (its routine of wants and the "
         "accuracy of its brain-computer interface) at the menu screen, helped by an agent: "
         "none (no suggestions), thesis (the thesis' agent: room, time and agenda), markov1 "
-        "(the want that most often followed the last one), oracle (the true next want). "
+        "(the want that most often followed the last one), learning (GLAS learning the "
+        "routine, its prediction advising the thesis' network), oracle (the true next want). "
         "Prints a line a day; with --json one object a day, {day, wants, accepted, "
         "interactions, errors}, and a last line {summary: {agent, days, accept_rate, "
         "interactions_per_want, accept_rate_last_7_days}}.",
     )
-    p.add_argument("--user", required=True, metavar="FILE", help="user profile (JSON)")
+    p.add_argument(
+        "--user",
+        required=True,
+        metavar="FILE",
+        help="user profile (JSON), or the name of a shipped one: " + ", ".join(SHIPPED_PROFILES),
+    )
     p.add_argument("--building", help="building JSON file (default: Figure 4.4, reconstructed)")
     p.add_argument("--agent", required=True, choices=sorted(SIMULATED_AGENTS), help="who helps")
     p.add_argument("--days", type=int, required=True, help="days to simulate (at least 7)")
@@ -240,7 +248,11 @@ def _simulate(args: argparse.Namespace) -> int:
     if args.sweep is not None and not args.sweep > 0:
         raise ValidationError(f"--sweep must be a period > 0 seconds, got {args.sweep}")
     building = load_building(args.building)
-    user = load_profile(args.user, building)
+    user = (
+        shipped_profile(args.user, building)
+        if args.user in SHIPPED_PROFILES and not os.path.exists(args.user)
+        else load_profile(args.user, building)
+    )
     agenda = load_agenda(user.agenda) if user.agenda is not None else None
     agent = SIMULATED_AGENTS[args.agent](building, agenda)
     sweeping = args.sweep is not None
@@ -270,6 +282,10 @@ def _simulate(args: argparse.Namespace) -> int:
         f"({result['accept_rate_last_7_days']:.1%} in the last {LAST_DAYS} days); "
         f"{result['interactions_per_want']:.2f} interactions a want"
     )
+    if isinstance(agent, LearningAgent):
+        learner = agent.learner
+        print(f"the routine GLAS learned from the last {len(learner.days)} days:")
+        print(tree_text(learner.tree))
     return 0
 
 

@@ -1,0 +1,165 @@
+"""The triune agent: GLAS learning a routine, its prediction advising the thesis' network."""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+
+import pytest
+
+from triune.assistive import (
+    Day,
+    SHIPPED_PROFILES,
+    LearningAgent,
+    Markov1Agent,
+    Prediction,
+    RoutineLearner,
+    ThesisAgent,
+    load_building,
+    parse_profile,
+    shipped_profile,
+    simulate_days,
+)
+from triune.assistive._routine import prediction_advice
+from triune.bn import Parameters
+from triune.errors import ValidationError
+
+BUILDING = load_building()
+SURE = {
+    "name": "sure",
+    "start": "ROOM3",
+    "bci_accuracy": 1.0,
+    "wants_per_day": 4,
+    "transitions": {"START": {"COFFEE": 1.0}, "COFFEE": {"WATER": 1.0}, "WATER": {"COFFEE": 1.0}},
+}
+
+
+def accept_rate(days: list[Day], first: int) -> float:
+    later = days[first - 1 :]
+    return sum(d.accepted for d in later) / sum(d.wants for d in later)
+
+
+def test_the_learner_predicts_a_sure_routine_and_says_how_often_it_held() -> None:
+    learner = RoutineLearner(BUILDING.actions())
+    assert learner.predict([]) is None  # nothing learned yet
+    for _ in range(6):
+        learner.record_day(["COFFEE", "WATER", "COFFEE", "WATER"])
+    day = ["COFFEE", "WATER", "COFFEE", "WATER"]
+    for k in range(4):
+        prediction = learner.predict(day[:k])
+        assert prediction is not None
+        assert prediction.want == day[k] and prediction.confidence == 1.0
+    first = learner.predict([])
+    assert first is not None
+    # six days, each starting with COFFEE: the day's start node answered six times
+    assert first.reason() == "After the day's start you wanted COFFEE 6 of 6 times"
+
+
+def test_the_reason_counts_what_the_node_answered() -> None:
+    after = Prediction("RADIO", {"RADIO": 0.9, "TV": 0.1}, 10, ("WATER", "COFFEE"))
+    assert after.reason() == "After WATER then COFFEE you wanted RADIO 9 of 10 times"
+    root = Prediction("WATER", {"WATER": 0.75, "OJ": 0.25}, 8, ())
+    assert root.reason() == "When nothing else applies, you wanted WATER 6 of 8 times"
+
+
+def test_on_a_two_want_history_the_tree_says_which_history() -> None:
+    two = shipped_profile("two-history", BUILDING)
+    agent = LearningAgent(BUILDING)
+    simulate_days(two, BUILDING, agent, 20, seed=0)
+    learner = agent.learner
+    prediction = learner.predict(["WATER", "COFFEE"])
+    assert prediction is not None
+    assert prediction.want == "RADIO" and prediction.context == ("WATER", "COFFEE")
+    # recount by hand: a start node holds until another start node's want comes, so the node
+    # under start WATER answers each COFFEE whose latest start want before it is WATER
+    tree = learner.tree
+    kinds = tree.kinds()
+    starts = {tree.stimulus_name(tree.stimuli[k]) for k in range(tree.n) if kinds[k] == "start"}
+    assert {"START", "WATER"} <= starts and "COFFEE" not in starts
+    came: Counter[str] = Counter()
+    for day in learner.days:
+        for k in range(1, len(day)):
+            before = [w for w in ("START", *day[: k - 1]) if w in starts]
+            if day[k - 1] == "COFFEE" and before[-1] == "WATER":
+                came[day[k]] += 1
+    assert prediction.reason() == (
+        f"After WATER then COFFEE you wanted RADIO {came['RADIO']} of {sum(came.values())} times"
+    )
+
+
+def test_the_learner_keeps_only_its_window_of_days() -> None:
+    learner = RoutineLearner(["WATER", "RADIO"], window=2)
+    for want in ("WATER", "RADIO", "RADIO"):
+        learner.record_day([want, want])
+    assert learner.days == [("RADIO", "RADIO"), ("RADIO", "RADIO")] and learner.learned == 3
+    prediction = learner.predict([])
+    assert prediction is not None and prediction.want == "RADIO"
+    with pytest.raises(ValidationError, match="unknown want 'TV'"):
+        learner.record_day(["TV"])
+    with pytest.raises(ValidationError, match="distinct names other than START"):
+        RoutineLearner(["START", "WATER"])
+
+
+def test_the_advice_is_the_confidence_times_phi_over_gamma() -> None:
+    prediction = Prediction("RADIO", {"RADIO": 0.9, "TV": 0.1}, 10, ())
+    # the thesis' φ = 0.1 and γ = 0.01: 0.9 · 0.1 / 0.01 = 9
+    assert prediction_advice(prediction, Parameters()) == {"DO_RADIO": pytest.approx(9.0)}
+    assert prediction_advice(prediction, Parameters(phi=0.2, gamma=0.1)) == {
+        "DO_RADIO": pytest.approx(1.8)
+    }
+    assert prediction_advice(None, Parameters()) == {}
+
+
+def test_on_a_sure_routine_it_is_the_thesis_agent_then_the_oracle() -> None:
+    sure = parse_profile(SURE, BUILDING)
+    learning = simulate_days(sure, BUILDING, LearningAgent(BUILDING), 7)
+    thesis = simulate_days(sure, BUILDING, ThesisAgent(BUILDING), 1)
+    # day 1: nothing learned, no advice: the thesis' network, as the thesis agent
+    assert (learning[0].accepted, learning[0].interactions) == (
+        thesis[0].accepted,
+        thesis[0].interactions,
+    )
+    # from day 2 every want was foreseen (one day shows every transition) and accepted:
+    # 6 interactions each, as the oracle (test_simulated_users)
+    assert [(d.accepted, d.interactions) for d in learning[1:]] == [(4, 24)] * 6
+
+
+def test_in_a_mind_it_suggests_as_on_the_engine() -> None:
+    two = shipped_profile("two-history", BUILDING)
+    engine, mind = LearningAgent(BUILDING), LearningAgent(BUILDING, backend="mind")
+    assert mind.routine is not None and mind.agent.mind is not None
+    assert simulate_days(two, BUILDING, engine, 6, seed=3) == simulate_days(
+        two, BUILDING, mind, 6, seed=3
+    )
+    assert mind.prediction == engine.prediction and mind.reason == engine.reason
+    assert mind.agent.binding is not None
+    assert mind.agent.binding.advice.info == engine.agent.network.advice
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_it_beats_markov1_where_the_want_depends_on_two_before(seed: int) -> None:
+    two = shipped_profile("two-history", BUILDING)
+    learning = simulate_days(two, BUILDING, LearningAgent(BUILDING), 20, seed)
+    markov = simulate_days(two, BUILDING, Markov1Agent(), 20, seed)
+    # after COFFEE, markov1 can only guess (half RADIO, half WATER); GLAS's tree tells
+    # WATER>COFFEE from RADIO>COFFEE. Days 8 to 20, on these seeds: 0.88 and 0.89 against
+    # 0.70 and 0.71
+    assert accept_rate(learning, 8) >= accept_rate(markov, 8) + 0.15
+
+
+def test_the_command_runs_the_learning_agent_on_a_shipped_profile(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    from triune.cli import main
+
+    assert main(["assistive", "simulate", "--user", "first-order", "--agent", "learning",
+                 "--days", "7", "--json"]) == 0  # fmt: skip
+    lines = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    assert len(lines) == 8 and lines[-1]["summary"]["agent"] == "learning"
+    assert main(["assistive", "simulate", "--user", "first-order", "--agent", "learning",
+                 "--days", "7"]) == 0  # fmt: skip
+    out = capsys.readouterr().out
+    assert "the routine GLAS learned from the last 6 days:" in out and "root" in out
+    assert set(SHIPPED_PROFILES) == {"first-order", "two-history", "routine-change"}
+    with pytest.raises(ValidationError, match="no shipped profile 'nobody'"):
+        shipped_profile("nobody", BUILDING)
