@@ -8,8 +8,8 @@ from collections import Counter
 import pytest
 
 from triune.assistive import (
-    Day,
     SHIPPED_PROFILES,
+    Day,
     LearningAgent,
     Markov1Agent,
     Prediction,
