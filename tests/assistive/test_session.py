@@ -116,3 +116,31 @@ def test_the_reason_of_a_suggestion_is_one_short_line() -> None:
     timed.at("HALL1")
     timed.set_time(dt.datetime(2026, 12, 16, 10, 15))
     assert suggestion_reason(timed, "COFFEE") == "Your agenda says it is time for Coffee"
+
+
+def test_a_learner_steers_the_suggestion_and_gives_its_reason() -> None:
+    from triune.assistive import RoutineLearner
+
+    learner = RoutineLearner(SuggestionAgent().building.actions())
+    for _ in range(3):
+        learner.record_day(["COFFEE", "WATER"])
+    agent = SuggestionAgent()
+    agent.controller.at("HALL1")
+    session = ScreenSession(agent, learner=learner)
+    # alone, the agent suggests WATER first at HALL1 (the first test); the learner's
+    # advice, COFFEE at the day's start, wins
+    for _ in range(60):
+        session.tick()
+        if session.suggestion() is not None:
+            break
+    assert session.suggestion() == "COFFEE"
+    assert session.view()["reason"] == "After the day's start you wanted COFFEE 3 of 3 times"
+    for channel in ACCEPT:
+        session.command(channel)
+    assert session.today == ["COFFEE"]
+    assert session.prediction is not None and session.prediction.want == "WATER"
+    assert agent.binding is not None and agent.binding.advice.info == {
+        "DO_WATER": pytest.approx(10.0)  # a sure prediction: 1 · φ / γ = 0.1 / 0.01
+    }
+    session.new_day()
+    assert learner.days[-1] == ("COFFEE",) and session.today == []

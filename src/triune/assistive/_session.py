@@ -15,6 +15,7 @@ from typing import Any, TextIO
 from triune.assistive._agent import SuggestionAgent
 from triune.assistive._controller import Controller
 from triune.assistive._menu import MenuScreen, Selection, action_label
+from triune.assistive._routine import Prediction, RoutineLearner, prediction_advice
 from triune.errors import ValidationError
 
 EVENTS_KEEP = 1_000
@@ -30,6 +31,9 @@ class ScreenSession:
         log: Where to write each event (selection, arrival, suggestion) as a JSON line.
         sweep: The automatic sweep mode: the box moves by itself (:meth:`sweep_tick`), the
             user only selects, and Lock Screen stops the sweep.
+        learner: A routine learner: each action done joins the day's wants, its prediction
+            after them advises the agent's network, and a suggestion it predicted gives its
+            reason ("After WATER then COFFEE you wanted RADIO 9 of 10 times").
 
     Examples:
         >>> agent = SuggestionAgent()
@@ -51,6 +55,7 @@ class ScreenSession:
         travel_steps: int = 30,
         log: TextIO | None = None,
         sweep: bool = False,
+        learner: RoutineLearner | None = None,
     ) -> None:
         if agent.controller.room is None:
             raise ValidationError("screen session: say where the user is (controller.at) first")
@@ -68,6 +73,12 @@ class ScreenSession:
         self._reason = ""
         self._read = len(agent.suggestions)
         self._travelled = 0
+        self.learner = learner
+        self.today: list[str] = []
+        """The actions done today, for the learner."""
+        self.prediction: Prediction | None = None
+        """The learner's prediction of the next action (``None`` without one)."""
+        self._advise()
 
     # -- what the screen asks ------------------------------------------------------------------
 
@@ -99,7 +110,11 @@ class ScreenSession:
             action = made["suggestion"].removeprefix("SU_")
             if made["behavior"].endswith(f"_AT_{self.room}") and action != self._suggested:
                 self._suggested = action
-                self._reason = suggestion_reason(self.controller, action)
+                self._reason = (
+                    self.prediction.reason()
+                    if self.prediction is not None and self.prediction.want == action
+                    else suggestion_reason(self.controller, action)
+                )
                 self._event("suggestion", action=action, behavior=made["behavior"])
         self._read = len(self.agent.suggestions)
         if self.controller.path:
@@ -129,6 +144,8 @@ class ScreenSession:
         if selection.kind == "do":
             self.controller.mark_done(selection.value)
             self._suggested = None
+            self.today.append(selection.value)
+            self._advise()
             self._event("do", action=selection.value, suggested=selection.suggested)
         elif selection.kind == "go_to":
             path = self.controller.plan_to(selection.value)
@@ -137,6 +154,19 @@ class ScreenSession:
         else:
             self._event("request", option=selection.value)
         return selection
+
+    def new_day(self) -> None:
+        """The day is over: the learner learns from it, and a new one begins."""
+        if self.learner is not None:
+            self.learner.record_day(self.today)
+        self.today = []
+        self._advise()
+
+    def _advise(self) -> None:
+        if self.learner is None:
+            return
+        self.prediction = self.learner.predict(self.today)
+        self.agent.advise(prediction_advice(self.prediction, self.agent.network.parameters))
 
     def view(self) -> dict[str, Any]:
         """Everything a user interface shows, as JSON."""

@@ -15,19 +15,29 @@ from typing import Any
 from triune._cli_tools import EXIT_FAILED, help_handler, non_negative
 from triune._files import check_output
 from triune._graphviz import FORMATS, render
+from triune._seeding import derive_rng
 from triune.assistive._agenda import load_agenda
 from triune.assistive._agent import SuggestionAgent
 from triune.assistive._bci import wolpaw_bits
-from triune.assistive._building import load_building
+from triune.assistive._building import Building, load_building
 from triune.assistive._learning_agent import LearningAgent
-from triune.assistive._profile import SHIPPED_PROFILES, load_profile, shipped_profile
+from triune.assistive._profile import (
+    SHIPPED_PROFILES,
+    UserProfile,
+    load_profile,
+    shipped_profile,
+)
 from triune.assistive._render import building_dot, network_dot
+from triune.assistive._routine import RoutineLearner
 from triune.assistive._screen_server import ScreenServer
 from triune.assistive._session import ScreenSession
 from triune.assistive._user_agents import SIMULATED_AGENTS
 from triune.assistive._user_simulation import LAST_DAYS, simulate_days, summary
 from triune.errors import ValidationError
 from triune.glas import tree_text
+
+MAX_ROUTINE_DAYS = 365
+"""The most days ``screen --routine`` learns from."""
 
 
 def add_parser(sub: Any) -> None:
@@ -80,6 +90,17 @@ def add_parser(sub: Any) -> None:
         help="automatic sweep: the box moves by itself every PERIOD seconds and the user only "
         "selects; Lock Screen stops it, a select starts it again",
     )
+    p.add_argument(
+        "--routine",
+        metavar="PROFILE",
+        help="a user profile (a file, or a shipped one's name): GLAS first learns its routine "
+        "from --routine-days days drawn from it, then advises the agent after each action done, "
+        "and the screen says which history a suggestion it predicted rests on",
+    )
+    p.add_argument(
+        "--routine-days", type=int, default=14, help="days the routine is learned from (14)"
+    )
+    p.add_argument("--routine-seed", type=non_negative, default=0, help="seeds those days")
     p.add_argument(
         "--allow-remote",
         action="store_true",
@@ -217,7 +238,9 @@ def _screen(args: argparse.Namespace) -> int:
     if args.sweep is not None and args.sweep <= 0:
         raise ValidationError(f"--sweep must be a period > 0 seconds, got {args.sweep}")
     sweeping = args.sweep is not None
-    session = ScreenSession(_agent(args), travel_steps=args.travel_steps, sweep=sweeping)
+    agent = _agent(args)
+    learner = _learned_routine(args, agent.building) if args.routine else None
+    session = ScreenSession(agent, travel_steps=args.travel_steps, sweep=sweeping, learner=learner)
     server = ScreenServer(
         session,
         host=args.host,
@@ -242,17 +265,34 @@ def _screen(args: argparse.Namespace) -> int:
     return 0
 
 
+def _learned_routine(args: argparse.Namespace, building: Building) -> RoutineLearner:
+    """A learner that has learned ``--routine-days`` days of the ``--routine`` profile."""
+    if not 1 <= args.routine_days <= MAX_ROUTINE_DAYS:
+        raise ValidationError(
+            f"--routine-days must be from 1 to {MAX_ROUTINE_DAYS}, got {args.routine_days}"
+        )
+    user = _profile(args.routine, building)
+    learner = RoutineLearner(building.actions())
+    rng = derive_rng(args.routine_seed, "assistive-user", user.name, "wants")
+    for day in range(1, args.routine_days + 1):
+        learner.record_day(user.day(day, rng))
+    return learner
+
+
+def _profile(name: str, building: Building) -> UserProfile:
+    """A profile file, or a shipped profile by name (when no such file exists)."""
+    if name in SHIPPED_PROFILES and not os.path.exists(name):
+        return shipped_profile(name, building)
+    return load_profile(name, building)
+
+
 def _simulate(args: argparse.Namespace) -> int:
     if args.days < LAST_DAYS:
         raise ValidationError(f"--days must be at least {LAST_DAYS}, got {args.days}")
     if args.sweep is not None and not args.sweep > 0:
         raise ValidationError(f"--sweep must be a period > 0 seconds, got {args.sweep}")
     building = load_building(args.building)
-    user = (
-        shipped_profile(args.user, building)
-        if args.user in SHIPPED_PROFILES and not os.path.exists(args.user)
-        else load_profile(args.user, building)
-    )
+    user = _profile(args.user, building)
     agenda = load_agenda(user.agenda) if user.agenda is not None else None
     agent = SIMULATED_AGENTS[args.agent](building, agenda)
     sweeping = args.sweep is not None

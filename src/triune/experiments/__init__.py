@@ -9,6 +9,7 @@ and writes a report folder (``report.md``, ``results.json``, ``figures/``).
 from triune._progress import Progress, Task
 from triune.experiments import (
     assistive,
+    assistive_learning,
     cognitive_cycle,
     continuous_explorer,
     explorer,
@@ -41,6 +42,7 @@ __all__ = [
     "Report",
     "Task",
     "assistive",
+    "assistive_learning",
     "cognitive_cycle",
     "continuous_explorer",
     "explorer",
