@@ -163,3 +163,28 @@ def test_the_command_runs_the_learning_agent_on_a_shipped_profile(
     assert set(SHIPPED_PROFILES) == {"first-order", "two-history", "routine-change"}
     with pytest.raises(ValidationError, match="no shipped profile 'nobody'"):
         shipped_profile("nobody", BUILDING)
+
+
+def test_with_the_go_behaviors_on_the_network_wanders_among_them() -> None:
+    from triune.assistive import SuggestionAgent
+
+    reached = []
+    for room in ("ROOM3", "ROOM1", "HALL1", "ROOM2", "ELV2"):
+        for advice in ({}, {"DO_RADIO": 10.0}):
+            agent = SuggestionAgent(BUILDING, backend="engine")
+            agent.controller.perform_goto = True
+            agent.controller.at(room)
+            agent.advise(advice)
+            made = []
+            for _ in range(50):
+                agent.step()
+                assert agent.last_result is not None
+                selected = agent.last_result.selected
+                if selected is not None:
+                    made.append(selected)
+                    if selected.startswith("GO_"):
+                        agent.controller.at(selected.removeprefix("GO_"))
+            assert len(made) >= 45  # a selection nearly every step
+            reached += [(room, bool(advice), s) for s in made if not s.startswith("GO_")]
+    # unadvised, only GO behaviors; advised to RADIO, one DO behavior, from one room of five
+    assert reached == [("ROOM2", True, "DO_RADIO_AT_ROOM1")]

@@ -15,8 +15,8 @@ path to the nearest room offering the predicted want, as the wheelchair would tr
 controller is put in each room of the path in turn, for :data:`STEPS_PER_ROOM` steps (the last
 room for the rest of the deliberation), and the first DO behavior selected is the suggestion,
 whichever room it is in. The GO behaviors stay off (PERFORM_GOTO_SUGGESTION false): with them
-on, the network selected GO behaviors in all of 50 steps, from each of five rooms, advised or
-not, and never a DO behavior.
+on, the network wanders: in 50 steps from each of five rooms it selected only GO behaviors
+unadvised, and advised to RADIO reached a DO behavior from one room of the five.
 
 At the start of each day the learner learns from the day before. Nothing in the agent is drawn
 at random.
