@@ -188,3 +188,17 @@ def test_with_the_go_behaviors_on_the_network_wanders_among_them() -> None:
             reached += [(room, bool(advice), s) for s in made if not s.startswith("GO_")]
     # unadvised, only GO behaviors; advised to RADIO, one DO behavior, from one room of five
     assert reached == [("ROOM2", True, "DO_RADIO_AT_ROOM1")]
+
+
+def test_the_network_sees_the_agenda_at_the_time_of_each_want() -> None:
+    import datetime as dt
+    from pathlib import Path
+
+    from triune.assistive import Moment, load_agenda
+
+    example = Path(__file__).resolve().parents[2] / "examples" / "assistive" / "agenda.ics"
+    agent = LearningAgent(BUILDING, load_agenda(example))  # coffee every day 10:00-10:30
+    at_ten = dt.datetime(2026, 12, 16, 10, 0)  # the agenda begins on 2026-12-14
+    agent.suggest(Moment(1, 2, "HALL1", at_ten, ("WATER", "OJ"), "COFFEE"))
+    assert agent.agent.controller.time == at_ten
+    assert "TIME_COFFEE" in agent.agent.controller.state()

@@ -101,6 +101,7 @@ class LearningAgent:
             self.agent.advise(prediction_advice(self.prediction, self.agent.network.parameters))
         if new_day:
             self._today = []
+        self.agent.controller.set_time(moment.time)
         made = self.deliberate(moment.room)
         self.reason = (
             self.prediction.reason()
