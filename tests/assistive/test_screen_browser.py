@@ -175,6 +175,7 @@ def test_the_sweep_moves_the_box_and_lock_screen_stops_it(
     page.keyboard.press("Enter")
     expect(page.locator("#title")).to_have_text("Do")
     page.keyboard.press("Escape")
+    expect(page.locator("#title")).to_have_text("Main menu")  # the cancel has arrived
     server.sweep(4)  # from Do (the box stayed there) to Lock Screen
     expect(cells.nth(8)).to_have_class("cell marked")
     page.keyboard.press("Enter")

@@ -37,6 +37,7 @@ from triune.assistive._profile import (
 )
 from triune.assistive._render import building_dot, network_dot
 from triune.assistive._routine import Prediction, RoutineLearner
+from triune.assistive._routine_codelet import RoutineCodelet
 from triune.assistive._screen_server import ScreenServer
 from triune.assistive._session import ScreenSession
 from triune.assistive._study import (
@@ -93,6 +94,7 @@ __all__ = [
     "Phase",
     "Prediction",
     "Room",
+    "RoutineCodelet",
     "RoutineLearner",
     "Scenario",
     "ScreenCosts",
