@@ -16,6 +16,7 @@ EXTRAS: dict[str, tuple[str, ...]] = {
     "agenda": ("icalendar", "recurring_ical_events"),
     "web": ("starlette", "uvicorn"),
     "baselines": ("torch", "gymnasium"),
+    "fast": ("numba",),
 }
 """Each extra of ``pip install 'triune[...]'`` and the modules it installs."""
 

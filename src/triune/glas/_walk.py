@@ -23,6 +23,7 @@ from numpy.typing import NDArray
 
 from triune.errors import ValidationError
 from triune.glas._events import Events
+from triune.glas._fast import kernel
 from triune.glas._tree import END, INTERMEDIATE, ROOT, START, SolutionTree
 
 Profile = Literal["published", "thesis"]
@@ -298,24 +299,49 @@ def evaluate(
             f"{n_actions} action codes"
         )
     p_count, n = parents.shape
-    tables = compile_tables(parents, stimuli, n_stimuli, profile)
-    nodes = walk_tables(tables, events.stimuli)
-    rows = np.arange(p_count)[:, None]
-    if actions is None:
-        key = ((rows * n + nodes) * n_actions + events.actions[None, :]).reshape(-1)
-        weights = np.broadcast_to(events.rewards[None, :], nodes.shape).reshape(-1)
-        sums = np.bincount(key, weights=weights, minlength=p_count * n * n_actions).reshape(
-            p_count, n, n_actions
+    fast = kernel()
+    if fast is not None and p_count and len(events):
+        nodes, actions, reward, n_start, n_inter = fast(
+            np.ascontiguousarray(parents, dtype=np.intp),
+            np.ascontiguousarray(stimuli, dtype=np.intp),
+            np.ascontiguousarray(events.stimuli, dtype=np.intp),
+            np.ascontiguousarray(events.actions, dtype=np.intp),
+            np.ascontiguousarray(events.rewards, dtype=np.float64),
+            np.zeros((p_count, n), dtype=np.intp)
+            if actions is None
+            else np.ascontiguousarray(actions, dtype=np.intp),
+            n_stimuli,
+            n_actions,
+            profile == "published",
+            actions is None,
         )
-        best = sums[:, 1:, :].argmax(axis=2)
-        actions = np.concatenate([np.zeros((p_count, 1), dtype=np.intp), best], axis=1)
-    chosen = np.take_along_axis(actions, nodes, axis=1)
-    reward = ((chosen == events.actions[None, :]) * events.rewards[None, :]).sum(axis=1)
-    n_start = tables.start.sum(axis=1)
+    else:
+        tables = compile_tables(parents, stimuli, n_stimuli, profile)
+        nodes = walk_tables(tables, events.stimuli)
+        if actions is None:
+            actions = best_actions(nodes, events, n, n_actions)
+        chosen = np.take_along_axis(actions, nodes, axis=1)
+        won = (chosen == events.actions[None, :]) * events.rewards[None, :]
+        # summed in the events' order (as the compiled path sums), not pairwise
+        reward = won.cumsum(axis=1)[:, -1] if len(events) else np.zeros(p_count)
+        n_start = tables.start.sum(axis=1)
+        n_inter = np.take_along_axis(tables.intermediate, nodes, axis=1).sum(axis=1)
     if profile == "published":
         value = reward - (n + 1) + n_start / (n + 1)
     else:
-        n_inter = np.take_along_axis(tables.intermediate, nodes, axis=1).sum(axis=1)
         iota = 1.0 - (n_inter / len(events) if len(events) else 0.0)
         value = reward + iota - n
     return Evaluation(value.astype(np.float64), reward.astype(np.float64), actions, nodes)
+
+
+def best_actions(nodes: Ints, events: Events, n: int, n_actions: int) -> Ints:
+    """Each node's action with the largest reward sum over the events it answers; root: 0."""
+    p_count = nodes.shape[0]
+    rows = np.arange(p_count)[:, None]
+    key = ((rows * n + nodes) * n_actions + events.actions[None, :]).reshape(-1)
+    weights = np.broadcast_to(events.rewards[None, :], nodes.shape).reshape(-1)
+    sums = np.bincount(key, weights=weights, minlength=p_count * n * n_actions).reshape(
+        p_count, n, n_actions
+    )
+    best = sums[:, 1:, :].argmax(axis=2)
+    return np.concatenate([np.zeros((p_count, 1), dtype=np.intp), best], axis=1)

@@ -1,0 +1,146 @@
+"""GLAS's walk compiled by numba (the extra ``fast``): a population's answering nodes, tree by tree.
+
+The kernel builds each tree's transition table by the very rules of
+:func:`~triune.glas.compile_tables`, walks the events through it, and (when asked) sums the
+rewards per node and action to give each node its best action. Everything it computes is an
+integer, or a sum of rewards taken in the events' order, as ``numpy.bincount`` and
+``numpy.cumsum`` take them in the numpy path, so its results are that path's to the last bit;
+the fitness formula stays in numpy, shared by both.
+
+Without numba the numpy path runs; ``TRIUNE_GLAS_NUMBA=0`` in the environment chooses it too.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+Kernel = Callable[..., Any]
+_KERNEL: list[Kernel | None] = []
+
+
+def kernel() -> Kernel | None:
+    """The compiled kernel, or ``None`` without numba (or with ``TRIUNE_GLAS_NUMBA=0``)."""
+    if not _KERNEL:
+        _KERNEL.append(_compile() if os.environ.get("TRIUNE_GLAS_NUMBA", "1") != "0" else None)
+    return _KERNEL[0]
+
+
+def _compile() -> Kernel | None:
+    try:
+        import numba
+    except ImportError:
+        return None
+    compiled: Kernel = numba.njit(cache=True, nogil=True)(_walk_population)
+    return compiled
+
+
+def _walk_population(
+    parents: NDArray[np.intp],
+    stimuli: NDArray[np.intp],
+    event_stimuli: NDArray[np.intp],
+    event_actions: NDArray[np.intp],
+    event_rewards: NDArray[np.float64],
+    actions: NDArray[np.intp],
+    n_stimuli: int,
+    n_actions: int,
+    published: bool,
+    assign: bool,
+) -> tuple[
+    NDArray[np.intp], NDArray[np.intp], NDArray[np.float64], NDArray[np.intp], NDArray[np.intp]
+]:
+    """The walk of every tree of a population, and what its fitness needs.
+
+    Returns the answering nodes P×E, the actions P×N (the best ones with ``assign``), and per
+    tree the reward of the chosen actions (summed in the events' order), its start nodes and
+    the events an intermediate node answered.
+    """
+    p_count, n = parents.shape
+    n_events = event_stimuli.shape[0]
+    nodes = np.empty((p_count, n_events), dtype=np.intp)
+    best = actions.copy()
+    reward = np.zeros(p_count, dtype=np.float64)
+    n_start = np.zeros(p_count, dtype=np.intp)
+    n_intermediate = np.zeros(p_count, dtype=np.intp)
+    starts = np.zeros(n, dtype=np.bool_)
+    intermediates = np.zeros(n, dtype=np.bool_)
+    first_child = np.empty((n, n_stimuli), dtype=np.intp)
+    first_start = np.empty(n_stimuli, dtype=np.intp)
+    child_count = np.empty(n, dtype=np.intp)
+    start_of = np.empty(n, dtype=np.intp)
+    held = np.empty(n_stimuli, dtype=np.bool_)
+    nxt = np.empty((n, n_stimuli), dtype=np.intp)
+    answer = np.empty((n, n_stimuli), dtype=np.intp)
+    sums = np.empty((n, n_actions), dtype=np.float64)
+    for p in range(p_count):
+        first_child[:, :] = -1
+        first_start[:] = -1
+        child_count[:] = 0
+        held[:] = False
+        for k in range(n):
+            held[stimuli[p, k]] = True
+            starts[k] = parents[p, k] == 1
+            n_start[p] += starts[k]
+        for k in range(n - 1, 0, -1):  # from the last node, so that the earliest wins
+            c = parents[p, k] - 1
+            child_count[c] += 1
+            first_child[c, stimuli[p, k]] = k
+            if starts[k]:
+                first_start[stimuli[p, k]] = k
+        start_of[0] = 0
+        for k in range(1, n):
+            start_of[k] = k if starts[k] else start_of[parents[p, k] - 1]
+        intermediates[0] = False
+        for k in range(1, n):
+            intermediates[k] = not starts[k] and child_count[k] > 0
+        nxt[:, :] = -1  # each transition is worked out when the walk first needs it
+        current = 0
+        for e in range(n_events):
+            s = event_stimuli[e]
+            c = current
+            if nxt[c, s] < 0:
+                above = start_of[c]
+                moves_on = starts[c] or intermediates[c]
+                is_end = c > 0 and not moves_on and child_count[c] == 0
+                child = first_child[c, s]
+                if published:
+                    move = child if child >= 0 and stimuli[p, c] != s else c
+                    from_start = first_child[above, s]
+                    if from_start < 0 or stimuli[p, above] == s:
+                        from_start = above
+                    base = move if moves_on else (from_start if is_end else c)
+                    if held[s]:
+                        nxt[c, s] = first_start[s] if first_start[s] >= 0 else base
+                        answer[c, s] = nxt[c, s]
+                    else:
+                        nxt[c, s] = c
+                        answer[c, s] = 0
+                else:
+                    move = child if child >= 0 else c
+                    base = move if moves_on else (above if is_end else c)
+                    nxt[c, s] = first_start[s] if first_start[s] >= 0 else base
+                    answer[c, s] = nxt[c, s]
+            nodes[p, e] = answer[current, s]
+            n_intermediate[p] += intermediates[nodes[p, e]]
+            current = nxt[current, s]
+        if assign:
+            sums[:, :] = 0.0
+            for e in range(n_events):
+                sums[nodes[p, e], event_actions[e]] += event_rewards[e]
+            for k in range(1, n):
+                top = 0
+                for a in range(1, n_actions):
+                    if sums[k, a] > sums[k, top]:
+                        top = a
+                best[p, k] = top
+        total = 0.0
+        for e in range(n_events):
+            same = 1.0 if best[p, nodes[p, e]] == event_actions[e] else 0.0
+            won = same * event_rewards[e]  # as numpy multiplies: 0 · −r is −0
+            total = won if e == 0 else total + won
+        reward[p] = total
+    return nodes, best, reward, n_start, n_intermediate

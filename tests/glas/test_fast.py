@@ -1,0 +1,80 @@
+"""The compiled walk (numba, the extra ``fast``) gives the numpy path's numbers to the last bit."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import triune.glas._fast as fast
+from triune.glas import Evaluation, Events, Profile, evaluate
+
+pytest.importorskip("numba")
+
+
+@st.composite
+def populations(draw: st.DrawFn) -> tuple[np.ndarray, np.ndarray, np.ndarray, Events, int]:
+    n = draw(st.integers(1, 9))
+    s_count = draw(st.integers(1, 9))
+    p_count = draw(st.integers(1, 6))
+    parents = np.zeros((p_count, n), dtype=np.intp)
+    stimuli = np.zeros((p_count, n), dtype=np.intp)
+    actions = np.zeros((p_count, n), dtype=np.intp)
+    for p in range(p_count):
+        for k in range(1, n):
+            parents[p, k] = draw(st.integers(1, k))
+            stimuli[p, k] = draw(st.integers(0, s_count - 1))
+            actions[p, k] = draw(st.integers(0, 3))
+    rewards = st.floats(-1e3, 1e3, allow_nan=False, allow_infinity=False)  # fractions too
+    rows = draw(
+        st.lists(st.tuples(st.integers(0, s_count - 1), st.integers(0, 3), rewards), max_size=40)
+    )
+    return parents, stimuli, actions, Events.from_rows(rows), s_count
+
+
+def both(case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], assign: bool,
+         profile: Profile) -> tuple[Evaluation, Evaluation]:  # fmt: skip
+    parents, stimuli, actions, events, s_count = case
+    given_actions = None if assign else actions
+
+    def run() -> Evaluation:
+        return evaluate(parents, stimuli, given_actions, events, n_stimuli=s_count,
+                        n_actions=4, profile=profile)  # fmt: skip
+
+    compiled = run()
+    saved = list(fast._KERNEL)
+    fast._KERNEL[:] = [None]
+    try:
+        plain = run()
+    finally:
+        fast._KERNEL[:] = saved
+    return compiled, plain
+
+
+@settings(max_examples=250, deadline=None)
+@given(
+    case=populations(),
+    assign=st.booleans(),
+    profile=st.sampled_from(["published", "thesis"]),
+)
+def test_the_compiled_walk_equals_the_numpy_path_bit_for_bit(
+    case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], assign: bool, profile: Profile
+) -> None:
+    assert fast.kernel() is not None
+    compiled, plain = both(case, assign, profile)
+    for field in ("nodes", "actions"):
+        assert np.array_equal(getattr(compiled, field), getattr(plain, field)), field
+    for field in ("fitness", "reward"):  # the same bits, not only close
+        assert getattr(compiled, field).tobytes() == getattr(plain, field).tobytes(), field
+
+
+def test_the_environment_can_choose_the_numpy_path(monkeypatch: pytest.MonkeyPatch) -> None:
+    saved = list(fast._KERNEL)
+    monkeypatch.setenv("TRIUNE_GLAS_NUMBA", "0")
+    fast._KERNEL.clear()
+    try:
+        assert fast.kernel() is None
+    finally:
+        fast._KERNEL[:] = saved
+    assert fast.kernel() is not None
