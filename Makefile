@@ -5,6 +5,7 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-dev
 EXTRAS ?= dev,baselines
+JOBS ?= 2
 
 .PHONY: demo reproduce test lint docs package bench clean
 
@@ -13,9 +14,10 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[$(EXTRAS)]'
 	touch $@
 
-## The main job: regenerate every registered result of the thesis into report/.
+## The main job: regenerate every registered result of the thesis into report/, each
+## experiment's seeds spread over $(JOBS) processes.
 reproduce: $(STAMP)
-	$(BIN)/triune reproduce
+	$(BIN)/triune reproduce --jobs $(JOBS)
 
 ## Run the demo mind and print its trace.
 demo: $(STAMP)

@@ -20,6 +20,14 @@ def non_negative(text: str) -> int:
     return value
 
 
+def positive(text: str) -> int:
+    """An argparse type: a whole number >= 1."""
+    value = non_negative(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a number >= 1, got {value}")
+    return value
+
+
 def help_handler(parser: argparse.ArgumentParser) -> Callable[[argparse.Namespace], int]:
     """A handler for a command group run without a subcommand: print its help, exit 2."""
 

@@ -250,3 +250,39 @@ def test_disabled_progress_is_silent() -> None:
     progress.write("hello")
     progress.task("x", total=1).close()
     assert stream.getvalue() == ""
+
+
+def seeded_draw(seed: int) -> tuple[int, float]:
+    """A seeded run, as an experiment spreads them (module level: picklable)."""
+    import os
+
+    return os.getpid(), float(np.random.default_rng(seed).random())
+
+
+def spreading(context: Context) -> Outcome:
+    with context.progress.task("runs", total=6) as task:
+        runs = context.map(seeded_draw, list(range(6)), task.advance)
+    return Outcome(
+        "Spread.",
+        {"draws": [r[1] for r in runs], "pids": sorted({r[0] for r in runs})},
+        checks=[Check("ran", 6, len(runs), len(runs) == 6, "", "ours")],
+    )
+
+
+def test_jobs_spread_the_runs_over_processes_and_change_no_number(tmp_path: Path) -> None:
+    reg = ExperimentRegistry()
+    reg.add(Experiment("spreading", "Spreads its seeds", "ours", spreading))
+    numbers = []
+    for jobs in (1, 2):
+        reproduce([], tmp_path / f"r{jobs}", progress=QUIET, registry=reg, jobs=jobs)
+        results = json.loads((tmp_path / f"r{jobs}" / "results.json").read_text())
+        numbers.append(results["experiments"]["spreading"]["numbers"])
+    assert numbers[0]["draws"] == numbers[1]["draws"]
+    assert numbers[0]["draws"][0] == float(np.random.default_rng(0).random())
+    import os
+
+    here = os.getpid()
+    assert numbers[0]["pids"] == [here]  # one job: every run here
+    assert here not in numbers[1]["pids"] and len(numbers[1]["pids"]) <= 2  # in the workers
+    with pytest.raises(ExperimentError, match="jobs must be a whole number >= 1, got 0"):
+        reproduce([], tmp_path / "r0", progress=QUIET, registry=reg, jobs=0)

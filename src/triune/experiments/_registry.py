@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
-from typing import Any, Literal, get_args
+from typing import Any, Literal, TypeVar, get_args
 
 import numpy as np
 
@@ -31,6 +32,8 @@ class Figure:
     reproduces: str
     closeness: str
 
+
+R = TypeVar("R")
 
 ReferenceSource = Literal["thesis", "literature", "ours"]
 """Whose value a check compares with: the thesis', another publication's, or our own goal."""
@@ -148,12 +151,41 @@ class Context:
         quick: Run a reduced configuration (for smoke tests); the report says so.
         directory: The report folder being written.
         progress: Where to show progress.
+        jobs: How many processes the experiment may spread its runs over (:meth:`map`).
     """
 
     seed: int
     quick: bool
     directory: Path
     progress: Progress
+    jobs: int = 1
+
+    def map(
+        self,
+        fn: Callable[[Any], R],
+        items: Sequence[Any],
+        advance: Callable[[], None] | None = None,
+    ) -> list[R]:
+        """``fn`` over ``items``, the results in order, in :attr:`jobs` processes.
+
+        With one job (or one item) the runs are made here; with several, ``fn`` and the
+        items must be picklable. Each run must depend on its item alone (its own seed), so
+        that the results do not depend on the number of processes. ``advance`` is called as
+        each result comes.
+        """
+        out: list[R] = []
+        if self.jobs > 1 and len(items) > 1:
+            with ProcessPoolExecutor(max_workers=min(self.jobs, len(items))) as pool:
+                for result in pool.map(fn, items):
+                    out.append(result)
+                    if advance is not None:
+                        advance()
+            return out
+        for item in items:
+            out.append(fn(item))
+            if advance is not None:
+                advance()
+        return out
 
     def figure_path(self, stem: str, suffix: str = ".png") -> tuple[Path, str]:
         """Return where to write a figure: its absolute path and its path relative to the report."""

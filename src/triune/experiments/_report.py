@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from triune import __version__
+from triune._checks import is_whole
 from triune._extras import missing, require
 from triune._jsonable import to_jsonable
 from triune._progress import Progress
@@ -76,6 +77,7 @@ def reproduce(
     quick: bool = False,
     progress: Progress | None = None,
     registry: ExperimentRegistry = REGISTRY,
+    jobs: int = 1,
 ) -> Report:
     """Run the named experiments (all when none is named) and write the report folder.
 
@@ -91,12 +93,16 @@ def reproduce(
         quick: Run the reduced configurations (the report says so).
         progress: Where to show progress; standard error by default.
         registry: Where to look experiments up.
+        jobs: How many processes each experiment may spread its runs over; the numbers do
+            not depend on it.
 
     Raises:
         ExperimentError: an unknown name, or a destination triune must not replace.
         MissingExtraError: an extra the experiments need is not installed (checked
             before anything runs).
     """
+    if not is_whole(jobs) or jobs < 1:
+        raise ExperimentError(f"reproduce: jobs must be a whole number >= 1, got {jobs!r}")
     experiments = registry.select(names)
     absent = set(missing(extra for e in experiments for extra in e.extras))
     needing = [e.name for e in experiments if absent & set(e.extras)]
@@ -109,7 +115,9 @@ def reproduce(
     try:
         entries = []
         for experiment in experiments:
-            context = Context(seed=seed, quick=quick, directory=scratch, progress=progress)
+            context = Context(
+                seed=seed, quick=quick, directory=scratch, progress=progress, jobs=jobs
+            )
             entries.append(_run_one(experiment, context, progress))
         meta = _meta(seed, quick)
         (scratch / RESULTS_FILE).write_text(

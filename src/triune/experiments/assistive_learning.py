@@ -3,15 +3,14 @@
 The three shipped profiles (a first-order routine, one whose wants depend on the two wants
 before, one whose routine changes on day 16), each for 30 days and 20 seeds, with every agent
 on the same wants and interface errors: ``none``, ``thesis``, ``markov1``, ``learning`` (GLAS
-and the thesis' network together) and ``oracle``. Runs are spread over the machine's cores;
-each is seeded on its own, so the result does not depend on how they are spread.
+and the thesis' network together) and ``oracle``. Runs are spread over the context's processes
+(``triune reproduce --jobs N``); each is seeded on its own, so the result does not depend on
+how they are spread.
 """
 
 from __future__ import annotations
 
-import os
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
 import numpy as np
@@ -53,21 +52,11 @@ def run_one(task: tuple[str, str, int, int]) -> list[tuple[int, int]]:
 
 
 def run_all(
-    profiles: Sequence[str], seeds: Sequence[int], days: int, workers: int, advance: Any
+    context: Context, profiles: Sequence[str], seeds: Sequence[int], days: int, advance: Any
 ) -> dict[str, dict[str, np.ndarray]]:
     """Every run: per profile and agent, an array seeds × days × (accepted, interactions)."""
     tasks = [(p, a, s, days) for p in profiles for a in AGENTS for s in seeds]
-    if workers > 1:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            results = []
-            for result in pool.map(run_one, tasks):
-                results.append(result)
-                advance()
-    else:
-        results = []
-        for task in tasks:
-            results.append(run_one(task))
-            advance()
+    results = context.map(run_one, tasks, advance)
     out: dict[str, dict[str, np.ndarray]] = {}
     for (p, a, _, _), days_run in zip(tasks, results, strict=True):
         out.setdefault(p, {}).setdefault(a, np.zeros((0, days, 2)))
@@ -85,13 +74,12 @@ def run(context: Context) -> Outcome:
     """Five agents, three profiles, on the same wants and errors."""
     days = QUICK_DAYS if context.quick else DAYS
     seeds = [context.seed + i for i in range(QUICK_SEEDS if context.quick else SEEDS)]
-    workers = max(1, min(2, os.cpu_count() or 1))
     total = len(SHIPPED_PROFILES) * len(AGENTS) * len(seeds)
     with context.progress.task(
         f"{len(SHIPPED_PROFILES)} users × {len(AGENTS)} agents × {len(seeds)} seeds, {days} days",
         total=total,
     ) as task:
-        runs = run_all(SHIPPED_PROFILES, seeds, days, workers, task.advance)
+        runs = run_all(context, SHIPPED_PROFILES, seeds, days, task.advance)
     wants = shipped_profile(SHIPPED_PROFILES[0], load_building()).wants_per_day
     table = _table(runs, wants)
     adapted = _adaptation(runs, wants, days)

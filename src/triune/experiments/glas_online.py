@@ -11,6 +11,8 @@
 from __future__ import annotations
 
 import statistics
+from collections.abc import Callable
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -89,6 +91,11 @@ def figure_6_2_run(seed: int, iterations: int) -> dict[str, Any]:
     }
 
 
+def _contend(fn: Callable[[int, int], Any], budget: int, seed: int) -> Any:
+    """One learner's run on the standard task (picklable, for the context's processes)."""
+    return fn(seed, budget)
+
+
 def holds_rare_contexts(tree: SolutionTree) -> bool:
     """Whether ``tree`` has a node for Y right after A, or for X right after B."""
     a, b, x, y = (STIMULI.index(name) for name in "ABXY")
@@ -124,19 +131,14 @@ def run(context: Context) -> Outcome:
     task_seeds = seeds[:2] if context.quick else seeds
     contenders = learners()
     with context.progress.task(f"Figure 6.2, {len(seeds)} agents", total=len(seeds)) as task:
-        runs = []
-        for seed in seeds:
-            runs.append(figure_6_2_run(seed, iterations))
-            task.advance()
-    task_runs: dict[str, list[Any]] = {name: [] for name in contenders}
+        runs = context.map(partial(figure_6_2_run, iterations=iterations), seeds, task.advance)
+    task_runs: dict[str, list[Any]] = {}
     with context.progress.task(
         f"standard task, {len(contenders)} learners × {len(task_seeds)} seeds",
         total=len(task_seeds) * len(contenders),
     ) as task:
         for name, fn in contenders.items():
-            for seed in task_seeds:
-                task_runs[name].append(fn(seed, budget))
-                task.advance()
+            task_runs[name] = context.map(partial(_contend, fn, budget), task_seeds, task.advance)
 
     by_iteration = [[r["normalized_fitness"][i] for r in runs] for i in range(iterations)]
     median_f = [statistics.median(v) for v in by_iteration]
