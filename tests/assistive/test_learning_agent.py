@@ -24,14 +24,9 @@ from triune.assistive._routine import prediction_advice
 from triune.bn import Parameters
 from triune.errors import ValidationError
 
+from .test_simulated_users import SURE
+
 BUILDING = load_building()
-SURE = {
-    "name": "sure",
-    "start": "ROOM3",
-    "bci_accuracy": 1.0,
-    "wants_per_day": 4,
-    "transitions": {"START": {"COFFEE": 1.0}, "COFFEE": {"WATER": 1.0}, "WATER": {"COFFEE": 1.0}},
-}
 
 
 def accept_rate(days: list[Day], first: int) -> float:
@@ -120,7 +115,7 @@ def test_on_a_sure_routine_it_is_the_thesis_agent_then_the_oracle() -> None:
         thesis[0].interactions,
     )
     # from day 2 every want was foreseen (one day shows every transition) and accepted:
-    # 6 interactions each, as the oracle (test_simulated_users)
+    # 6 interactions each, as the oracle's (test_simulated_users)
     assert [(d.accepted, d.interactions) for d in learning[1:]] == [(4, 24)] * 6
 
 
@@ -202,3 +197,9 @@ def test_the_network_sees_the_agenda_at_the_time_of_each_want() -> None:
     agent.suggest(Moment(1, 2, "HALL1", at_ten, ("WATER", "OJ"), "COFFEE"))
     assert agent.agent.controller.time == at_ten
     assert "TIME_COFFEE" in agent.agent.controller.state()
+
+
+def test_a_history_never_seen_is_a_guess_without_advice() -> None:
+    guess = Prediction("TV", {}, 0, ("RADIO",))
+    assert guess.confidence == 0.0 and prediction_advice(guess, Parameters()) == {}
+    assert guess.reason() == "A guess: TV (this history was not seen in the days learned from)"

@@ -298,3 +298,25 @@ def test_allow_remote_warns_and_answers_only_for_the_given_host(
 
         assert ask(b"0.0.0.0:" + port).startswith(b"HTTP/1.1 200 ")
         assert ask(b"127.0.0.1:" + port).startswith(b"HTTP/1.1 421 ")
+
+
+def test_the_cli_learns_a_routine_first_and_refuses_a_bad_one(tmp_path: Path) -> None:
+    result = subprocess.run(
+        [sys.executable, "-m", "triune.cli", "assistive", "screen", "--at", "HALL1",
+         "--port", "0", "--rate", "0", "--duration", "0.2", "--routine", "two-history",
+         "--routine-days", "3"],
+        capture_output=True, text=True, check=True, timeout=60,
+    )  # fmt: skip
+    assert result.stdout.startswith("screen at http://127.0.0.1:")
+    log = tmp_path / "events.jsonl"
+    for bad, said in (
+        (["--routine-days", "0"], "--routine-days must be from 1 to 365, got 0"),
+        (["--routine", "nobody.json"], "nobody.json: cannot read the file"),
+    ):
+        refused = subprocess.run(
+            [sys.executable, "-m", "triune.cli", "assistive", "screen", "--at", "HALL1",
+             "--port", "0", "--log", str(log), "--routine", "two-history", *bad],
+            capture_output=True, text=True, timeout=60,
+        )  # fmt: skip
+        assert refused.returncode == 2 and said in refused.stderr, refused.stderr
+        assert not log.exists()

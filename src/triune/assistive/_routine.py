@@ -38,7 +38,8 @@ class Prediction:
     Attributes:
         want: The tree's answer: the want it predicts.
         odds: At the node that answers, how often each want came, over the days learned
-            from (fractions summing to 1).
+            from (fractions summing to 1; empty when the node answered none of them, and
+            then the confidence is 0).
         seen: How many wants that node answered over those days.
         context: The stimuli on the tree's path to the node (``START``: the day's start);
             empty when the root answers.
@@ -56,6 +57,8 @@ class Prediction:
 
     def reason(self) -> str:
         """One short line: the history it rests on and how often it held."""
+        if not self.seen:
+            return f"A guess: {self.want} (this history was not seen in the days learned from)"
         times = round(self.confidence * self.seen)
         told = f"you wanted {self.want} {times} of {self.seen} times"
         if not self.context:
@@ -134,7 +137,7 @@ class RoutineLearner:
         came = self._came.get(node, Counter())
         want = self.tree.action_name(self.tree.actions[node - 1])
         seen = sum(came.values())
-        odds = {w: n / seen for w, n in sorted(came.items())} if seen else {want: 1.0}
+        odds = {w: n / seen for w, n in sorted(came.items())}
         return Prediction(want, odds, seen, self._context(node))
 
     def _codes(self, history: Sequence[str]) -> list[int]:
@@ -163,6 +166,6 @@ def prediction_advice(prediction: Prediction | None, parameters: Parameters) -> 
     precondition does; at the weight of a goal (1), the advice weighed a tenth of that at the
     thesis' φ = 0.1 and γ = 0.01, and barely moved the selection.
     """
-    if prediction is None:
+    if prediction is None or not prediction.confidence:
         return {}
     return {done(prediction.want): prediction.confidence * parameters.phi / parameters.gamma}
