@@ -6,8 +6,8 @@ with ``--jobs`` processes; the experiments added since run here apart and are ti
 own. Each run writes its report to a temporary folder; the numbers of the experiments both
 trees have are compared, timings aside.
 
-Usage: ``python benchmarks/reproduce_time.py BEFORE_TREE [--jobs 2] [--json]`` (``git worktree
-add /tmp/before 642b2b6`` makes the tree before).
+Usage: ``python benchmarks/reproduce_time.py BEFORE_TREE [--jobs 2] [--keep DIR] [--json]``
+(``git worktree add /tmp/before 642b2b6`` makes the tree before).
 """
 
 from __future__ import annotations
@@ -61,10 +61,11 @@ def main() -> None:
     parser.add_argument("before", type=Path, help="a checkout of the tree before")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--json", action="store_true")
+    parser.add_argument("--keep", type=Path, help="keep the three reports in this folder")
     args = parser.parse_args()
     here = HERE.parent
     with tempfile.TemporaryDirectory() as scratch:
-        folder = Path(scratch)
+        folder = args.keep or Path(scratch)
         before = reproduce(args.before, BEFORE, folder / "before")
         after = reproduce(here, BEFORE, folder / "after", "--jobs", str(args.jobs))
         later = reproduce(here, LATER, folder / "later", "--jobs", str(args.jobs))

@@ -78,3 +78,25 @@ def test_the_environment_can_choose_the_numpy_path(monkeypatch: pytest.MonkeyPat
     finally:
         fast._KERNEL[:] = saved
     assert fast.kernel() is not None
+
+
+@settings(max_examples=150, deadline=None)
+@given(case=populations(), profile=st.sampled_from(["published", "thesis"]))
+def test_the_exhaustive_search_s_batches_are_the_same_compiled(
+    case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], profile: Profile
+) -> None:
+    from triune.glas._exhaustive import COMPILED_UP_TO, _Structure
+
+    parents, stimuli, _, events, s_count = case
+    if parents.shape[1] > COMPILED_UP_TO:
+        return
+    structure = _Structure(tuple(int(p) for p in parents[0]))
+    compiled = structure.evaluate(stimuli, events, s_count, 4, profile)
+    saved = list(fast._KERNEL)
+    fast._KERNEL[:] = [None]
+    try:
+        plain = structure.evaluate(stimuli, events, s_count, 4, profile)
+    finally:
+        fast._KERNEL[:] = saved
+    assert compiled[0].tobytes() == plain[0].tobytes()  # fitness, the same bits
+    assert np.array_equal(compiled[1], plain[1])  # actions

@@ -17,11 +17,15 @@ import numpy as np
 
 from triune.errors import ValidationError
 from triune.glas._events import Events
+from triune.glas._fast import kernel
 from triune.glas._tree import END, INTERMEDIATE, START, SolutionTree
 from triune.glas._walk import Floats, Ints, Profile, check_profile
 
 BATCH = 20_000
 """Trees evaluated at once."""
+COMPILED_UP_TO = 8
+"""The compiled walk (the extra ``fast``) evaluates trees of up to this many nodes; it sums
+the nodes' best rewards one after another, which is how numpy sums seven or fewer."""
 
 
 @dataclass(frozen=True)
@@ -138,6 +142,7 @@ class _Structure:
 
     def __init__(self, parent_vector: tuple[int, ...]) -> None:
         tree = SolutionTree(parent_vector, [0] * len(parent_vector), [0] * len(parent_vector))
+        self.parents = parent_vector
         self.n = tree.n
         self.kinds = tree.kinds()
         self.starts = [k for k in range(self.n) if self.kinds[k] == START]
@@ -150,6 +155,22 @@ class _Structure:
         self, stimuli: Ints, events: Events, n_stimuli: int, n_actions: int, profile: Profile
     ) -> tuple[Floats, Ints]:
         count, n = stimuli.shape
+        fast = kernel()
+        if fast is not None and n <= COMPILED_UP_TO and count and len(events):
+            _, actions, reward, _, n_inter = fast(
+                np.broadcast_to(np.asarray(self.parents, dtype=np.intp), (count, n)).copy(),
+                np.ascontiguousarray(stimuli, dtype=np.intp),
+                np.ascontiguousarray(events.stimuli, dtype=np.intp),
+                np.ascontiguousarray(events.actions, dtype=np.intp),
+                np.ascontiguousarray(events.rewards, dtype=np.float64),
+                np.zeros((count, n), dtype=np.intp),
+                n_stimuli,
+                n_actions,
+                profile == "published",
+                True,
+                True,
+            )
+            return self._fitness(reward, n_inter, n, len(events), profile), actions
         holds = stimuli[:, :, None] == np.arange(n_stimuli)[None, None, :]
         none = np.full((count, n_stimuli), -1, dtype=np.int8)
         first_start = none.copy()
@@ -209,10 +230,15 @@ class _Structure:
         best = sums[:, 1:, :].argmax(axis=2)
         reward = sums[:, 0, 0] + sums[:, 1:, :].max(axis=2).sum(axis=1)
         actions = np.concatenate([np.zeros((count, 1), dtype=np.intp), best], axis=1)
+        n_inter = self.intermediate[nodes].sum(axis=1)
+        return self._fitness(reward, n_inter, n, len(events), profile), actions
+
+    def _fitness(
+        self, reward: Floats, n_inter: Ints, n: int, n_events: int, profile: Profile
+    ) -> Floats:
         if profile == "published":
             value = reward - (n + 1) + self.n_start / (n + 1)
         else:
-            n_inter = self.intermediate[nodes].sum(axis=1)
-            iota = 1.0 - (n_inter / len(events) if len(events) else 0.0)
+            iota = 1.0 - (n_inter / n_events if n_events else 0.0)
             value = reward + iota - n
-        return value.astype(np.float64), actions
+        return np.asarray(value, dtype=np.float64)

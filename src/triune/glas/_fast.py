@@ -50,14 +50,17 @@ def _walk_population(
     n_actions: int,
     published: bool,
     assign: bool,
+    reward_by_node: bool = False,
 ) -> tuple[
     NDArray[np.intp], NDArray[np.intp], NDArray[np.float64], NDArray[np.intp], NDArray[np.intp]
 ]:
     """The walk of every tree of a population, and what its fitness needs.
 
     Returns the answering nodes P×E, the actions P×N (the best ones with ``assign``), and per
-    tree the reward of the chosen actions (summed in the events' order), its start nodes and
-    the events an intermediate node answered.
+    tree the reward of the chosen actions, its start nodes and the events an intermediate node
+    answered. The reward is summed in the events' order, or with ``reward_by_node`` (and
+    ``assign``) as the exhaustive search sums it: the root's sum for action 0, plus each other
+    node's best sum, in node order.
     """
     p_count, n = parents.shape
     n_events = event_stimuli.shape[0]
@@ -138,6 +141,12 @@ def _walk_population(
                         top = a
                 best[p, k] = top
         total = 0.0
+        if reward_by_node:
+            for k in range(1, n):
+                top_sum = sums[k, best[p, k]]
+                total = top_sum if k == 1 else total + top_sum
+            reward[p] = sums[0, 0] + total
+            continue
         for e in range(n_events):
             same = 1.0 if best[p, nodes[p, e]] == event_actions[e] else 0.0
             won = same * event_rewards[e]  # as numpy multiplies: 0 · −r is −0
