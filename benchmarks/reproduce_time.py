@@ -3,8 +3,8 @@
 The experiments the tree before has (by default those of commit 642b2b6: assistive,
 cognitive-cycle, explorer, glas-batch, glas-online) run there with its defaults, then here
 with ``--jobs`` processes; the experiments added since run here apart and are timed on their
-own. Each run writes its report to a temporary folder; the numbers of the experiments both
-trees have are compared, timings aside.
+own. Each run writes its report to a temporary folder; the numbers both versions of an
+experiment report are compared, timings aside.
 
 Usage: ``python benchmarks/reproduce_time.py BEFORE_TREE [--jobs 2] [--keep DIR] [--json]``
 (``git worktree add /tmp/before 642b2b6`` makes the tree before).
@@ -47,13 +47,25 @@ def reproduce(tree: Path, names: tuple[str, ...], out: Path, *extra: str) -> flo
     return time.perf_counter() - start
 
 
-def untimed(value: Any) -> Any:
-    """``value`` without the wall times it holds."""
-    if isinstance(value, dict):
-        return {k: untimed(v) for k, v in value.items() if "seconds" not in k}
-    if isinstance(value, list):
-        return [untimed(v) for v in value]
-    return value
+def differences(before: Any, after: Any, path: str = "") -> list[str]:
+    """Where the numbers both versions report differ.
+
+    Wall times are left aside, and so are keys only one has: what an experiment added since.
+    """
+    if isinstance(before, dict) and isinstance(after, dict):
+        out = []
+        for key in sorted(set(before) & set(after)):
+            if "seconds" not in key:
+                out += differences(before[key], after[key], f"{path}/{key}")
+        return out
+    if isinstance(before, list) and isinstance(after, list):
+        if len(before) != len(after):
+            return [f"{path} (lengths)"]
+        out = []
+        for i, (b, a) in enumerate(zip(before, after, strict=True)):
+            out += differences(b, a, f"{path}[{i}]")
+        return out
+    return [] if before == after else [path]
 
 
 def main() -> None:
@@ -72,7 +84,7 @@ def main() -> None:
         old = json.loads((folder / "before" / "results.json").read_text())["experiments"]
         new = json.loads((folder / "after" / "results.json").read_text())["experiments"]
         later_results = json.loads((folder / "later" / "results.json").read_text())
-    same = {name: untimed(old[name]["numbers"]) == untimed(new[name]["numbers"]) for name in BEFORE}
+    same = {name: not differences(old[name]["numbers"], new[name]["numbers"]) for name in BEFORE}
     result = {
         "date": datetime.date.today().isoformat(),
         "machine": machine(),
