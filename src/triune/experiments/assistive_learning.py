@@ -80,10 +80,11 @@ def run(context: Context) -> Outcome:
         total=total,
     ) as task:
         runs = run_all(context, SHIPPED_PROFILES, seeds, days, task.advance)
-    wants = shipped_profile(SHIPPED_PROFILES[0], load_building()).wants_per_day
+    first = shipped_profile(SHIPPED_PROFILES[0], load_building())  # the users share both
+    wants = first.wants_per_day
     table = _table(runs, wants)
     adapted = _adaptation(runs, wants, days)
-    bits = wolpaw_bits(shipped_profile(SHIPPED_PROFILES[0], load_building()).bci_accuracy)
+    bits = wolpaw_bits(first.bci_accuracy)
     checks = _checks(table, len(seeds), days)
     figures = []
     plt = context.pyplot()
