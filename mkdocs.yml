@@ -16,6 +16,7 @@ nav:
       - The inspector: inspector.md
       - Reliability: reliability.md
       - Reproduction: reproduction.md
+      - Spreading runs: cluster.md
       - Errata: errata.md
   - API reference:
       - triune: api/triune.md

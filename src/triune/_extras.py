@@ -17,6 +17,7 @@ EXTRAS: dict[str, tuple[str, ...]] = {
     "web": ("starlette", "uvicorn"),
     "baselines": ("torch", "gymnasium"),
     "fast": ("numba",),
+    "dask": ("distributed",),
 }
 """Each extra of ``pip install 'triune[...]'`` and the modules it installs."""
 

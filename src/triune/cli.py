@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from triune import __version__
-from triune._cli_tools import EXIT_FAILED, EXIT_USAGE, non_negative, positive
+from triune._cli_tools import EXIT_FAILED, EXIT_USAGE, non_negative, spread_arguments
 from triune._files import check_output
 from triune._web import require_web
 from triune.core import Mind, Tracer, TraceRecorder, format_cycle
@@ -67,6 +67,7 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
         quick=args.quick,
         progress=Progress(enabled=not args.quiet),
         jobs=args.jobs,
+        dask=args.dask,
     )
     for entry in report.entries:
         print(f"{entry.experiment.name:<20} {entry.status:<8} {entry.seconds:7.1f} s")
@@ -344,14 +345,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true", help="run reduced configurations (smoke test)")
     p.add_argument("--list", action="store_true", help="list the registered experiments and exit")
     p.add_argument("--quiet", action="store_true", help="no progress display")
-    p.add_argument(
-        "--jobs",
-        type=positive,
-        default=1,
-        metavar="N",
-        help="processes each experiment may spread its seeds over (default 1); the numbers do "
-        "not depend on it",
-    )
+    spread_arguments(p, "each experiment's runs")
     p.set_defaults(handler=_cmd_reproduce)
 
     p = sub.add_parser(

@@ -286,3 +286,22 @@ def test_jobs_spread_the_runs_over_processes_and_change_no_number(tmp_path: Path
     assert here not in numbers[1]["pids"] and len(numbers[1]["pids"]) <= 2  # in the workers
     with pytest.raises(ExperimentError, match="jobs must be a whole number >= 1, got 0"):
         reproduce([], tmp_path / "r0", progress=QUIET, registry=reg, jobs=0)
+
+
+def test_a_dask_cluster_makes_the_runs_and_changes_no_number(tmp_path: Path) -> None:
+    pytest.importorskip("distributed")
+    import os
+
+    reg = ExperimentRegistry()
+    reg.add(Experiment("spreading", "Spreads its seeds", "ours", spreading))
+    reproduce([], tmp_path / "serial", progress=QUIET, registry=reg)
+    reproduce([], tmp_path / "dask", progress=QUIET, registry=reg, dask="local:2")
+    serial, spread_out = (
+        json.loads((tmp_path / name / "results.json").read_text())["experiments"]["spreading"]
+        for name in ("serial", "dask")
+    )
+    assert spread_out["numbers"]["draws"] == serial["numbers"]["draws"]
+    assert os.getpid() not in spread_out["numbers"]["pids"]
+    with pytest.raises(ExperimentError, match="jobs and dask exclude each other"):
+        reproduce([], tmp_path / "both", progress=QUIET, registry=reg, jobs=2, dask="local:2")
+    assert not (tmp_path / "both").exists()

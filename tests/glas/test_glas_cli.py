@@ -181,3 +181,69 @@ def test_online_json_contract(capsys: pytest.CaptureFixture[str], tmp_path: Path
         )
     code, out, _ = run(capsys, "glas", "online", "--events", "100", "--generator", "standard")
     assert code == 0 and "the tree in use after 100 events" in out
+
+
+def test_learn_sweeps_seeds_and_optimizers_a_line_a_run(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    code, out, _ = run(
+        capsys, "glas", "learn", TABLE_5_3, "--nodes", "6-7", "--seeds", "0,2", "--quiet"
+    )
+    lines = out.splitlines()
+    assert code == 0 and lines[0].split() == [
+        "optimizer",
+        "seed",
+        "best",
+        "N",
+        "fitness",
+        "seconds",
+    ]
+    # the default learner finds Figure 5.9b's optimum, N = 7 and 43.25, from both seeds
+    assert [line.split()[:4] for line in lines[1:]] == [
+        ["default", "0", "7", "43.2500"],
+        ["default", "2", "7", "43.2500"],
+    ]
+    jobs = ["glas", "learn", TABLE_5_3, "--nodes", "6", "--seeds", "0-3", "--json", "--quiet"]
+    code, serial, _ = run(capsys, *jobs)
+    code_spread, spread_out, _ = run(capsys, *jobs, "--jobs", "2")
+    assert code == code_spread == 0 and json.loads(serial) == json.loads(spread_out)
+    output = str(tmp_path / "best.json")
+    for args, message in [
+        (["--seeds", "0-1", "-o", output], "-o writes one tree"),
+        (["--optimizer", "default,nope"], "--optimizer: unknown 'nope'; choose from default"),
+        (["--seeds", "5-3"], "the range 5-3 is reversed; write 3-5"),
+        (["--seeds", "a"], "seeds look like 3, 0-19 or 0,5,7"),
+        (["--seeds", "0-20000"], "holds more than 10,000 seeds"),
+    ]:
+        code, out, err = run(capsys, "glas", "learn", TABLE_5_3, "--nodes", "3", *args)
+        assert code == 2 and message in err and out == "", args
+    assert not Path(output).exists()
+    with pytest.raises(SystemExit) as stopped:  # argparse's own refusal, status 2
+        main(["glas", "learn", TABLE_5_3, "--jobs", "0"])
+    assert stopped.value.code == 2 and "expected a number >= 1, got 0" in capsys.readouterr().err
+
+
+def test_online_sweeps_seeds_each_as_its_own_run(capsys: pytest.CaptureFixture[str]) -> None:
+    sweep = ["glas", "online", "--events", "200", "--seeds", "3-4", "--json"]
+    code, out, _ = run(capsys, *sweep)
+    runs = [json.loads(line) for line in out.splitlines()]
+    assert code == 0 and [(r["seed"], r["events"]) for r in runs] == [(3, 200), (4, 200)]
+    for seed, swept in zip((3, 4), runs, strict=True):
+        code, alone, _ = run(
+            capsys, "glas", "online", "--events", "200", "--seed", str(seed), "--json"
+        )
+        assert code == 0 and swept["iterations"] == [
+            json.loads(line) for line in alone.splitlines()
+        ]
+    code, spread_out, _ = run(capsys, *sweep, "--jobs", "2")
+    assert code == 0 and [json.loads(line) for line in spread_out.splitlines()] == runs
+    code, table, _ = run(capsys, "glas", "online", "--events", "200", "--seeds", "3")
+    assert code == 0 and table.splitlines()[1].split()[:3] == ["3", "200", "2"]
+    for args, message in [
+        (["--seeds", "0-1", "--record", "x.sqlite"], "--record is for one agent"),
+        (["--seeds", "0-1", "--checkpoint", "x.json"], "--checkpoint is for one agent"),
+        (["--jobs", "2"], "--jobs and --dask spread a sweep: give --seeds too"),
+        (["--seeds", "0", "--env", "nope/Nope-v0"], "--env nope/Nope-v0:"),
+    ]:
+        code, out, err = run(capsys, "glas", "online", "--events", "100", *args)
+        assert code == 2 and message in err and out.strip() == "", args

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
+import builtins
 import importlib
 from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
@@ -12,6 +12,7 @@ from typing import Any, Literal, TypeVar, get_args
 
 import numpy as np
 
+from triune._parallel import Mapper
 from triune._progress import Progress
 from triune.errors import ExperimentError
 
@@ -151,14 +152,16 @@ class Context:
         quick: Run a reduced configuration (for smoke tests); the report says so.
         directory: The report folder being written.
         progress: Where to show progress.
-        jobs: How many processes the experiment may spread its runs over (:meth:`map`).
+        mapper: How :meth:`map` makes the runs: the builtin ``map`` (here, in order), a
+            process pool's, or a Dask cluster's (see ``triune reproduce --jobs`` and
+            ``--dask``).
     """
 
     seed: int
     quick: bool
     directory: Path
     progress: Progress
-    jobs: int = 1
+    mapper: Mapper = builtins.map
 
     def map(
         self,
@@ -166,23 +169,15 @@ class Context:
         items: Sequence[Any],
         advance: Callable[[], None] | None = None,
     ) -> list[R]:
-        """``fn`` over ``items``, the results in order, in :attr:`jobs` processes.
+        """``fn`` over ``items``, the results in order, made by :attr:`mapper`.
 
-        With one job (or one item) the runs are made here; with several, ``fn`` and the
-        items must be picklable. Each run must depend on its item alone (its own seed), so
-        that the results do not depend on the number of processes. ``advance`` is called as
-        each result comes.
+        Unless the runs are made here, ``fn`` and the items must be picklable. Each run
+        must depend on its item alone (its own seed), so that the results do not depend on
+        where it ran. ``advance`` is called as each result comes.
         """
         out: list[R] = []
-        if self.jobs > 1 and len(items) > 1:
-            with ProcessPoolExecutor(max_workers=min(self.jobs, len(items))) as pool:
-                for result in pool.map(fn, items):
-                    out.append(result)
-                    if advance is not None:
-                        advance()
-            return out
-        for item in items:
-            out.append(fn(item))
+        for result in self.mapper(fn, items):
+            out.append(result)
             if advance is not None:
                 advance()
         return out

@@ -20,6 +20,7 @@ from triune import __version__
 from triune._checks import is_whole
 from triune._extras import missing, require
 from triune._jsonable import to_jsonable
+from triune._parallel import check_dask, spread
 from triune._progress import Progress
 from triune.errors import ExperimentError
 from triune.experiments._registry import (
@@ -78,6 +79,7 @@ def reproduce(
     progress: Progress | None = None,
     registry: ExperimentRegistry = REGISTRY,
     jobs: int = 1,
+    dask: str | None = None,
 ) -> Report:
     """Run the named experiments (all when none is named) and write the report folder.
 
@@ -95,14 +97,23 @@ def reproduce(
         registry: Where to look experiments up.
         jobs: How many processes each experiment may spread its runs over; the numbers do
             not depend on it.
+        dask: A Dask cluster to spread the runs over instead: a scheduler's address
+            (``tcp://host:8786``) or ``local:N`` (needs the extra ``dask``).
 
     Raises:
         ExperimentError: an unknown name, or a destination triune must not replace.
+        ValidationError: ``dask`` is malformed, names a scheduler that does not answer, or
+            comes with ``jobs`` > 1.
         MissingExtraError: an extra the experiments need is not installed (checked
             before anything runs).
     """
     if not is_whole(jobs) or jobs < 1:
         raise ExperimentError(f"reproduce: jobs must be a whole number >= 1, got {jobs!r}")
+    if dask is not None:
+        check_dask(dask, "reproduce: dask")
+        if jobs > 1:
+            raise ExperimentError("reproduce: jobs and dask exclude each other")
+        require(("dask",), "reproducing on a Dask cluster")
     experiments = registry.select(names)
     absent = set(missing(extra for e in experiments for extra in e.extras))
     needing = [e.name for e in experiments if absent & set(e.extras)]
@@ -114,11 +125,12 @@ def reproduce(
     scratch = Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=target.parent))
     try:
         entries = []
-        for experiment in experiments:
-            context = Context(
-                seed=seed, quick=quick, directory=scratch, progress=progress, jobs=jobs
-            )
-            entries.append(_run_one(experiment, context, progress))
+        with spread(jobs, dask) as mapper:
+            for experiment in experiments:
+                context = Context(
+                    seed=seed, quick=quick, directory=scratch, progress=progress, mapper=mapper
+                )
+                entries.append(_run_one(experiment, context, progress))
         meta = _meta(seed, quick)
         (scratch / RESULTS_FILE).write_text(
             json.dumps(_results(entries, meta), indent=2) + "\n", encoding="utf-8"

@@ -5,7 +5,16 @@ from triune.glas._events import Events, load_events, parse_events
 from triune.glas._exhaustive import ExhaustiveResult, exhaustive, tree_count
 from triune.glas._genetic import GeneticAlgorithm
 from triune.glas._incremental import IncrementalLearner, LearningStep, insert_above, splice
-from triune.glas._learn import Job, LearnResult, NodeResult, learn, parse_nodes, run_job
+from triune.glas._learn import (
+    Job,
+    LearnResult,
+    NodeResult,
+    learn,
+    parse_nodes,
+    parse_seeds,
+    run_job,
+    sweep,
+)
 from triune.glas._methods import METHODS, Method, method
 from triune.glas._optimizers import Optimizer, Problem, Result, polish
 from triune.glas._render import tree_dot, tree_text
@@ -58,9 +67,11 @@ __all__ = [
     "method",
     "parse_events",
     "parse_nodes",
+    "parse_seeds",
     "polish",
     "run_job",
     "splice",
+    "sweep",
     "tree_count",
     "tree_dot",
     "tree_text",

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import builtins
 import re
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 from triune._checks import is_whole
 from triune._limits import clip
+from triune._parallel import Mapper
 from triune._seeding import derive_rng
 from triune.errors import ValidationError
 from triune.glas._events import Events
@@ -20,9 +21,6 @@ from triune.glas._walk import Profile, check_profile
 
 MAX_NODES = 64
 """The largest tree, in nodes, the learners search."""
-
-Mapper = Callable[[Callable[[Any], Any], Iterable[Any]], Iterator[Any]]
-"""A ``map``: the builtin (serial) or, for example, ``ProcessPoolExecutor().map``."""
 
 
 @dataclass(frozen=True)
@@ -106,6 +104,10 @@ def run_job(job: Job) -> NodeResult:
     return NodeResult(job.nodes, result.fitness, result.tree, result.evaluations, result.seconds)
 
 
+MAX_SEEDS = 10_000
+"""The most seeds one sweep takes."""
+
+
 def parse_nodes(text: str) -> list[int]:
     """``"2-9"``, ``"7"`` or ``"3,5,7"`` as a list of node counts.
 
@@ -114,21 +116,37 @@ def parse_nodes(text: str) -> list[int]:
     Raises:
         ValidationError: not that shape, a reversed range, or a count out of range.
     """
+    return _ranges(text, "node counts", "7, 2-9 or 3,5,7", 1, MAX_NODES)
+
+
+def parse_seeds(text: str) -> list[int]:
+    """``"0-19"``, ``"3"`` or ``"0,5,7"`` as a list of seeds, at most :data:`MAX_SEEDS`.
+
+    Raises:
+        ValidationError: not that shape, a reversed range, or too many seeds.
+    """
+    seeds = _ranges(text, "seeds", "3, 0-19 or 0,5,7", 0, 2**32 - 1)
+    if len(seeds) > MAX_SEEDS:
+        raise ValidationError(f"GLAS: at most {MAX_SEEDS:,} seeds, got {len(seeds):,}")
+    return seeds
+
+
+def _ranges(text: str, what: str, shapes: str, lowest: int, highest: int) -> list[int]:
     out: list[int] = []
     for part in text.split(","):
         part = part.strip()
-        if not re.fullmatch(r"[0-9]{1,6}(-[0-9]{1,6})?", part):
-            raise ValidationError(
-                f"GLAS: node counts look like 7, 2-9 or 3,5,7; got {clip(repr(text))}"
-            )
+        if not re.fullmatch(r"[0-9]{1,10}(-[0-9]{1,10})?", part):
+            raise ValidationError(f"GLAS: {what} look like {shapes}; got {clip(repr(text))}")
         low, _, high = part.partition("-")
         first, last = int(low), int(high or low)
         if last < first:
             raise ValidationError(f"GLAS: the range {part} is reversed; write {last}-{first}")
-        if first < 1 or last > MAX_NODES:
+        if first < lowest or last > highest:
             raise ValidationError(
-                f"GLAS: node counts must be from 1 to {MAX_NODES}, got {clip(repr(text))}"
+                f"GLAS: {what} must be from {lowest} to {highest}, got {clip(repr(text))}"
             )
+        if last - first >= MAX_SEEDS:
+            raise ValidationError(f"GLAS: the range {part} holds more than {MAX_SEEDS:,} {what}")
         out.extend(range(first, last + 1))
     return list(dict.fromkeys(out))
 
@@ -166,8 +184,52 @@ def learn(
         ValidationError: an unknown optimizer or profile, bad node counts, or codes
             beyond the alphabets.
     """
+    (result,) = sweep(
+        events,
+        nodes,
+        optimizers=(optimizer,),
+        profile=profile,
+        seeds=(seed,),
+        n_stimuli=n_stimuli,
+        n_actions=n_actions,
+        stimulus_names=stimulus_names,
+        action_names=action_names,
+        map=map,
+        progress=progress,
+    )
+    return result
+
+
+def sweep(
+    events: Events,
+    nodes: int | Sequence[int] = tuple(range(2, 10)),
+    *,
+    optimizers: Sequence[str] = ("default",),
+    profile: Profile = "published",
+    seeds: Sequence[int] = (0,),
+    n_stimuli: int | None = None,
+    n_actions: int | None = None,
+    stimulus_names: Sequence[str] | None = None,
+    action_names: Sequence[str] | None = None,
+    map: Mapper = builtins.map,
+    progress: Callable[[NodeResult], None] | None = None,
+) -> tuple[LearnResult, ...]:
+    """:func:`learn` for every optimizer and seed: one result each, optimizer by optimizer.
+
+    Every search (optimizer × seed × N) is one run of ``map``, so a pool or a cluster
+    spreads them all at once; each result is the one :func:`learn` gives alone.
+
+    Raises:
+        ValidationError: as :func:`learn`; also no optimizer, no seed, or a seed that is
+            not a whole number >= 0.
+    """
     check_profile(profile)
-    method(optimizer)
+    if not optimizers:
+        raise ValidationError("GLAS: name at least one optimizer")
+    for name in optimizers:
+        method(name)
+    if not seeds or any(not is_whole(s) or s < 0 for s in seeds):
+        raise ValidationError(f"GLAS: seeds must be whole numbers >= 0, got {clip(repr(seeds))}")
     counts = [nodes] if isinstance(nodes, int) else list(nodes)
     if not counts or any(not is_whole(n) or n < 1 for n in counts):
         raise ValidationError(f"GLAS: node counts must be integers >= 1, got {nodes!r}")
@@ -186,10 +248,14 @@ def learn(
         tuple(stimulus_names) if stimulus_names else None,
         tuple(action_names) if action_names else None,
     )
-    jobs = [Job(problem, n, optimizer, seed) for n in counts]
+    runs = [(name, seed) for name in optimizers for seed in seeds]
+    jobs = [Job(problem, n, name, seed) for name, seed in runs for n in counts]
     results = []
     for result in map(run_job, jobs):
         results.append(result)
         if progress is not None:
             progress(result)
-    return LearnResult(tuple(results), optimizer, profile, seed)
+    return tuple(
+        LearnResult(tuple(results[i * len(counts) : (i + 1) * len(counts)]), name, profile, seed)
+        for i, (name, seed) in enumerate(runs)
+    )

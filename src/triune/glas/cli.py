@@ -6,22 +6,27 @@ import argparse
 import contextlib
 import json
 import sys
-from concurrent.futures import ProcessPoolExecutor
+import time
+from dataclasses import replace
+from functools import partial
 from pathlib import Path
 from typing import Any
 
-from triune._cli_tools import help_handler
+from triune._cli_tools import help_handler, spread_arguments
 from triune._extras import require
 from triune._files import check_output, write_whole
 from triune._graphviz import FORMATS, render
+from triune._limits import clip
+from triune._parallel import spread
 from triune.core import Event, TraceRecorder
-from triune.errors import ValidationError
+from triune.errors import StateError, ValidationError
 from triune.glas._alphabets import ALPHABETS, alphabet_names, parse_stimuli
 from triune.glas._events import load_events
-from triune.glas._executive import TreeLearned
+from triune.glas._executive import EpsilonGreedy, TreeLearned
 from triune.glas._exhaustive import exhaustive, tree_count
-from triune.glas._learn import NodeResult, learn, parse_nodes
+from triune.glas._learn import LearnResult, NodeResult, parse_nodes, parse_seeds, sweep
 from triune.glas._methods import METHODS
+from triune.glas._online import AgentConfig
 from triune.glas._render import tree_dot, tree_text
 from triune.glas._tree import SolutionTree
 from triune.glas._walk import PROFILES, fitness, walk
@@ -71,22 +76,26 @@ def add_parser(sub: Any) -> None:
         help="learn the best tree for each N from events",
         description="Search the best tree of each N for the events and print the results; "
         'with --json: {"results": [{"nodes": N, "fitness": f, "tree": {...}}, ...], '
-        '"best": {...}}. Optimizers: '
+        '"best": {...}}; a sweep over several seeds or optimizers prints a line a run, and '
+        'with --json {"runs": [{"optimizer", "seed", "results", "best"}, ...]}. Optimizers: '
         + "; ".join(f"{m.name}: {m.summary}" for m in METHODS.values()),
     )
     p.add_argument("events", metavar="EVENTS", help="events CSV file")
     p.add_argument("--nodes", default="2-9", help="N to search: 7, 2-9 or 3,5,7 (default 2-9)")
     p.add_argument(
         "--optimizer",
-        choices=list(METHODS),
         default="default",
-        help="learning method (default: default)",
+        help="learning method, or several separated by commas for a sweep (default: default)",
     )
     profile(p)
     alphabet(p)
     p.add_argument("--seed", type=int, default=0, help="seed (default 0)")
-    p.add_argument("--jobs", type=int, default=1, help="processes searching N in parallel")
-    p.add_argument("-o", "--output", help="write the best tree's JSON there")
+    p.add_argument(
+        "--seeds",
+        help="a sweep over seeds instead: 0-19, 3 or 0,5,7 (each optimizer × seed × N is one run)",
+    )
+    spread_arguments(p, "the searches")
+    p.add_argument("-o", "--output", help="write the best tree's JSON there (one run only)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(handler=_learn)
@@ -133,6 +142,12 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--events", type=int, default=1000, help="events to run (default 1000)")
     p.add_argument("--every", type=int, default=100, help="N_e, events per iteration (100)")
     p.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    p.add_argument(
+        "--seeds",
+        help="a sweep: one agent per seed (0-19, 3 or 0,5,7), a summary line each; with --json "
+        '{"seed", "events", "iterations": [...]} per line',
+    )
+    spread_arguments(p, "the sweep's agents")
     p.add_argument("--epsilon-start", type=float, default=1.0, help="ε before the first tree")
     p.add_argument("--epsilon-decay", type=float, default=0.7, help="ε factor per iteration")
     p.add_argument("--epsilon-floor", type=float, default=0.02, help="smallest ε")
@@ -192,35 +207,42 @@ def _fitness(args: argparse.Namespace) -> int:
 def _learn(args: argparse.Namespace) -> int:
     from triune._progress import Progress
 
+    optimizers = _optimizers(args.optimizer)
+    seeds = parse_seeds(args.seeds) if args.seeds is not None else [args.seed]
+    one = len(optimizers) == 1 and len(seeds) == 1 and args.seeds is None
     if args.output:
+        if not one:
+            raise ValidationError(
+                "-o writes one tree: a sweep over seeds or optimizers has one a run (use --json)"
+            )
         check_output(args.output, (".json",))
     events = load_events(args.events)
     nodes = parse_nodes(args.nodes)
     stimulus_names, action_names, n_stimuli, n_actions = alphabet_names(args.alphabet, events)
-    if args.jobs < 1:
-        raise ValidationError(f"--jobs must be >= 1, got {args.jobs}")
     progress = Progress(enabled=not args.quiet)
-    task = progress.task(f"learning N={args.nodes}", total=len(nodes))
+    runs = len(nodes) * len(optimizers) * len(seeds)
+    task = progress.task(f"learning N={args.nodes}", total=runs)
 
     def report(result: NodeResult) -> None:
         task.advance()
 
-    kwargs: dict[str, Any] = {
-        "optimizer": args.optimizer,
-        "profile": args.profile,
-        "seed": args.seed,
-        "n_stimuli": n_stimuli,
-        "n_actions": n_actions,
-        "stimulus_names": stimulus_names,
-        "action_names": action_names,
-        "progress": report,
-    }
-    with task:
-        if args.jobs > 1:
-            with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-                result = learn(events, nodes, map=pool.map, **kwargs)
-        else:
-            result = learn(events, nodes, **kwargs)
+    with task, spread(args.jobs, args.dask) as mapper:
+        results = sweep(
+            events,
+            nodes,
+            optimizers=optimizers,
+            profile=args.profile,
+            seeds=seeds,
+            n_stimuli=n_stimuli,
+            n_actions=n_actions,
+            stimulus_names=stimulus_names,
+            action_names=action_names,
+            map=mapper,
+            progress=report,
+        )
+    if not one:
+        return _print_sweep(results, args.json)
+    (result,) = results
     if args.output:
         result.best.tree.save(args.output)
     if args.json:
@@ -235,11 +257,36 @@ def _learn(args: argparse.Namespace) -> int:
         tree_text(
             best.tree,
             f"best: N = {best.nodes}, fitness {best.fitness:.4f} "
-            f"({args.optimizer}, {args.profile} profile, seed {args.seed})",
+            f"({result.method}, {args.profile} profile, seed {result.seed})",
         )
     )
     if args.output:
         print(f"\nwrote {args.output}")
+    return 0
+
+
+def _optimizers(text: str) -> list[str]:
+    names = list(dict.fromkeys(part.strip() for part in text.split(",")))
+    unknown = [name for name in names if name not in METHODS]
+    if unknown:
+        raise ValidationError(
+            f"--optimizer: unknown {clip(repr(unknown[0]))}; choose from {', '.join(METHODS)}"
+        )
+    return names
+
+
+def _print_sweep(results: tuple[LearnResult, ...], as_json: bool) -> int:
+    if as_json:
+        runs = [{"optimizer": r.method, "seed": r.seed, **r.to_json()} for r in results]
+        print(json.dumps({"runs": runs}))
+        return 0
+    print(f"{'optimizer':<12}  {'seed':>6}  {'best N':>6}  {'fitness':>9}  {'seconds':>8}")
+    for r in results:
+        seconds = sum(n.seconds for n in r.results)
+        print(
+            f"{r.method:<12}  {r.seed:>6}  {r.best.nodes:>6}  {r.best.fitness:>9.4f}  "
+            f"{seconds:>8.3f}"
+        )
     return 0
 
 
@@ -277,21 +324,18 @@ def _render(args: argparse.Namespace) -> int:
 def _online(args: argparse.Namespace) -> int:
     require(("gym",), "the on-line agent")
     import triune.envs  # noqa: F401  # registers triune/OneTwoAX-v0
-    from triune.glas import AgentConfig, EpsilonGreedy, OnlineAgent
+    from triune.glas import OnlineAgent
 
+    if args.seeds is not None:
+        return _online_sweep(args)
+    if args.jobs > 1 or args.dask:
+        raise ValidationError("--jobs and --dask spread a sweep: give --seeds too")
     if args.checkpoint:
         check_output(args.checkpoint, (".json",))
     if args.resume:
         agent = OnlineAgent.resume(args.resume)
     else:
-        kwargs: dict[str, Any] = {}
-        if args.generator is not None:
-            kwargs["generator"] = args.generator
-        config = AgentConfig(
-            seed=args.seed,
-            every=args.every,
-            exploration=EpsilonGreedy(args.epsilon_start, args.epsilon_decay, args.epsilon_floor),
-        )
+        config, kwargs = _online_config(args)
         try:
             agent = OnlineAgent(args.env, config, **kwargs)
         except Exception as exc:
@@ -323,6 +367,85 @@ def _online(args: argparse.Namespace) -> int:
         print()
         print(tree_text(agent.tree, f"the tree in use after {agent.events} events"))
     return 0
+
+
+def _online_config(args: argparse.Namespace) -> tuple[AgentConfig, dict[str, Any]]:
+    kwargs: dict[str, Any] = {}
+    if args.generator is not None:
+        kwargs["generator"] = args.generator
+    config = AgentConfig(
+        seed=args.seed,
+        every=args.every,
+        exploration=EpsilonGreedy(args.epsilon_start, args.epsilon_decay, args.epsilon_floor),
+    )
+    return config, kwargs
+
+
+def _online_sweep(args: argparse.Namespace) -> int:
+    for flag, value in (
+        ("--checkpoint", args.checkpoint),
+        ("--resume", args.resume),
+        ("--record", args.record),
+    ):
+        if value:
+            raise ValidationError(f"{flag} is for one agent; a sweep with --seeds runs many")
+    seeds = parse_seeds(args.seeds)
+    config, kwargs = _online_config(args)
+    import gymnasium as gym
+
+    try:
+        gym.spec(args.env)  # an unknown id fails here, before any run
+    except gym.error.Error as exc:
+        raise ValidationError(f"--env {args.env}: {exc}") from None
+    if not args.json:
+        print(
+            f"{'seed':>6}  {'events':>6}  {'iterations':>10}  {'F_i':>6}  {'N':>3}  "
+            f"{'accuracy':>8}  {'targets':>7}  {'seconds':>7}"
+        )
+    run = partial(online_run, args.env, config, kwargs, args.events)
+    with spread(args.jobs, args.dask) as mapper:
+        for result in mapper(run, seeds):
+            _print_online_run(result, args.json)
+    return 0
+
+
+def online_run(
+    env: str, config: AgentConfig, env_kwargs: dict[str, Any], events: int, seed: int
+) -> dict[str, Any]:
+    """One agent of a sweep: ``config`` with ``seed``, stepped until ``events`` events."""
+    import triune.envs  # noqa: F401  # registers triune/OneTwoAX-v0 in this process
+    from triune.glas import OnlineAgent
+
+    start = time.perf_counter()
+    agent = OnlineAgent(env, replace(config, seed=seed), **env_kwargs)
+    while agent.events < events:
+        agent.step()
+        if agent.mind.failure_count:
+            raise StateError(f"the agent of seed {seed} failed: {agent.mind.errors[0]}")
+    return {
+        "seed": seed,
+        "events": agent.events,
+        "iterations": [it.to_json() for it in agent.iterations],
+        "seconds": time.perf_counter() - start,
+    }
+
+
+def _print_online_run(result: dict[str, Any], as_json: bool) -> None:
+    if as_json:
+        print(json.dumps({k: result[k] for k in ("seed", "events", "iterations")}), flush=True)
+        return
+    last = result["iterations"][-1] if result["iterations"] else None
+    if last is None:
+        print(f"{result['seed']:>6}  {result['events']:>6}  {0:>10}  no tree yet", flush=True)
+        return
+    accuracy = "—" if last["accuracy"] is None else f"{last['accuracy']:.1%}"
+    targets = "—" if last["target_accuracy"] is None else f"{last['target_accuracy']:.0%}"
+    print(
+        f"{result['seed']:>6}  {result['events']:>6}  {len(result['iterations']):>10}  "
+        f"{last['normalized_fitness']:>6.3f}  {last['nodes']:>3}  {accuracy:>8}  {targets:>7}  "
+        f"{result['seconds']:>7.2f}",
+        flush=True,
+    )
 
 
 def _print_iteration(event: Event, as_json: bool) -> None:
