@@ -8,7 +8,7 @@ from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from triune.core._codelet import Codelet
-from triune.errors import StateError, StopTimeoutError
+from triune.errors import StateError, StopTimeoutError, StoreError
 
 if TYPE_CHECKING:
     from triune.core._mind import Mind
@@ -119,15 +119,20 @@ class RealTimeScheduler:
         if binding is None:  # removed before its thread began
             return
         changed = binding.changed
+        batch = mind.raw_memory.batch
         due = time.monotonic()
         while not stop.is_set():
             if codelet.on_change and not changed.is_set():
                 changed.wait(_CHANGE_POLL)
                 continue
-            if mind.observed_turns:
-                codelet.take_observed_turn(mind, None)
-            else:
-                codelet.take_turn(mind, None)
+            try:
+                with batch():  # the turn's writes go out together
+                    if mind.observed_turns:
+                        codelet.take_observed_turn(mind, None)
+                    else:
+                        codelet.take_turn(mind, None)
+            except StoreError as exc:
+                mind.record_failure(codelet, "proc", exc, None)
             period = codelet.period
             if period > 0.0:
                 due += period

@@ -15,6 +15,7 @@ from triune._extras import require
 from triune.core import _redis_scripts as scripts
 from triune.core._memory import check_evaluation
 from triune.core._memory_object import Clock, MemoryObject
+from triune.core._redis_batch import Batching
 from triune.core._redis_encoding import encode
 from triune.core._redis_listener import RedisListener, text
 from triune.core._redis_recovery import Recovery
@@ -28,7 +29,7 @@ if TYPE_CHECKING:
 log = logging.getLogger("triune.redis")
 
 
-class RedisStore(Recovery, InProcessStore, Closing):
+class RedisStore(Batching, Recovery, InProcessStore, Closing):
     """Memory objects shared by every mind that uses the same Redis server and namespace.
 
     Each mind (a *node*) keeps a local copy of every memory object it created; a write goes
@@ -45,12 +46,24 @@ class RedisStore(Recovery, InProcessStore, Closing):
     back the same (NaN and infinities, mappings with keys other than text, other objects)
     is refused with a :class:`ValidationError` and nothing is written.
 
+    Batches: the writes codelets make during a stepped cycle (or one real-time turn) change
+    this node's copies at once, and go to Redis together when the cycle (the turn) ends, in
+    one pipelined round trip; each still takes its own shared version, in the order it was
+    made, unless the store coalesces. What other nodes write during a stepped cycle is taken
+    when it ends, after its own writes are sent, so every codelet of a cycle sees the same
+    state of the others. A shared version is known once its batch is sent: until then
+    :attr:`~triune.core.MemoryObject.version` stays the last one Redis gave. Writes made
+    outside a batch (by code outside a mind's schedulers) are sent at once. :meth:`sync`
+    returns once every write published before it has reached this mind, as without batches.
+
     Faults: when the connection to Redis breaks, the node reconnects with backoff, listens
     again, and puts each shared memory back in step with Redis (the highest version wins).
     When Redis lost its data (a restart without persistence) the nodes put their own states
     back, the highest version winning and a tie going to the lower node number, and log a
     warning. A write is never skipped: it is applied, or :meth:`SharedMemoryObject.set`
-    raises :class:`StoreError`. :meth:`drop` starts the namespace clean.
+    raises :class:`StoreError` (for a write in a batch, the end of the batch raises it:
+    ``mind.step()``, or the real-time codelet's turn records it as its failure).
+    :meth:`drop` starts the namespace clean.
 
     Args:
         url: Where the Redis server is, for example ``redis://127.0.0.1:6379/0``.
@@ -65,6 +78,11 @@ class RedisStore(Recovery, InProcessStore, Closing):
         reconnect_max: The longest wait between two attempts to reconnect.
         check_interval: Seconds between two checks that Redis still holds the namespace
             (a flush or a restart without persistence is then noticed without a write).
+        batching: Send the writes of a batch (a stepped cycle, a real-time turn) together
+            when it ends, in one round trip; with ``False`` each write is sent when made.
+        coalesce: Make the writes of one memory in one batch a single shared version (its
+            last info and evaluation), so other nodes see only where each batch ended;
+            by default every write is its own shared version.
 
     Raises:
         StoreError: the server cannot be reached.
@@ -88,8 +106,12 @@ class RedisStore(Recovery, InProcessStore, Closing):
         reconnect_delay: float = 0.1,
         reconnect_max: float = 5.0,
         check_interval: float = 1.0,
+        batching: bool = True,
+        coalesce: bool = False,
     ) -> None:
         super().__init__()
+        self._start_batching(batching)
+        self.coalesce = coalesce
         require(("redis",), "RedisStore")
         import redis
 
@@ -360,7 +382,14 @@ class RedisStore(Recovery, InProcessStore, Closing):
     def apply(
         self, name: str, version: int, info: str, evaluation: str, writer: int, kind: int
     ) -> None:
-        """Take a published state of memory ``name``.
+        """Take a published state of memory ``name``, or hold it while a stepped cycle runs."""
+        if not self.publish_held((name, version, info, evaluation, writer, kind)):
+            self.take(name, version, info, evaluation, writer, kind)
+
+    def take(
+        self, name: str, version: int, info: str, evaluation: str, writer: int, kind: int
+    ) -> None:
+        """Take a published state of memory ``name`` now.
 
         A write (kind 0), a checkpoint put back (1, taken as it is) or a state a node put back (2,
         which wins a tie when its node number is lower).

@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING, Any
 
 from triune.core._memory import check_evaluation
 from triune.core._memory_object import Clock, MemoryObject, Reading
+from triune.core._redis_batch import PendingWrite
 from triune.errors import StoreError
 
 if TYPE_CHECKING:
@@ -72,32 +73,49 @@ class SharedMemoryObject(MemoryObject):
         store = self._store
         encoded = store.encode(self._name, info) if info_given else ""
         now = self._clock()
+        pending = store.pending()
+        if pending is None:
+            self._send(info_given, encoded, checked, now)
+        else:  # this copy changes now; Redis gets the write when the batch ends
+            with self._lock:
+                self._set_state(
+                    self._version,
+                    encoded if info_given else json.dumps(self._info),
+                    checked or repr(self._evaluation),
+                    now,
+                )
+            pending.append(PendingWrite(self, info_given, encoded, checked, now))
+        if self._observers:
+            self._notify()
+
+    def send_alone(self, write: PendingWrite) -> None:
+        """Send a write of a batch on its own, recovering first when Redis asks to."""
+        self._send(write.info_given, write.encoded, write.evaluation, write.timestamp)
+
+    def settle(
+        self, version: int, info: bytes | str, evaluation: bytes | str, timestamp: float
+    ) -> None:
+        """Take the version (and state) Redis gave a write of this node's sent in a batch."""
+        with self._lock:
+            if version > self._version:
+                self._set_state(version, info, evaluation, timestamp)
+
+    def _send(self, info_given: bool, encoded: str, checked: str | None, now: float) -> None:
+        store = self._store
         for _ in range(_ATTEMPTS):
             token = store.new_token()
             with self._lock:
-                args: list[str | int] = [
-                    int(info_given),
-                    encoded,
-                    int(checked is not None),
-                    checked or "",
-                    store.node,
-                    self._version,
-                    store.epoch,
-                    token,
-                ]
-                reply = store.write(self._name, args, token)
+                write = PendingWrite(self, info_given, encoded, checked, now)
+                reply = store.write(self._name, store.write_args(write, token), token)
                 if reply[0] == b"ok":
                     if int(reply[1]) > self._version:
                         self._set_state(int(reply[1]), reply[2], reply[3], now)
-                    break
+                    return
             store.recover(self._name, reply)
-        else:
-            raise StoreError(
-                f"memory {self._name!r}: Redis at {store.url} kept refusing the write "
-                f"({reply[0]!r} {_ATTEMPTS} times)"
-            )
-        if self._observers:
-            self._notify()
+        raise StoreError(
+            f"memory {self._name!r}: Redis at {store.url} kept refusing the write "
+            f"({reply[0]!r} {_ATTEMPTS} times)"
+        )
 
     def adopt(
         self,

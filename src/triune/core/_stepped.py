@@ -53,8 +53,12 @@ class SteppedScheduler:
     def step(self) -> int:
         """Run one cycle and return its number (1 for the first).
 
+        Writes to a store that sends them elsewhere go out together when the cycle ends
+        (:meth:`~triune.core.MemoryStore.batch`).
+
         Raises:
             StateError: the mind is running in real time.
+            StoreError: the store could not send the cycle's writes.
         """
         if self._real_time.running:
             raise StateError("the mind is running in real time; stop() it before stepping")
@@ -62,18 +66,19 @@ class SteppedScheduler:
         self.step_count += 1
         step = self.step_count
         events = mind.events
-        if not events.active:
-            turn = Codelet.take_turn
-            for c in self._rack.order:
-                turn(c, mind, step)
-            return step
-        events.publish(StepBegun, step)
-        turn = Codelet.take_observed_turn if mind.observed_turns else Codelet.take_turn
-        if mind.summarized_turns:
-            self._summarized(turn, step)
-        else:
-            for c in self._rack.order:
-                turn(c, mind, step)
+        with mind.raw_memory.batch(hold_remote=True):
+            if not events.active:
+                turn = Codelet.take_turn
+                for c in self._rack.order:
+                    turn(c, mind, step)
+                return step
+            events.publish(StepBegun, step)
+            turn = Codelet.take_observed_turn if mind.observed_turns else Codelet.take_turn
+            if mind.summarized_turns:
+                self._summarized(turn, step)
+            else:
+                for c in self._rack.order:
+                    turn(c, mind, step)
         events.publish(StepEnded, step)
         return step
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import threading
 from abc import ABC, abstractmethod
 from collections.abc import Callable
+from contextlib import AbstractContextManager, nullcontext
 from typing import Any
 
 import numpy as np
@@ -16,6 +17,8 @@ from triune.core._policy import Policy
 from triune.errors import WiringError
 
 Unsubscribe = Callable[[], None]
+
+_NO_BATCH: AbstractContextManager[None] = nullcontext()
 
 
 class MemoryStore(ABC):
@@ -68,6 +71,17 @@ class MemoryStore(ABC):
         if not isinstance(memory, MemoryObject):
             raise WiringError(f"memory {name!r} is a {memory.kind}; set() writes memory objects")
         memory.set(info, evaluation)
+
+    def batch(self, hold_remote: bool = False) -> AbstractContextManager[None]:
+        """Group the writes this thread makes until the block ends (the schedulers use it).
+
+        The stepped scheduler opens one batch for each cycle, with ``hold_remote``: what
+        other processes write meanwhile is taken when the cycle ends. The real-time
+        scheduler opens one for each codelet's turn. A store that sends writes elsewhere
+        (:class:`~triune.core.RedisStore`) sends a batch's writes together when it ends;
+        in process there is nothing to group, and a batch changes nothing.
+        """
+        return _NO_BATCH
 
     def subscribe(self, name: str, observer: Observer) -> Unsubscribe:
         """Call ``observer(memory)`` after every write to ``name``; return what stops it."""

@@ -1,0 +1,212 @@
+"""How a :class:`~triune.core.RedisStore` sends a batch's writes: one pipelined round trip.
+
+A write made inside a batch (a stepped cycle, a real-time turn) changes the writer's copy at
+once and waits in the batch; when the batch ends, every waiting write goes to Redis in one
+pipeline, each still its own run of the write script, so each takes its own shared version
+in the order it was made. With coalescing, the writes of one memory in one batch become a
+single write of its last info and last evaluation. A write Redis refuses (a drop, lost data)
+is made again alone, through the path that recovers first.
+
+While a stepped cycle runs, the writes other nodes publish are held and taken when it ends,
+after its own writes are sent: every codelet of a cycle sees the same state of the others.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable
+from contextlib import AbstractContextManager
+from dataclasses import dataclass
+from types import TracebackType
+from typing import TYPE_CHECKING, Any
+
+from triune.errors import StoreError
+
+if TYPE_CHECKING:
+    from triune.core._shared_memory import SharedMemoryObject
+
+Published = tuple[str, int, str, str, int, int]
+"""A state another node published: name, version, info, evaluation, writer, kind."""
+
+
+@dataclass
+class PendingWrite:
+    """A write made in a batch, not yet sent."""
+
+    memory: SharedMemoryObject
+    info_given: bool
+    encoded: str
+    evaluation: str | None
+    timestamp: float
+
+
+class Batching:
+    """The part of :class:`~triune.core.RedisStore` that groups writes and holds remote ones."""
+
+    node: int
+    epoch: int
+    url: str
+    scripts: dict[str, Any]
+    coalesce: bool
+    _client: Any
+    _redis_errors: tuple[type[Exception], ...]
+    _unsettled: set[str]
+
+    if TYPE_CHECKING:  # the store's own, documented there
+
+        def key(self, name: str) -> str: ...
+
+        def channel(self, name: str) -> str: ...
+
+        def _keys(self, what: str) -> str: ...
+
+        def new_token(self) -> str: ...
+
+        def call(self, name: str, command: Callable[[], Any]) -> Any: ...
+
+        def take(
+            self, name: str, version: int, info: str, evaluation: str, writer: int, kind: int
+        ) -> None: ...
+
+    def _start_batching(self, batching: bool) -> None:
+        self._batching = batching
+        self._local = threading.local()
+        self._held: list[Published] | None = None
+        self._held_lock = threading.Lock()
+
+    def batch(self, hold_remote: bool = False) -> AbstractContextManager[None]:
+        """Group this thread's writes until the block ends; send them in one round trip then.
+
+        With ``hold_remote`` the writes of other nodes are also held until then. A batch
+        inside a batch of the same thread belongs to the outer one. Made with
+        ``batching=False``, a store sends each write when it is made, and a batch changes
+        nothing.
+
+        Raises:
+            StoreError: when the block ends, Redis failed: the writes may not have reached
+                it, and this node takes whatever Redis holds for those memories once it
+                answers again.
+        """
+        return _Batch(self, hold_remote)
+
+    def pending(self) -> list[PendingWrite] | None:
+        """This thread's open batch, or ``None`` outside one."""
+        return getattr(self._local, "pending", None) if self._batching else None
+
+    def publish_held(self, state: Published) -> bool:
+        """Hold a state another node published, while a cycle runs; False if none runs."""
+        with self._held_lock:
+            if self._held is None:
+                return False
+            self._held.append(state)
+            return True
+
+    def _hold(self) -> None:
+        with self._held_lock:
+            if self._held is None:
+                self._held = []
+
+    def _release(self) -> None:
+        while True:
+            with self._held_lock:
+                held = self._held
+                if not held:
+                    self._held = None
+                    return
+                self._held = []
+            for state in held:
+                self.take(*state)
+
+    def send(self, writes: list[PendingWrite]) -> None:
+        """Send ``writes`` in one pipelined round trip; take the versions Redis gives back."""
+        if not writes:
+            return
+        if self.coalesce:
+            writes = _coalesced(writes)
+        pipe = self._client.pipeline(transaction=False)
+        sha = self.scripts["write"].sha
+        for w in writes:
+            name = w.memory.name
+            keys = [self.key(name), self.channel(name), self._keys("epoch")]
+            pipe.evalsha(sha, len(keys), *keys, *self.write_args(w, self.new_token()))
+        try:
+            replies = pipe.execute(raise_on_error=False)
+        except self._redis_errors as exc:
+            names = sorted({w.memory.name for w in writes})
+            self._unsettled.update(names)
+            raise StoreError(
+                f"RedisStore node {self.node}: Redis at {self.url} failed while taking "
+                f"{len(writes)} writes of {', '.join(map(repr, names))}: they may not have "
+                f"reached it, and this node takes whatever Redis holds for them once it "
+                f"answers again ({exc})"
+            ) from exc
+        for w, reply in zip(writes, replies, strict=True):
+            if isinstance(reply, Exception) or reply[0] != b"ok":
+                w.memory.send_alone(w)  # a drop, lost data or an unknown script: recover first
+            else:
+                w.memory.settle(int(reply[1]), reply[2], reply[3], w.timestamp)
+
+    def write_args(self, write: PendingWrite, token: str) -> list[str | int]:
+        """The write script's arguments for ``write``, from its memory's version now."""
+        return [
+            int(write.info_given),
+            write.encoded,
+            int(write.evaluation is not None),
+            write.evaluation or "",
+            self.node,
+            write.memory.version,
+            self.epoch,
+            token,
+        ]
+
+
+def _coalesced(writes: list[PendingWrite]) -> list[PendingWrite]:
+    """One write per memory, at the place of its last: its last info and last evaluation."""
+    merged: dict[str, PendingWrite] = {}
+    for w in writes:
+        before = merged.pop(w.memory.name, None)
+        if before is not None:
+            w = PendingWrite(
+                w.memory,
+                w.info_given or before.info_given,
+                w.encoded if w.info_given else before.encoded,
+                w.evaluation if w.evaluation is not None else before.evaluation,
+                w.timestamp,
+            )
+        merged[w.memory.name] = w
+    return list(merged.values())
+
+
+class _Batch(AbstractContextManager[None]):
+    __slots__ = ("_hold_remote", "_outer", "_store")
+
+    def __init__(self, store: Batching, hold_remote: bool) -> None:
+        self._store = store
+        self._hold_remote = hold_remote
+        self._outer = False
+
+    def __enter__(self) -> None:
+        store = self._store
+        if not store._batching or getattr(store._local, "pending", None) is not None:
+            return
+        self._outer = True
+        store._local.pending = []
+        if self._hold_remote:
+            store._hold()
+
+    def __exit__(
+        self,
+        kind: type[BaseException] | None,
+        error: BaseException | None,
+        trace: TracebackType | None,
+    ) -> None:
+        if not self._outer:
+            return
+        store = self._store
+        writes: list[PendingWrite] = store._local.pending
+        store._local.pending = None
+        try:
+            store.send(writes)  # also when the block raised: its writes are made here
+        finally:
+            if self._hold_remote:
+                store._release()
