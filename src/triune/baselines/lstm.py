@@ -34,6 +34,7 @@ class SupervisedLSTM:
         torch.set_num_threads(1)
         generator = torch.Generator().manual_seed(seed)
         self.n_stimuli = n_stimuli
+        self._codes = torch.eye(n_stimuli).unsqueeze(1)  # row s: stimulus s, one-hot
         self.lstm = nn.LSTM(n_stimuli, hidden)
         self.head = nn.Linear(hidden, n_actions)
         with torch.no_grad():
@@ -49,9 +50,7 @@ class SupervisedLSTM:
         self.targets: list[int] = []
 
     def _one_hot(self, stimuli: list[int]) -> torch.Tensor:
-        x = torch.zeros(len(stimuli), 1, self.n_stimuli)
-        x[range(len(stimuli)), 0, stimuli] = 1.0
-        return x
+        return self._codes[stimuli]
 
     def begin_loop(self) -> None:
         """A new outer loop: reset the memory."""
@@ -60,8 +59,8 @@ class SupervisedLSTM:
 
     def act(self, stimulus: int) -> int:
         """The greedy action for ``stimulus``, carrying the memory forward."""
-        with torch.no_grad():
-            out, self.state = self.lstm(self._one_hot([stimulus]), self.state)
+        with torch.inference_mode():
+            out, self.state = self.lstm(self._codes[stimulus : stimulus + 1], self.state)
             return int(self.head(out[-1, 0]).argmax())
 
     def observe(self, stimulus: int, correct: int) -> None:

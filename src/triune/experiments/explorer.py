@@ -56,6 +56,11 @@ def run_agent(agent: str, seed: int, ticks: int, theta: float = THETA) -> dict[s
     }
 
 
+def _run_item(item: tuple[str, int, int, float]) -> dict[str, Any]:
+    """:func:`run_agent` on one (agent, seed, ticks, θ) (picklable, for the processes)."""
+    return run_agent(*item)
+
+
 def _summary(runs: list[dict[str, Any]]) -> dict[str, Any]:
     keys = ("meals", "meals_before_hungry", "share_hungry", "selections")
     return {
@@ -81,16 +86,14 @@ def run(context: Context) -> Outcome:
         f"two explorers, {len(seeds)} seeds, {len(thetas)} values of θ",
         total=len(seeds) * len(AGENTS) * (1 + len(thetas)),
     ) as task:
+        items = [(agent, seed, ticks, THETA) for agent in AGENTS for seed in seeds]
+        items += [(a, s, ticks, t) for t in thetas for a in AGENTS for s in seeds]
+        results = iter(context.map(_run_item, items, task.advance))
         for agent in AGENTS:
-            for seed in seeds:
-                runs[agent].append(run_agent(agent, seed, ticks))
-                task.advance()
+            runs[agent] = [next(results) for _ in seeds]
         for theta in thetas:
             for agent in AGENTS:
-                batch = []
-                for seed in seeds:
-                    batch.append(run_agent(agent, seed, ticks, theta))
-                    task.advance()
+                batch = [next(results) for _ in seeds]
                 sweep.append({"theta": theta, "agent": agent, **_summary(batch)})
 
     per_seed = {

@@ -11,6 +11,8 @@ stimuli; and the trees drawn as in Figure 5.9.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from functools import partial
 from importlib import resources
 from typing import Any
 
@@ -19,6 +21,7 @@ from triune.envs import ACTIONS, STIMULI
 from triune.experiments._registry import Check, Context, Figure, Outcome, register
 from triune.glas import (
     PROFILES,
+    LearnResult,
     Profile,
     SolutionTree,
     exhaustive,
@@ -44,6 +47,11 @@ def table_5_3() -> Any:
     return parse_events(text, "table-5.3-events.csv")
 
 
+def _search(search: Callable[[], Any]) -> Any:
+    """Run one search (picklable, for the context's processes)."""
+    return search()
+
+
 @register(
     "glas-batch",
     title="GLAS learning Table 5.3 for N = 2..9",
@@ -60,36 +68,47 @@ def run(context: Context) -> Outcome:
         ("ga-thesis", "published"),
     ]
     sweeps: dict[str, Any] = {}
-    total = len(runs) * len(nodes) + 2 * (exhaustive_up_to - 1) + (0 if context.quick else 1)
-    with context.progress.task(
-        f"three sweeps of N = 2..9, exhaustive searches up to N = {exhaustive_up_to}", total=total
-    ) as task:
-        for optimizer, profile in runs:
-            sweeps[f"{optimizer}/{profile}"] = learn(
-                events,
-                nodes,
-                optimizer=optimizer,
-                profile=profile,
-                seed=context.seed,
-                n_stimuli=7,
-                n_actions=3,
-                progress=lambda _r: task.advance(),
-                **NAMES,
+    # Every search is one run of the context's map, the longest (N = 7 with one start
+    # node, 14 million trees) first; each N's result depends on the seed, the optimizer
+    # and N alone, so it is the one a sweep gives.
+    searches: list[Callable[[], Any]] = []
+    if not context.quick:
+        searches.append(partial(exhaustive, events, 7, n_stimuli=7, n_actions=3, start_nodes=1))
+    for optimizer, profile in runs:
+        for n in nodes:
+            searches.append(
+                partial(
+                    learn,
+                    events,
+                    [n],
+                    optimizer=optimizer,
+                    profile=profile,
+                    seed=context.seed,
+                    n_stimuli=7,
+                    n_actions=3,
+                    **NAMES,
+                )
             )
-        oracle: dict[Profile, dict[int, float]] = {"published": {}, "thesis": {}}
-        for profile in PROFILES:
-            for n in range(2, exhaustive_up_to + 1):
-                oracle[profile][n] = exhaustive(
-                    events, n, n_stimuli=7, n_actions=3, profile=profile
-                ).fitness
-                task.advance()
-        one_start = (
-            None
-            if context.quick
-            else exhaustive(events, 7, n_stimuli=7, n_actions=3, start_nodes=1)
+    for profile in PROFILES:
+        for n in range(2, exhaustive_up_to + 1):
+            searches.append(
+                partial(exhaustive, events, n, n_stimuli=7, n_actions=3, profile=profile)
+            )
+    with context.progress.task(
+        f"three sweeps of N = 2..9, exhaustive searches up to N = {exhaustive_up_to}",
+        total=len(searches),
+    ) as task:
+        results = iter(context.map(_search, searches, task.advance))
+    one_start = None if context.quick else next(results)
+    for optimizer, profile in runs:
+        per_n = [next(results).results[0] for _ in nodes]
+        sweeps[f"{optimizer}/{profile}"] = LearnResult(
+            tuple(per_n), optimizer, profile, context.seed
         )
-        if one_start is not None:
-            task.advance()
+    oracle: dict[Profile, dict[int, float]] = {"published": {}, "thesis": {}}
+    for profile in PROFILES:
+        for n in range(2, exhaustive_up_to + 1):
+            oracle[profile][n] = next(results).fitness
 
     published = sweeps["default/published"]
     by_n = {r.nodes: r for r in published.results}

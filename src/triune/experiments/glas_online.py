@@ -91,9 +91,12 @@ def figure_6_2_run(seed: int, iterations: int) -> dict[str, Any]:
     }
 
 
-def _contend(fn: Callable[[int, int], Any], budget: int, seed: int) -> Any:
+def _contend(
+    contenders: dict[str, Callable[[int, int], Any]], budget: int, pair: tuple[str, int]
+) -> Any:
     """One learner's run on the standard task (picklable, for the context's processes)."""
-    return fn(seed, budget)
+    name, seed = pair
+    return contenders[name](seed, budget)
 
 
 def holds_rare_contexts(tree: SolutionTree) -> bool:
@@ -132,13 +135,17 @@ def run(context: Context) -> Outcome:
     contenders = learners()
     with context.progress.task(f"Figure 6.2, {len(seeds)} agents", total=len(seeds)) as task:
         runs = context.map(partial(figure_6_2_run, iterations=iterations), seeds, task.advance)
-    task_runs: dict[str, list[Any]] = {}
+    # One map for every learner, the slowest (the LSTM, listed last) first, so that no
+    # process waits for another's last run before the next learner's begin.
+    pairs = [(name, seed) for name in reversed(contenders) for seed in task_seeds]
     with context.progress.task(
         f"standard task, {len(contenders)} learners × {len(task_seeds)} seeds",
-        total=len(task_seeds) * len(contenders),
+        total=len(pairs),
     ) as task:
-        for name, fn in contenders.items():
-            task_runs[name] = context.map(partial(_contend, fn, budget), task_seeds, task.advance)
+        results = context.map(partial(_contend, contenders, budget), pairs, task.advance)
+    task_runs: dict[str, list[Any]] = {name: [] for name in contenders}
+    for (name, _), result in zip(pairs, results, strict=True):
+        task_runs[name].append(result)
 
     by_iteration = [[r["normalized_fitness"][i] for r in runs] for i in range(iterations)]
     median_f = [statistics.median(v) for v in by_iteration]
