@@ -4,7 +4,14 @@ from __future__ import annotations
 
 import pytest
 
-from triune.baselines import Criterion, TabularQ, learners, run_glas, run_qlearning
+from triune.baselines import (
+    Criterion,
+    StreakCriterion,
+    TabularQ,
+    learners,
+    run_glas,
+    run_qlearning,
+)
 from triune.errors import ValidationError
 
 
@@ -24,6 +31,29 @@ def test_an_error_restarts_the_count() -> None:
     for loop, correct in enumerate([True, False, True, False, True, True, True]):
         c.record(loop, correct)
     assert c.reached_at == 6  # epochs 4 and 5 are the first clean pair; seen complete at loop 6
+
+
+def test_the_strong_criterion_needs_a_streak_judged_stimulus_by_stimulus() -> None:
+    c = StreakCriterion(loops_per_epoch=2, streak=3)
+    answers = [(0, True), (0, True), (0, False), (1, True), (1, True), (2, True), (2, True)]
+    met_at = []
+    for loop, correct in answers:
+        c.record(loop, correct)
+        met_at.append(c.reached_at)
+    # the error resets the run; the third correct answer after it (in outer loop 2) meets it
+    assert met_at == [None, None, None, None, None, 3, 3] and c.run == 4
+    assert c.curve() == [0.2]  # epoch 0 (loops 0 and 1): one error in five stimuli
+
+
+def test_glas_under_the_strong_criterion_runs_longer_than_under_the_standard() -> None:
+    standard, strong = run_glas(0, 400), run_glas(0, 400, "strong")
+    assert standard.loops_to_criterion == 150
+    # seed 0's last error is in its fourth epoch (loops 75-99): two clean epochs end at 150,
+    # 1,000 answers in a row a hundred loops later
+    assert strong.reached and strong.loops_to_criterion == 250
+    assert strong.curve[3] > 0 and strong.curve[4:] == [0.0] * 5
+    with pytest.raises(ValidationError, match="criterion must be 'standard' or 'strong'"):
+        run_glas(0, 10, "weak")  # type: ignore[arg-type]
 
 
 def test_q_learning_has_no_memory_and_fails() -> None:

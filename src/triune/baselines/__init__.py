@@ -4,9 +4,11 @@ Tabular Q-learning needs nothing more; the LSTM needs the ``baselines`` extra
 (``pip install 'triune[baselines]'``, which pins the CPU build torch==2.13.0).
 """
 
-from triune.baselines._criterion import Criterion
+from triune.baselines._criterion import Criterion, StreakCriterion
 from triune.baselines._harness import (
     LOOPS_PER_EPOCH,
+    STREAK,
+    CriterionKind,
     RunResult,
     learners,
     run_glas,
@@ -18,8 +20,11 @@ from triune.baselines.qlearning import TabularQ
 
 __all__ = [
     "LOOPS_PER_EPOCH",
+    "STREAK",
     "Criterion",
+    "CriterionKind",
     "RunResult",
+    "StreakCriterion",
     "TabularQ",
     "learners",
     "run_glas",

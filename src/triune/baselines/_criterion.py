@@ -1,4 +1,4 @@
-"""The stopping rule of the PBWM simulations: no error in two consecutive epochs."""
+"""Stopping rules: no error in two consecutive epochs (PBWM), or a streak of correct answers."""
 
 from __future__ import annotations
 
@@ -47,3 +47,30 @@ class Criterion:
         """The share of errors in each complete epoch, in order."""
         last = max(self.errors, default=-1)
         return [self.errors[e] / self.stimuli[e] for e in range(last) if self.stimuli.get(e)]
+
+
+@dataclass
+class StreakCriterion(Criterion):
+    """The strong criterion of the later literature: ``streak`` correct answers in a row.
+
+    Each stimulus is judged as it is presented, as for :class:`Criterion`, whose per-epoch
+    error counts (and :meth:`curve`) it keeps as well; it is met at the stimulus that
+    completes the streak, and ``reached_at`` is then the outer loops presented, counting the
+    one in progress.
+
+    Attributes:
+        streak: Consecutive correct answers needed (1,000 in the literature).
+        run: Correct answers in a row so far.
+    """
+
+    streak: int = 1000
+    run: int = 0
+
+    def record(self, outer_loop: int, correct: bool) -> None:
+        """One stimulus of outer loop ``outer_loop`` (counted from 0), answered correctly or not."""
+        epoch = outer_loop // self.loops_per_epoch
+        self.errors[epoch] = self.errors.get(epoch, 0) + (not correct)
+        self.stimuli[epoch] = self.stimuli.get(epoch, 0) + 1
+        self.run = self.run + 1 if correct else 0
+        if self.reached_at is None and self.run >= self.streak:
+            self.reached_at = outer_loop + 1

@@ -5,14 +5,29 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Literal
 
-from triune.baselines._criterion import Criterion
+from triune.baselines._criterion import Criterion, StreakCriterion
 from triune.core import Event
 from triune.envs import ONE, TWO
 from triune.envs.onetwoax import OneTwoAXEnv
+from triune.errors import ValidationError
 
 LOOPS_PER_EPOCH = 25
+STREAK = 1000
+"""Consecutive correct answers of the strong criterion."""
+
+CriterionKind = Literal["standard", "strong"]
+"""``standard``: no error in two consecutive epochs; ``strong``: :data:`STREAK` in a row."""
+
+
+def new_criterion(kind: CriterionKind) -> Criterion:
+    """A fresh criterion of ``kind``."""
+    if kind == "standard":
+        return Criterion(LOOPS_PER_EPOCH)
+    if kind == "strong":
+        return StreakCriterion(LOOPS_PER_EPOCH, streak=STREAK)
+    raise ValidationError(f"criterion must be 'standard' or 'strong', got {kind!r}")
 
 
 @dataclass(frozen=True)
@@ -47,13 +62,13 @@ def standard_env() -> OneTwoAXEnv:
     return OneTwoAXEnv("standard", outer_loops=LOOPS_PER_EPOCH, epochs=10**9)
 
 
-def run_glas(seed: int, budget: int) -> RunResult:
+def run_glas(seed: int, budget: int, criterion_kind: CriterionKind = "standard") -> RunResult:
     """The on-line GLAS agent (default settings) until the criterion or ``budget`` outer loops."""
     from triune.glas import AgentConfig, EnvironmentStepped, OnlineAgent
 
+    criterion = new_criterion(criterion_kind)
     start = time.perf_counter()
     agent = OnlineAgent(standard_env(), AgentConfig(seed=seed))
-    criterion = Criterion(LOOPS_PER_EPOCH)
     loop = 0
 
     def stepped(event: Event) -> None:
@@ -75,13 +90,17 @@ Learn = Callable[[int, int, float, int, dict[str, Any]], None]
 
 
 def _run_tabular(
-    name: str, seed: int, budget: int, make: Callable[[OneTwoAXEnv], tuple[Choose, Learn]]
+    name: str,
+    seed: int,
+    budget: int,
+    make: Callable[[OneTwoAXEnv], tuple[Choose, Learn]],
+    criterion_kind: CriterionKind,
 ) -> RunResult:
     """Run a learner that answers one stimulus at a time until the criterion or the budget."""
+    criterion = new_criterion(criterion_kind)
     start = time.perf_counter()
     env = standard_env()
     choose, learn = make(env)
-    criterion = Criterion(LOOPS_PER_EPOCH)
     observation, _ = env.reset(seed=seed)
     loop = 0
     while not criterion.reached and loop < budget:
@@ -94,7 +113,7 @@ def _run_tabular(
     return _result(name, seed, criterion, loop, start)
 
 
-def run_qlearning(seed: int, budget: int) -> RunResult:
+def run_qlearning(seed: int, budget: int, criterion_kind: CriterionKind = "standard") -> RunResult:
     """Tabular Q-learning on the current stimulus (ε = 0.1, α = 0.1)."""
     from triune.baselines.qlearning import TabularQ
 
@@ -110,10 +129,10 @@ def run_qlearning(seed: int, budget: int) -> RunResult:
 
         return choose, learn
 
-    return _run_tabular("Q-learning", seed, budget, make)
+    return _run_tabular("Q-learning", seed, budget, make, criterion_kind)
 
 
-def run_lstm(seed: int, budget: int) -> RunResult:
+def run_lstm(seed: int, budget: int, criterion_kind: CriterionKind = "standard") -> RunResult:
     """The supervised LSTM (needs torch): memory reset at each digit, one step per outer loop."""
     from triune.baselines.lstm import SupervisedLSTM
 
@@ -132,7 +151,7 @@ def run_lstm(seed: int, budget: int) -> RunResult:
 
         return choose, learn
 
-    return _run_tabular("LSTM (supervised)", seed, budget, make)
+    return _run_tabular("LSTM (supervised)", seed, budget, make, criterion_kind)
 
 
 def _result(name: str, seed: int, criterion: Criterion, loop: int, start: float) -> RunResult:

@@ -15,6 +15,7 @@ from triune.experiments import (
     explorer,
     glas_batch,
     glas_online,
+    glas_strong,
     kitchen,
 )
 from triune.experiments._registry import (
@@ -48,6 +49,7 @@ __all__ = [
     "explorer",
     "glas_batch",
     "glas_online",
+    "glas_strong",
     "kitchen",
     "register",
     "render_markdown",
