@@ -53,13 +53,14 @@ docs: $(STAMP)
 bench:
 	$(PYTHON) -m venv .venv-bench
 	.venv-bench/bin/python -m pip install --quiet --disable-pip-version-check -e . -r benchmarks/requirements.txt
-	.venv-bench/bin/python -m pip install --quiet --disable-pip-version-check -e '.[plot,yaml,gym,baselines,redis,web,fast]' 'playwright>=1.40'
+	.venv-bench/bin/python -m pip install --quiet --disable-pip-version-check -e '.[plot,yaml,gym,baselines,redis,web,fast,dask]' 'playwright>=1.40'
 	.venv-bench/bin/python benchmarks/core_throughput.py
 	.venv-bench/bin/python benchmarks/bn_scaling.py
 	.venv-bench/bin/python benchmarks/glas_learning.py
 	.venv-bench/bin/python benchmarks/glas_evaluation.py
 	.venv-bench/bin/python benchmarks/glas_online.py
 	.venv-bench/bin/python benchmarks/store_sharing.py
+	.venv-bench/bin/python benchmarks/sweep_spread.py
 	.venv-bench/bin/python benchmarks/trace_store.py
 	.venv-bench/bin/python benchmarks/inspector_overhead.py
 

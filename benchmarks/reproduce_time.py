@@ -30,7 +30,7 @@ from benchmarks.core_throughput import machine, printed_as_json
 HERE = Path(__file__).resolve().parent
 
 BEFORE = ("assistive", "cognitive-cycle", "explorer", "glas-batch", "glas-online")
-LATER = ("continuous-explorer", "kitchen", "assistive-learning")
+LATER = ("continuous-explorer", "kitchen", "assistive-learning", "glas-strong")
 RUN = "import sys; from triune.cli import main; sys.exit(main(sys.argv[1:]))"
 
 

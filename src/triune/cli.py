@@ -58,7 +58,10 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     if args.list:
         for experiment in REGISTRY:
             needs = f" (needs {', '.join(experiment.extras)})" if experiment.extras else ""
-            print(f"{experiment.name:<20} {experiment.title}  [{experiment.reproduces}]{needs}")
+            named = " (runs only when named)" if experiment.named_only else ""
+            print(
+                f"{experiment.name:<20} {experiment.title}  [{experiment.reproduces}]{needs}{named}"
+            )
         return EXIT_OK
     report = reproduce(
         args.names,

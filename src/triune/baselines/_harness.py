@@ -42,6 +42,7 @@ class RunResult:
         loops_run: Outer loops presented in all.
         curve: Share of greedy errors in each complete epoch.
         seconds: Wall time.
+        nodes: The nodes of GLAS' tree at the end (``None`` for the other learners).
     """
 
     learner: str
@@ -51,6 +52,7 @@ class RunResult:
     loops_run: int
     curve: list[float] = field(default_factory=list)
     seconds: float = 0.0
+    nodes: int | None = None
 
     def to_json(self) -> dict[str, Any]:
         """As JSON data."""
@@ -62,13 +64,25 @@ def standard_env() -> OneTwoAXEnv:
     return OneTwoAXEnv("standard", outer_loops=LOOPS_PER_EPOCH, epochs=10**9)
 
 
-def run_glas(seed: int, budget: int, criterion_kind: CriterionKind = "standard") -> RunResult:
-    """The on-line GLAS agent (default settings) until the criterion or ``budget`` outer loops."""
+Environment = Callable[[], OneTwoAXEnv]
+"""Makes the task's environment (picklable: a function or a partial of a class)."""
+
+
+def run_glas(
+    seed: int,
+    budget: int,
+    criterion_kind: CriterionKind = "standard",
+    env: Environment = standard_env,
+) -> RunResult:
+    """The on-line GLAS agent (default settings) until the criterion or ``budget`` outer loops.
+
+    ``env`` makes the task (the standard 1-2-AX task by default).
+    """
     from triune.glas import AgentConfig, EnvironmentStepped, OnlineAgent
 
     criterion = new_criterion(criterion_kind)
     start = time.perf_counter()
-    agent = OnlineAgent(standard_env(), AgentConfig(seed=seed))
+    agent = OnlineAgent(env(), AgentConfig(seed=seed))
     loop = 0
 
     def stepped(event: Event) -> None:
@@ -80,7 +94,8 @@ def run_glas(seed: int, budget: int, criterion_kind: CriterionKind = "standard")
     agent.mind.events.subscribe(stepped, kinds=[EnvironmentStepped])
     while not criterion.reached and loop < budget:
         agent.step()
-    return _result("GLAS", seed, criterion, loop, start)
+    tree = agent.tree
+    return _result("GLAS", seed, criterion, loop, start, None if tree is None else tree.n)
 
 
 Choose = Callable[[int], tuple[int, int]]
@@ -95,11 +110,12 @@ def _run_tabular(
     budget: int,
     make: Callable[[OneTwoAXEnv], tuple[Choose, Learn]],
     criterion_kind: CriterionKind,
+    environment: Environment,
 ) -> RunResult:
     """Run a learner that answers one stimulus at a time until the criterion or the budget."""
     criterion = new_criterion(criterion_kind)
     start = time.perf_counter()
-    env = standard_env()
+    env = environment()
     choose, learn = make(env)
     observation, _ = env.reset(seed=seed)
     loop = 0
@@ -113,7 +129,12 @@ def _run_tabular(
     return _result(name, seed, criterion, loop, start)
 
 
-def run_qlearning(seed: int, budget: int, criterion_kind: CriterionKind = "standard") -> RunResult:
+def run_qlearning(
+    seed: int,
+    budget: int,
+    criterion_kind: CriterionKind = "standard",
+    env: Environment = standard_env,
+) -> RunResult:
     """Tabular Q-learning on the current stimulus (ε = 0.1, α = 0.1)."""
     from triune.baselines.qlearning import TabularQ
 
@@ -129,18 +150,28 @@ def run_qlearning(seed: int, budget: int, criterion_kind: CriterionKind = "stand
 
         return choose, learn
 
-    return _run_tabular("Q-learning", seed, budget, make, criterion_kind)
+    return _run_tabular("Q-learning", seed, budget, make, criterion_kind, env)
 
 
-def run_lstm(seed: int, budget: int, criterion_kind: CriterionKind = "standard") -> RunResult:
-    """The supervised LSTM (needs torch): memory reset at each digit, one step per outer loop."""
+def run_lstm(
+    seed: int,
+    budget: int,
+    criterion_kind: CriterionKind = "standard",
+    env: Environment = standard_env,
+) -> RunResult:
+    """The supervised LSTM (needs torch): memory reset at each digit, one step per outer loop.
+
+    In a task without digits (AX-CPT) an outer loop, a trial, begins with its cue.
+    """
     from triune.baselines.lstm import SupervisedLSTM
 
     def make(env: OneTwoAXEnv) -> tuple[Choose, Learn]:
         learner = SupervisedLSTM(env.n_stimuli, 3, seed)
+        task = getattr(env, "task", None)
+        starts = (ONE, TWO) if task is None else (task.digits or task.cues)
 
         def choose(s: int) -> tuple[int, int]:
-            if s in (ONE, TWO):  # an outer loop begins: learn from the last one, forget it
+            if s in starts:  # an outer loop begins: learn from the last one, forget it
                 learner.end_loop()
                 learner.begin_loop()
             greedy = learner.act(s)
@@ -151,10 +182,17 @@ def run_lstm(seed: int, budget: int, criterion_kind: CriterionKind = "standard")
 
         return choose, learn
 
-    return _run_tabular("LSTM (supervised)", seed, budget, make, criterion_kind)
+    return _run_tabular("LSTM (supervised)", seed, budget, make, criterion_kind, env)
 
 
-def _result(name: str, seed: int, criterion: Criterion, loop: int, start: float) -> RunResult:
+def _result(
+    name: str,
+    seed: int,
+    criterion: Criterion,
+    loop: int,
+    start: float,
+    nodes: int | None = None,
+) -> RunResult:
     return RunResult(
         learner=name,
         seed=seed,
@@ -163,6 +201,7 @@ def _result(name: str, seed: int, criterion: Criterion, loop: int, start: float)
         loops_run=loop + 1,
         curve=criterion.curve(),
         seconds=time.perf_counter() - start,
+        nodes=nodes,
     )
 
 

@@ -110,6 +110,8 @@ class RedisListener:
                     checked = time.monotonic()
                     self.store.check_namespace()
             except (StoreError, self.errors[0]) as exc:
+                if self.store.closed:  # closed while a message was being taken: nothing lost
+                    return
                 self._lost(exc)
             except Exception:  # the listener must not die silently
                 log.exception("RedisStore node %s: a message could not be applied", self.store.node)

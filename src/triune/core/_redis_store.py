@@ -204,6 +204,11 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         return self._listener.error
 
     @property
+    def closed(self) -> bool:
+        """Whether :meth:`close` was called."""
+        return self._stop.is_set()
+
+    @property
     def connected(self) -> bool:
         """Whether this node is connected and following the others."""
         return self._listener.connected.is_set()

@@ -1,7 +1,8 @@
 """The rules of the 1-2-AX task (thesis section 5.3), without any environment API.
 
-Codes: stimuli U, 1, 2, A, B, X, Y are 0..6 (Table 5.2), and the standard
-generator's extra cue C and probe Z are 7 and 8; actions I, L, R are 0..2.
+Codes: stimuli U, 1, 2, A, B, X, Y are 0..6 (Table 5.2), the standard
+generator's extra cue C and probe Z are 7 and 8, and the third digit of the 1-2-3-AX
+variant is 9; actions I, L, R are 0..2.
 """
 
 from __future__ import annotations
@@ -15,11 +16,11 @@ import numpy as np
 
 from triune.errors import ValidationError
 
-STIMULI = ("U", "1", "2", "A", "B", "X", "Y", "C", "Z")
-"""Stimulus names by code (the thesis stream uses 1..6 only)."""
+STIMULI = ("U", "1", "2", "A", "B", "X", "Y", "C", "Z", "3")
+"""Stimulus names by code (the thesis stream uses 1..6 only; 3 is 1-2-3-AX's third digit)."""
 ACTIONS = ("I", "L", "R")
 """Action names by code."""
-U, ONE, TWO, A, B, X, Y, C, Z = range(9)
+U, ONE, TWO, A, B, X, Y, C, Z, THREE = range(10)
 IGNORE, LEFT, RIGHT = range(3)
 
 

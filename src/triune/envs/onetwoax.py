@@ -115,10 +115,8 @@ class OneTwoAXEnv(gym.Env[np.int64, np.int64]):
                     f"1-2-AX: replayed stimuli must be codes 0..{self.n_stimuli - 1}"
                 )
             self._stream = ReplayStream(self.np_random, codes)
-        elif self.generator == "thesis":
-            self._stream = ThesisStream(self.np_random)
         else:
-            self._stream = StandardStream(self.np_random)
+            self._stream = self.new_stream()
         first = self._stream.next()
         if first is None:
             raise ValidationError("1-2-AX: the stream is empty")
@@ -126,6 +124,16 @@ class OneTwoAXEnv(gym.Env[np.int64, np.int64]):
         self._upcoming = self._stream.next()
         loop = self._current.outer_loop
         return np.int64(self._current.code), {"outer_loop": loop, "epoch": loop // self.outer_loops}
+
+    def new_stream(self) -> Stream:
+        """The generator's stream, drawn from the environment's generator."""
+        if self.generator == "thesis":
+            return ThesisStream(self.np_random)
+        return StandardStream(self.np_random)
+
+    def reward_of(self, stimulus: int, chosen: int, correct: int) -> float:
+        """The reward of answering ``stimulus`` with ``chosen`` (see :func:`reward`)."""
+        return reward(stimulus, chosen, correct)
 
     def step(self, action: np.int64 | int) -> tuple[np.int64, float, bool, bool, dict[str, Any]]:
         """Answer the current stimulus; returns the next one, the reward, and the step's info."""
@@ -135,7 +143,7 @@ class OneTwoAXEnv(gym.Env[np.int64, np.int64]):
             raise ValidationError(f"1-2-AX: action must be 0 (I), 1 (L) or 2 (R), got {action!r}")
         answered = self._current
         chosen = int(action)
-        value = reward(answered.code, chosen, answered.correct)
+        value = self.reward_of(answered.code, chosen, answered.correct)
         self._steps += 1
         info = {
             "stimulus": answered.code,
@@ -181,15 +189,12 @@ class OneTwoAXEnv(gym.Env[np.int64, np.int64]):
 
     def set_state(self, state: dict[str, Any]) -> None:
         """Take back a state of :meth:`get_state`: the episode continues from there."""
-        kinds: dict[str, type[Stream]] = {
-            "ThesisStream": ThesisStream,
-            "StandardStream": StandardStream,
-            "ReplayStream": ReplayStream,
-        }
         try:
-            kind = kinds[state["stream"]]
+            stream = self.restored_stream(state["stream"])
         except (KeyError, TypeError):
-            raise ValidationError("1-2-AX: not a state of get_state()") from None
+            stream = None
+        if stream is None:
+            raise ValidationError("1-2-AX: not a state of get_state()")
         if set(state) != {"stream", "stream_state", "current", "upcoming", "steps"}:
             raise ValidationError(
                 "1-2-AX: a state has the fields stream, stream_state, current, upcoming, steps"
@@ -199,14 +204,25 @@ class OneTwoAXEnv(gym.Env[np.int64, np.int64]):
         steps = state["steps"]
         if type(steps) is not int or steps < 0:
             raise ValidationError(f"1-2-AX: field 'steps' must be a count >= 0, got {steps!r}")
-        stream = kind.__new__(kind)
-        Stream.__init__(stream, self.np_random)
         stream.restore(state["stream_state"])
         self._stream = stream
         self._current = current
         self._upcoming = upcoming
         self._steps = steps
         self._last = None
+
+    def restored_stream(self, kind: str) -> Stream | None:
+        """A stream of the kind a saved state names, before it takes its state back."""
+        kinds: dict[str, type[Stream]] = {
+            "ThesisStream": ThesisStream,
+            "StandardStream": StandardStream,
+            "ReplayStream": ReplayStream,
+        }
+        if kind not in kinds:
+            return None
+        stream = kinds[kind].__new__(kinds[kind])
+        Stream.__init__(stream, self.np_random)
+        return stream
 
     def render(self) -> str | None:
         """The last step as text (``render_mode="ansi"``)."""

@@ -16,6 +16,7 @@ from triune.experiments import (
     glas_batch,
     glas_online,
     glas_strong,
+    glas_tasks,
     kitchen,
 )
 from triune.experiments._registry import (
@@ -50,6 +51,7 @@ __all__ = [
     "glas_batch",
     "glas_online",
     "glas_strong",
+    "glas_tasks",
     "kitchen",
     "register",
     "render_markdown",

@@ -214,6 +214,8 @@ class Experiment:
         run: Runs it and returns its :class:`Outcome`.
         extras: The optional extras it cannot run without (its module imports them only
             inside ``run``, so that listing the experiments needs none).
+        named_only: Run only when named (a long study): ``triune reproduce`` without
+            names leaves it out.
     """
 
     name: str
@@ -221,6 +223,7 @@ class Experiment:
     reproduces: str
     run: Run
     extras: tuple[str, ...] = ()
+    named_only: bool = False
 
 
 class ExperimentRegistry:
@@ -245,12 +248,18 @@ class ExperimentRegistry:
         return experiment
 
     def register(
-        self, name: str, *, title: str, reproduces: str, extras: tuple[str, ...] = ()
+        self,
+        name: str,
+        *,
+        title: str,
+        reproduces: str,
+        extras: tuple[str, ...] = (),
+        named_only: bool = False,
     ) -> Callable[[Run], Run]:
         """Decorator: register the decorated ``run(context) -> Outcome`` function."""
 
         def decorate(run: Run) -> Run:
-            self.add(Experiment(name, title, reproduces, run, extras))
+            self.add(Experiment(name, title, reproduces, run, extras, named_only))
             return run
 
         return decorate
@@ -268,9 +277,12 @@ class ExperimentRegistry:
             raise ExperimentError(f"no experiment called {name!r}; registered: {known}") from None
 
     def select(self, names: Sequence[str] = ()) -> list[Experiment]:
-        """The named experiments in the order given (each once); all when none is named."""
+        """The named experiments in the order given (each once).
+
+        When none is named: every one but those that run only when named.
+        """
         if not names:
-            return list(self._experiments.values())
+            return [e for e in self._experiments.values() if not e.named_only]
         return [self.get(name) for name in dict.fromkeys(names)]
 
     def names(self) -> list[str]:
@@ -289,7 +301,14 @@ REGISTRY = ExperimentRegistry()
 
 
 def register(
-    name: str, *, title: str, reproduces: str, extras: tuple[str, ...] = ()
+    name: str,
+    *,
+    title: str,
+    reproduces: str,
+    extras: tuple[str, ...] = (),
+    named_only: bool = False,
 ) -> Callable[[Run], Run]:
     """Register an experiment in :data:`REGISTRY` (a decorator on its ``run`` function)."""
-    return REGISTRY.register(name, title=title, reproduces=reproduces, extras=extras)
+    return REGISTRY.register(
+        name, title=title, reproduces=reproduces, extras=extras, named_only=named_only
+    )

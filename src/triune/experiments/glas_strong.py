@@ -51,7 +51,7 @@ def run(context: Context) -> Outcome:
     """GLAS and the LSTM to 1,000 consecutive correct greedy answers, over seeds."""
     from triune.baselines import LOOPS_PER_EPOCH
 
-    seeds = [context.seed + i for i in range(2 if context.quick else 20)]
+    seeds = [context.seed + i for i in range(1 if context.quick else 20)]
     budgets = {"GLAS": 800 if context.quick else 3000, "LSTM": 2000 if context.quick else 6000}
     # The LSTM's runs are the longer: they go first, so no process waits on one at the end.
     pairs = [(name, seed) for name in ("LSTM", "GLAS") for seed in seeds]
@@ -161,5 +161,5 @@ def _summary(summary: dict[str, dict[str, Any]], seeds: int, quick: bool) -> str
             "answers took the outer loops after it.",
         ]
     if quick:
-        lines += ["", "This is the quick configuration: 2 seeds and smaller budgets."]
+        lines += ["", "This is the quick configuration: 1 seed and smaller budgets."]
     return "\n".join(lines)

@@ -9,7 +9,7 @@ from triune.glas._tree import SolutionTree
 
 ALPHABETS: dict[str, tuple[tuple[str, ...], tuple[str, ...]] | None] = {
     "1-2-AX": (STIMULI[:7], ACTIONS),
-    "standard": (STIMULI, ACTIONS),
+    "standard": (STIMULI[:9], ACTIONS),
     "codes": None,
 }
 """Stimulus and action names: the thesis' Table 5.2, the standard generator's (with C and Z),

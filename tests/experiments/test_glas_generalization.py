@@ -1,0 +1,56 @@
+"""The experiments glas-strong and glas-tasks (quick configurations)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from triune.experiments import REGISTRY, Context, Progress
+
+
+def _quick(name: str, tmp_path: Path) -> object:
+    return REGISTRY.get(name).run(
+        Context(seed=0, quick=True, directory=tmp_path, progress=Progress(enabled=False))
+    )
+
+
+def test_glas_strong_runs_to_a_streak_of_1000(tmp_path: Path) -> None:
+    pytest.importorskip("torch")
+    outcome = _quick("glas-strong", tmp_path)
+    summary = outcome.numbers["summary"]  # type: ignore[attr-defined]
+    # seed 0 of the standard task: the baselines' own test finds GLAS' streak ends at 250
+    assert summary["GLAS"]["loops"] == [250] and summary["GLAS"]["reached"] == 1
+    checks = {c.quantity: c for c in outcome.checks}  # type: ignore[attr-defined]
+    assert checks["GLAS: median outer loops to the strong criterion"].agrees
+    her = checks["GLAS against HER, the fastest in the archibrain files (median outer loops)"]
+    assert her.reference == 598 and her.agrees
+
+
+def test_glas_tasks_runs_only_when_named_and_reports_every_task(tmp_path: Path) -> None:
+    pytest.importorskip("torch")
+    assert "glas-tasks" not in [e.name for e in REGISTRY.select()]
+    assert REGISTRY.select(["glas-tasks"])[0].named_only
+    outcome = _quick("glas-tasks", tmp_path)
+    tasks = outcome.numbers["tasks"]  # type: ignore[attr-defined]
+    assert list(tasks) == [
+        "1-2-AX, 1 inner loop",
+        "1-2-AX, 1-2 inner loops",
+        "1-2-AX, 1-4 inner loops (standard)",
+        "1-2-AX, 1-8 inner loops",
+        "AX-CPT",
+        "1-2-3-AX",
+    ]
+    # the standard variant draws the standard task's stream: GLAS meets the criterion at
+    # 150 outer loops from seed 0, as in glas-online
+    assert tasks["1-2-AX, 1-4 inner loops (standard)"]["GLAS"]["loops"] == [150]
+    assert all(row["GLAS"]["nodes"][0] >= 2 for row in tasks.values())
+
+
+def test_the_list_says_which_run_only_when_named(capsys: pytest.CaptureFixture[str]) -> None:
+    from triune.cli import main
+
+    assert main(["reproduce", "--list"]) == 0
+    lines = {line.split()[0]: line for line in capsys.readouterr().out.splitlines()}
+    assert lines["glas-tasks"].endswith("(runs only when named)")
+    assert "runs only when named" not in lines["glas-online"]
