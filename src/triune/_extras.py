@@ -18,6 +18,7 @@ EXTRAS: dict[str, tuple[str, ...]] = {
     "baselines": ("torch", "gymnasium"),
     "fast": ("numba",),
     "dask": ("distributed",),
+    "popgym": ("popgym", "gymnasium"),
 }
 """Each extra of ``pip install 'triune[...]'`` and the modules it installs."""
 

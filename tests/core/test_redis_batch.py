@@ -2,45 +2,21 @@
 
 from __future__ import annotations
 
-import itertools
 import json
 import threading
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from typing import Any
 
 import pytest
 
-from tests.redis_server import RedisProcess, find_redis_server
+from tests.redis_server import RedisProcess
 from triune import Mind, codelet
 from triune.core import RedisStore
 from triune.errors import StoreError
 
 redis = pytest.importorskip("redis")
 
-_namespaces = itertools.count()
-
 StoreFactory = Callable[..., RedisStore]
-
-
-@pytest.fixture
-def node(redis_url: str) -> Iterator[StoreFactory]:
-    """Make nodes of one namespace, with the options given; close them and clean it after."""
-    namespace = f"batch{next(_namespaces)}"
-    made: list[RedisStore] = []
-
-    def make(**options: Any) -> RedisStore:
-        store = RedisStore(redis_url, namespace=namespace, **options)
-        made.append(store)
-        return store
-
-    yield make
-    for store in made:
-        store.close()
-    cleaner = redis.Redis.from_url(redis_url)
-    keys = cleaner.keys(f"triune:{namespace}:*")
-    if keys:
-        cleaner.delete(*keys)
-    cleaner.close()
 
 
 def seen_by(mind: Mind, name: str) -> list[tuple[int, Any]]:
@@ -194,17 +170,6 @@ def test_lockstep_with_sync_between_cycles(node: StoreFactory) -> None:
         sb.sync()
         b.step()
     assert seen == [1, 2, 3, 4, 5]
-
-
-@pytest.fixture
-def server() -> Iterator[RedisProcess]:
-    executable = find_redis_server()
-    if executable is None:
-        pytest.skip("redis-server is not installed (CI installs it)")
-    process = RedisProcess(executable)
-    process.start()
-    yield process
-    process.stop()
 
 
 def test_redis_lost_at_the_end_of_a_cycle_raises_from_step_naming_the_memories(

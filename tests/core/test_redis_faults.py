@@ -8,7 +8,7 @@ from collections.abc import Callable, Iterator
 
 import pytest
 
-from tests.redis_server import RedisProcess, find_redis_server
+from tests.redis_server import RedisProcess
 from triune import Mind
 from triune.core import MemoryObject, RedisStore, SharedMemoryObject
 from triune.errors import StoreError, ValidationError
@@ -28,18 +28,6 @@ def fast_store(url: str) -> RedisStore:
         reconnect_max=0.1,
         check_interval=CHECK_INTERVAL,
     )
-
-
-@pytest.fixture
-def server() -> Iterator[RedisProcess]:
-    """A redis-server of the test's own, which the test may kill, restart or freeze."""
-    executable = find_redis_server()
-    if executable is None:
-        pytest.skip("redis-server is not installed (CI installs it)")
-    process = RedisProcess(executable)
-    process.start()
-    yield process
-    process.stop()
 
 
 @pytest.fixture

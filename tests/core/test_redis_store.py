@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import itertools
 import subprocess
 import sys
 import textwrap
 import threading
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 
 import numpy as np
 import pytest
@@ -18,35 +17,7 @@ from triune.errors import StoreError, ValidationError, WiringError
 
 redis = pytest.importorskip("redis")
 
-_namespaces = itertools.count()
-
 StoreFactory = Callable[..., RedisStore]
-
-
-@pytest.fixture
-def namespace() -> str:
-    return f"test{next(_namespaces)}"
-
-
-@pytest.fixture
-def node(redis_url: str, namespace: str) -> Iterator[StoreFactory]:
-    """Make stores (nodes) on the test's own namespace; close them and drop it afterwards."""
-    made: list[RedisStore] = []
-
-    def make(**options: object) -> RedisStore:
-        store = RedisStore(redis_url, namespace=str(options.pop("namespace", namespace)))
-        made.append(store)
-        return store
-
-    yield make
-    for store in made:
-        store.close()
-    cleaner = redis.Redis.from_url(redis_url)
-    for store in made:
-        keys = cleaner.keys(f"triune:{store.namespace}:*")
-        if keys:
-            cleaner.delete(*keys)
-    cleaner.close()
 
 
 def test_a_write_on_one_node_reaches_the_other_with_the_shared_version(node: StoreFactory) -> None:

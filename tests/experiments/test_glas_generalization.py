@@ -45,6 +45,12 @@ def test_glas_tasks_runs_only_when_named_and_reports_every_task(tmp_path: Path) 
     # 150 outer loops from seed 0, as in glas-online
     assert tasks["1-2-AX, 1-4 inner loops (standard)"]["GLAS"]["loops"] == [150]
     assert all(row["GLAS"]["nodes"][0] >= 2 for row in tasks.values())
+    popgym = outcome.numbers["popgym"]  # type: ignore[attr-defined]
+    assert popgym["episodes"] == 10 and popgym["seeds"] == [0]
+    assert list(popgym["tasks"]) == ["RepeatPrevious", "RepeatFirst", "CountRecall", "Autoencode"]
+    for row in popgym["tasks"].values():
+        assert set(row) == {"GLAS", "LSTM (reward)", "random"}
+        assert all(-1.0 <= r["median_score"] <= 1.0 for r in row.values())
 
 
 def test_the_list_says_which_run_only_when_named(capsys: pytest.CaptureFixture[str]) -> None:

@@ -4,7 +4,12 @@ The thesis asks, as future work, how GLAS scales and generalizes. Here the agent
 chapter 6, with its default settings, learns 1-2-AX with up to 1, 2, 4 (the standard task) and
 8 inner pairs an outer loop, AX-CPT, and 1-2-3-AX (a third digit, under which C then Z is the
 target), each until no greedy error in two consecutive epochs of 25 outer loops, or a budget.
-The supervised LSTM runs in the same harness on the same seeds. Runs only when named.
+The supervised LSTM runs in the same harness on the same seeds.
+
+Then four discrete memory tasks of popgym 1.0.7 (easy): RepeatPrevious, RepeatFirst,
+CountRecall and Autoencode, scored by the suite's own rewards (an episode's return lies in
+[-1, 1]); they give no labels, so the LSTM learns from the reward (REINFORCE), and a random
+policy gives the floor. Runs only when named.
 """
 
 from __future__ import annotations
@@ -13,6 +18,7 @@ import statistics
 from functools import partial
 from typing import Any
 
+from triune.baselines import EPISODIC_LEARNERS, SCORED, EpisodicLearner
 from triune.experiments._registry import Check, Context, Outcome, register
 
 TASKS = {
@@ -25,6 +31,15 @@ TASKS = {
 }
 """Each task: the environment class of :mod:`triune.envs` and its options."""
 LEARNERS = ("GLAS", "LSTM")
+POPGYM = {
+    "RepeatPrevious": "popgym-RepeatPreviousEasy-v0",
+    "RepeatFirst": "popgym-RepeatFirstEasy-v0",
+    "CountRecall": "popgym-CountRecallEasy-v0",
+    "Autoencode": "popgym-AutoencodeEasy-v0",
+}
+"""popgym's easy discrete memory tasks, by name."""
+SOLVED = 0.9
+"""A popgym task is solved when the score (mean return of the last episodes) reaches this."""
 
 
 def make_env(kind: str, options: dict[str, Any]) -> Any:
@@ -56,7 +71,7 @@ def _text(value: float | None) -> str:
     "glas-tasks",
     title="On-line GLAS on 1-2-AX variants, AX-CPT and 1-2-3-AX, against the LSTM",
     reproduces="the thesis' future work: GLAS' scalability and generalization",
-    extras=("gym", "baselines"),
+    extras=("gym", "baselines", "popgym"),
     named_only=True,
 )
 def run(context: Context) -> Outcome:
@@ -64,10 +79,22 @@ def run(context: Context) -> Outcome:
     seeds = [context.seed + i for i in range(1 if context.quick else 10)]
     budget = 300 if context.quick else 2000
     items = [(learner, task, budget, s) for learner in LEARNERS for task in TASKS for s in seeds]
+    episodes = 10 if context.quick else 100
+    pop_seeds = seeds[:1] if context.quick else seeds[:5]
+    pop_items: list[tuple[EpisodicLearner, str, int, int]] = [
+        (learner, task, s, episodes)
+        for learner in EPISODIC_LEARNERS
+        for task in POPGYM.values()
+        for s in pop_seeds
+    ]
     with context.progress.task(
-        f"{len(TASKS)} tasks × {len(LEARNERS)} learners × {len(seeds)} seeds", total=len(items)
+        f"{len(TASKS)} tasks × {len(LEARNERS)} learners × {len(seeds)} seeds, then "
+        f"{len(POPGYM)} popgym tasks × 3 learners × {len(pop_seeds)} seeds",
+        total=len(items) + len(pop_items),
     ) as task_bar:
+        popgym_results = context.map(_run_popgym, pop_items, task_bar.advance)
         results = context.map(_run, items, task_bar.advance)
+    popgym = _popgym_table(popgym_results)
     table: dict[str, dict[str, dict[str, Any]]] = {task: {} for task in TASKS}
     firsts = items[:: len(seeds)]  # one (learner, task) a chunk of seeds
     for (learner, task, _, _), result in zip(firsts, _chunks(results, len(seeds)), strict=True):
@@ -105,12 +132,87 @@ def run(context: Context) -> Outcome:
             reference_source="ours",
         ),
     ]
+    beaten = [
+        n
+        for n, row in popgym.items()
+        if row["GLAS"]["median_score"] > row["random"]["median_score"]
+    ]
+    solved_popgym = [n for n, row in popgym.items() if row["GLAS"]["median_score"] >= SOLVED]
+    checks.append(
+        Check(
+            "popgym tasks on which GLAS scores above the random policy (median over seeds)",
+            f"all {len(POPGYM)}",
+            f"{len(beaten)} of {len(POPGYM)}" + (f" ({', '.join(beaten)})" if beaten else ""),
+            len(beaten) == len(POPGYM),
+            f"the mean return of the last {SCORED} of {episodes} episodes; "
+            f"solved (at least {SOLVED}): {', '.join(solved_popgym) or 'none'}",
+            reference_source="ours",
+        )
+    )
     return Outcome(
-        _summary(table, seeds, budget, failed, context.quick),
-        {"seeds": seeds, "budget_outer_loops": budget, "tasks": table},
+        _summary(table, seeds, budget, failed, context.quick)
+        + "\n\n"
+        + _popgym_summary(popgym, pop_seeds, episodes),
+        {
+            "seeds": seeds,
+            "budget_outer_loops": budget,
+            "tasks": table,
+            "popgym": {"seeds": pop_seeds, "episodes": episodes, "tasks": popgym},
+        },
         [],
         checks,
     )
+
+
+def _run_popgym(item: tuple[EpisodicLearner, str, int, int]) -> Any:
+    """One learner on one popgym task from one seed (picklable, for the processes)."""
+    from triune.baselines import run_episodes
+
+    learner, task, seed, episodes = item
+    return run_episodes(learner, task, seed, episodes)
+
+
+def _popgym_table(results: list[Any]) -> dict[str, dict[str, dict[str, Any]]]:
+    names = {task: name for name, task in POPGYM.items()}
+    table: dict[str, dict[str, dict[str, Any]]] = {name: {} for name in POPGYM}
+    grouped: dict[tuple[str, str], list[Any]] = {}
+    for r in results:
+        grouped.setdefault((names[r.task], r.learner), []).append(r)
+    for (name, learner), runs in grouped.items():
+        nodes = [r.nodes for r in runs if r.nodes is not None]
+        table[name][learner] = {
+            "scores": [r.score for r in runs],
+            "median_score": float(statistics.median(r.score for r in runs)),
+            "first_return": float(statistics.median(r.returns[0] for r in runs)),
+            "median_seconds": statistics.median(r.seconds for r in runs),
+            "median_nodes": _median(nodes),
+        }
+    return table
+
+
+def _popgym_summary(
+    table: dict[str, dict[str, dict[str, Any]]], seeds: list[int], episodes: int
+) -> str:
+    lines = [
+        f"**popgym (easy).** {len(seeds)} seed(s), {episodes} episodes each; the score is the "
+        f"mean return of the last {SCORED} episodes (the suite's own rewards; 1 is every answer "
+        "right), medians over seeds.",
+        "",
+        "| task | GLAS | GLAS tree nodes | LSTM from reward | random |",
+        "|---|---:|---:|---:|---:|",
+    ]
+    for name, row in table.items():
+        lines.append(
+            f"| {name} | {row['GLAS']['median_score']:.3f} | "
+            f"{_text(row['GLAS']['median_nodes'])} | {row['LSTM (reward)']['median_score']:.3f} | "
+            f"{row['random']['median_score']:.3f} |"
+        )
+    solved = [name for name, row in table.items() if row["GLAS"]["median_score"] >= SOLVED]
+    lines += [
+        "",
+        f"GLAS solves (a score of at least {SOLVED}): {', '.join(solved) or 'none of them'}.",
+    ]
+    return "\n".join(lines)
 
 
 def _chunks(values: list[Any], size: int) -> list[list[Any]]:
