@@ -103,6 +103,7 @@ def test_a_local_cluster_is_made_for_the_sweep_and_closed_after() -> None:
     ("address", "message"),
     [
         ("local:0", "a local cluster needs a worker or more, got local:0"),
+        ("local:65", "a local cluster has at most 64 workers, got local:65"),
         ("localhost", "expected local:N or a scheduler's address such as tcp://host:8786"),
         ("local:two", "expected local:N or a scheduler's address"),
         ("tcp://", "expected local:N or a scheduler's address"),
@@ -112,6 +113,11 @@ def test_malformed_addresses_are_refused_before_anything_starts(address: str, me
     with pytest.raises(ValidationError, match=message):
         check_dask(address)
     with pytest.raises(ValidationError, match=message), spread(dask=address):
+        pass
+
+
+def test_more_processes_than_a_machine_holds_are_refused() -> None:
+    with pytest.raises(ValidationError, match="--jobs: at most 64 processes"), spread(65):
         pass
 
 

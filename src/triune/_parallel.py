@@ -30,6 +30,8 @@ Mapper = Callable[[Callable[[Any], Any], Iterable[Any]], Iterator[Any]]
 
 CONNECT_SECONDS = 10
 """How long to wait for a scheduler to answer before giving up."""
+MOST_LOCAL_WORKERS = 64
+"""The most processes ``--jobs`` or ``local:N`` starts on this machine."""
 LOST_WORKERS = 3
 """How many workers may die holding one run before a local cluster gives it up."""
 
@@ -46,6 +48,11 @@ def check_dask(address: str, where: str = "--dask") -> None:
     if local is not None:
         if int(local.group(1)) < 1:
             raise ValidationError(f"{where}: a local cluster needs a worker or more, got {address}")
+        if int(local.group(1)) > MOST_LOCAL_WORKERS:
+            raise ValidationError(
+                f"{where}: a local cluster has at most {MOST_LOCAL_WORKERS} workers, got "
+                f"{address}; for more, start a cluster of several machines"
+            )
         return
     if not _ADDRESS.fullmatch(address):
         raise ValidationError(
@@ -61,12 +68,17 @@ def spread(jobs: int = 1, dask: str | None = None) -> Iterator[Mapper]:
     One job and no cluster is the builtin ``map``: the runs are made here, in order.
 
     Raises:
-        ValidationError: ``jobs`` below 1, both ``jobs`` > 1 and a cluster, a malformed
-            cluster address, or a scheduler that does not answer.
+        ValidationError: ``jobs`` below 1 or above :data:`MOST_LOCAL_WORKERS`, both
+            ``jobs`` > 1 and a cluster, a malformed cluster address, or a scheduler that
+            does not answer.
         MissingExtraError: a cluster is named and the extra ``dask`` is not installed.
     """
     if not is_whole(jobs) or jobs < 1:
         raise ValidationError(f"--jobs must be a whole number >= 1, got {jobs!r}")
+    if jobs > MOST_LOCAL_WORKERS:
+        raise ValidationError(
+            f"--jobs: at most {MOST_LOCAL_WORKERS} processes on one machine, got {jobs}"
+        )
     if dask is None:
         if jobs == 1:
             yield map
