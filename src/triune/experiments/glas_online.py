@@ -91,11 +91,20 @@ def figure_6_2_run(seed: int, iterations: int) -> dict[str, Any]:
     }
 
 
+FIGURE_6_2 = "Figure 6.2"
+"""The name of a run of Figure 6.2's agent among the runs of the learners."""
+
+
 def _contend(
-    contenders: dict[str, Callable[[int, int], Any]], budget: int, pair: tuple[str, int]
+    contenders: dict[str, Callable[[int, int], Any]],
+    budget: int,
+    iterations: int,
+    item: tuple[str, int],
 ) -> Any:
-    """One learner's run on the standard task (picklable, for the context's processes)."""
-    name, seed = pair
+    """One run: Figure 6.2's agent, or a learner on the standard task (picklable)."""
+    name, seed = item
+    if name == FIGURE_6_2:
+        return figure_6_2_run(seed, iterations)
     return contenders[name](seed, budget)
 
 
@@ -133,19 +142,25 @@ def run(context: Context) -> Outcome:
     budget = 400 if context.quick else 3000
     task_seeds = seeds[:2] if context.quick else seeds
     contenders = learners()
-    with context.progress.task(f"Figure 6.2, {len(seeds)} agents", total=len(seeds)) as task:
-        runs = context.map(partial(figure_6_2_run, iterations=iterations), seeds, task.advance)
-    # One map for every learner, the slowest (the LSTM, listed last) first, so that no
-    # process waits for another's last run before the next learner's begin.
-    pairs = [(name, seed) for name in reversed(contenders) for seed in task_seeds]
+    # One map for every run, the longest kinds first (the LSTM's, then Figure 6.2's agents,
+    # then the other learners'), so that no process waits at a barrier between kinds.
+    names = list(reversed(contenders))
+    items: list[tuple[str, int]] = [(names[0], s) for s in task_seeds]
+    items += [(FIGURE_6_2, s) for s in seeds]
+    items += [(name, s) for name in names[1:] for s in task_seeds]
     with context.progress.task(
-        f"standard task, {len(contenders)} learners × {len(task_seeds)} seeds",
-        total=len(pairs),
+        f"Figure 6.2 ({len(seeds)} agents) and the standard task ({len(contenders)} learners × "
+        f"{len(task_seeds)} seeds)",
+        total=len(items),
     ) as task:
-        results = context.map(partial(_contend, contenders, budget), pairs, task.advance)
+        results = context.map(
+            partial(_contend, contenders, budget, iterations), items, task.advance
+        )
+    runs = [r for (name, _), r in zip(items, results, strict=True) if name == FIGURE_6_2]
     task_runs: dict[str, list[Any]] = {name: [] for name in contenders}
-    for (name, _), result in zip(pairs, results, strict=True):
-        task_runs[name].append(result)
+    for (name, _), result in zip(items, results, strict=True):
+        if name != FIGURE_6_2:
+            task_runs[name].append(result)
 
     by_iteration = [[r["normalized_fitness"][i] for r in runs] for i in range(iterations)]
     median_f = [statistics.median(v) for v in by_iteration]

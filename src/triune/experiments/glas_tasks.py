@@ -16,10 +16,12 @@ from __future__ import annotations
 
 import statistics
 from functools import partial
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from triune.baselines import EPISODIC_LEARNERS, SCORED, EpisodicLearner
 from triune.experiments._registry import Check, Context, Outcome, register
+
+if TYPE_CHECKING:  # the extras are imported inside the runs, so that listing needs none
+    from triune.baselines import EpisodicLearner
 
 TASKS = {
     "1-2-AX, 1 inner loop": ("OneTwoAXLoopsEnv", {"inner_loops": 1}),
@@ -76,6 +78,8 @@ def _text(value: float | None) -> str:
 )
 def run(context: Context) -> Outcome:
     """Every task, both learners, the same seeds."""
+    from triune.baselines import EPISODIC_LEARNERS, SCORED
+
     seeds = [context.seed + i for i in range(1 if context.quick else 10)]
     budget = 300 if context.quick else 2000
     items = [(learner, task, budget, s) for learner in LEARNERS for task in TASKS for s in seeds]
@@ -193,6 +197,8 @@ def _popgym_table(results: list[Any]) -> dict[str, dict[str, dict[str, Any]]]:
 def _popgym_summary(
     table: dict[str, dict[str, dict[str, Any]]], seeds: list[int], episodes: int
 ) -> str:
+    from triune.baselines import SCORED
+
     lines = [
         f"**popgym (easy).** {len(seeds)} seed(s), {episodes} episodes each; the score is the "
         f"mean return of the last {SCORED} episodes (the suite's own rewards; 1 is every answer "
