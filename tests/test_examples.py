@@ -111,3 +111,12 @@ def test_closed_loop() -> None:
     out = run_example("closed_loop.py")
     delivered = int(out.split("parcels delivered: ")[1].split(";")[0])
     assert delivered >= 1 and "GO_OUT, GO_OUT, GO_OUT, GO_OUT, PICK, GO_HOME" in out
+
+
+def test_a_sweep_on_a_cluster_is_the_sweep_made_here() -> None:
+    pytest.importorskip("distributed")
+    lines = run_example("cluster_sweep.py").splitlines()
+    # the default learner finds Figure 5.9b's optimum, N = 7 and 43.25, from every seed
+    assert lines == [f"seed {s}: best N = 7, fitness 43.2500" for s in range(4)] + [
+        "the same as made here: True"
+    ]
