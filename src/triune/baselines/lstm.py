@@ -11,6 +11,26 @@ from __future__ import annotations
 import torch
 from torch import nn
 
+Network = tuple[nn.LSTM, nn.Linear, torch.Tensor, torch.optim.Adam]
+"""An LSTM, its linear head, the one-hot rows of the stimuli, and Adam on both."""
+
+
+def seeded_network(
+    n_stimuli: int, n_actions: int, hidden: int, learning_rate: float, generator: torch.Generator
+) -> Network:
+    """An LSTM and its head, every weight drawn uniformly in ±0.2 from ``generator``, on one thread.
+
+    Row ``s`` of the one-hot table is stimulus ``s``, shaped as a sequence of one step.
+    """
+    torch.set_num_threads(1)
+    lstm = nn.LSTM(n_stimuli, hidden)
+    head = nn.Linear(hidden, n_actions)
+    with torch.no_grad():
+        for parameter in (*lstm.parameters(), *head.parameters()):
+            parameter.copy_(torch.empty_like(parameter).uniform_(-0.2, 0.2, generator=generator))
+    optimizer = torch.optim.Adam([*lstm.parameters(), *head.parameters()], lr=learning_rate)
+    return lstm, head, torch.eye(n_stimuli).unsqueeze(1), optimizer
+
 
 class SupervisedLSTM:
     """One-hot stimuli in, action scores out; trained once per outer loop.
@@ -31,19 +51,9 @@ class SupervisedLSTM:
         hidden: int = 32,
         learning_rate: float = 0.01,
     ) -> None:
-        torch.set_num_threads(1)
-        generator = torch.Generator().manual_seed(seed)
         self.n_stimuli = n_stimuli
-        self._codes = torch.eye(n_stimuli).unsqueeze(1)  # row s: stimulus s, one-hot
-        self.lstm = nn.LSTM(n_stimuli, hidden)
-        self.head = nn.Linear(hidden, n_actions)
-        with torch.no_grad():
-            for parameter in (*self.lstm.parameters(), *self.head.parameters()):
-                parameter.copy_(
-                    torch.empty_like(parameter).uniform_(-0.2, 0.2, generator=generator)
-                )
-        self.optimizer = torch.optim.Adam(
-            [*self.lstm.parameters(), *self.head.parameters()], lr=learning_rate
+        self.lstm, self.head, self._codes, self.optimizer = seeded_network(
+            n_stimuli, n_actions, hidden, learning_rate, torch.Generator().manual_seed(seed)
         )
         self.state: tuple[torch.Tensor, torch.Tensor] | None = None
         self.inputs: list[int] = []

@@ -10,7 +10,8 @@ entropy bonus that keeps it exploring. Needs the ``baselines`` extra (torch).
 from __future__ import annotations
 
 import torch
-from torch import nn
+
+from triune.baselines.lstm import seeded_network
 
 
 class ReinforceLSTM:
@@ -36,19 +37,10 @@ class ReinforceLSTM:
         discount: float = 0.9,
         entropy: float = 0.01,
     ) -> None:
-        torch.set_num_threads(1)
-        self.generator = torch.Generator().manual_seed(seed)
+        self.generator = torch.Generator().manual_seed(seed)  # the weights, then each draw
         self.n_stimuli = n_stimuli
-        self._codes = torch.eye(n_stimuli).unsqueeze(1)
-        self.lstm = nn.LSTM(n_stimuli, hidden)
-        self.head = nn.Linear(hidden, n_actions)
-        with torch.no_grad():
-            for parameter in (*self.lstm.parameters(), *self.head.parameters()):
-                parameter.copy_(
-                    torch.empty_like(parameter).uniform_(-0.2, 0.2, generator=self.generator)
-                )
-        self.optimizer = torch.optim.Adam(
-            [*self.lstm.parameters(), *self.head.parameters()], lr=learning_rate
+        self.lstm, self.head, self._codes, self.optimizer = seeded_network(
+            n_stimuli, n_actions, hidden, learning_rate, self.generator
         )
         self.discount = discount
         self.entropy = entropy

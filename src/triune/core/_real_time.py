@@ -119,20 +119,20 @@ class RealTimeScheduler:
         if binding is None:  # removed before its thread began
             return
         changed = binding.changed
-        batch = mind.raw_memory.batch
+        store = mind.raw_memory
         due = time.monotonic()
         while not stop.is_set():
             if codelet.on_change and not changed.is_set():
                 changed.wait(_CHANGE_POLL)
                 continue
-            try:
-                with batch():  # the turn's writes go out together
-                    if mind.observed_turns:
-                        codelet.take_observed_turn(mind, None)
-                    else:
-                        codelet.take_turn(mind, None)
-            except StoreError as exc:
-                mind.record_failure(codelet, "proc", exc, None)
+            if store.batches:
+                try:
+                    with store.batch():  # the turn's writes go out together
+                        _turn(codelet, mind)
+                except StoreError as exc:
+                    mind.record_failure(codelet, "proc", exc, None)
+            else:
+                _turn(codelet, mind)
             period = codelet.period
             if period > 0.0:
                 due += period
@@ -141,6 +141,13 @@ class RealTimeScheduler:
                     stop.wait(delay)
                 else:
                     due = time.monotonic()
+
+
+def _turn(codelet: Codelet, mind: Mind) -> None:
+    if mind.observed_turns:
+        codelet.take_observed_turn(mind, None)
+    else:
+        codelet.take_turn(mind, None)
 
 
 def _wake(codelet: Codelet) -> None:

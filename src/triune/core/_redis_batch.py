@@ -48,6 +48,7 @@ class Batching:
     url: str
     scripts: dict[str, Any]
     coalesce: bool
+    batches: bool
     _client: Any
     _redis_errors: tuple[type[Exception], ...]
     _unsettled: set[str]
@@ -69,7 +70,7 @@ class Batching:
         ) -> None: ...
 
     def _start_batching(self, batching: bool) -> None:
-        self._batching = batching
+        self.batches = batching
         self._local = threading.local()
         self._held: list[Published] | None = None
         self._held_lock = threading.Lock()
@@ -91,7 +92,7 @@ class Batching:
 
     def pending(self) -> list[PendingWrite] | None:
         """This thread's open batch, or ``None`` outside one."""
-        return getattr(self._local, "pending", None) if self._batching else None
+        return getattr(self._local, "pending", None) if self.batches else None
 
     def publish_held(self, state: Published) -> bool:
         """Hold a state another node published, while a cycle runs; False if none runs."""
@@ -187,7 +188,7 @@ class _Batch(AbstractContextManager[None]):
 
     def __enter__(self) -> None:
         store = self._store
-        if not store._batching or getattr(store._local, "pending", None) is not None:
+        if not store.batches or getattr(store._local, "pending", None) is not None:
             return
         self._outer = True
         store._local.pending = []

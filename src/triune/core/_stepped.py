@@ -65,22 +65,32 @@ class SteppedScheduler:
         mind = self.mind
         self.step_count += 1
         step = self.step_count
-        events = mind.events
-        with mind.raw_memory.batch(hold_remote=True):
-            if not events.active:
-                turn = Codelet.take_turn
-                for c in self._rack.order:
-                    turn(c, mind, step)
-                return step
-            events.publish(StepBegun, step)
-            turn = Codelet.take_observed_turn if mind.observed_turns else Codelet.take_turn
-            if mind.summarized_turns:
-                self._summarized(turn, step)
-            else:
-                for c in self._rack.order:
-                    turn(c, mind, step)
-        events.publish(StepEnded, step)
+        store = mind.raw_memory
+        if store.batches:
+            with store.batch(hold_remote=True):
+                observed = self._cycle(mind, step)
+        else:
+            observed = self._cycle(mind, step)
+        if observed:
+            mind.events.publish(StepEnded, step)
         return step
+
+    def _cycle(self, mind: Mind, step: int) -> bool:
+        """Every codelet's turn; whether the mind's events were published (StepBegun)."""
+        events = mind.events
+        if not events.active:
+            turn = Codelet.take_turn
+            for c in self._rack.order:
+                turn(c, mind, step)
+            return False
+        events.publish(StepBegun, step)
+        turn = Codelet.take_observed_turn if mind.observed_turns else Codelet.take_turn
+        if mind.summarized_turns:
+            self._summarized(turn, step)
+        else:
+            for c in self._rack.order:
+                turn(c, mind, step)
+        return True
 
     def _summarized(self, turn: Callable[[Codelet, Mind, int], Outcome], step: int) -> None:
         """Every codelet's turn, timed and with the memories it wrote, then one digest of them.

@@ -72,6 +72,9 @@ class MemoryStore(ABC):
             raise WiringError(f"memory {name!r} is a {memory.kind}; set() writes memory objects")
         memory.set(info, evaluation)
 
+    batches: bool = False
+    """Whether :meth:`batch` groups anything (the schedulers open none otherwise)."""
+
     def batch(self, hold_remote: bool = False) -> AbstractContextManager[None]:
         """Group the writes this thread makes until the block ends (the schedulers use it).
 

@@ -24,20 +24,14 @@ LSTM_FACTOR = 2
 """Our LSTM agrees with the literature's when its median is within this factor of 1,517."""
 
 
-def _run(name: str, budget: int, seed: int) -> Any:
-    from triune.baselines import run_glas, run_lstm
-
-    learner = run_glas if name == "GLAS" else run_lstm
-    return learner(seed, budget, "strong")
-
-
 def _last_error_loop(curve: list[float], loops_per_epoch: int) -> int | None:
     """The outer loop ending the last epoch with an error (``None`` if none had one)."""
     epochs = [e for e, share in enumerate(curve) if share > 0]
     return (epochs[-1] + 1) * loops_per_epoch if epochs else None
 
 
-def _median(values: list[int]) -> float | None:
+def median_or_none(values: list[int] | list[float]) -> float | None:
+    """The median, or ``None`` when there is nothing (no seed met the criterion)."""
     return float(statistics.median(values)) if values else None
 
 
@@ -70,7 +64,7 @@ def run(context: Context) -> Outcome:
             "budget_outer_loops": budgets[name],
             "reached": len(loops),
             "runs": len(runs),
-            "median_loops": _median(loops),
+            "median_loops": median_or_none(loops),
             "loops": [r.loops_to_criterion for r in runs],
             "min_loops": min(loops) if loops else None,
             "max_loops": max(loops) if loops else None,
@@ -90,7 +84,7 @@ def run(context: Context) -> Outcome:
         Check(
             "GLAS: median outer loops to the strong criterion",
             f"at most {GOAL}",
-            _text(glas["median_loops"]),
+            never_text(glas["median_loops"]),
             glas["median_loops"] is not None and glas["median_loops"] <= GOAL,
             "over the seeds that met it",
             reference_source="ours",
@@ -98,7 +92,7 @@ def run(context: Context) -> Outcome:
         Check(
             "GLAS against HER, the fastest in the archibrain files (median outer loops)",
             LITERATURE["HER"],
-            _text(glas["median_loops"]),
+            never_text(glas["median_loops"]),
             glas["median_loops"] is not None and glas["median_loops"] < LITERATURE["HER"],
             "agrees when GLAS needs fewer; HER's median was recomputed from 100 runs (95 "
             "converged), ours over the seeds that met it; DNC's median is "
@@ -108,7 +102,7 @@ def run(context: Context) -> Outcome:
         Check(
             "our supervised LSTM against the archibrain LSTM (median outer loops)",
             LITERATURE["LSTM"],
-            f"{_text(lstm['median_loops'])} ({lstm['reached']} of {lstm['runs']} met it)",
+            f"{never_text(lstm['median_loops'])} ({lstm['reached']} of {lstm['runs']} met it)",
             lstm["median_loops"] is not None
             and LITERATURE["LSTM"] / LSTM_FACTOR
             <= lstm["median_loops"]
@@ -122,12 +116,15 @@ def run(context: Context) -> Outcome:
 
 
 def _contend(item: tuple[str, int, int]) -> Any:
-    """One learner's run (picklable, for the context's processes)."""
+    """One learner's run to the strong criterion (picklable, for the context's processes)."""
+    from triune.baselines import run_glas, run_lstm
+
     name, budget, seed = item
-    return _run(name, budget, seed)
+    return (run_glas if name == "GLAS" else run_lstm)(seed, budget, "strong")
 
 
-def _text(value: float | None) -> str:
+def never_text(value: float | None) -> str:
+    """A median as the report writes it: ``never`` when there is none."""
     return "never" if value is None else f"{value:g}"
 
 
@@ -144,8 +141,9 @@ def _summary(summary: dict[str, dict[str, Any]], seeds: int, quick: bool) -> str
     ]
     for name, s in (("GLAS", glas), ("LSTM (supervised)", lstm)):
         lines.append(
-            f"| {name} | {s['reached']} of {s['runs']} | {_text(s['median_loops'])} | "
-            f"{_text(s['min_loops'])} | {_text(s['max_loops'])} | {s['median_seconds']:.1f} |"
+            f"| {name} | {s['reached']} of {s['runs']} | {never_text(s['median_loops'])} | "
+            f"{never_text(s['min_loops'])} | {never_text(s['max_loops'])} | "
+            f"{s['median_seconds']:.1f} |"
         )
     lines += [
         "",

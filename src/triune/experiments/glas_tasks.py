@@ -19,6 +19,7 @@ from functools import partial
 from typing import TYPE_CHECKING, Any
 
 from triune.experiments._registry import Check, Context, Outcome, register
+from triune.experiments.glas_strong import median_or_none, never_text
 
 if TYPE_CHECKING:  # the extras are imported inside the runs, so that listing needs none
     from triune.baselines import EpisodicLearner
@@ -61,14 +62,6 @@ def _run(item: tuple[str, str, int, int]) -> Any:
     return (run_glas if learner == "GLAS" else run_lstm)(seed, budget, "standard", env)
 
 
-def _median(values: list[float]) -> float | None:
-    return float(statistics.median(values)) if values else None
-
-
-def _text(value: float | None) -> str:
-    return "never" if value is None else f"{value:g}"
-
-
 @register(
     "glas-tasks",
     title="On-line GLAS on 1-2-AX variants, AX-CPT and 1-2-3-AX, against the LSTM",
@@ -107,10 +100,10 @@ def run(context: Context) -> Outcome:
         table[task][learner] = {
             "reached": len(loops),
             "runs": len(result),
-            "median_loops": _median(loops),
+            "median_loops": median_or_none(loops),
             "loops": [r.loops_to_criterion for r in result],
             "median_seconds": statistics.median(r.seconds for r in result),
-            "median_nodes": _median(nodes),
+            "median_nodes": median_or_none(nodes),
             "nodes": [r.nodes for r in result],
         }
     solved = [t for t in TASKS if table[t]["GLAS"]["reached"] == len(seeds)]
@@ -130,7 +123,7 @@ def run(context: Context) -> Outcome:
         Check(
             "GLAS on the standard task, as in glas-online (median outer loops)",
             "at most 500",
-            _text(standard["median_loops"]),
+            never_text(standard["median_loops"]),
             standard["median_loops"] is not None and standard["median_loops"] <= 500,
             "the same harness and seeds as the experiment glas-online's standard task",
             reference_source="ours",
@@ -189,7 +182,7 @@ def _popgym_table(results: list[Any]) -> dict[str, dict[str, dict[str, Any]]]:
             "median_score": float(statistics.median(r.score for r in runs)),
             "first_return": float(statistics.median(r.returns[0] for r in runs)),
             "median_seconds": statistics.median(r.seconds for r in runs),
-            "median_nodes": _median(nodes),
+            "median_nodes": median_or_none(nodes),
         }
     return table
 
@@ -210,7 +203,8 @@ def _popgym_summary(
     for name, row in table.items():
         lines.append(
             f"| {name} | {row['GLAS']['median_score']:.3f} | "
-            f"{_text(row['GLAS']['median_nodes'])} | {row['LSTM (reward)']['median_score']:.3f} | "
+            f"{never_text(row['GLAS']['median_nodes'])} | "
+            f"{row['LSTM (reward)']['median_score']:.3f} | "
             f"{row['random']['median_score']:.3f} |"
         )
     solved = [name for name, row in table.items() if row["GLAS"]["median_score"] >= SOLVED]
@@ -244,9 +238,9 @@ def _summary(
     for task, row in table.items():
         g, lstm = row["GLAS"], row["LSTM"]
         lines.append(
-            f"| {task} | {g['reached']} of {g['runs']} | {_text(g['median_loops'])} | "
-            f"{_text(g['median_nodes'])} | {g['median_seconds']:.1f} | "
-            f"{lstm['reached']} of {lstm['runs']} | {_text(lstm['median_loops'])} | "
+            f"| {task} | {g['reached']} of {g['runs']} | {never_text(g['median_loops'])} | "
+            f"{never_text(g['median_nodes'])} | {g['median_seconds']:.1f} | "
+            f"{lstm['reached']} of {lstm['runs']} | {never_text(lstm['median_loops'])} | "
             f"{lstm['median_seconds']:.1f} |"
         )
     if failed:
