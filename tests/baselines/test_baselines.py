@@ -91,3 +91,18 @@ def test_the_lstm_learns_with_supervision() -> None:
 
 def test_without_torch_the_lstm_is_left_out() -> None:
     assert set(learners(with_torch=False)) == {"GLAS", "Q-learning"}
+
+
+def test_a_step_of_the_lstm_is_its_forward_to_the_bit() -> None:
+    torch = pytest.importorskip("torch")
+    from triune.baselines.lstm import lstm_step, seeded_network
+
+    lstm, _head, codes, _adam = seeded_network(9, 2, 32, 0.01, torch.Generator().manual_seed(3))
+    ours, theirs = None, None
+    with torch.inference_mode():
+        for stimulus in [1, 4, 4, 8, 0, 2, 7]:
+            one_hot = codes[stimulus : stimulus + 1]
+            out, ours = lstm_step(lstm, one_hot, ours)
+            expected, theirs = lstm(one_hot, theirs)
+            assert torch.equal(out, expected)
+            assert torch.equal(ours[0], theirs[0]) and torch.equal(ours[1], theirs[1])

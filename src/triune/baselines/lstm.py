@@ -8,11 +8,42 @@ outputs and the correct actions. Needs the ``baselines`` extra (torch).
 
 from __future__ import annotations
 
+from typing import cast
+
 import torch
 from torch import nn
 
 Network = tuple[nn.LSTM, nn.Linear, torch.Tensor, torch.optim.Adam]
 """An LSTM, its linear head, the one-hot rows of the stimuli, and Adam on both."""
+
+State = tuple[torch.Tensor, torch.Tensor]
+"""An LSTM's hidden and cell states."""
+
+
+def lstm_step(
+    lstm: nn.LSTM, one_hot: torch.Tensor, state: State | None
+) -> tuple[torch.Tensor, State]:
+    """One step of ``lstm``: what its ``forward`` computes, through the same operator.
+
+    ``forward`` checks its arguments and its weights' layout at every call, which costs more
+    than the step itself for one stimulus; this calls the operator it ends in, with the
+    same weights, flags and zero initial state, so that the numbers are the same to the bit.
+    """
+    if state is None:
+        zeros = torch.zeros(1, 1, lstm.hidden_size, dtype=one_hot.dtype)
+        state = (zeros, zeros)
+    out, hidden, cell = torch.lstm(
+        one_hot,
+        state,
+        cast("list[torch.Tensor]", lstm._flat_weights),
+        True,
+        1,
+        0.0,
+        lstm.training,
+        False,
+        False,
+    )
+    return out, (hidden, cell)
 
 
 def seeded_network(
@@ -28,7 +59,9 @@ def seeded_network(
     with torch.no_grad():
         for parameter in (*lstm.parameters(), *head.parameters()):
             parameter.copy_(torch.empty_like(parameter).uniform_(-0.2, 0.2, generator=generator))
-    optimizer = torch.optim.Adam([*lstm.parameters(), *head.parameters()], lr=learning_rate)
+    optimizer = torch.optim.Adam(
+        [*lstm.parameters(), *head.parameters()], lr=learning_rate, foreach=True
+    )
     return lstm, head, torch.eye(n_stimuli).unsqueeze(1), optimizer
 
 
@@ -55,7 +88,7 @@ class SupervisedLSTM:
         self.lstm, self.head, self._codes, self.optimizer = seeded_network(
             n_stimuli, n_actions, hidden, learning_rate, torch.Generator().manual_seed(seed)
         )
-        self.state: tuple[torch.Tensor, torch.Tensor] | None = None
+        self.state: State | None = None
         self.inputs: list[int] = []
         self.targets: list[int] = []
 
@@ -70,8 +103,9 @@ class SupervisedLSTM:
     def act(self, stimulus: int) -> int:
         """The greedy action for ``stimulus``, carrying the memory forward."""
         with torch.inference_mode():
-            out, self.state = self.lstm(self._codes[stimulus : stimulus + 1], self.state)
-            return int(self.head(out[-1, 0]).argmax())
+            out, self.state = lstm_step(self.lstm, self._codes[stimulus : stimulus + 1], self.state)
+            head = self.head
+            return int(nn.functional.linear(out[-1, 0], head.weight, head.bias).argmax())
 
     def observe(self, stimulus: int, correct: int) -> None:
         """Remember the stimulus and its correct action for the end of the loop."""

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import torch
 
-from triune.baselines.lstm import seeded_network
+from triune.baselines.lstm import lstm_step, seeded_network
 
 
 class ReinforceLSTM:
@@ -56,7 +56,7 @@ class ReinforceLSTM:
 
     def act(self, stimulus: int) -> tuple[int, int]:
         """The action sampled for ``stimulus``, and the most probable one."""
-        out, self.state = self.lstm(self._codes[stimulus : stimulus + 1], self.state)
+        out, self.state = lstm_step(self.lstm, self._codes[stimulus : stimulus + 1], self.state)
         log_probabilities = torch.log_softmax(self.head(out[-1, 0]), dim=-1)
         probabilities = log_probabilities.exp()
         action = int(torch.multinomial(probabilities.detach(), 1, generator=self.generator))
