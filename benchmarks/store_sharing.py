@@ -7,13 +7,18 @@ own on 127.0.0.1 (``redis-server`` must be installed):
 - proc calls per second of the three-codelet pipeline of ``core_throughput.py`` in stepped
   mode, with every memory in each store: in process; through Redis with each cycle's three
   writes sent together (the default); through Redis with each write sent when made
-  (``batching=False``); and, as the limit, a bare redis-py pipeline sending the same three
-  write scripts a cycle, with nothing of triune around it;
+  (``batching=False``); and, as the limit, bare redis-py calling the same write script a
+  cycle with the same three writes, with nothing of triune around it;
 - how long a write takes to reach a second node (a second store in this process, with its
   own connections): from just before ``set()`` to the other node's observer, median and 99th
   percentile.
 
-Usage: ``python benchmarks/store_sharing.py [--repeats 5] [--seconds 1] [--json]``
+With ``--before TREE`` (a git worktree of an older commit), each round also runs the pipeline
+through Redis with that tree's store, in a process of its own and without redis-py's C parser
+(hiredis, which the store's extra brings now), as it was installed then: the figure to quote
+a speed-up against.
+
+Usage: ``python benchmarks/store_sharing.py [--repeats 5] [--seconds 1] [--before TREE] [--json]``
 """
 
 from __future__ import annotations
@@ -21,7 +26,9 @@ from __future__ import annotations
 import argparse
 import datetime
 import json
+import os
 import statistics
+import subprocess
 import sys
 import threading
 import time
@@ -57,10 +64,11 @@ def stepped_pipeline(store: MemoryStore, seconds: float) -> float:
 
 
 def bare_pipeline(url: str, namespace: str, seconds: float) -> float:
-    """Writes a second of redis-py alone: a pipeline of the store's write script, 3 a cycle.
+    """Writes a second of redis-py alone: the store's write script, called once a cycle.
 
-    The same commands a cycle of the three-codelet pipeline sends (the keys, arguments and
-    publish of each write), counted as the pipeline counts proc calls: one a write.
+    The same command a cycle of the three-codelet pipeline sends (the keys and arguments of
+    its three writes, made and published by one call), counted as the pipeline counts proc
+    calls: one a write. Nothing listens to the message, as nothing of triune runs around it.
     """
     import redis
 
@@ -72,20 +80,50 @@ def bare_pipeline(url: str, namespace: str, seconds: float) -> float:
     for name in NAMES[1:]:
         client.hset(f"{prefix}:memory:{name}", mapping={"version": 0, "info": "0"})
     sha = client.script_load(WRITE)
+    keys = [f"{prefix}:epoch", f"{prefix}:states:1", *(f"{prefix}:memory:{n}" for n in NAMES[1:])]
     writes = 0
     start = time.perf_counter()
     while time.perf_counter() - start < seconds:
         for _ in range(100):
-            pipe = client.pipeline(transaction=False)
+            each = []
             for name in NAMES[1:]:
-                keys = [f"{prefix}:memory:{name}", f"{prefix}:write:{name}", f"{prefix}:epoch"]
-                pipe.evalsha(sha, 3, *keys, 1, str(writes), 0, "", 1, 0, 1, f"1:{writes}")
+                each.append([name, str(writes), False, 0, f"1:{writes}"])
                 writes += 1
-            pipe.execute()
+            client.evalsha(sha, len(keys), *keys, 1, 1, json.dumps(each))
     elapsed = time.perf_counter() - start
     client.delete(*client.keys(f"{prefix}:*"))
     client.close()
     return writes / elapsed
+
+
+BEFORE = """
+import sys, time
+sys.modules["hiredis"] = None  # as installed then: redis-py without its C parser
+from benchmarks.core_throughput import triune_pipeline
+from triune.core import RedisStore
+url, namespace, seconds = sys.argv[1], sys.argv[2], float(sys.argv[3])
+with RedisStore(url, namespace=namespace) as store:
+    mind = triune_pipeline(period=0.0, store=store)
+    start = time.perf_counter()
+    while time.perf_counter() - start < seconds:
+        mind.run(100)
+    print(sum(c.proc_count for c in mind.codelets) / (time.perf_counter() - start))
+    store.drop()
+"""
+
+
+def before_pipeline(tree: Path, url: str, namespace: str, seconds: float) -> float:
+    """The stepped pipeline through Redis with the store of the sources in ``tree``."""
+    env = {**os.environ, "PYTHONPATH": f"{tree / 'src'}{os.pathsep}{tree}"}
+    done = subprocess.run(
+        [sys.executable, "-c", BEFORE, url, namespace, str(seconds)],
+        cwd=tree,
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return float(done.stdout.split()[-1])
 
 
 def propagation_ms(writer: RedisStore, reader: RedisStore, samples: int) -> list[float]:
@@ -103,14 +141,14 @@ def propagation_ms(writer: RedisStore, reader: RedisStore, samples: int) -> list
     return delays
 
 
-def measure(url: str, repeats: int, seconds: float) -> dict[str, Any]:
+def measure(url: str, repeats: int, seconds: float, before: Path | None) -> dict[str, Any]:
     rounds: dict[str, list[float]] = {
         "writes in process": [],
         "writes through Redis": [],
         "pipeline in process": [],
         "pipeline through Redis, a cycle's writes together": [],
         "pipeline through Redis, a write a round trip": [],
-        "bare redis-py pipeline of the same writes": [],
+        "bare redis-py, the same write script a cycle": [],
     }
     delays: list[float] = []
     for round_ in range(repeats):
@@ -130,9 +168,13 @@ def measure(url: str, repeats: int, seconds: float) -> dict[str, Any]:
                 stepped_pipeline(store, seconds)
             )
             store.drop()
-        rounds["bare redis-py pipeline of the same writes"].append(
+        rounds["bare redis-py, the same write script a cycle"].append(
             bare_pipeline(url, namespace, seconds)
         )
+        if before is not None:
+            rounds.setdefault("pipeline through Redis, the tree before", []).append(
+                before_pipeline(before, url, f"before{round_}", seconds)
+            )
         with (
             RedisStore(url, namespace=namespace) as writer,
             RedisStore(url, namespace=namespace) as reader,
@@ -153,8 +195,12 @@ def measure(url: str, repeats: int, seconds: float) -> dict[str, Any]:
         / medians["pipeline through Redis, a cycle's writes together"],
         "batching_gain": medians["pipeline through Redis, a cycle's writes together"]
         / medians["pipeline through Redis, a write a round trip"],
+        "against_before": medians["pipeline through Redis, a cycle's writes together"]
+        / medians["pipeline through Redis, the tree before"]
+        if before is not None
+        else None,
         "share_of_limit": medians["pipeline through Redis, a cycle's writes together"]
-        / medians["bare redis-py pipeline of the same writes"],
+        / medians["bare redis-py, the same write script a cycle"],
         "propagation_ms": {
             "median": statistics.median(delays),
             "p99": delays[int(0.99 * (len(delays) - 1))],
@@ -168,12 +214,17 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--seconds", type=float, default=1.0)
     parser.add_argument("--json", action="store_true")
+    parser.add_argument(
+        "--before",
+        type=Path,
+        help="also run the pipeline with the store of this tree (a git worktree), without hiredis",
+    )
     options = parser.parse_args()
     executable = find_redis_server()
     if executable is None:
         sys.exit("store_sharing.py needs redis-server (Debian package redis-server)")
     with redis_server(executable) as url:
-        result = measure(url, options.repeats, options.seconds)
+        result = measure(url, options.repeats, options.seconds, options.before)
     if options.json:
         print(json.dumps(result))
         return
@@ -186,8 +237,10 @@ def main() -> None:
     )
     print(
         f"  a cycle's writes together / a write a round trip: {result['batching_gain']:.1f}×; "
-        f"{result['share_of_limit']:.0%} of the bare redis-py pipeline"
+        f"{result['share_of_limit']:.0%} of bare redis-py"
     )
+    if result["against_before"] is not None:
+        print(f"  a cycle's writes together / the tree before: {result['against_before']:.1f}×")
     latency = result["propagation_ms"]
     print(
         f"  a write reaches the second node in {latency['median']:.3f} ms "

@@ -201,3 +201,55 @@ def test_redis_lost_at_the_end_of_a_cycle_raises_from_step_naming_the_memories(
         assert held(server.url, "lost", "x")[1] == x.info
     finally:
         store.close()
+
+
+def test_a_cycles_writes_go_out_as_one_message_in_the_order_made(node: StoreFactory) -> None:
+    store = node()
+    mind = Mind(store=store)
+    x, y = mind.create_memory_object("x", 0), mind.create_memory_object("y", 0)
+    listener = redis.Redis.from_url(store.url).pubsub()
+    listener.subscribe(store.states_channel)
+    assert listener.get_message(timeout=5)["type"] == "subscribe"
+
+    @codelet
+    def write_three() -> None:
+        x.set(1)
+        y.set(2)
+        x.set(3)
+
+    mind.insert_codelet(write_three)
+    mind.step()
+    message = listener.get_message(timeout=5)
+    assert json.loads(message["data"]) == [store.node, 0, "x", 1, "1", "0.0", "y", 1, "2", "0.0",
+                                           "x", 2, "3", "0.0"]  # fmt: skip
+    assert listener.get_message(timeout=0.2) is None  # one message for the whole cycle
+    listener.close()
+
+
+def test_after_a_write_redis_lost_the_writes_before_stand_and_the_rest_follow_in_order(
+    node: StoreFactory, redis_url: str
+) -> None:
+    sa, sb = node(), node()
+    a, b = Mind(store=sa), Mind(store=sb)
+    x, y, z = (a.create_memory_object(name, 0) for name in "xyz")
+    for memory in (x, y, z):
+        memory.set(10)  # version 1 each
+        b.create_memory_object(memory.name)
+    order = [seen_by(b, name) for name in "xyz"]
+    cleaner = redis.Redis.from_url(redis_url)
+
+    @codelet
+    def write_three() -> None:
+        x.set(11)
+        cleaner.delete(f"triune:{sa.namespace}:memory:y")  # Redis loses y alone
+        y.set(12)
+        z.set(13)
+
+    a.insert_codelet(write_three)
+    a.step()
+    cleaner.close()
+    sb.sync()
+    assert [held(redis_url, sa.namespace, n) for n in "xyz"] == [(2, 11), (2, 12), (2, 13)]
+    assert [a.memory(n).version for n in "xyz"] == [2, 2, 2]
+    # x went with the batch; y was put back at version 1 (already 12 here), then written anew
+    assert order == [[(2, 11)], [(1, 12), (2, 12)], [(2, 13)]]

@@ -215,3 +215,34 @@ def test_info_that_json_cannot_give_back_is_refused(
     with pytest.raises(ValidationError, match=message):
         x.set(info)
     assert x.read()[:3] == (0, 0.0, 0)
+
+
+def test_a_batch_redis_took_too_long_over_is_reconciled_on_every_node(
+    server: RedisProcess, stores: list[RedisStore]
+) -> None:
+    from triune import codelet
+
+    sa, sb = stores
+    a = Mind(store=sa)
+    xa = a.create_memory_object("x", 0)
+    xb = Mind(store=sb).create_memory_object("x")
+
+    @codelet
+    def write_then_freeze() -> None:
+        xa.set(5)
+        server.freeze()  # the cycle's writes reach a server that does not answer
+
+    a.insert_codelet(write_then_freeze)
+    try:
+        with pytest.raises(StoreError, match=r"1 writes of 'x': they may not have reached it"):
+            a.step()
+    finally:
+        server.resume()
+    settle(sa, sb)
+
+    def agreed() -> None:
+        while not (xa.read()[:3] == xb.read()[:3] == (held(server, "x")[1], 0.0, xa.version)):
+            threading.Event().wait(0.02)
+
+    assert in_time(agreed, 20 * CHECK_INTERVAL)
+    assert held(server, "x")[0] == xa.version

@@ -272,3 +272,27 @@ def test_errors_name_the_server_the_memory_and_the_field(redis_url: str) -> None
     with pytest.raises(StoreError, match="memory 'x': the RedisStore is closed"):
         x.set(2)
     assert x.read()[:3] == (1, 0.0, 0)
+
+
+@pytest.mark.parametrize("number", ["1", "7", "12", "100", "109"])
+def test_a_node_listens_to_every_other_nodes_writes_and_not_its_own(
+    redis_url: str, number: str
+) -> None:
+    from triune.core._redis_store import glob_escaped, others
+
+    client = redis.Redis.from_url(redis_url)
+    prefix = "triune:a*b[1]?:states:"  # a namespace with glob characters in it
+    listener = client.pubsub()
+    patterns = others(glob_escaped(prefix), number)
+    listener.psubscribe(*patterns)
+    for _ in patterns:
+        assert listener.get_message(timeout=5)["type"] == "psubscribe"
+    for node in range(1, 200):
+        client.publish(f"{prefix}{node}", node)
+        client.publish(f"triune:aXb1x:states:{node}", -node)  # another namespace
+    heard = []
+    while (message := listener.get_message(timeout=0.5)) is not None:
+        heard.append(int(message["data"]))
+    assert heard == [n for n in range(1, 200) if n != int(number)]  # each once, in order
+    listener.close()
+    client.close()

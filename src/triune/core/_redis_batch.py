@@ -1,11 +1,13 @@
-"""How a :class:`~triune.core.RedisStore` sends a batch's writes: one pipelined round trip.
+"""How a :class:`~triune.core.RedisStore` sends a batch's writes: one script call, one message.
 
 A write made inside a batch (a stepped cycle, a real-time turn) changes the writer's copy at
 once and waits in the batch; when the batch ends, every waiting write goes to Redis in one
-pipeline, each still its own run of the write script, so each takes its own shared version
-in the order it was made. With coalescing, the writes of one memory in one batch become a
-single write of its last info and last evaluation. A write Redis refuses (a drop, lost data)
-is made again alone, through the path that recovers first.
+call of the write script, which makes them one after another, so each takes its own shared
+version in the order it was made, and no other node's write comes between them; one message
+carries them all to the other nodes. With coalescing, the writes of one memory in one batch
+become a single write of its last info and last evaluation. When Redis refuses a write (a
+drop, lost data), it and the writes after it are made again alone, in order, through the path
+that recovers first.
 
 While a stepped cycle runs, the writes other nodes publish are held and taken when it ends,
 after its own writes are sent: every codelet of a cycle sees the same state of the others.
@@ -13,6 +15,7 @@ after its own writes are sent: every codelet of a cycle sees the same state of t
 
 from __future__ import annotations
 
+import json
 import threading
 from collections.abc import Callable
 from contextlib import AbstractContextManager
@@ -57,7 +60,8 @@ class Batching:
 
         def key(self, name: str) -> str: ...
 
-        def channel(self, name: str) -> str: ...
+        @property
+        def states_channel(self) -> str: ...
 
         def _keys(self, what: str) -> str: ...
 
@@ -119,19 +123,19 @@ class Batching:
                 self.take(*state)
 
     def send(self, writes: list[PendingWrite]) -> None:
-        """Send ``writes`` in one pipelined round trip; take the versions Redis gives back."""
+        """Send ``writes`` in one run of the write script; take the versions Redis gives back."""
         if not writes:
             return
         if self.coalesce:
             writes = _coalesced(writes)
-        pipe = self._client.pipeline(transaction=False)
-        sha = self.scripts["write"].sha
-        for w in writes:
-            name = w.memory.name
-            keys = [self.key(name), self.channel(name), self._keys("epoch")]
-            pipe.evalsha(sha, len(keys), *keys, *self.write_args(w, self.new_token()))
+        keys = [
+            self._keys("epoch"),
+            self.states_channel,
+            *(self.key(w.memory.name) for w in writes),
+        ]
+        each = json.dumps([self.write_args(w, self.new_token()) for w in writes])
         try:
-            replies = pipe.execute(raise_on_error=False)
+            reply = self.scripts["write"](keys=keys, args=[self.node, self.epoch, each])
         except self._redis_errors as exc:
             names = sorted({w.memory.name for w in writes})
             self._unsettled.update(names)
@@ -141,22 +145,21 @@ class Batching:
                 f"reached it, and this node takes whatever Redis holds for them once it "
                 f"answers again ({exc})"
             ) from exc
-        for w, reply in zip(writes, replies, strict=True):
-            if isinstance(reply, Exception) or reply[0] != b"ok":
-                w.memory.send_alone(w)  # a drop, lost data or an unknown script: recover first
-            else:
-                w.memory.settle(int(reply[1]), reply[2], reply[3], w.timestamp)
+        kind = reply[0]
+        states = reply[1:] if kind == b"ok" else reply[2:] if kind == b"behind" else []
+        made = len(states) // 3
+        for w, at in zip(writes, range(0, len(states), 3), strict=False):
+            w.memory.settle(int(states[at]), states[at + 1], states[at + 2], w.timestamp)
+        for w in writes[made:]:  # a drop, lost data: each recovers first, in order
+            w.memory.send_alone(w)
 
-    def write_args(self, write: PendingWrite, token: str) -> list[str | int]:
-        """The write script's arguments for ``write``, from its memory's version now."""
+    def write_args(self, write: PendingWrite, token: str) -> list[str | int | bool]:
+        """What the write script takes of ``write``, from its memory's version now."""
         return [
-            int(write.info_given),
-            write.encoded,
-            int(write.evaluation is not None),
-            write.evaluation or "",
-            self.node,
+            write.memory.name,
+            write.encoded if write.info_given else False,
+            False if write.evaluation is None else write.evaluation,
             write.memory.version,
-            self.epoch,
             token,
         ]
 

@@ -22,7 +22,7 @@ def text(value: bytes | str) -> str:
 
 
 class RedisListener:
-    """Subscribes to a namespace's writes, hands each to the store, and keeps the link alive.
+    """Subscribes to the other nodes' writes, hands each to the store, keeps the link alive.
 
     When the connection breaks it says so (:attr:`connected`, :attr:`error`), reconnects
     with backoff (``delay`` doubling up to ``most``), subscribes again and has the store
@@ -52,6 +52,7 @@ class RedisListener:
         self._synced = 0
         self._synced_changed = threading.Condition()
         self._stop = threading.Event()
+        self._states = store.states_channel.rpartition(":")[0] + ":"
         self._pubsub = self._subscribe()
         self.connected.set()
         self._thread = threading.Thread(
@@ -82,11 +83,12 @@ class RedisListener:
         store = self.store
         pubsub = self.client.pubsub()
         try:
-            pubsub.psubscribe(store.channel("*"))
+            patterns = store.others_states()
+            pubsub.psubscribe(*patterns)
             pubsub.subscribe(store.sync_channel, store.control_channel)
             # Until Redis confirms them, a write published meanwhile could pass this node by.
             deadline = time.monotonic() + self.timeout
-            count = 3
+            count = len(patterns) + 2
             while count:
                 if time.monotonic() > deadline:
                     raise StoreError("the subscriptions were not confirmed")
@@ -99,13 +101,12 @@ class RedisListener:
         return pubsub
 
     def _listen(self) -> None:
-        start = len(self.store.channel(""))
         checked = time.monotonic()
         while not self._stop.is_set():
             try:
                 message = self._pubsub.get_message(timeout=0.05)
                 if message is not None and message["type"] in ("message", "pmessage"):
-                    self._receive(text(message["channel"]), message["data"], start)
+                    self._receive(text(message["channel"]), message["data"])
                 if time.monotonic() - checked >= self.check_interval:
                     checked = time.monotonic()
                     self.store.check_namespace()
@@ -116,17 +117,19 @@ class RedisListener:
             except Exception:  # the listener must not die silently
                 log.exception("RedisStore node %s: a message could not be applied", self.store.node)
 
-    def _receive(self, channel: str, data: bytes | str, start: int) -> None:
+    def _receive(self, channel: str, data: bytes | str) -> None:
         store = self.store
-        if channel == store.sync_channel:
+        if channel.startswith(self._states):
+            writer, kind, *states = json.loads(data)
+            for at in range(0, len(states), 4):
+                name, version, info, evaluation = states[at : at + 4]
+                store.apply(name, int(version), info, evaluation, int(writer), int(kind))
+        elif channel == store.sync_channel:
             with self._synced_changed:
                 self._synced = max(self._synced, int(data))
                 self._synced_changed.notify_all()
         elif channel == store.control_channel:
             store.restart(int(data))
-        else:
-            version, info, evaluation, writer, kind = json.loads(data)
-            store.apply(channel[start:], int(version), info, evaluation, int(writer), int(kind))
 
     def _lost(self, exc: BaseException) -> None:
         """The connection broke: reconnect with backoff, listen again, resynchronize."""

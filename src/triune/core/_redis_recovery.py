@@ -37,7 +37,8 @@ class Recovery:
 
         def key(self, name: str) -> str: ...
 
-        def channel(self, name: str) -> str: ...
+        @property
+        def states_channel(self) -> str: ...
 
         def names(self) -> list[str]: ...
 
@@ -82,7 +83,12 @@ class Recovery:
                 self._unsettled.discard(name)
 
     def _republish(self, name: str, memory: SharedMemoryObject) -> None:
-        keys = [self.key(name), self.channel(name), self._keys("epoch"), self._keys("names:shared")]
+        keys = [
+            self.key(name),
+            self.states_channel,
+            self._keys("epoch"),
+            self._keys("names:shared"),
+        ]
         version, info, evaluation = memory.state()
         reply = self.call(
             name,
@@ -114,7 +120,17 @@ class Recovery:
                 memory.adopt(int(state[1]), state[2], state[3], notify=True)
 
     def check_namespace(self) -> None:
-        """Check that Redis still holds the namespace; put this node's memories back if not."""
+        """Check that Redis still holds the namespace; put this node's memories back if not.
+
+        A memory with a write whose answer never came takes what Redis holds now (the
+        write applied after all, or not).
+        """
+        with self._recovering:
+            for name in sorted(self._unsettled):
+                memory = self._objects.get(name)
+                if memory is not None:
+                    self._republish(name, memory)
+                self._unsettled.discard(name)
         epoch, nodes = self._client.mget(self._keys("epoch"), self._keys("nodes"))
         if nodes is None or int(nodes) < self.node:  # lost: a new node could take this number
             self.scripts["floor"](keys=[self._keys("nodes")], args=[self.node])

@@ -2,7 +2,8 @@
 
 Keys of a namespace ``triune:<ns>``: ``memory:<name>`` (a hash: version, info, evaluation,
 node, token), ``nodes`` (the node counter), ``epoch`` (counts the drops), ``names:shared``
-and ``names:local`` (the names some node shares, or keeps in its process).
+and ``names:local`` (the names some node shares, or keeps in its process). Channels: ``states``
+(each message the new states a script made, in order), ``sync:<node>`` and ``control``.
 
 The epoch tells the two ways the memories can vanish apart: ``drop()`` raises it, so a
 node whose epoch is lower starts again from version 0; a Redis restart without persistence
@@ -52,29 +53,51 @@ redis.call('SADD', KEYS[2], ARGV[1])
 return 1
 """
 
-# One write: the version counts the writes of every node, and the message carries the whole
-# new state, so that a node applies it without asking Redis again. A write never goes below
-# the writer's own version: when Redis holds less (its data was lost), the writer is told so
-# and puts its state back first. KEYS: hash, channel, epoch. ARGV: has info, info, has
-# evaluation, evaluation, node, the writer's version, epoch, token.
+# A batch of writes, one after another: the version counts the writes of every node, and one
+# message carries the new state of every write of the batch, so that a node applies them
+# without asking Redis again. A write never goes below the writer's own version: when Redis
+# holds less (its data was lost), the writer is told so and puts its state back first; the
+# writes before it stand, the ones from it on are not made. KEYS: epoch, the writer's states
+# channel, then the hash of each write's memory. ARGV: node, epoch, and the writes as a JSON
+# list, each [name, info or false, evaluation or false, the writer's version, token] (one
+# argument rather than seven a write: the client encodes each argument on its own). Returns
+# {'ok', then version, info, evaluation per write}, or {'behind', k, then those of the writes
+# before the k-th}, or {'dropped', epoch}, or {'lost'}. The message: {node, 0, then name,
+# version, info, evaluation per write made}.
 WRITE = """
-local epoch = tonumber(redis.call('GET', KEYS[3]) or '0')
-if epoch > tonumber(ARGV[7]) then return {'dropped', epoch} end
-if epoch < tonumber(ARGV[7]) then return {'lost'} end
-local stored = redis.call('HGET', KEYS[1], 'version')
-if (not stored) or tonumber(stored) < tonumber(ARGV[6]) then return {'behind'} end
-local version = redis.call('HINCRBY', KEYS[1], 'version', 1)
-if ARGV[1] == '1' then redis.call('HSET', KEYS[1], 'info', ARGV[2]) end
-if ARGV[3] == '1' then redis.call('HSET', KEYS[1], 'evaluation', ARGV[4]) end
-redis.call('HSET', KEYS[1], 'node', ARGV[5], 'token', ARGV[8])
-local state = redis.call('HMGET', KEYS[1], 'info', 'evaluation')
-redis.call('PUBLISH', KEYS[2], cjson.encode({version, state[1], state[2], ARGV[5], 0}))
-return {'ok', version, state[1], state[2]}
+local epoch = tonumber(redis.call('GET', KEYS[1]) or '0')
+if epoch > tonumber(ARGV[2]) then return {'dropped', epoch} end
+if epoch < tonumber(ARGV[2]) then return {'lost'} end
+local writes = cjson.decode(ARGV[3])
+local reply, message = {'ok'}, {tonumber(ARGV[1]), 0}
+for i, w in ipairs(writes) do
+  local key = KEYS[i + 2]
+  local held = redis.call('HMGET', key, 'version', 'info', 'evaluation')
+  if (not held[1]) or tonumber(held[1]) < w[4] then
+    reply[1] = 'behind'
+    table.insert(reply, 2, i)
+    break
+  end
+  local version = tonumber(held[1]) + 1
+  local info, evaluation = w[2] or held[2], w[3] or held[3]
+  redis.call('HSET', key, 'version', version, 'info', info, 'evaluation', evaluation,
+             'node', ARGV[1], 'token', w[5])
+  table.insert(reply, version)
+  table.insert(reply, info)
+  table.insert(reply, evaluation)
+  table.insert(message, w[1])
+  table.insert(message, version)
+  table.insert(message, info)
+  table.insert(message, evaluation)
+end
+if #message > 2 then redis.call('PUBLISH', KEYS[2], cjson.encode(message)) end
+return reply
 """
 
 # A node puts its state of a memory back (after a reconnection, or finding data lost): the
 # highest version wins, a tie goes to the lower node number. Returns what Redis holds then.
-# KEYS: hash, channel, epoch, shared names. ARGV: version, info, evaluation, node, epoch, name.
+# KEYS: hash, the states channel, epoch, shared names. ARGV: version, info, evaluation, node,
+# epoch, name.
 REPUBLISH = """
 local epoch = tonumber(redis.call('GET', KEYS[3]) or '0')
 if epoch > tonumber(ARGV[5]) then return {'dropped', epoch} end
@@ -86,19 +109,21 @@ local mine, me = tonumber(ARGV[1]), tonumber(ARGV[4])
 local put = 0
 if version < mine or (version == mine and node ~= 0 and me < node) then
   redis.call('HSET', KEYS[1], 'version', mine, 'info', ARGV[2], 'evaluation', ARGV[3], 'node', me)
-  redis.call('PUBLISH', KEYS[2], cjson.encode({mine, ARGV[2], ARGV[3], ARGV[4], 2}))
+  redis.call('PUBLISH', KEYS[2], cjson.encode({me, 2, ARGV[6], mine, ARGV[2], ARGV[3]}))
   put = 1
 end
 local state = redis.call('HMGET', KEYS[1], 'version', 'info', 'evaluation')
 return {'ok', state[1], state[2], state[3], put}
 """
 
-# A checkpoint's reading, put back as the shared state; the last field of the message tells the
-# other nodes to take it even though its version may be lower than theirs.
+# A checkpoint's reading, put back as the shared state; the kind of the message (1) tells the
+# other nodes to take it even though its version may be lower than theirs. KEYS: hash, the
+# states channel. ARGV: version, info, evaluation, node, name.
 RESTORE = """
 redis.call('HSET', KEYS[1], 'version', ARGV[1], 'info', ARGV[2], 'evaluation', ARGV[3],
            'node', ARGV[4])
-redis.call('PUBLISH', KEYS[2], cjson.encode({tonumber(ARGV[1]), ARGV[2], ARGV[3], ARGV[4], 1}))
+redis.call('PUBLISH', KEYS[2],
+           cjson.encode({tonumber(ARGV[4]), 1, ARGV[5], tonumber(ARGV[1]), ARGV[2], ARGV[3]}))
 return 1
 """
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import json
 import logging
 import math
 import threading
@@ -29,6 +30,22 @@ if TYPE_CHECKING:
 log = logging.getLogger("triune.redis")
 
 
+def glob_escaped(text: str) -> str:
+    """``text`` matched literally by a Redis glob pattern."""
+    return "".join(f"\\{c}" if c in "\\*?[]^" else c for c in text)
+
+
+def others(prefix: str, number: str) -> list[str]:
+    """Glob patterns that together match ``prefix`` followed by any number but ``number``.
+
+    A number that differs first at some digit, one that is a part of ``number`` from its
+    start, and one that begins with ``number`` and goes on: each matches exactly one.
+    """
+    patterns = [f"{prefix}{number[:i]}[^{number[i]}]*" for i in range(len(number))]
+    patterns += [f"{prefix}{number[:i]}" for i in range(1, len(number))]
+    return [*patterns, f"{prefix}{number}?*"]
+
+
 class RedisStore(Batching, Recovery, InProcessStore, Closing):
     """Memory objects shared by every mind that uses the same Redis server and namespace.
 
@@ -48,10 +65,11 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
 
     Batches: the writes codelets make during a stepped cycle (or one real-time turn) change
     this node's copies at once, and go to Redis together when the cycle (the turn) ends, in
-    one pipelined round trip; each still takes its own shared version, in the order it was
-    made, unless the store coalesces. What other nodes write during a stepped cycle is taken
-    when it ends, after its own writes are sent, so every codelet of a cycle sees the same
-    state of the others. A shared version is known once its batch is sent: until then
+    one round trip (one call of the write script, one message to the other nodes); each still
+    takes its own shared version, in the order it was made, unless the store coalesces, and
+    no other node's write comes between them. What other nodes write during a stepped cycle
+    is taken when it ends, after its own writes are sent, so every codelet of a cycle sees
+    the same state of the others. A shared version is known once its batch is sent: until then
     :attr:`~triune.core.MemoryObject.version` stays the last one Redis gave. Writes made
     outside a batch (by code outside a mind's schedulers) are sent at once. :meth:`sync`
     returns once every write published before it has reached this mind, as without batches.
@@ -184,9 +202,18 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         """The Redis key of the memory ``name``."""
         return f"{self._prefix}:memory:{name}"
 
-    def channel(self, name: str) -> str:
-        """The channel writes of the memory ``name`` are published on."""
-        return f"{self._prefix}:write:{name}"
+    @property
+    def states_channel(self) -> str:
+        """The channel this node's writes are published on, a message a batch."""
+        return f"{self._prefix}:states:{self.node}"
+
+    def others_states(self) -> list[str]:
+        """Glob patterns matching every other node's states channel, and not this node's.
+
+        A node does not need its own writes back (it took them from Redis's answer), and
+        waking its listener for each costs more than the rest of a write.
+        """
+        return others(glob_escaped(f"{self._prefix}:states:"), str(self.node))
 
     @property
     def sync_channel(self) -> str:
@@ -295,11 +322,12 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         """A mark no other write carries, to tell afterwards whether a write was applied."""
         return f"{self.node}:{next(self._tokens)}"
 
-    def write(self, name: str, args: list[str | int], token: str) -> list[Any]:
-        """Run the write script; after a timeout, read back whether it was applied."""
-        keys = [self.key(name), self.channel(name), self._keys("epoch")]
+    def write(self, name: str, args: list[str | int | bool], token: str) -> list[Any]:
+        """Run the write script for one write; after a timeout, read back whether it was applied."""
+        keys = [self._keys("epoch"), self.states_channel, self.key(name)]
+        every = [self.node, self.epoch, json.dumps([args])]
         try:
-            return list(self.call(name, lambda: self.scripts["write"](keys=keys, args=args)))
+            return list(self.call(name, lambda: self.scripts["write"](keys=keys, args=every)))
         except StoreError as exc:
             if not isinstance(exc.__cause__, self._timeout_errors):
                 raise
@@ -408,10 +436,6 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
             if put_back or won_tie:
                 memory.adopt(version, info, evaluation, notify=True, force=True)
             elif writer != self.node:
-                memory.adopt(version, info, evaluation, notify=True)
-            elif kind == 0 and name in self._unsettled:
-                # This node's own write whose answer never came: Redis applied it after all.
-                self._unsettled.discard(name)
                 memory.adopt(version, info, evaluation, notify=True)
         except Exception:  # an observer that raises must not stop this node following
             log.exception("RedisStore node %s: an observer of %r raised", self.node, name)

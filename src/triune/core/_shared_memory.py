@@ -57,8 +57,8 @@ class SharedMemoryObject(MemoryObject):
         store = self._store
         encoded = store.encode(self._name, reading.info)
         evaluation = repr(check_evaluation(reading.evaluation, self._name))
-        keys = [store.key(self._name), store.channel(self._name)]
-        args: list[str | int] = [int(reading.version), encoded, evaluation, store.node]
+        keys = [store.key(self._name), store.states_channel]
+        args: list[str | int] = [int(reading.version), encoded, evaluation, store.node, self._name]
         with self._lock:
             store.call(self._name, lambda: store.scripts["restore"](keys=keys, args=args))
             self._set_state(int(reading.version), encoded, evaluation, float(reading.timestamp))
