@@ -78,7 +78,9 @@ def bare_pipeline(url: str, namespace: str, seconds: float) -> float:
     prefix = f"triune:{namespace}"
     client.set(f"{prefix}:epoch", 1)
     for name in NAMES[1:]:
-        client.hset(f"{prefix}:memory:{name}", mapping={"version": 0, "info": "0"})
+        client.hset(
+            f"{prefix}:memory:{name}", mapping={"version": 0, "info": "0", "evaluation": "0.0"}
+        )
     sha = client.script_load(WRITE)
     keys = [f"{prefix}:epoch", f"{prefix}:states:1", *(f"{prefix}:memory:{n}" for n in NAMES[1:])]
     writes = 0
