@@ -296,3 +296,15 @@ def test_a_node_listens_to_every_other_nodes_writes_and_not_its_own(
     assert heard == [n for n in range(1, 200) if n != int(number)]  # each once, in order
     listener.close()
     client.close()
+
+
+def test_a_namespace_named_like_another_ones_channels_stays_apart(node: StoreFactory) -> None:
+    here = node(namespace="lab")
+    node(namespace="lab:states:1x")
+    there = node(namespace="lab:states:1x")
+    assert (here.node, there.node) == (1, 2)  # each namespace numbers its own nodes
+    mine = Mind(store=here).create_memory_object("m", "mine")
+    other = Mind(store=there).create_memory_object("m", "theirs")
+    other.set("changed")  # published on triune:lab:states:1x:states:2
+    here.sync()
+    assert mine.info == "mine" and mine.version == 0

@@ -120,6 +120,8 @@ class RedisListener:
     def _receive(self, channel: str, data: bytes | str) -> None:
         store = self.store
         if channel.startswith(self._states):
+            if not channel[len(self._states) :].isdigit():
+                return  # a namespace whose name goes on from this one's, as "lab:states:1x"
             writer, kind, *states = json.loads(data)
             for at in range(0, len(states), 4):
                 name, version, info, evaluation = states[at : at + 4]
