@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -211,13 +212,8 @@ def learners(with_torch: bool | None = None) -> dict[str, Callable[[int, int], R
         "GLAS": run_glas,
         "Q-learning": run_qlearning,
     }
-    if with_torch is None:
-        try:
-            import torch  # noqa: F401
-        except ImportError:
-            with_torch = False
-        else:
-            with_torch = True
+    if with_torch is None:  # found, not imported: the runs import it where they are made
+        with_torch = importlib.util.find_spec("torch") is not None
     if with_torch:
         out["LSTM (supervised)"] = run_lstm
     return out
