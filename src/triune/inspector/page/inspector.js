@@ -213,6 +213,7 @@ const showGlas = throttled(async () => {
 }, 500);
 
 let realTime = false;  // a real-time mind: ticks instead of steps, no single steps, no speed
+let newestStatus = -1;  // the step of the newest status shown: answers can arrive out of order
 
 function showStatus(status) {
   if (status.mode === "real_time" && !realTime) {
@@ -234,6 +235,8 @@ function showStatus(status) {
     document.getElementById("controls").hidden = true;
     set(document.getElementById("state"), "recorded");
   }
+  if (status.step < newestStatus) return;  // overtaken: a later step's status was shown already
+  newestStatus = status.step;
   set(document.getElementById("step"), String(status.step));
   if (!status.replay) set(document.getElementById("state"), status.running ? "running" : "paused");
   const scrubber = document.getElementById("scrubber");
