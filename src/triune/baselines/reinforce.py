@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import torch
 
-from triune.baselines.lstm import lstm_step, seeded_network
+from triune.baselines.lstm import State, lstm_step, seeded_network
 
 
 class ReinforceLSTM:
@@ -44,7 +44,7 @@ class ReinforceLSTM:
         )
         self.discount = discount
         self.entropy = entropy
-        self.state: tuple[torch.Tensor, torch.Tensor] | None = None
+        self.state: State | None = None
         self.log_probabilities: list[torch.Tensor] = []
         self.entropies: list[torch.Tensor] = []
         self.rewards: list[float] = []

@@ -128,20 +128,15 @@ class Batching:
             return
         if self.coalesce:
             writes = _coalesced(writes)
-        keys = [
-            self._keys("epoch"),
-            self.states_channel,
-            *(self.key(w.memory.name) for w in writes),
-        ]
-        each = json.dumps([self.write_args(w, self.new_token()) for w in writes])
+        names = [w.memory.name for w in writes]
         try:
-            reply = self.scripts["write"](keys=keys, args=[self.node, self.epoch, each])
+            reply = self.run_write(names, [self.write_args(w, self.new_token()) for w in writes])
         except self._redis_errors as exc:
-            names = sorted({w.memory.name for w in writes})
             self._unsettled.update(names)
+            shown = ", ".join(map(repr, sorted(set(names))))
             raise StoreError(
                 f"RedisStore node {self.node}: Redis at {self.url} failed while taking "
-                f"{len(writes)} writes of {', '.join(map(repr, names))}: they may not have "
+                f"{len(writes)} writes of {shown}: they may not have "
                 f"reached it, and this node takes whatever Redis holds for them once it "
                 f"answers again ({exc})"
             ) from exc
@@ -152,6 +147,11 @@ class Batching:
             w.memory.settle(int(states[at]), states[at + 1], states[at + 2], w.timestamp)
         for w in writes[made:]:  # a drop, lost data: each recovers first, in order
             w.memory.send_alone(w)
+
+    def run_write(self, names: list[str], each: list[list[str | int | bool]]) -> Any:
+        """Run the write script on the writes ``each`` (of the memories ``names``), in order."""
+        keys = [self._keys("epoch"), self.states_channel, *map(self.key, names)]
+        return self.scripts["write"](keys=keys, args=[self.node, self.epoch, json.dumps(each)])
 
     def write_args(self, write: PendingWrite, token: str) -> list[str | int | bool]:
         """What the write script takes of ``write``, from its memory's version now."""

@@ -52,7 +52,7 @@ class RedisListener:
         self._synced = 0
         self._synced_changed = threading.Condition()
         self._stop = threading.Event()
-        self._states = store.states_channel.rpartition(":")[0] + ":"
+        self._states = store.states_prefix
         self._pubsub = self._subscribe()
         self.connected.set()
         self._thread = threading.Thread(

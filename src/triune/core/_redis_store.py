@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import itertools
-import json
 import logging
 import math
 import threading
@@ -203,9 +202,14 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         return f"{self._prefix}:memory:{name}"
 
     @property
+    def states_prefix(self) -> str:
+        """What every node's states channel starts with; the node's number follows."""
+        return f"{self._prefix}:states:"
+
+    @property
     def states_channel(self) -> str:
         """The channel this node's writes are published on, a message a batch."""
-        return f"{self._prefix}:states:{self.node}"
+        return f"{self.states_prefix}{self.node}"
 
     def others_states(self) -> list[str]:
         """Glob patterns matching every other node's states channel, and not this node's.
@@ -213,7 +217,7 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         A node does not need its own writes back (it took them from Redis's answer), and
         waking its listener for each costs more than the rest of a write.
         """
-        return others(glob_escaped(f"{self._prefix}:states:"), str(self.node))
+        return others(glob_escaped(self.states_prefix), str(self.node))
 
     @property
     def sync_channel(self) -> str:
@@ -324,10 +328,8 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
 
     def write(self, name: str, args: list[str | int | bool], token: str) -> list[Any]:
         """Run the write script for one write; after a timeout, read back whether it was applied."""
-        keys = [self._keys("epoch"), self.states_channel, self.key(name)]
-        every = [self.node, self.epoch, json.dumps([args])]
         try:
-            return list(self.call(name, lambda: self.scripts["write"](keys=keys, args=every)))
+            return list(self.call(name, lambda: self.run_write([name], [args])))
         except StoreError as exc:
             if not isinstance(exc.__cause__, self._timeout_errors):
                 raise
