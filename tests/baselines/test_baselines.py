@@ -106,3 +106,28 @@ def test_a_step_of_the_lstm_is_its_forward_to_the_bit() -> None:
             expected, theirs = lstm(one_hot, theirs)
             assert torch.equal(out, expected)
             assert torch.equal(ours[0], theirs[0]) and torch.equal(ours[1], theirs[1])
+
+
+def test_the_lstm_answers_a_loop_in_one_pass_as_it_would_stimulus_by_stimulus() -> None:
+    torch = pytest.importorskip("torch")
+    import random
+
+    from triune.baselines.lstm import SupervisedLSTM
+
+    draw = random.Random(4)
+    stepwise, in_one_pass = SupervisedLSTM(9, 3, 5), SupervisedLSTM(9, 3, 5)
+    answers = []
+    for _ in range(40):  # loops of 2 to 12 stimuli, trained on after each
+        stimuli = [draw.randrange(9) for _ in range(draw.randrange(2, 13))]
+        stepwise.begin_loop()
+        in_one_pass.begin_loop()
+        expected = [stepwise.act(s) for s in stimuli]
+        for s in stimuli:
+            stepwise.observe(s, s % 3)
+            in_one_pass.observe(s, s % 3)
+        stepwise.end_loop()
+        answers.append(in_one_pass.end_loop())
+        assert answers[-1] == expected
+    assert len({a for loop in answers for a in loop}) == 3  # it answered with every action
+    for ours, theirs in zip(in_one_pass.lstm.parameters(), stepwise.lstm.parameters(), strict=True):
+        assert torch.equal(ours, theirs)  # the same training, to the bit

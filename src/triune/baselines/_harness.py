@@ -162,28 +162,50 @@ def run_lstm(
 ) -> RunResult:
     """The supervised LSTM (needs torch): memory reset at each digit, one step per outer loop.
 
-    In a task without digits (AX-CPT) an outer loop, a trial, begins with its cue.
+    In a task without digits (AX-CPT) an outer loop, a trial, begins with its cue. The LSTM
+    learns from the correct actions, never from rewards, and a task's stimuli do not depend on
+    the answers given; so each outer loop is answered in the one pass over it that its training
+    step makes when it ends (the weights are those of the whole loop), and each answer is then
+    judged in the order its stimulus was presented, as for the other learners.
     """
     from triune.baselines.lstm import SupervisedLSTM
 
-    def make(env: OneTwoAXEnv) -> tuple[Choose, Learn]:
-        learner = SupervisedLSTM(env.n_stimuli, 3, seed)
-        task = getattr(env, "task", None)
-        starts = (ONE, TWO) if task is None else (task.digits or task.cues)
+    criterion = new_criterion(criterion_kind)
+    start = time.perf_counter()
+    environment = env()
+    learner = SupervisedLSTM(environment.n_stimuli, 3, seed)
+    task = getattr(environment, "task", None)
+    starts = (ONE, TWO) if task is None else (task.digits or task.cues)
+    observation, _ = environment.reset(seed=seed)
+    loops: list[int] = []  # the outer loop of each stimulus of the loop in progress
+    corrects: list[int] = []
+    loop = 0
+    while True:
+        s = int(observation)
+        if s in starts and loops:  # a loop begins: judge the last one, then learn from it
+            loop = _judge(criterion, loops, corrects, learner.end_loop(), budget)
+            if criterion.reached or loop >= budget:
+                break
+            learner.begin_loop()
+            loops, corrects = [], []
+        observation, _, _, _, info = environment.step(0)  # the LSTM does not learn from rewards
+        correct = int(info["correct_action"])
+        learner.observe(s, correct)
+        loops.append(int(info["outer_loop"]))
+        corrects.append(correct)
+    return _result("LSTM (supervised)", seed, criterion, loop, start)
 
-        def choose(s: int) -> tuple[int, int]:
-            if s in starts:  # an outer loop begins: learn from the last one, forget it
-                learner.end_loop()
-                learner.begin_loop()
-            greedy = learner.act(s)
-            return greedy, greedy
 
-        def learn(s: int, _action: int, _reward: float, _next: int, info: dict[str, Any]) -> None:
-            learner.observe(s, int(info["correct_action"]))
-
-        return choose, learn
-
-    return _run_tabular("LSTM (supervised)", seed, budget, make, criterion_kind, env)
+def _judge(
+    criterion: Criterion, loops: list[int], corrects: list[int], answers: list[int], budget: int
+) -> int:
+    """Record a loop's answers in order until the criterion or the budget; the last one's loop."""
+    loop = 0
+    for loop, correct, answer in zip(loops, corrects, answers, strict=True):
+        criterion.record(loop, answer == correct)
+        if criterion.reached or loop >= budget:
+            break
+    return loop
 
 
 def _result(

@@ -112,12 +112,20 @@ class SupervisedLSTM:
         self.inputs.append(stimulus)
         self.targets.append(correct)
 
-    def end_loop(self) -> None:
-        """One supervised step on the loop just seen."""
+    def end_loop(self) -> list[int]:
+        """One supervised step on the loop just seen; returns the greedy answers to its stimuli.
+
+        The weights stay the same through a loop, so these are the answers :meth:`act` gives
+        stimulus by stimulus, read from the one pass the step makes over the whole loop (its
+        scores may differ from :meth:`act`'s in the last bits; the answers are the argmax).
+        """
         if not self.inputs:
-            return
+            return []
         out, _ = self.lstm(self._one_hot(self.inputs))
-        loss = nn.functional.cross_entropy(self.head(out[:, 0]), torch.tensor(self.targets))
+        scores = self.head(out[:, 0])
+        answers = cast("list[int]", scores.argmax(dim=1).tolist())
+        loss = nn.functional.cross_entropy(scores, torch.tensor(self.targets))
         self.optimizer.zero_grad()
         loss.backward()  # type: ignore[no-untyped-call]
         self.optimizer.step()
+        return answers
