@@ -100,3 +100,72 @@ def test_the_exhaustive_search_s_batches_are_the_same_compiled(
         fast._KERNEL[:] = saved
     assert compiled[0].tobytes() == plain[0].tobytes()  # fitness, the same bits
     assert np.array_equal(compiled[1], plain[1])  # actions
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    case=populations(),
+    exact=st.booleans(),
+    rounds=st.lists(st.lists(st.integers(0, 5), min_size=1, max_size=300), min_size=1, max_size=4),
+)
+def test_a_search_s_memo_gives_every_tree_the_numbers_walking_it_gives(
+    case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int],
+    exact: bool,
+    rounds: list[list[int]],
+) -> None:
+    from triune.glas import Problem
+    from triune.glas._memo import EvaluationMemo
+
+    parents, stimuli, actions, events, s_count = case
+    problem = Problem(events, s_count, 4, exact_actions=exact)
+    memo = EvaluationMemo(problem, parents.shape[1])
+    asked = 0
+    for picks in rounds:  # populations that repeat trees, within a call and across calls
+        rows = np.asarray(picks) % parents.shape[0]
+        fitness, chosen = memo.evaluate(parents[rows], stimuli[rows], actions[rows])
+        expected = problem.evaluate(parents[rows], stimuli[rows], actions[rows])
+        assert fitness.tobytes() == expected.fitness.tobytes()
+        assert np.array_equal(chosen, expected.actions)
+        asked += rows.size
+    distinct = {  # the genes the fitness depends on: actions only when they are not assigned
+        (*parents[r], *stimuli[r], *(() if exact else actions[r]))
+        for r in {p % parents.shape[0] for picks in rounds for p in picks}
+    }
+    assert memo.walked == len(distinct) <= asked
+
+
+def test_a_memo_makes_room_for_many_trees_and_walks_only_new_ones() -> None:
+    from triune.glas import Problem
+    from triune.glas._memo import EvaluationMemo
+
+    rng = np.random.default_rng(2)
+    n, size = 6, 3000  # more trees than the first table and rows hold
+    parents = np.zeros((size, n), dtype=np.intp)
+    for k in range(1, n):
+        parents[:, k] = rng.integers(1, k + 1, size=size)
+    stimuli = rng.integers(0, 9, size=(size, n))
+    stimuli[:, 0] = 0
+    actions = np.zeros((size, n), dtype=np.intp)
+    events = Events.from_rows([(int(s), int(s) % 3, 1.0) for s in rng.integers(0, 9, 50)])
+    problem = Problem(events, 9, 3, exact_actions=True)
+    memo = EvaluationMemo(problem, n)
+    first, _ = memo.evaluate(parents, stimuli, actions)
+    walked = memo.walked
+    again, _ = memo.evaluate(parents[::-1], stimuli[::-1], actions[::-1])
+    assert memo.walked == walked  # nothing new: every tree looked up
+    assert again.tobytes() == first[::-1].tobytes()
+    assert walked == len({(*p, *s) for p, s in zip(parents, stimuli, strict=True)})
+
+
+def test_genomes_beyond_an_int64_are_walked_every_time() -> None:
+    from triune.glas import Problem
+    from triune.glas._memo import EvaluationMemo
+
+    n = 40  # 39! parent choices alone are beyond 2**62
+    parents = np.asarray([[0] + [1] * (n - 1)] * 3, dtype=np.intp)
+    stimuli = np.zeros((3, n), dtype=np.intp)
+    events = Events.from_rows([(1, 1, 1.0)])
+    memo = EvaluationMemo(Problem(events, 2, 2, exact_actions=True), n)
+    memo.evaluate(parents, stimuli, stimuli)
+    memo.evaluate(parents, stimuli, stimuli)
+    assert memo.walked == 6

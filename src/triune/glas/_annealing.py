@@ -10,6 +10,7 @@ import numpy as np
 
 from triune._checks import finite, unit_interval, whole
 from triune.errors import ValidationError
+from triune.glas._memo import EvaluationMemo
 from triune.glas._optimizers import (
     Optimizer,
     Problem,
@@ -75,9 +76,9 @@ class SimulatedAnnealing(Optimizer):
         check_n(n)
         start = time.perf_counter()
         parents, stimuli, actions = random_population(problem, n, self.chains, rng)
-        current = problem.evaluate(parents, stimuli, actions)
-        genomes = np.concatenate([parents, stimuli, current.actions], axis=1)
-        energy = current.fitness.copy()
+        memo = EvaluationMemo(problem, n)
+        energy, actions = memo.evaluate(parents, stimuli, actions)
+        genomes = np.concatenate([parents, stimuli, actions], axis=1)
         best_index = int(energy.argmax())
         best_value, best_genome = float(energy[best_index]), genomes[best_index].copy()
         genes = mutable_genes(problem, n)
@@ -99,17 +100,16 @@ class SimulatedAnnealing(Optimizer):
                     swap = rows[rng.random(self.chains) < self.swap_rate]
                     proposal[swap] = genomes[swap]
                     swap_stimuli(proposal, swap, n, rng)
-                result = problem.evaluate(
+                fitness, proposal[:, 2 * n :] = memo.evaluate(
                     proposal[:, :n], proposal[:, n : 2 * n], proposal[:, 2 * n :]
                 )
-                proposal[:, 2 * n :] = result.actions
                 evaluations += self.chains
-                delta = result.fitness - energy
+                delta = fitness - energy
                 accept = (delta >= 0) | (
                     rng.random(self.chains) < np.exp(np.minimum(delta, 0) / temperature)
                 )
                 genomes[accept] = proposal[accept]
-                energy[accept] = result.fitness[accept]
+                energy[accept] = fitness[accept]
                 top = int(energy.argmax())
                 if energy[top] > best_value:
                     best_value, best_genome = float(energy[top]), genomes[top].copy()

@@ -26,17 +26,86 @@ _KERNEL: list[Kernel | None] = []
 def kernel() -> Kernel | None:
     """The compiled kernel, or ``None`` without numba (or with ``TRIUNE_GLAS_NUMBA=0``)."""
     if not _KERNEL:
-        _KERNEL.append(_compile() if os.environ.get("TRIUNE_GLAS_NUMBA", "1") != "0" else None)
+        wanted = os.environ.get("TRIUNE_GLAS_NUMBA", "1") != "0"
+        _KERNEL.append(_compile(_walk_population) if wanted else None)
     return _KERNEL[0]
 
 
-def _compile() -> Kernel | None:
+def remembering() -> tuple[Kernel, Kernel] | None:
+    """The compiled :func:`_genome_keys` and :func:`_remember`; ``None`` on the numpy path."""
+    if not _REMEMBER:
+        keys = remember = None
+        if kernel() is not None:
+            keys, remember = _compile(_genome_keys), _compile(_remember)
+        _REMEMBER.append(None if keys is None or remember is None else (keys, remember))
+    return _REMEMBER[0]
+
+
+_REMEMBER: list[tuple[Kernel, Kernel] | None] = []
+
+
+def _compile(function: Callable[..., Any]) -> Kernel | None:
     try:
         import numba
     except ImportError:
         return None
-    compiled: Kernel = numba.njit(cache=True, nogil=True)(_walk_population)
+    compiled: Kernel = numba.njit(cache=True, nogil=True)(function)
     return compiled
+
+
+def _genome_keys(
+    parents: NDArray[np.intp],
+    stimuli: NDArray[np.intp],
+    actions: NDArray[np.intp],
+    weights: NDArray[np.int64],
+) -> NDArray[np.int64]:
+    """Each tree's number in the mixed radix ``weights`` gives.
+
+    Its digits: the parents of nodes 2..N less one, then their stimuli, then (when ``weights``
+    goes on) their actions.
+    """
+    p_count, n = parents.shape
+    with_actions = weights.shape[0] > 2 * (n - 1)
+    keys = np.zeros(p_count, dtype=np.int64)
+    for i in range(p_count):
+        key = 0
+        for k in range(1, n):
+            key += (parents[i, k] - 1) * weights[k - 1] + stimuli[i, k] * weights[n - 2 + k]
+            if with_actions:
+                key += actions[i, k] * weights[2 * n - 3 + k]
+        keys[i] = key
+    return keys
+
+
+def _remember(
+    keys: NDArray[np.int64],
+    table_keys: NDArray[np.int64],
+    table_rows: NDArray[np.intp],
+    count: int,
+) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """Each key's row in an open-addressing table; a key not there yet gets the next row.
+
+    ``table_keys`` (a power of two long, -1 where empty) must have room for every new key.
+    Returns each key's row and, for each new row in order (``count``, ``count`` + 1, ...),
+    the position of the first key given it.
+    """
+    mask = table_keys.shape[0] - 1
+    rows = np.empty(keys.shape[0], dtype=np.intp)
+    first = np.empty(keys.shape[0], dtype=np.intp)
+    new = 0
+    for i in range(keys.shape[0]):
+        key = keys[i]
+        mixed = key * 0x9E3779B97F4A7C15  # wraps in int64 when compiled; the slot may differ
+        slot = (mixed ^ (mixed >> 32)) & mask
+        while table_keys[slot] >= 0 and table_keys[slot] != key:
+            slot = (slot + 1) & mask
+        if table_keys[slot] < 0:
+            table_keys[slot] = key
+            table_rows[slot] = count + new
+            first[new] = i
+            new += 1
+        rows[i] = table_rows[slot]
+    return rows, first[:new]
 
 
 def _walk_population(
