@@ -197,3 +197,15 @@ def test_exact_actions_are_optimal_for_the_walk(
             actions[node] = action
             trial = fitness(tree.with_actions(actions), events, profile)
             assert trial.fitness <= best + 1e-9
+
+
+def test_a_problem_refuses_events_beyond_its_alphabets_when_made() -> None:
+    from triune.errors import ValidationError
+    from triune.glas import Problem
+
+    events = Events.from_rows([(1, 2, 1.0), (5, 0, -1.0)])
+    with pytest.raises(ValidationError, match="an event has stimulus 5, beyond the 5 stimulus"):
+        Problem(events, 5, 3)
+    with pytest.raises(ValidationError, match="an event has action 2, beyond the 2 action"):
+        Problem(events, 6, 2)
+    assert Problem(events, 6, 3).evaluate(*[np.zeros((1, 1), dtype=np.intp)] * 3).fitness.size == 1

@@ -188,11 +188,15 @@ def run_lstm(
                 break
             learner.begin_loop()
             loops, corrects = [], []
-        observation, _, _, _, info = environment.step(0)  # the LSTM does not learn from rewards
+        # its answers are known when the loop ends, and it learns from the correct ones
+        observation, _, _, _, info = environment.step(0)
         correct = int(info["correct_action"])
         learner.observe(s, correct)
         loops.append(int(info["outer_loop"]))
         corrects.append(correct)
+        if loops[-1] >= budget:  # the budget ends in this loop: judge what it presented
+            loop = _judge(criterion, loops, corrects, learner.end_loop(), budget)
+            break
     return _result("LSTM (supervised)", seed, criterion, loop, start)
 
 

@@ -25,7 +25,14 @@ from triune._checks import whole
 from triune.errors import ValidationError
 from triune.glas._events import Events
 from triune.glas._tree import SolutionTree
-from triune.glas._walk import Evaluation, Ints, Profile, check_profile, evaluate
+from triune.glas._walk import (
+    Evaluation,
+    Ints,
+    Profile,
+    check_codes,
+    check_profile,
+    evaluate_codes_checked,
+)
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,10 +63,11 @@ class Problem:
             raise ValidationError(
                 "GLAS problem: there must be at least one stimulus and action code"
             )
+        check_codes(self.events, self.n_stimuli, self.n_actions)
 
     def evaluate(self, parents: Ints, stimuli: Ints, actions: Ints | None) -> Evaluation:
         """Evaluate a population (actions ignored when they are assigned exactly)."""
-        return evaluate(
+        return evaluate_codes_checked(
             parents,
             stimuli,
             None if self.exact_actions else actions,

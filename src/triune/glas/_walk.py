@@ -288,6 +288,15 @@ def evaluate(
     sum among the events a node answers is optimal for that node. The root keeps
     action 0.
     """
+    check_codes(events, n_stimuli, n_actions)
+    return evaluate_codes_checked(
+        parents, stimuli, actions, events, n_stimuli=n_stimuli, n_actions=n_actions,
+        profile=profile,
+    )  # fmt: skip
+
+
+def check_codes(events: Events, n_stimuli: int, n_actions: int) -> None:
+    """Refuse events whose stimulus or action codes are beyond the alphabets."""
     if events.stimuli.size and int(events.stimuli.max()) >= n_stimuli:
         raise ValidationError(
             f"GLAS: an event has stimulus {int(events.stimuli.max())}, beyond the "
@@ -298,6 +307,19 @@ def evaluate(
             f"GLAS: an event has action {int(events.actions.max())}, beyond the "
             f"{n_actions} action codes"
         )
+
+
+def evaluate_codes_checked(
+    parents: Ints,
+    stimuli: Ints,
+    actions: Ints | None,
+    events: Events,
+    *,
+    n_stimuli: int,
+    n_actions: int,
+    profile: Profile = "published",
+) -> Evaluation:
+    """:func:`evaluate`, for events :func:`check_codes` has accepted."""
     p_count, n = parents.shape
     fast = kernel()
     if fast is not None and p_count and len(events):
