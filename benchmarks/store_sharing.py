@@ -6,9 +6,11 @@ own on 127.0.0.1 (``redis-server`` must be installed):
 - writes per second to one memory object from one thread;
 - proc calls per second of the three-codelet pipeline of ``core_throughput.py`` in stepped
   mode, with every memory in each store: in process; through Redis with each cycle's three
-  writes sent together (the default); through Redis with each write sent when made
-  (``batching=False``); and, as the limit, bare redis-py calling the same write script a
-  cycle with the same three writes, with nothing of triune around it;
+  writes sent together (the default); through Redis with write-behind (``write_behind=True``:
+  a thread sends the batches as they gather, several cycles a call, and the clock stops once
+  every write has been answered); through Redis with each write sent when made
+  (``batching=False``); and bare redis-py calling the same write script once a cycle with the
+  same three writes, with nothing of triune around it: the limit of a round trip a cycle;
 - how long a write takes to reach a second node (a second store in this process, with its
   own connections): from just before ``set()`` to the other node's observer, median and 99th
   percentile.
@@ -56,10 +58,13 @@ def writes_per_second(store: MemoryStore, seconds: float) -> float:
 
 
 def stepped_pipeline(store: MemoryStore, seconds: float) -> float:
+    """Proc calls a second; through Redis, the clock stops once every write has been answered."""
     mind = triune_pipeline(period=0.0, store=store)
     start = time.perf_counter()
     while time.perf_counter() - start < seconds:
         mind.run(100)
+    if isinstance(store, RedisStore):
+        store.sync()  # with write-behind, the writes still queued are sent and answered
     return sum(c.proc_count for c in mind.codelets) / (time.perf_counter() - start)
 
 
@@ -149,6 +154,7 @@ def measure(url: str, repeats: int, seconds: float, before: Path | None) -> dict
         "writes through Redis": [],
         "pipeline in process": [],
         "pipeline through Redis, a cycle's writes together": [],
+        "pipeline through Redis, write-behind": [],
         "pipeline through Redis, a write a round trip": [],
         "bare redis-py, the same write script a cycle": [],
     }
@@ -164,6 +170,9 @@ def measure(url: str, repeats: int, seconds: float, before: Path | None) -> dict
             rounds["pipeline through Redis, a cycle's writes together"].append(
                 stepped_pipeline(store, seconds)
             )
+            store.drop()
+        with RedisStore(url, namespace=namespace, write_behind=True) as store:
+            rounds["pipeline through Redis, write-behind"].append(stepped_pipeline(store, seconds))
             store.drop()
         with RedisStore(url, namespace=namespace, batching=False) as store:
             rounds["pipeline through Redis, a write a round trip"].append(
@@ -201,6 +210,12 @@ def measure(url: str, repeats: int, seconds: float, before: Path | None) -> dict
         / medians["pipeline through Redis, the tree before"]
         if before is not None
         else None,
+        "write_behind_against_before": medians["pipeline through Redis, write-behind"]
+        / medians["pipeline through Redis, the tree before"]
+        if before is not None
+        else None,
+        "write_behind_gain": medians["pipeline through Redis, write-behind"]
+        / medians["pipeline through Redis, a cycle's writes together"],
         "share_of_limit": medians["pipeline through Redis, a cycle's writes together"]
         / medians["bare redis-py, the same write script a cycle"],
         "propagation_ms": {
@@ -241,8 +256,10 @@ def main() -> None:
         f"  a cycle's writes together / a write a round trip: {result['batching_gain']:.1f}×; "
         f"{result['share_of_limit']:.0%} of bare redis-py"
     )
+    print(f"  write-behind / a cycle's writes together: {result['write_behind_gain']:.1f}×")
     if result["against_before"] is not None:
         print(f"  a cycle's writes together / the tree before: {result['against_before']:.1f}×")
+        print(f"  write-behind / the tree before: {result['write_behind_against_before']:.1f}×")
     latency = result["propagation_ms"]
     print(
         f"  a write reaches the second node in {latency['median']:.3f} ms "

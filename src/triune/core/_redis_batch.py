@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from types import TracebackType
 from typing import TYPE_CHECKING, Any
 
+from triune.core._redis_outbox import Outbox
 from triune.errors import StoreError
 
 if TYPE_CHECKING:
@@ -78,6 +79,13 @@ class Batching:
         self._local = threading.local()
         self._held: list[Published] | None = None
         self._held_lock = threading.Lock()
+        self.outbox: Outbox | None = None
+        """With write-behind, the writes not yet sent (see :mod:`._redis_outbox`)."""
+
+    def _write_behind(self) -> None:
+        """Send batches from a thread of their own, without waiting for Redis's answer."""
+        if self.batches:
+            self.outbox = Outbox(self.send_in_order, f"RedisStore node {self.node} write-behind")
 
     def batch(self, hold_remote: bool = False) -> AbstractContextManager[None]:
         """Group this thread's writes until the block ends; send them in one round trip then.
@@ -123,11 +131,13 @@ class Batching:
                 self.take(*state)
 
     def send(self, writes: list[PendingWrite]) -> None:
+        """Send a batch's writes in one run of the write script (coalesced, if the store is)."""
+        self.send_in_order(_coalesced(writes) if self.coalesce else writes)
+
+    def send_in_order(self, writes: list[PendingWrite]) -> None:
         """Send ``writes`` in one run of the write script; take the versions Redis gives back."""
         if not writes:
             return
-        if self.coalesce:
-            writes = _coalesced(writes)
         names = [w.memory.name for w in writes]
         try:
             reply = self.run_write(names, [self.write_args(w, self.new_token()) for w in writes])
@@ -209,8 +219,11 @@ class _Batch(AbstractContextManager[None]):
         store = self._store
         writes: list[PendingWrite] = store._local.pending
         store._local.pending = None
-        try:
-            store.send(writes)  # also when the block raised: its writes are made here
+        try:  # also when the block raised: its writes are made here
+            if store.outbox is None:
+                store.send(writes)
+            elif writes:  # coalesced batch by batch, though several may go in one call
+                store.outbox.put(_coalesced(writes) if store.coalesce else writes)
         finally:
             if self._hold_remote:
                 store._release()

@@ -100,6 +100,15 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         coalesce: Make the writes of one memory in one batch a single shared version (its
             last info and evaluation), so other nodes see only where each batch ended;
             by default every write is its own shared version.
+        write_behind: With batching, do not wait for Redis's answer at the end of a batch: a
+            thread of the store sends the batches as they gather (several in one call of the
+            write script, each write still its own shared version, in order), while the next
+            cycle runs. A write's shared version, and a failure, are then known a cycle or
+            more later: a failure is raised by the end of a later batch, or by :meth:`sync`,
+            which first waits until every queued write has been answered. While a memory has
+            writes queued, the states other nodes publish for it are taken once those writes
+            have landed (if newer), so this node's copy never goes back to a state Redis
+            ordered before its own write.
 
     Raises:
         StoreError: the server cannot be reached.
@@ -125,6 +134,7 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         check_interval: float = 1.0,
         batching: bool = True,
         coalesce: bool = False,
+        write_behind: bool = False,
     ) -> None:
         super().__init__()
         self._start_batching(batching)
@@ -178,6 +188,8 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
             }
             node, epoch = self.scripts["join"](keys=[self._keys("nodes"), self._keys("epoch")])
             self.node, self.epoch = int(node), int(epoch)
+            if write_behind:
+                self._write_behind()
             self._listener = RedisListener(
                 self,
                 self._client,
@@ -362,6 +374,8 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
                 the store's timeout), or this node is not connected to Redis.
         """
         limit = self._timeout if timeout is None else timeout
+        if self.outbox is not None:
+            self.outbox.flush(limit)
         if not self._listener.connected.wait(limit):
             raise StoreError(
                 f"RedisStore node {self.node} is not connected to Redis at {self.url}: {self.error}"
@@ -387,6 +401,8 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         is created anew, the first node to do so giving its state. The node counter stays,
         so that a node started later never takes a running one's number.
         """
+        if self.outbox is not None:
+            self.outbox.flush(self._timeout)
         keys = self.call("(drop)", lambda: self._client.keys(self.key("*")))
         names = [self._keys("epoch"), self._keys("names:shared"), self._keys("names:local")]
         epoch = self.call(
@@ -396,12 +412,16 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         self.restart(int(epoch))
 
     def close(self) -> None:
-        """Stop following the other nodes and close the connections; idempotent."""
+        """Send what write-behind queued, stop following the other nodes, close; idempotent."""
         if self._stop.is_set():
             return
-        self._stop.set()
-        self._listener.close()
-        self._client.close()
+        try:  # a failure of the queued writes is raised once the store is closed
+            if self.outbox is not None:
+                self.outbox.close(self._timeout)
+        finally:
+            self._stop.set()
+            self._listener.close()
+            self._client.close()
 
     def call(self, name: str, command: Callable[[], Any]) -> Any:
         """Run a Redis command; a failure becomes a :class:`StoreError` naming the memory."""

@@ -13,6 +13,8 @@ from triune.errors import StoreError
 if TYPE_CHECKING:
     from triune.core._redis_store import RedisStore
 
+_State = tuple[int, bytes | str, bytes | str, float]
+"""A shared state: version, info (JSON), evaluation, and when this node took it."""
 _ATTEMPTS = 4
 """How often a write is tried when Redis asks the writer to recover first (a drop, lost data)."""
 
@@ -24,12 +26,18 @@ class SharedMemoryObject(MemoryObject):
     codelets use it as any memory object.
     """
 
-    __slots__ = ("_store",)
+    __slots__ = ("_in_flight", "_landed", "_stashed", "_store")
 
     def __init__(self, store: RedisStore, name: str, clock: Clock) -> None:
         super().__init__(name, None, 0.0, clock=clock)
         self._store = store
         self._version = -1  # below any shared version, until the store adopts the first
+        self._in_flight = 0
+        """This node's writes a write-behind store has queued and Redis has not answered."""
+        self._landed: _State | None = None
+        """The newest state Redis gave those writes, taken when the last has landed."""
+        self._stashed: _State | None = None
+        """The newest state another node published meanwhile, taken then if newer."""
 
     @property
     def evaluation(self) -> float:
@@ -97,8 +105,39 @@ class SharedMemoryObject(MemoryObject):
     ) -> None:
         """Take the version (and state) Redis gave a write of this node's sent in a batch."""
         with self._lock:
-            if version > self._version:
-                self._set_state(version, info, evaluation, timestamp)
+            self._settle_locked(version, info, evaluation, timestamp)
+
+    def _settle_locked(
+        self, version: int, info: bytes | str, evaluation: bytes | str, timestamp: float
+    ) -> None:
+        if self._in_flight:  # this copy holds a later write of this node's: the version only
+            if self._landed is None or version > self._landed[0]:
+                self._landed = (version, info, evaluation, timestamp)
+            self._version = max(self._version, version)
+        elif version > self._version:
+            self._set_state(version, info, evaluation, timestamp)
+
+    def queued(self) -> None:
+        """A write of this memory went into a write-behind store's outbox."""
+        with self._lock:
+            self._in_flight += 1
+
+    def landed(self) -> None:
+        """Redis answered (or failed) a queued write; after the last, take the newest state."""
+        notify = False
+        with self._lock:
+            self._in_flight -= 1
+            if self._in_flight:
+                return
+            landed, stashed = self._landed, self._stashed
+            self._landed = self._stashed = None
+            if stashed is not None and stashed[0] > self._version:  # newer than its own
+                self._set_state(*stashed)
+                notify = True
+            elif landed is not None and landed[0] >= self._version:
+                self._set_state(*landed)
+        if notify and self._observers:
+            self._notify()
 
     def _send(self, info_given: bool, encoded: str, checked: str | None, now: float) -> None:
         store = self._store
@@ -108,8 +147,7 @@ class SharedMemoryObject(MemoryObject):
                 write = PendingWrite(self, info_given, encoded, checked, now)
                 reply = store.write(self._name, store.write_args(write, token), token)
                 if reply[0] == b"ok":
-                    if int(reply[1]) > self._version:
-                        self._set_state(int(reply[1]), reply[2], reply[3], now)
+                    self._settle_locked(int(reply[1]), reply[2], reply[3], now)
                     return
             store.recover(self._name, reply)
         raise StoreError(
@@ -131,6 +169,10 @@ class SharedMemoryObject(MemoryObject):
         with self._lock:
             if not force and version <= self._version:
                 return  # this node already holds that write or a later one
+            if not force and self._in_flight:  # taken once this node's own writes landed
+                if self._stashed is None or version > self._stashed[0]:
+                    self._stashed = (version, info, evaluation, now)
+                return
             self._set_state(version, info, evaluation, now)
         if notify and self._observers:
             self._notify()
