@@ -80,28 +80,40 @@ def test_a_writer_reads_its_own_writes_at_once_and_versions_come_later(
         store.close()
 
 
-def test_a_state_redis_ordered_before_the_writers_own_is_not_taken(node: StoreFactory) -> None:
-    store = node(write_behind=True)
-    memory = Mind(store=store).create_memory_object("x", "mine")
-    assert isinstance(memory, SharedMemoryObject)
-    store.sync()
-    changes: list[Any] = []
-    memory.add_observer(lambda m: changes.append(m.info))
-    # A write of this node's is queued; another node's, which Redis ordered first, arrives.
-    memory.queued()
-    memory.adopt(5, '"theirs, before"', "0.0", notify=True)
-    assert memory.info == "mine" and changes == []  # not taken while the write is out
-    memory.settle(6, '"mine"', "0.0", 1.0)
-    assert memory.version == 6 and memory.info == "mine"
-    memory.landed()
-    assert (memory.version, memory.info, changes) == (6, "mine", [])
-    # A later state of another node's, arriving before this node's write has landed.
-    memory.queued()
-    memory.adopt(8, '"theirs, after"', "0.0", notify=True)
-    memory.settle(7, '"mine"', "0.0", 2.0)
-    assert memory.info == "mine"
-    memory.landed()
-    assert (memory.version, memory.info, changes) == (8, "theirs, after", ["theirs, after"])
+def test_a_state_redis_ordered_before_the_writers_own_is_not_taken(
+    server: RedisProcess,
+) -> None:
+    store = RedisStore(server.url, namespace="behind", write_behind=True, timeout=2.0)
+    try:
+        memory = Mind(store=store).create_memory_object("x", "first")
+        assert isinstance(memory, SharedMemoryObject)
+        store.sync()
+        changes: list[Any] = []
+        memory.add_observer(lambda m: changes.append(m.info))
+        server.freeze()  # this node's writes stay out until it resumes
+        try:
+            memory.set("mine")
+            memory.set("mine")  # versions 1 and 2, once Redis answers
+            # another node's state, ordered before them, arrives meanwhile: not taken
+            memory.adopt(1, '"theirs, before"', "0.0", notify=True)
+            assert (memory.info, memory.version) == ("mine", 0)
+        finally:
+            server.resume()
+        store.sync()
+        assert (memory.version, memory.info) == (2, "mine")
+        assert changes == ["mine", "mine"]  # only this node's own writes
+        server.freeze()
+        try:
+            memory.set("mine again")  # version 3
+            memory.adopt(9, '"theirs, after"', "0.0", notify=True)  # ordered after it
+            assert memory.info == "mine again"
+        finally:
+            server.resume()
+        store.sync()
+        assert (memory.version, memory.info) == (9, "theirs, after")
+        assert changes[-1] == "theirs, after"  # taken, and seen, once this node's write landed
+    finally:
+        store.close()
 
 
 def test_a_failed_send_is_raised_by_sync_and_the_writers_go_on(server: RedisProcess) -> None:
@@ -199,3 +211,21 @@ def test_a_batch_larger_than_a_call_is_sent_whole(node: StoreFactory, redis_url:
     client.close()
     assert after - before == 1  # no other node's write can come between its writes
     assert held(store, "x") == (CALL_LIMIT + 88, CALL_LIMIT + 88)
+
+
+def test_a_write_outside_the_cycles_is_queued_after_theirs(node: StoreFactory) -> None:
+    sa, sb = node(write_behind=True), node()
+    a = counting_mind(sa)
+    b = Mind(store=sb)
+    b.create_memory_object("x")
+    seen: list[tuple[int, Any]] = []
+    b.memory("x").add_observer(lambda m: seen.append((m.version, m.info)))
+    a.run(20)
+    x = a.memory("x")
+    assert isinstance(x, SharedMemoryObject)
+    x.set(1000)  # by code outside the schedulers: a batch of one, in order
+    assert x.info == 1000
+    sa.sync()
+    sb.sync()
+    assert seen == [*((v, v) for v in range(1, 21)), (21, 1000)]
+    assert held(sa, "x") == (21, 1000)

@@ -42,6 +42,8 @@ class PendingWrite:
     encoded: str
     evaluation: str | None
     timestamp: float
+    made: int = 1
+    """The writes of the memory it stands for (more than one once coalesced)."""
 
 
 class Batching:
@@ -54,6 +56,7 @@ class Batching:
     coalesce: bool
     batches: bool
     _client: Any
+    _timeout: float
     _redis_errors: tuple[type[Exception], ...]
     _unsettled: set[str]
 
@@ -85,7 +88,8 @@ class Batching:
     def _write_behind(self) -> None:
         """Send batches from a thread of their own, without waiting for Redis's answer."""
         if self.batches:
-            self.outbox = Outbox(self.send_in_order, f"RedisStore node {self.node} write-behind")
+            name = f"RedisStore node {self.node} write-behind"
+            self.outbox = Outbox(self.send_in_order, name, self._timeout)
 
     def batch(self, hold_remote: bool = False) -> AbstractContextManager[None]:
         """Group this thread's writes until the block ends; send them in one round trip then.
@@ -186,6 +190,7 @@ def _coalesced(writes: list[PendingWrite]) -> list[PendingWrite]:
                 w.encoded if w.info_given else before.encoded,
                 w.evaluation if w.evaluation is not None else before.evaluation,
                 w.timestamp,
+                before.made + w.made,
             )
         merged[w.memory.name] = w
     return list(merged.values())

@@ -38,11 +38,15 @@ class Outbox:
     Args:
         send: Sends writes in one call of the write script and takes the versions back.
         name: The sender thread's name.
+        timeout: The longest :meth:`flush` waits unless told otherwise, in seconds.
     """
 
-    def __init__(self, send: Callable[[list[PendingWrite]], None], name: str) -> None:
+    def __init__(
+        self, send: Callable[[list[PendingWrite]], None], name: str, timeout: float
+    ) -> None:
         self._send = send
         self._name = name
+        self._timeout = timeout
         self._waiting: deque[list[PendingWrite]] = deque()  # batches, in the order they ended
         self._queued = 0
         self._sending = 0
@@ -58,9 +62,9 @@ class Outbox:
         """
         with self._changed:
             if self._closed:
+                for write in writes:
+                    write.memory.landed(write.made)
                 raise StoreError(f"{self._name}: the RedisStore is closed")
-            for write in writes:
-                write.memory.queued()
             self._waiting.append(writes)
             self._queued += len(writes)
             if self._thread is None:
@@ -76,18 +80,20 @@ class Outbox:
 
         Raises:
             StoreError: a send failed (the writes it held may not have reached Redis), or the
-                writes were not answered within ``timeout`` seconds.
+                writes were not answered within ``timeout`` seconds (by default, the store's
+                timeout; a send that fails waits for the socket's timeout first).
         """
+        limit = self._timeout if timeout is None else timeout
         with self._changed:
-            done = self._changed.wait_for(lambda: not self._waiting and not self._sending, timeout)
+            done = self._changed.wait_for(lambda: not self._waiting and not self._sending, limit)
             if not done:
                 raise StoreError(f"{self._name}: the queued writes were not answered in time")
             self._raise_failure()
 
-    def close(self, timeout: float) -> None:
-        """Send what is queued (waiting at most ``timeout`` seconds), then stop the thread."""
+    def close(self) -> None:
+        """Send what is queued (waiting as :meth:`flush` does), then stop the thread."""
         try:
-            self.flush(timeout)
+            self.flush()
         finally:
             with self._changed:
                 self._closed = True
@@ -119,7 +125,7 @@ class Outbox:
                 failure = StoreError(f"{self._name}: sending writes failed: {exc!r}")
             finally:
                 for write in writes:
-                    write.memory.landed()
+                    write.memory.landed(write.made)
                 with self._changed:
                     self._sending -= 1
                     if failure is not None and self._failure is None:

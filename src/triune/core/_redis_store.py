@@ -402,7 +402,7 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         so that a node started later never takes a running one's number.
         """
         if self.outbox is not None:
-            self.outbox.flush(self._timeout)
+            self.outbox.flush()
         keys = self.call("(drop)", lambda: self._client.keys(self.key("*")))
         names = [self._keys("epoch"), self._keys("names:shared"), self._keys("names:local")]
         epoch = self.call(
@@ -417,7 +417,7 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
             return
         try:  # a failure of the queued writes is raised once the store is closed
             if self.outbox is not None:
-                self.outbox.close(self._timeout)
+                self.outbox.close()
         finally:
             self._stop.set()
             self._listener.close()

@@ -67,6 +67,8 @@ class SharedMemoryObject(MemoryObject):
         evaluation = repr(check_evaluation(reading.evaluation, self._name))
         keys = [store.key(self._name), store.states_channel]
         args: list[str | int] = [int(reading.version), encoded, evaluation, store.node, self._name]
+        if store.outbox is not None:  # after this node's queued writes, not before them
+            store.outbox.flush()
         with self._lock:
             store.call(self._name, lambda: store.scripts["restore"](keys=keys, args=args))
             self._set_state(int(reading.version), encoded, evaluation, float(reading.timestamp))
@@ -82,7 +84,8 @@ class SharedMemoryObject(MemoryObject):
         encoded = store.encode(self._name, info) if info_given else ""
         now = self._clock()
         pending = store.pending()
-        if pending is None:
+        outbox = store.outbox
+        if pending is None and outbox is None:
             self._send(info_given, encoded, checked, now)
         else:  # this copy changes now; Redis gets the write when the batch ends
             with self._lock:
@@ -92,7 +95,13 @@ class SharedMemoryObject(MemoryObject):
                     checked or repr(self._evaluation),
                     now,
                 )
-            pending.append(PendingWrite(self, info_given, encoded, checked, now))
+                if outbox is not None:  # out until Redis answers (landed)
+                    self._in_flight += 1
+            write = PendingWrite(self, info_given, encoded, checked, now)
+            if pending is not None:
+                pending.append(write)
+            elif outbox is not None:  # outside a batch: a batch of one, after the others
+                outbox.put([write])
         if self._observers:
             self._notify()
 
@@ -117,16 +126,14 @@ class SharedMemoryObject(MemoryObject):
         elif version > self._version:
             self._set_state(version, info, evaluation, timestamp)
 
-    def queued(self) -> None:
-        """A write of this memory went into a write-behind store's outbox."""
-        with self._lock:
-            self._in_flight += 1
+    def landed(self, writes: int = 1) -> None:
+        """Redis answered (or failed) ``writes`` queued writes; after the last, take the newest.
 
-    def landed(self) -> None:
-        """Redis answered (or failed) a queued write; after the last, take the newest state."""
+        A write-behind store's write is out from the moment it is made here until then.
+        """
         notify = False
         with self._lock:
-            self._in_flight -= 1
+            self._in_flight -= writes
             if self._in_flight:
                 return
             landed, stashed = self._landed, self._stashed
