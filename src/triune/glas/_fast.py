@@ -5,7 +5,8 @@ The kernel builds each tree's transition table by the very rules of
 rewards per node and action to give each node its best action. Everything it computes is an
 integer, or a sum of rewards taken in the events' order, as ``numpy.bincount`` and
 ``numpy.cumsum`` take them in the numpy path, so its results are that path's to the last bit;
-the fitness formula stays in numpy, shared by both.
+the fitness formula stays in numpy, shared by both. Beside it, the table a search keeps of the
+trees it has evaluated (:mod:`triune.glas._memo`): each tree's exact number, and its row.
 
 Without numba the numpy path runs; ``TRIUNE_GLAS_NUMBA=0`` in the environment chooses it too.
 """
