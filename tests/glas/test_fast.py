@@ -169,3 +169,32 @@ def test_genomes_beyond_an_int64_are_walked_every_time() -> None:
     memo.evaluate(parents, stimuli, stimuli)
     memo.evaluate(parents, stimuli, stimuli)
     assert memo.walked == 6
+
+
+@pytest.mark.parametrize(
+    ("n", "swap_rate", "exact"), [(2, 0.3, True), (6, 0.3, True), (5, 0.0, False)]
+)
+def test_annealing_compiled_moves_as_the_numpy_path_does(
+    n: int, swap_rate: float, exact: bool
+) -> None:
+    from triune.glas import Problem, SimulatedAnnealing
+
+    draw = np.random.default_rng(8)
+    stimuli, rewards = draw.integers(0, 7, 80), draw.normal(size=80)
+    rows = [(int(s), int(s + 1) % 3, float(r)) for s, r in zip(stimuli, rewards, strict=True)]
+    problem = Problem(Events.from_rows(rows), 7, 3, exact_actions=exact)
+    annealing = SimulatedAnnealing(iterations=60, chains=16, swap_rate=swap_rate)
+
+    def search() -> tuple[object, ...]:
+        result = annealing.optimize(problem, n, np.random.default_rng(5))
+        return result.tree.to_json(), result.fitness, result.evaluations, result.history
+
+    compiled = search()
+    saved = list(fast._ANNEALING)
+    fast._ANNEALING[:] = [None]
+    try:
+        plain = search()
+    finally:
+        fast._ANNEALING[:] = saved
+    assert fast.annealing_steps() is not None
+    assert compiled == plain

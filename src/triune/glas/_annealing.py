@@ -10,6 +10,7 @@ import numpy as np
 
 from triune._checks import finite, unit_interval, whole
 from triune.errors import ValidationError
+from triune.glas._fast import annealing_steps
 from triune.glas._memo import EvaluationMemo
 from triune.glas._optimizers import (
     Optimizer,
@@ -24,6 +25,7 @@ from triune.glas._optimizers import (
     swap_stimuli,
     upper_bounds,
 )
+from triune.glas._walk import Floats, Ints
 
 
 @dataclass(frozen=True)
@@ -92,25 +94,30 @@ class SimulatedAnnealing(Optimizer):
             temperature = self.start_temperature
             rows = np.arange(self.chains)
             block = max(1, self.iterations // 100)
+            compiled = annealing_steps()
+            none = np.zeros(0, dtype=np.intp)
             for i in range(self.iterations):
-                positions = genes[rng.integers(0, genes.size, size=self.chains)]
-                proposal = genomes.copy()
-                proposal[rows, positions] = draw_genes(positions, n, bounds, rng)
-                if self.swap_rate:
-                    swap = rows[rng.random(self.chains) < self.swap_rate]
-                    proposal[swap] = genomes[swap]
-                    swap_stimuli(proposal, swap, n, rng)
-                fitness, proposal[:, 2 * n :] = memo.evaluate(
-                    proposal[:, :n], proposal[:, n : 2 * n], proposal[:, 2 * n :]
-                )
+                if compiled is None:
+                    top = self._step(problem, n, rng, memo, genomes, energy, temperature)
+                else:  # the same draws, in the same order; the moves compiled around them
+                    propose, accept = compiled
+                    positions = genes[rng.integers(0, genes.size, size=self.chains)]
+                    values = rng.integers(0, bounds[positions])
+                    swap, first, second = none, none, none
+                    if self.swap_rate:
+                        swap = rows[rng.random(self.chains) < self.swap_rate]
+                        if n > 2 and swap.size:  # as swap_stimuli draws
+                            first = n + rng.integers(1, n, size=swap.size)
+                            second = n + rng.integers(1, n, size=swap.size)
+                    proposal = propose(genomes, positions, values, n, swap, first, second)
+                    fitness, proposal[:, 2 * n :] = memo.evaluate(
+                        proposal[:, :n], proposal[:, n : 2 * n], proposal[:, 2 * n :]
+                    )
+                    delta = fitness - energy
+                    drawn = rng.random(self.chains)
+                    top = accept(genomes, energy, proposal, fitness, drawn,
+                                 np.exp(np.minimum(delta, 0) / temperature))  # fmt: skip
                 evaluations += self.chains
-                delta = fitness - energy
-                accept = (delta >= 0) | (
-                    rng.random(self.chains) < np.exp(np.minimum(delta, 0) / temperature)
-                )
-                genomes[accept] = proposal[accept]
-                energy[accept] = fitness[accept]
-                top = int(energy.argmax())
                 if energy[top] > best_value:
                     best_value, best_genome = float(energy[top]), genomes[top].copy()
                 temperature *= ratio
@@ -121,3 +128,34 @@ class SimulatedAnnealing(Optimizer):
             evaluations += count
         tree = genome_tree(problem, n, best_genome)
         return Result(tree, best_value, evaluations, time.perf_counter() - start, history)
+
+    def _step(
+        self,
+        problem: Problem,
+        n: int,
+        rng: np.random.Generator,
+        memo: EvaluationMemo,
+        genomes: Ints,
+        energy: Floats,
+        temperature: float,
+    ) -> int:
+        """One move of every chain, in numpy (updating ``genomes`` and ``energy``); the best."""
+        rows = np.arange(self.chains)
+        genes = mutable_genes(problem, n)
+        positions = genes[rng.integers(0, genes.size, size=self.chains)]
+        proposal = genomes.copy()
+        proposal[rows, positions] = draw_genes(positions, n, upper_bounds(problem, n), rng)
+        if self.swap_rate:
+            swap = rows[rng.random(self.chains) < self.swap_rate]
+            proposal[swap] = genomes[swap]
+            swap_stimuli(proposal, swap, n, rng)
+        fitness, proposal[:, 2 * n :] = memo.evaluate(
+            proposal[:, :n], proposal[:, n : 2 * n], proposal[:, 2 * n :]
+        )
+        delta = fitness - energy
+        accept = (delta >= 0) | (
+            rng.random(self.chains) < np.exp(np.minimum(delta, 0) / temperature)
+        )
+        genomes[accept] = proposal[accept]
+        energy[accept] = fitness[accept]
+        return int(energy.argmax())

@@ -54,6 +54,70 @@ def _compile(function: Callable[..., Any]) -> Kernel | None:
     return compiled
 
 
+def annealing_steps() -> tuple[Kernel, Kernel] | None:
+    """The compiled :func:`_propose` and :func:`_accept`; ``None`` on the numpy path."""
+    if not _ANNEALING:
+        propose = accept = None
+        if kernel() is not None:
+            propose, accept = _compile(_propose), _compile(_accept)
+        _ANNEALING.append(None if propose is None or accept is None else (propose, accept))
+    return _ANNEALING[0]
+
+
+_ANNEALING: list[tuple[Kernel, Kernel] | None] = []
+
+
+def _propose(
+    genomes: NDArray[np.intp],
+    positions: NDArray[np.intp],
+    values: NDArray[np.intp],
+    n: int,
+    swap: NDArray[np.intp],
+    first: NDArray[np.intp],
+    second: NDArray[np.intp],
+) -> NDArray[np.intp]:
+    """Each chain's move: gene ``positions`` set to ``values`` (a parent one higher, 1-based).
+
+    The chains in ``swap`` make no such move: their genome is kept, with the stimuli at
+    ``first`` and ``second`` exchanged when those are given (not for N <= 2).
+    """
+    proposal = genomes.copy()
+    for c in range(genomes.shape[0]):
+        p = positions[c]
+        proposal[c, p] = values[c] + 1 if p < n else values[c]
+    for j in range(swap.shape[0]):
+        c = swap[j]
+        proposal[c, :] = genomes[c, :]
+        if first.shape[0] == 0:
+            continue
+        a, b = proposal[c, first[j]], proposal[c, second[j]]
+        proposal[c, first[j]] = b
+        proposal[c, second[j]] = a
+    return proposal
+
+
+def _accept(
+    genomes: NDArray[np.intp],
+    energy: NDArray[np.float64],
+    proposal: NDArray[np.intp],
+    fitness: NDArray[np.float64],
+    drawn: NDArray[np.float64],
+    chance: NDArray[np.float64],
+) -> int:
+    """Take each chain's move if it is not worse, or if ``drawn`` < ``chance``; the best chain.
+
+    Of chains as good as the best, the first, as ``numpy.argmax`` chooses.
+    """
+    top = 0
+    for c in range(genomes.shape[0]):
+        if fitness[c] - energy[c] >= 0 or drawn[c] < chance[c]:
+            genomes[c, :] = proposal[c, :]
+            energy[c] = fitness[c]
+        if energy[c] > energy[top]:
+            top = c
+    return top
+
+
 def _genome_keys(
     parents: NDArray[np.intp],
     stimuli: NDArray[np.intp],
