@@ -32,17 +32,28 @@ def kernel() -> Kernel | None:
     return _KERNEL[0]
 
 
-def remembering() -> tuple[Kernel, Kernel] | None:
+def remembering() -> tuple[Kernel, ...] | None:
     """The compiled :func:`_genome_keys` and :func:`_remember`; ``None`` on the numpy path."""
-    if not _REMEMBER:
-        keys = remember = None
-        if kernel() is not None:
-            keys, remember = _compile(_genome_keys), _compile(_remember)
-        _REMEMBER.append(None if keys is None or remember is None else (keys, remember))
-    return _REMEMBER[0]
+    return _compiled_beside_the_kernel(_REMEMBER, _genome_keys, _remember)
 
 
-_REMEMBER: list[tuple[Kernel, Kernel] | None] = []
+def annealing_steps() -> tuple[Kernel, ...] | None:
+    """The compiled :func:`_propose` and :func:`_accept`; ``None`` on the numpy path."""
+    return _compiled_beside_the_kernel(_ANNEALING, _propose, _accept)
+
+
+_REMEMBER: list[tuple[Kernel, ...] | None] = []
+_ANNEALING: list[tuple[Kernel, ...] | None] = []
+
+
+def _compiled_beside_the_kernel(
+    cache: list[tuple[Kernel, ...] | None], *functions: Callable[..., Any]
+) -> tuple[Kernel, ...] | None:
+    """``functions`` compiled once, when the kernel is (else ``None``), kept in ``cache``."""
+    if not cache:
+        compiled = [_compile(f) for f in functions] if kernel() is not None else [None]
+        cache.append(None if None in compiled else tuple(c for c in compiled if c is not None))
+    return cache[0]
 
 
 def _compile(function: Callable[..., Any]) -> Kernel | None:
@@ -52,19 +63,6 @@ def _compile(function: Callable[..., Any]) -> Kernel | None:
         return None
     compiled: Kernel = numba.njit(cache=True, nogil=True)(function)
     return compiled
-
-
-def annealing_steps() -> tuple[Kernel, Kernel] | None:
-    """The compiled :func:`_propose` and :func:`_accept`; ``None`` on the numpy path."""
-    if not _ANNEALING:
-        propose = accept = None
-        if kernel() is not None:
-            propose, accept = _compile(_propose), _compile(_accept)
-        _ANNEALING.append(None if propose is None or accept is None else (propose, accept))
-    return _ANNEALING[0]
-
-
-_ANNEALING: list[tuple[Kernel, Kernel] | None] = []
 
 
 def _propose(
