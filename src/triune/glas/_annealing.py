@@ -10,7 +10,7 @@ import numpy as np
 
 from triune._checks import finite, unit_interval, whole
 from triune.errors import ValidationError
-from triune.glas._fast import annealing_steps
+from triune.glas._fast import Kernel, annealing_steps
 from triune.glas._memo import EvaluationMemo
 from triune.glas._optimizers import (
     Optimizer,
@@ -94,29 +94,13 @@ class SimulatedAnnealing(Optimizer):
             temperature = self.start_temperature
             rows = np.arange(self.chains)
             block = max(1, self.iterations // 100)
+            chains = _Chains(genomes, energy, n, genes, bounds, rows)
             compiled = annealing_steps()
-            none = np.zeros(0, dtype=np.intp)
             for i in range(self.iterations):
                 if compiled is None:
-                    top = self._step(problem, n, rng, memo, genomes, energy, temperature)
-                else:  # the same draws, in the same order; the moves compiled around them
-                    propose, accept = compiled
-                    positions = genes[rng.integers(0, genes.size, size=self.chains)]
-                    values = rng.integers(0, bounds[positions])
-                    swap, first, second = none, none, none
-                    if self.swap_rate:
-                        swap = rows[rng.random(self.chains) < self.swap_rate]
-                        if n > 2 and swap.size:  # as swap_stimuli draws
-                            first = n + rng.integers(1, n, size=swap.size)
-                            second = n + rng.integers(1, n, size=swap.size)
-                    proposal = propose(genomes, positions, values, n, swap, first, second)
-                    fitness, proposal[:, 2 * n :] = memo.evaluate(
-                        proposal[:, :n], proposal[:, n : 2 * n], proposal[:, 2 * n :]
-                    )
-                    delta = fitness - energy
-                    drawn = rng.random(self.chains)
-                    top = accept(genomes, energy, proposal, fitness, drawn,
-                                 np.exp(np.minimum(delta, 0) / temperature))  # fmt: skip
+                    top = self._step(chains, rng, memo, temperature)
+                else:
+                    top = self._compiled_step(compiled, chains, rng, memo, temperature)
                 evaluations += self.chains
                 if energy[top] > best_value:
                     best_value, best_genome = float(energy[top]), genomes[top].copy()
@@ -130,21 +114,13 @@ class SimulatedAnnealing(Optimizer):
         return Result(tree, best_value, evaluations, time.perf_counter() - start, history)
 
     def _step(
-        self,
-        problem: Problem,
-        n: int,
-        rng: np.random.Generator,
-        memo: EvaluationMemo,
-        genomes: Ints,
-        energy: Floats,
-        temperature: float,
+        self, chains: _Chains, rng: np.random.Generator, memo: EvaluationMemo, temperature: float
     ) -> int:
-        """One move of every chain, in numpy (updating ``genomes`` and ``energy``); the best."""
-        rows = np.arange(self.chains)
-        genes = mutable_genes(problem, n)
-        positions = genes[rng.integers(0, genes.size, size=self.chains)]
+        """One move of every chain, in numpy (updating the chains in place); the best chain."""
+        n, genomes, energy, rows = chains.n, chains.genomes, chains.energy, chains.rows
+        positions = chains.genes[rng.integers(0, chains.genes.size, size=self.chains)]
         proposal = genomes.copy()
-        proposal[rows, positions] = draw_genes(positions, n, upper_bounds(problem, n), rng)
+        proposal[rows, positions] = draw_genes(positions, n, chains.bounds, rng)
         if self.swap_rate:
             swap = rows[rng.random(self.chains) < self.swap_rate]
             proposal[swap] = genomes[swap]
@@ -159,3 +135,45 @@ class SimulatedAnnealing(Optimizer):
         genomes[accept] = proposal[accept]
         energy[accept] = fitness[accept]
         return int(energy.argmax())
+
+    def _compiled_step(
+        self,
+        compiled: tuple[Kernel, ...],
+        chains: _Chains,
+        rng: np.random.Generator,
+        memo: EvaluationMemo,
+        temperature: float,
+    ) -> int:
+        """:meth:`_step` with the moves compiled: the same draws, in the same order."""
+        propose, accept = compiled
+        n, genomes, energy = chains.n, chains.genomes, chains.energy
+        positions = chains.genes[rng.integers(0, chains.genes.size, size=self.chains)]
+        values = rng.integers(0, chains.bounds[positions])
+        swap = first = second = _NONE
+        if self.swap_rate:
+            swap = chains.rows[rng.random(self.chains) < self.swap_rate]
+            if n > 2 and swap.size:  # as swap_stimuli draws
+                first = n + rng.integers(1, n, size=swap.size)
+                second = n + rng.integers(1, n, size=swap.size)
+        proposal = propose(genomes, positions, values, n, swap, first, second)
+        fitness, proposal[:, 2 * n :] = memo.evaluate(
+            proposal[:, :n], proposal[:, n : 2 * n], proposal[:, 2 * n :]
+        )
+        chance = np.exp(np.minimum(fitness - energy, 0) / temperature)
+        drawn = rng.random(self.chains)  # no draw comes between: evaluating draws nothing
+        return int(accept(genomes, energy, proposal, fitness, drawn, chance))
+
+
+_NONE = np.zeros(0, dtype=np.intp)
+
+
+@dataclass(frozen=True, eq=False)
+class _Chains:
+    """The chains of one annealing (genomes and energies, changed in place) and their genes."""
+
+    genomes: Ints
+    energy: Floats
+    n: int
+    genes: Ints
+    bounds: Ints
+    rows: Ints
