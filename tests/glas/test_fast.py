@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import triune.glas._fast as fast
-from triune.glas import Evaluation, Events, Profile, evaluate
+from triune.glas import PROFILES, Evaluation, Events, Profile, evaluate
 
 pytest.importorskip("numba")
 
@@ -56,7 +56,7 @@ def both(case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], assign: b
 @given(
     case=populations(),
     assign=st.booleans(),
-    profile=st.sampled_from(["published", "thesis"]),
+    profile=st.sampled_from(PROFILES),
 )
 def test_the_compiled_walk_equals_the_numpy_path_bit_for_bit(
     case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], assign: bool, profile: Profile
@@ -81,7 +81,7 @@ def test_the_environment_can_choose_the_numpy_path(monkeypatch: pytest.MonkeyPat
 
 
 @settings(max_examples=150, deadline=None)
-@given(case=populations(), profile=st.sampled_from(["published", "thesis"]))
+@given(case=populations(), profile=st.sampled_from(PROFILES))
 def test_the_exhaustive_search_s_batches_are_the_same_compiled(
     case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], profile: Profile
 ) -> None:

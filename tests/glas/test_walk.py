@@ -1,4 +1,4 @@
-"""The walk and the fitness, in both profiles, against hand-derived values."""
+"""The walk and the fitness, in every profile, against hand-derived values."""
 
 from __future__ import annotations
 
@@ -9,7 +9,16 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from triune.glas import Events, Profile, SolutionTree, evaluate, fitness, load_events, walk
+from triune.glas import (
+    PROFILES,
+    Events,
+    Profile,
+    SolutionTree,
+    evaluate,
+    fitness,
+    load_events,
+    walk,
+)
 
 TABLE_5_3 = Path(__file__).resolve().parents[2] / "src" / "triune" / "data" / "table-5.3-events.csv"
 ONE_TWO_AX = SolutionTree([0, 1, 1, 2, 3, 4, 5], [0, 1, 2, 3, 4, 5, 6], [0, 1, 1, 1, 1, 2, 2])
@@ -17,7 +26,7 @@ U, ONE, TWO, A, B, X, Y = range(7)
 IGNORE, L, R = range(3)
 
 
-@pytest.mark.parametrize("profile", ["published", "thesis"])
+@pytest.mark.parametrize("profile", PROFILES)
 def test_table_5_1_gets_l_l_l_r_l_l_l_r(profile: Profile) -> None:
     stimuli = [ONE, B, A, X, TWO, Y, B, Y]  # Table 5.1
     assert walk(ONE_TWO_AX, stimuli, profile).actions == [L, L, L, R, L, L, L, R]
@@ -77,27 +86,77 @@ def test_fitness_on_table_5_3_thesis() -> None:
     assert result.fitness == 44.75
 
 
-# Hand-made trees, one per branch of the walk; expected answering nodes derived from docs/glas.md.
+def test_fitness_on_table_5_3_resetting() -> None:
+    """The published walk but for events 19 and 20, where the resetting rule applies.
+
+    At event 19, A reaches node 5 (B under '2', an intermediate node: its child is Y). No
+    child holds A, so the walk climbs to node 5's start node 3 ('2'), which holds no child
+    A either: node 3 answers, with L as node 5 would. Event 20, X at start node 3, stays.
+    The actions are the published ones, so f = 51 − 8 + 2/8 = 43.25 again.
+    """
+    published = fitness(ONE_TWO_AX, load_events(TABLE_5_3), "published")
+    result = fitness(ONE_TWO_AX, load_events(TABLE_5_3), "resetting")
+    assert result.nodes[18:20] == [3, 3]
+    assert published.nodes[18:20] == [5, 5]
+    assert result.nodes[:18] + result.nodes[20:] == published.nodes[:18] + published.nodes[20:]
+    assert (result.reward, result.n_start, result.fitness) == (51.0, 2, 43.25)
+
+
+# Hand-made trees, one per branch of the walk; expected answering nodes derived from docs/glas.md
+# (published, thesis, resetting).
 BRANCHES = [
     # Unknown stimulus: '1' → node 2; B is held by no node: published stays at 2 and the root
     # answers (action I); thesis stays at 2, which answers; then A → child 3.
-    ("unknown stimulus", [0, 1, 2], [0, ONE, A], [ONE, B, A], [2, 1, 3], [2, 2, 3]),
+    ("unknown stimulus", [0, 1, 2], [0, ONE, A], [ONE, B, A], [2, 1, 3], [2, 2, 3], [2, 1, 3]),
     # Start-node priority: after '1', '2' jumps to the start node 4, not to node 2's child 3.
-    ("start priority", [0, 1, 2, 1], [0, ONE, TWO, TWO], [ONE, TWO], [2, 4], [2, 4]),
+    ("start priority", [0, 1, 2, 1], [0, ONE, TWO, TWO], [ONE, TWO], [2, 4], [2, 4], [2, 4]),
     # The proviso: at node 3 (A), another A with a child holding A: published stays (same
     # stimulus as the node's own), thesis moves to the child.
-    ("proviso", [0, 1, 2, 3], [0, ONE, A, A], [ONE, A, A], [2, 3, 3], [2, 3, 4]),
+    ("proviso", [0, 1, 2, 3], [0, ONE, A, A], [ONE, A, A], [2, 3, 3], [2, 3, 4], [2, 3, 3]),
     # Climbing back from an end node: at end node 3 (A), B: published climbs to start 2 and
     # moves to its child 4 (B); thesis goes back to the start node 2.
-    ("end node climbs", [0, 1, 2, 2], [0, ONE, A, B], [ONE, A, B], [2, 3, 4], [2, 3, 2]),
+    ("end node climbs", [0, 1, 2, 2], [0, ONE, A, B], [ONE, A, B], [2, 3, 4], [2, 3, 2], [2, 3, 4]),
     # From an end node, a stimulus held deeper elsewhere (X under 4): both end at the start node.
-    ("end node, no child", [0, 1, 2, 2, 4], [0, ONE, A, B, X], [ONE, A, X], [2, 3, 2], [2, 3, 2]),
+    (
+        "end node, no child",
+        [0, 1, 2, 2, 4],
+        [0, ONE, A, B, X],
+        [ONE, A, X],
+        [2, 3, 2],
+        [2, 3, 2],
+        [2, 3, 2],
+    ),
     # The root, seeing a stimulus held by no start node, stays at the root.
-    ("root stays", [0, 1, 2], [0, ONE, A], [A, ONE], [1, 2], [1, 2]),
+    ("root stays", [0, 1, 2], [0, ONE, A], [A, ONE], [1, 2], [1, 2], [1, 2]),
+    # An intermediate node seeing a stimulus no child holds: at node 3 (A, child X), B.
+    # Published and thesis stay at 3, so X then moves to 4. Resetting climbs to start 2 and
+    # moves to its child 5 (B), an end node; X then climbs to 2, which holds no child X.
+    (
+        "intermediate node resets",
+        [0, 1, 2, 3, 2],
+        [0, ONE, A, X, B],
+        [ONE, A, B, X],
+        [2, 3, 3, 4],
+        [2, 3, 3, 4],
+        [2, 3, 5, 2],
+    ),
+    # The same, B held only under the other start node 5: resetting stops at start 2, where X
+    # has no child to move to either.
+    (
+        "intermediate node resets to its start",
+        [0, 1, 2, 3, 1, 5],
+        [0, ONE, A, X, TWO, B],
+        [ONE, A, B, X],
+        [2, 3, 3, 4],
+        [2, 3, 3, 4],
+        [2, 3, 2, 2],
+    ),
 ]
 
 
-@pytest.mark.parametrize(("name", "parents", "stimuli", "seq", "published", "thesis"), BRANCHES)
+@pytest.mark.parametrize(
+    ("name", "parents", "stimuli", "seq", "published", "thesis", "resetting"), BRANCHES
+)
 def test_every_branch_of_the_walk(
     name: str,
     parents: list[int],
@@ -105,13 +164,17 @@ def test_every_branch_of_the_walk(
     seq: list[int],
     published: list[int],
     thesis: list[int],
+    resetting: list[int],
 ) -> None:
     tree = SolutionTree(parents, stimuli, [0] + [1] * (len(parents) - 1))
-    assert walk(tree, seq, "published").nodes == published, name
-    assert walk(tree, seq, "thesis").nodes == thesis, name
     events = Events.from_rows([(s, 1, 1.0) for s in seq])
-    cases: list[tuple[Profile, list[int]]] = [("published", published), ("thesis", thesis)]
+    cases: list[tuple[Profile, list[int]]] = [
+        ("published", published),
+        ("thesis", thesis),
+        ("resetting", resetting),
+    ]
     for profile, expected in cases:
+        assert walk(tree, seq, profile).nodes == expected, (name, profile)
         batch = evaluate(
             np.array([parents]),
             np.array([stimuli]),
@@ -152,7 +215,7 @@ def trees_and_events(draw: st.DrawFn) -> tuple[list[SolutionTree], Events, int]:
 
 
 @settings(max_examples=300, deadline=None)
-@given(case=trees_and_events(), profile=st.sampled_from(["published", "thesis"]))
+@given(case=trees_and_events(), profile=st.sampled_from(PROFILES))
 def test_the_population_evaluator_equals_the_one_tree_walk(
     case: tuple[list[SolutionTree], Events, int], profile: Profile
 ) -> None:
@@ -174,7 +237,7 @@ def test_the_population_evaluator_equals_the_one_tree_walk(
 
 
 @settings(max_examples=100, deadline=None)
-@given(case=trees_and_events(), profile=st.sampled_from(["published", "thesis"]))
+@given(case=trees_and_events(), profile=st.sampled_from(PROFILES))
 def test_exact_actions_are_optimal_for_the_walk(
     case: tuple[list[SolutionTree], Events, int], profile: Profile
 ) -> None:

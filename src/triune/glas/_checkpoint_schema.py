@@ -9,6 +9,8 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from triune.glas._walk import PROFILES
+
 FORMAT = "triune-glas-checkpoint"
 VERSIONS = (1, 2)
 MEMORIES = ("stimulus", "reward", "action", "sequence", "tree")
@@ -82,7 +84,9 @@ SCHEMA_V1: dict[str, Any] = _object(
                     "items": {"type": "integer", "minimum": 1},
                     "minItems": 1,
                 },
-            }
+                "profile": {"enum": list(PROFILES)},
+            },
+            optional=("profile",),  # checkpoints from before the resetting walk: published
         ),
         "mind_step": _COUNT,
         "link": _object(

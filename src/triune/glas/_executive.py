@@ -22,7 +22,7 @@ from triune.errors import StateError, ValidationError
 from triune.glas._events import Events
 from triune.glas._incremental import IncrementalLearner, LearningStep
 from triune.glas._tree import SolutionTree
-from triune.glas._walk import compile_tables
+from triune.glas._walk import Profile, compile_tables
 
 
 @dataclass(frozen=True)
@@ -59,8 +59,10 @@ class EpsilonGreedy:
 class Walker:
     """One tree's action selection, one stimulus at a time (its transition table)."""
 
-    def __init__(self, tree: SolutionTree, n_stimuli: int) -> None:
-        tables = compile_tables(np.asarray([tree.parents]), np.asarray([tree.stimuli]), n_stimuli)
+    def __init__(self, tree: SolutionTree, n_stimuli: int, profile: Profile = "published") -> None:
+        tables = compile_tables(
+            np.asarray([tree.parents]), np.asarray([tree.stimuli]), n_stimuli, profile
+        )
         self.next = tables.next[0].astype(np.intp).tolist()
         self.answer = tables.answer[0].astype(np.intp).tolist()
         self.actions = list(tree.actions)
@@ -78,7 +80,13 @@ class ActionSelection(Codelet):
 
     default_group = Group.CENTRAL_EXECUTIVE
 
-    def __init__(self, n_stimuli: int, n_actions: int, exploration: EpsilonGreedy) -> None:
+    def __init__(
+        self,
+        n_stimuli: int,
+        n_actions: int,
+        exploration: EpsilonGreedy,
+        profile: Profile = "published",
+    ) -> None:
         super().__init__(
             "action_selection",
             inputs=["stimulus", "tree"],
@@ -89,7 +97,8 @@ class ActionSelection(Codelet):
         self.n_stimuli = n_stimuli
         self.n_actions = n_actions
         self.exploration = exploration
-        self.walker = Walker(SolutionTree([0], [0], [0]), n_stimuli)
+        self.profile = profile
+        self.walker = Walker(SolutionTree([0], [0], [0]), n_stimuli, profile)
         self.history: list[int] = []
         self.trees_seen = 0
         self.stimuli_seen = 0
@@ -105,7 +114,7 @@ class ActionSelection(Codelet):
         tree_memory = self.input("tree")
         if tree_memory.version > self.trees_seen and tree_memory.info is not None:
             self.trees_seen = tree_memory.version
-            self.walker = Walker(tree_memory.info, self.n_stimuli)
+            self.walker = Walker(tree_memory.info, self.n_stimuli, self.profile)
             for s in self.history:  # catch the new tree up on everything seen so far
                 self.walker.step(s)
         stimulus = self.input("stimulus")
@@ -137,7 +146,7 @@ class ActionSelection(Codelet):
         self.trees_seen = int(state["trees_seen"])
         self.stimuli_seen = int(state["stimuli_seen"])
         self.last_greedy = state["last_greedy"]
-        self.walker = Walker(tree or SolutionTree([0], [0], [0]), self.n_stimuli)
+        self.walker = Walker(tree or SolutionTree([0], [0], [0]), self.n_stimuli, self.profile)
         self.walker.node = int(state["node"])
 
 

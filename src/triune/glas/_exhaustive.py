@@ -84,7 +84,7 @@ def exhaustive(
         n: Number of nodes (at least 1).
         n_stimuli: Stimulus codes S.
         n_actions: Action codes.
-        profile: ``published`` or ``thesis``.
+        profile: One of :data:`~triune.glas.PROFILES`.
         tolerance: Fitnesses within this of the best count as reaching it.
         start_nodes: Search only the trees with this many start nodes (children of the
             root); all trees by default.
@@ -166,7 +166,8 @@ class _Structure:
                 np.zeros((count, n), dtype=np.intp),
                 n_stimuli,
                 n_actions,
-                profile == "published",
+                profile != "thesis",
+                profile == "resetting",
                 True,
                 True,
             )
@@ -189,14 +190,18 @@ class _Structure:
         for c in range(n):
             here = np.int8(c)
             kind = self.kinds[c]
-            if profile == "published":
+            if profile != "thesis":
+                st = self.start_of[c]
+                from_start = np.where(
+                    (first_child[st] >= 0) & ~holds[:, st, :], first_child[st], np.int8(st)
+                )
                 if kind in (START, INTERMEDIATE):
                     ch = first_child[c]
-                    base = np.where((ch >= 0) & ~holds[:, c, :], ch, here)
+                    resets = profile == "resetting" and kind == INTERMEDIATE
+                    stay = np.where(holds[:, c, :], here, from_start) if resets else here
+                    base = np.where((ch >= 0) & ~holds[:, c, :], ch, stay)
                 elif kind == END:
-                    st = self.start_of[c]
-                    ch = first_child[st]
-                    base = np.where((ch >= 0) & ~holds[:, st, :], ch, np.int8(st))
+                    base = from_start
                 else:
                     base = np.zeros_like(first_start)
                 moved = np.where(has_start, first_start, base)
@@ -236,7 +241,7 @@ class _Structure:
     def _fitness(
         self, reward: Floats, n_inter: Ints, n: int, n_events: int, profile: Profile
     ) -> Floats:
-        if profile == "published":
+        if profile != "thesis":
             value = reward - (n + 1) + self.n_start / (n + 1)
         else:
             iota = 1.0 - (n_inter / n_events if n_events else 0.0)

@@ -181,6 +181,7 @@ def _walk_population(
     n_stimuli: int,
     n_actions: int,
     published: bool,
+    resetting: bool,
     assign: bool,
     reward_by_node: bool = False,
 ) -> tuple[
@@ -243,10 +244,15 @@ def _walk_population(
                 is_end = c > 0 and not moves_on and child_count[c] == 0
                 child = first_child[c, s]
                 if published:
-                    move = child if child >= 0 and stimuli[p, c] != s else c
                     from_start = first_child[above, s]
                     if from_start < 0 or stimuli[p, above] == s:
                         from_start = above
+                    move = c
+                    if stimuli[p, c] != s:
+                        if child >= 0:
+                            move = child
+                        elif resetting and intermediates[c]:
+                            move = from_start
                     base = move if moves_on else (from_start if is_end else c)
                     if held[s]:
                         nxt[c, s] = first_start[s] if first_start[s] >= 0 else base

@@ -170,7 +170,7 @@ class IncrementalLearner:
     Attributes:
         n_stimuli: Stimulus codes.
         n_actions: Action codes.
-        profile: ``published`` or ``thesis``.
+        profile: One of :data:`~triune.glas.PROFILES`.
         first_nodes: The N swept by the first iteration.
         stimulus_names: Names given to the trees.
         action_names: Names given to the trees.

@@ -171,7 +171,7 @@ def learn(
         events: The sequence to learn from.
         nodes: One N, or several (a sweep, as in the thesis' Figure 5.8).
         optimizer: A name of :data:`~triune.glas.METHODS`.
-        profile: ``published`` or ``thesis``.
+        profile: One of :data:`~triune.glas.PROFILES`.
         seed: Seeds every search (each N gets its own generator from it).
         n_stimuli: Stimulus codes; default the names' count, else the largest code seen + 1.
         n_actions: Action codes; likewise.

@@ -52,6 +52,7 @@ from triune.glas._executive import (
 )
 from triune.glas._incremental import IncrementalLearner
 from triune.glas._tree import SolutionTree
+from triune.glas._walk import Profile, check_profile
 
 
 @dataclass(frozen=True)
@@ -66,6 +67,10 @@ class AgentConfig:
         exploration: The exploration policy.
         evaluation_stimuli: Stimuli of the fresh stream the greedy accuracy is measured on.
         first_nodes: N swept by the first learning iteration.
+        profile: The walk and fitness the trees are learned and acted with: ``published``
+            (the thesis' implementation, the default) or ``resetting`` (an intermediate
+            node seeing a stimulus none of its children holds moves on as an end node does);
+            ``thesis`` too.
     """
 
     seed: int = 0
@@ -73,6 +78,7 @@ class AgentConfig:
     exploration: EpsilonGreedy = field(default_factory=EpsilonGreedy)
     evaluation_stimuli: int = 1000
     first_nodes: tuple[int, ...] = tuple(range(2, 10))
+    profile: Profile = "published"
 
     def __post_init__(self) -> None:
         whole(self.seed, "on-line GLAS", "seed")
@@ -88,6 +94,7 @@ class AgentConfig:
         for n in nodes:
             whole(n, "on-line GLAS", "first_nodes", 1)
         object.__setattr__(self, "first_nodes", nodes)  # a list given becomes a tuple
+        check_profile(self.profile)
 
     def to_json(self) -> dict[str, Any]:
         """As JSON data."""
@@ -97,6 +104,7 @@ class AgentConfig:
             "exploration": vars(self.exploration),
             "evaluation_stimuli": self.evaluation_stimuli,
             "first_nodes": list(self.first_nodes),
+            "profile": self.profile,
         }
 
     @classmethod
@@ -108,6 +116,7 @@ class AgentConfig:
             EpsilonGreedy(**data["exploration"]),
             data["evaluation_stimuli"],
             tuple(data["first_nodes"]),
+            data.get("profile", "published"),
         )
 
 
@@ -153,7 +162,7 @@ class OnlineAgent:
         self.learner_core = IncrementalLearner(
             self.link.n_stimuli,
             self.link.n_actions,
-            "published",
+            self.config.profile,
             self.config.first_nodes,
             tuple(names) if names else None,
             tuple(actions) if actions else None,
@@ -166,7 +175,7 @@ class OnlineAgent:
             )
             self.mind.create_memory_object(name, initial, group=group)
         self.selector = ActionSelection(
-            self.link.n_stimuli, self.link.n_actions, self.config.exploration
+            self.link.n_stimuli, self.link.n_actions, self.config.exploration, self.config.profile
         )
         self.builder = SequenceBuilder()
         self.learner = LearnerCodelet(
@@ -261,7 +270,7 @@ class OnlineAgent:
         if not hasattr(self, "_evaluation"):
             self._evaluation = self.evaluation_stream()
         stimuli, correct, targets = self._evaluation
-        walker = Walker(tree, self.link.n_stimuli)
+        walker = Walker(tree, self.link.n_stimuli, self.config.profile)
         hits = [walker.step(s) == c for s, c in zip(stimuli, correct, strict=True)]
         on_targets = [h for h, t in zip(hits, targets, strict=True) if t]
         return sum(hits) / len(hits), (sum(on_targets) / len(on_targets) if on_targets else None)

@@ -43,7 +43,7 @@ class Problem:
         events: The sequence of events.
         n_stimuli: Stimulus codes (including 0, unknown).
         n_actions: Action codes (including 0, ignore).
-        profile: ``published`` or ``thesis``.
+        profile: One of :data:`~triune.glas.PROFILES`.
         exact_actions: Assign each node its best action instead of searching actions.
         stimulus_names: Names for the trees found (optional).
         action_names: Names for the trees found (optional).

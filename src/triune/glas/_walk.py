@@ -1,10 +1,14 @@
 """GLAS action selection: the walk of a solution tree over a stimulus sequence, and its fitness.
 
-Two profiles (``docs/glas.md`` states both rule by rule):
+Three profiles (``docs/glas.md`` states each rule by rule):
 
 - ``published`` (the default): the semantics of the implementation that
   produced the thesis' Figure 5.9 and its numbers;
-- ``thesis``: Algorithm 2 and Expressions 5.1/5.2 as written.
+- ``thesis``: Algorithm 2 and Expressions 5.1/5.2 as written;
+- ``resetting``: the published walk and fitness, except that an intermediate
+  node seeing a stimulus none of its children holds (and not its own) moves on
+  as an end node does, so that a context a tree has not learned forgets what
+  came before instead of keeping it.
 
 :func:`walk` follows the rules one stimulus at a time, as ``docs/glas.md`` states
 them; it is the reference. :func:`compile_tables` turns a whole population of
@@ -26,8 +30,8 @@ from triune.glas._events import Events
 from triune.glas._fast import kernel
 from triune.glas._tree import END, INTERMEDIATE, ROOT, START, SolutionTree
 
-Profile = Literal["published", "thesis"]
-PROFILES: tuple[Profile, ...] = ("published", "thesis")
+Profile = Literal["published", "thesis", "resetting"]
+PROFILES: tuple[Profile, ...] = ("published", "thesis", "resetting")
 
 Ints = NDArray[np.intp]
 Floats = NDArray[np.float64]
@@ -35,11 +39,11 @@ Bools = NDArray[np.bool_]
 
 
 def check_profile(profile: str) -> Profile:
-    """Return ``profile`` if it is ``published`` or ``thesis``, else raise naming both."""
+    """Return ``profile`` if it is one of :data:`PROFILES`, else raise naming them."""
     for known in PROFILES:
         if profile == known:
             return known
-    raise ValidationError(f"GLAS: unknown profile {profile!r}; profiles: published, thesis")
+    raise ValidationError(f"GLAS: unknown profile {profile!r}; profiles: {', '.join(PROFILES)}")
 
 
 @dataclass(frozen=True)
@@ -74,7 +78,7 @@ def walk(tree: SolutionTree, stimuli: Sequence[int], profile: Profile = "publish
     for s in stimuli:
         kind = kinds[current - 1]
         answer: int
-        if profile == "published":
+        if profile != "thesis":
             if s not in held:
                 answer = 1  # nothing knows s: stay, and the root answers
             else:
@@ -83,8 +87,15 @@ def walk(tree: SolutionTree, stimuli: Sequence[int], profile: Profile = "publish
                     current = start
                 elif kind in (START, INTERMEDIATE):
                     child = first_child(current, s)
-                    if child is not None and s != stim[current - 1]:
+                    if s == stim[current - 1]:
+                        pass
+                    elif child is not None:
                         current = child
+                    elif profile == "resetting" and kind == INTERMEDIATE:
+                        current = tree.start_of(current)
+                        child = first_child(current, s)
+                        if child is not None and s != stim[current - 1]:
+                            current = child
                 elif kind == END:
                     current = tree.start_of(current)
                     child = first_child(current, s)
@@ -137,10 +148,10 @@ def fitness_value(
 ) -> float:
     """The fitness formula of a profile.
 
-    ``published``: ρ − (N + 1) + n_start / (N + 1).
+    ``published`` and ``resetting``: ρ − (N + 1) + n_start / (N + 1).
     ``thesis``: ρ + ι − N, with ι = 1 − n_i / n_e (Expressions 5.1 and 5.2).
     """
-    if profile == "published":
+    if profile != "thesis":
         return reward - (n + 1) + n_start / (n + 1)
     iota = 1.0 - (n_intermediate / n_events if n_events else 0.0)
     return reward + iota - n
@@ -189,7 +200,7 @@ def compile_tables(
         parents: P×N, 1-based parents (0 for the root).
         stimuli: P×N stimulus codes.
         n_stimuli: S, the number of stimulus codes.
-        profile: ``published`` or ``thesis``.
+        profile: One of :data:`PROFILES`.
     """
     p_count, n = parents.shape
     rows = np.arange(p_count)
@@ -221,12 +232,15 @@ def compile_tables(
     st = start_of.astype(np.int8)[:, :, None]
     start_or_inter = (start | intermediate)[:, :, None]
     is_end = end[:, :, None]
-    if profile == "published":
+    if profile != "thesis":
         # a child holds s, and s is not the node's own stimulus
         may_move = (first_child_3 >= 0) & ~holds
         move = np.where(may_move, first_child_3, here)
         start_may_move = may_move.reshape(p_count * n, n_stimuli)[start_rows].reshape(move.shape)
         from_end = np.where(start_may_move, child_of_start, st)
+        if profile == "resetting":
+            resets = intermediate[:, :, None] & ~may_move & ~holds
+            move = np.where(resets, from_end, move)
         base = np.where(start_or_inter, move, np.where(is_end, from_end, here))
         held = holds.any(axis=1)[:, None, :]
         nxt = np.where(held, np.where(has_fs, fs, base), here)
@@ -334,7 +348,8 @@ def evaluate_codes_checked(
             else np.ascontiguousarray(actions, dtype=np.intp),
             n_stimuli,
             n_actions,
-            profile == "published",
+            profile != "thesis",
+            profile == "resetting",
             actions is None,
         )
     else:
@@ -348,7 +363,7 @@ def evaluate_codes_checked(
         reward = won.cumsum(axis=1)[:, -1] if len(events) else np.zeros(p_count)
         n_start = tables.start.sum(axis=1)
         n_inter = np.take_along_axis(tables.intermediate, nodes, axis=1).sum(axis=1)
-    if profile == "published":
+    if profile != "thesis":
         value = reward - (n + 1) + n_start / (n + 1)
     else:
         iota = 1.0 - (n_inter / len(events) if len(events) else 0.0)
