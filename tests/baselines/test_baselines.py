@@ -56,6 +56,18 @@ def test_glas_under_the_strong_criterion_runs_longer_than_under_the_standard() -
         run_glas(0, 10, "weak")  # type: ignore[arg-type]
 
 
+def test_glas_with_the_resetting_walk_makes_no_error_after_its_first_epoch() -> None:
+    standard = run_glas(0, 400, profile="resetting")
+    strong = run_glas(0, 400, "strong", profile="resetting")
+    # every error of seed 0 falls in epoch 0 (loops 0-24): epochs 1 and 2 are clean, so the
+    # standard criterion is met at 75 (150 with the published walk), and 1,000 answers in a
+    # row end in loop 189 (250)
+    assert standard.curve[0] > 0 and standard.curve[1:] == [0.0, 0.0]
+    assert standard.loops_to_criterion == 75
+    assert strong.curve[0] > 0 and strong.curve[1:] == [0.0] * 6
+    assert strong.loops_to_criterion == 189
+
+
 def test_q_learning_has_no_memory_and_fails() -> None:
     result = run_qlearning(0, 300)
     assert not result.reached and result.loops_to_criterion is None and result.loops_run == 301

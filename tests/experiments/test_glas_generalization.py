@@ -19,12 +19,17 @@ def test_glas_strong_runs_to_a_streak_of_1000(tmp_path: Path) -> None:
     pytest.importorskip("torch")
     outcome = _quick("glas-strong", tmp_path)
     summary = outcome.numbers["summary"]  # type: ignore[attr-defined]
-    # seed 0 of the standard task: the baselines' own test finds GLAS' streak ends at 250
+    # seed 0 of the standard task: the baselines' own test finds GLAS' streak ends at 250,
+    # and at 189 with the resetting walk
     assert summary["GLAS"]["loops"] == [250] and summary["GLAS"]["reached"] == 1
+    assert summary["GLAS, resetting walk"]["loops"] == [189]
     checks = {c.quantity: c for c in outcome.checks}  # type: ignore[attr-defined]
-    assert checks["GLAS: median outer loops to the strong criterion"].agrees
-    her = checks["GLAS against HER, the fastest in the archibrain files (median outer loops)"]
-    assert her.reference == 598 and her.agrees
+    for name in ("GLAS, published walk", "GLAS, resetting walk"):
+        assert checks[f"{name}: median outer loops to the strong criterion"].agrees
+        her = checks[
+            f"{name} against HER, the fastest in the archibrain files (median outer loops)"
+        ]
+        assert her.reference == 598 and her.agrees
 
 
 def test_glas_tasks_runs_only_when_named_and_reports_every_task(tmp_path: Path) -> None:

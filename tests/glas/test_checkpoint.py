@@ -77,6 +77,7 @@ def change(data: dict[str, Any], place: str, value: Any) -> None:
         ("mind.codelets.learner.rng.bit_generator", "MT", "learner.rng.bit_generator: 'MT'"),
         ("link.env.current.code", 77, "link: the environment cannot take this state"),
         ("extra", 1, "the checkpoint: 'extra': not a checkpoint field"),
+        ("config.profile", "greedy", "config.profile: 'greedy' is not one of"),
     ],
 )
 def test_a_bad_checkpoint_is_named_before_anything_is_restored(
@@ -104,6 +105,7 @@ def test_a_checkpoint_of_the_first_version_resumes_exactly() -> None:
     straight.run(events=200)
     resumed = OnlineAgent.resume(VERSION_1)
     assert resumed.events == 120 and resumed.mind.step_count > 120
+    assert resumed.config.profile == "published"  # the file names none: it was the only walk
     resumed.run(events=200)
     assert resumed.mind.memory("sequence").info == straight.mind.memory("sequence").info
     assert [i.to_json() for i in resumed.iterations] == [i.to_json() for i in straight.iterations]

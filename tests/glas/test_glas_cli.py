@@ -183,6 +183,22 @@ def test_online_json_contract(capsys: pytest.CaptureFixture[str], tmp_path: Path
     assert code == 0 and "the tree in use after 100 events" in out
 
 
+def test_online_learns_with_the_walk_it_is_given(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    checkpoint = tmp_path / "agent.json"
+    common = ["glas", "online", "--generator", "standard", "--events", "100", "--json"]
+    code, out, _ = run(capsys, *common, "--profile", "resetting", "--checkpoint", str(checkpoint))
+    assert code == 0 and json.loads(checkpoint.read_text())["config"]["profile"] == "resetting"
+    code_default, default, _ = run(capsys, *common)
+    assert code_default == 0
+    # the first tree learned from the same 100 random events differs with the walk
+    assert json.loads(out)["tree"] != json.loads(default)["tree"]
+    with pytest.raises(SystemExit) as stopped:  # argparse's own refusal, status 2
+        main([*common, "--profile", "greedy"])
+    assert stopped.value.code == 2 and "invalid choice: 'greedy'" in capsys.readouterr().err
+
+
 def test_learn_sweeps_seeds_and_optimizers_a_line_a_run(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:

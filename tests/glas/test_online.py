@@ -105,6 +105,30 @@ def test_a_resumed_run_continues_exactly(tmp_path: Path) -> None:
     assert second.mind.snapshot()["memories"] == straight.mind.snapshot()["memories"]
 
 
+def test_an_agent_learns_and_acts_with_its_walk_and_keeps_it_in_checkpoints(
+    tmp_path: Path,
+) -> None:
+    config = AgentConfig(seed=3, every=50, profile="resetting")
+    straight = OnlineAgent("triune/OneTwoAX-v0", config, generator="standard")
+    straight.run(events=200)
+    tree = straight.tree
+    assert tree is not None
+    stimuli, correct, _ = straight.evaluation_stream()
+    resetting = walk(tree, stimuli, "resetting").actions
+    assert resetting != walk(tree, stimuli, "published").actions  # the walks part on this stream
+    hits = sum(a == c for a, c in zip(resetting, correct, strict=True))
+    assert straight.accuracy(tree) == hits / len(stimuli)
+    walker = Walker(tree, straight.link.n_stimuli, straight.selector.profile)
+    assert [walker.step(s) for s in stimuli] == resetting
+    first = OnlineAgent("triune/OneTwoAX-v0", config, generator="standard")
+    first.run(events=120)
+    first.checkpoint(tmp_path / "agent.json")
+    second = OnlineAgent.resume(tmp_path / "agent.json")
+    assert second.config.profile == "resetting"
+    second.run(events=200)
+    assert [i.to_json() for i in second.iterations] == [i.to_json() for i in straight.iterations]
+
+
 def test_checkpoints_by_environment_id_and_bad_files(tmp_path: Path) -> None:
     a = OnlineAgent("triune/OneTwoAX-v0", AgentConfig(seed=0, every=30), generator="standard")
     a.run(events=40)

@@ -6,13 +6,16 @@ import importlib.util
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 from triune.baselines._criterion import Criterion, StreakCriterion
 from triune.core import Event
 from triune.envs import ONE, TWO
 from triune.envs.onetwoax import OneTwoAXEnv
 from triune.errors import ValidationError
+
+if TYPE_CHECKING:
+    from triune.glas import Profile
 
 LOOPS_PER_EPOCH = 25
 STREAK = 1000
@@ -74,16 +77,18 @@ def run_glas(
     budget: int,
     criterion_kind: CriterionKind = "standard",
     env: Environment = standard_env,
+    profile: Profile = "published",
 ) -> RunResult:
-    """The on-line GLAS agent (default settings) until the criterion or ``budget`` outer loops.
+    """The on-line GLAS agent until the criterion or ``budget`` outer loops.
 
-    ``env`` makes the task (the standard 1-2-AX task by default).
+    ``env`` makes the task (the standard 1-2-AX task by default); the agent has the default
+    settings but for ``profile``, the walk it learns and acts with.
     """
     from triune.glas import AgentConfig, EnvironmentStepped, OnlineAgent
 
     criterion = new_criterion(criterion_kind)
     start = time.perf_counter()
-    agent = OnlineAgent(env(), AgentConfig(seed=seed))
+    agent = OnlineAgent(env(), AgentConfig(seed=seed, profile=profile))
     loop = 0
 
     def stepped(event: Event) -> None:

@@ -148,6 +148,7 @@ def add_parser(sub: Any) -> None:
         '{"seed", "events", "iterations": [...]} per line',
     )
     spread_arguments(p, "the sweep's agents")
+    profile(p)
     p.add_argument("--epsilon-start", type=float, default=1.0, help="ε before the first tree")
     p.add_argument("--epsilon-decay", type=float, default=0.7, help="ε factor per iteration")
     p.add_argument("--epsilon-floor", type=float, default=0.02, help="smallest ε")
@@ -377,6 +378,7 @@ def _online_config(args: argparse.Namespace) -> tuple[AgentConfig, dict[str, Any
         seed=args.seed,
         every=args.every,
         exploration=EpsilonGreedy(args.epsilon_start, args.epsilon_decay, args.epsilon_floor),
+        profile=args.profile,
     )
     return config, kwargs
 
