@@ -102,6 +102,13 @@ def test_the_thesis_profile_optimum_is_reached_too() -> None:
     assert round(best.fitness, 6) == round(optimum(6, "thesis"), 6)
 
 
+def test_the_resetting_profile_optimum_is_reached_and_is_its_walk_s_fitness() -> None:
+    result = exhaustive(EVENTS, 5, n_stimuli=7, n_actions=3, profile="resetting")
+    assert fitness(result.tree, EVENTS, "resetting").fitness == result.fitness
+    best = learn(EVENTS, 5, profile="resetting", seed=0, n_stimuli=7, n_actions=3).best
+    assert round(best.fitness, 6) == round(result.fitness, 6)
+
+
 def test_the_same_seed_learns_the_same_tree() -> None:
     def once(seed: int) -> list[object]:
         result = learn(EVENTS, [3, 4], optimizer="ga-thesis", seed=seed, n_stimuli=7, n_actions=3)
