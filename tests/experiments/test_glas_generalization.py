@@ -49,7 +49,10 @@ def test_glas_tasks_runs_only_when_named_and_reports_every_task(tmp_path: Path) 
     # the standard variant draws the standard task's stream: GLAS meets the criterion at
     # 150 outer loops from seed 0, as in glas-online
     assert tasks["1-2-AX, 1-4 inner loops (standard)"]["GLAS"]["loops"] == [150]
+    # and at 75 with the resetting walk, as the baselines' own test finds
+    assert tasks["1-2-AX, 1-4 inner loops (standard)"]["GLAS, resetting walk"]["loops"] == [75]
     assert all(row["GLAS"]["nodes"][0] >= 2 for row in tasks.values())
+    assert all(set(row) == {"GLAS", "GLAS, resetting walk", "LSTM"} for row in tasks.values())
     popgym = outcome.numbers["popgym"]  # type: ignore[attr-defined]
     assert popgym["episodes"] == 10 and popgym["seeds"] == [0]
     assert list(popgym["tasks"]) == ["RepeatPrevious", "RepeatFirst", "CountRecall", "Autoencode"]

@@ -4,7 +4,9 @@ The thesis asks, as future work, how GLAS scales and generalizes. Here the agent
 chapter 6, with its default settings, learns 1-2-AX with up to 1, 2, 4 (the standard task) and
 8 inner pairs an outer loop, AX-CPT, and 1-2-3-AX (a third digit, under which C then Z is the
 target), each until no greedy error in two consecutive epochs of 25 outer loops, or a budget.
-The supervised LSTM runs in the same harness on the same seeds.
+The supervised LSTM runs in the same harness on the same seeds, and so does GLAS with the
+resetting walk (an intermediate node seeing a stimulus none of its children holds moves on as
+an end node does).
 
 Then four discrete memory tasks of popgym 1.0.7 (easy): RepeatPrevious, RepeatFirst,
 CountRecall and Autoencode, scored by the suite's own rewards (an episode's return lies in
@@ -19,7 +21,7 @@ from functools import partial
 from typing import TYPE_CHECKING, Any
 
 from triune.experiments._registry import Check, Context, Outcome, register
-from triune.experiments.glas_strong import median_or_none, never_text
+from triune.experiments.glas_strong import RESETTING, median_or_none, never_text
 
 if TYPE_CHECKING:  # the extras are imported inside the runs, so that listing needs none
     from triune.baselines import EpisodicLearner
@@ -33,7 +35,7 @@ TASKS = {
     "1-2-3-AX": ("OneTwoThreeAXEnv", {}),
 }
 """Each task: the environment class of :mod:`triune.envs` and its options."""
-LEARNERS = ("GLAS", "LSTM")
+LEARNERS = ("GLAS", RESETTING, "LSTM")
 POPGYM = {
     "RepeatPrevious": "popgym-RepeatPreviousEasy-v0",
     "RepeatFirst": "popgym-RepeatFirstEasy-v0",
@@ -59,7 +61,11 @@ def _run(item: tuple[str, str, int, int]) -> Any:
     learner, task, budget, seed = item
     kind, options = TASKS[task]
     env = partial(make_env, kind, options)
-    return (run_glas if learner == "GLAS" else run_lstm)(seed, budget, "standard", env)
+    if learner == "LSTM":
+        return run_lstm(seed, budget, "standard", env)
+    return run_glas(
+        seed, budget, "standard", env, "resetting" if learner == RESETTING else "published"
+    )
 
 
 @register(
@@ -107,6 +113,7 @@ def run(context: Context) -> Outcome:
             "nodes": [r.nodes for r in result],
         }
     solved = [t for t in TASKS if table[t]["GLAS"]["reached"] == len(seeds)]
+    solved_resetting = [t for t in TASKS if table[t][RESETTING]["reached"] == len(seeds)]
     unsolved = [t for t in TASKS if t not in solved]
     failed = [t for t in TASKS if table[t]["GLAS"]["reached"] == 0]
     standard = table["1-2-AX, 1-4 inner loops (standard)"]["GLAS"]
@@ -118,6 +125,19 @@ def run(context: Context) -> Outcome:
             + (f" (not: {'; '.join(unsolved)})" if unsolved else ""),
             len(solved) == len(TASKS),
             f"no greedy error in two consecutive epochs of 25 outer loops, within {budget:,}",
+            reference_source="ours",
+        ),
+        Check(
+            f"tasks {RESETTING} learns from every seed within the budget",
+            f"all {len(TASKS)}",
+            f"{len(solved_resetting)} of {len(TASKS)}"
+            + (
+                f" (not: {'; '.join(t for t in TASKS if t not in solved_resetting)})"
+                if len(solved_resetting) < len(TASKS)
+                else ""
+            ),
+            len(solved_resetting) == len(TASKS),
+            "as for the published walk",
             reference_source="ours",
         ),
         Check(
@@ -227,20 +247,23 @@ def _summary(
     quick: bool,
 ) -> str:
     lines = [
-        f"On-line GLAS (default settings) and the supervised LSTM, {len(seeds)} seeds each, "
-        f"until no greedy error in two consecutive epochs of 25 outer loops or {budget:,} outer "
-        "loops.",
+        f"On-line GLAS (default settings: the published walk), GLAS with the resetting walk and "
+        f"the supervised LSTM, {len(seeds)} seeds each, until no greedy error in two consecutive "
+        f"epochs of 25 outer loops or {budget:,} outer loops. Each cell: the seeds that met it, "
+        "the median outer loops over them, and for GLAS the median tree nodes.",
         "",
-        "| task | GLAS met it | GLAS median outer loops | GLAS median tree nodes | GLAS median s "
-        "| LSTM met it | LSTM median outer loops | LSTM median s |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|",
+        "| task | GLAS | GLAS, resetting walk | LSTM | GLAS median s | LSTM median s |",
+        "|---|---:|---:|---:|---:|---:|",
     ]
     for task, row in table.items():
         g, lstm = row["GLAS"], row["LSTM"]
+        cells = [
+            f"{r['reached']} of {r['runs']}, {never_text(r['median_loops'])}"
+            + (f", N {never_text(r['median_nodes'])}" if r["median_nodes"] is not None else "")
+            for r in (g, row[RESETTING], lstm)
+        ]
         lines.append(
-            f"| {task} | {g['reached']} of {g['runs']} | {never_text(g['median_loops'])} | "
-            f"{never_text(g['median_nodes'])} | {g['median_seconds']:.1f} | "
-            f"{lstm['reached']} of {lstm['runs']} | {never_text(lstm['median_loops'])} | "
+            f"| {task} | {' | '.join(cells)} | {g['median_seconds']:.1f} | "
             f"{lstm['median_seconds']:.1f} |"
         )
     if failed:
