@@ -20,7 +20,6 @@ from triune._graphviz import render
 from triune.envs import ACTIONS, STIMULI
 from triune.experiments._registry import Check, Context, Figure, Outcome, register
 from triune.glas import (
-    PROFILES,
     LearnResult,
     Profile,
     SolutionTree,
@@ -32,6 +31,8 @@ from triune.glas import (
     walk,
 )
 
+PROFILES: tuple[Profile, ...] = ("published", "thesis")
+"""The thesis' two profiles: its implementation's, and its expressions as written."""
 THESIS = {6: 40.2857, 7: 43.2500, 8: 42.3333}
 """Figure 5.9's fitnesses (published profile): (a), (b) and (d)."""
 ONE_START = 43.1250
