@@ -3,7 +3,8 @@
 (a) Thesis stream, N_e = 100: for each seed, the first iteration whose tree reaches 95%
     greedy accuracy on a fresh stream, and the first with every target right (10 iterations).
 (b) Standard task: outer loops to criterion (no greedy error in two consecutive epochs of 25
-    outer loops) within a budget, and wall time, for GLAS and each baseline, same seeds.
+    outer loops) within a budget, and wall time, for GLAS, GLAS with the resetting walk and
+    each baseline, same seeds.
 
 Usage: ``python benchmarks/glas_online.py [--seeds 20] [--budget 3000] [--json]``
 """
@@ -15,14 +16,16 @@ import datetime
 import statistics
 import sys
 import time
+from functools import partial
 from pathlib import Path
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from benchmarks.core_throughput import machine, printed_as_json
-from triune.baselines import learners
+from triune.baselines import learners, run_glas
 from triune.envs.onetwoax import OneTwoAXEnv
+from triune.experiments.glas_strong import RESETTING
 from triune.glas import AgentConfig, OnlineAgent
 
 
@@ -52,7 +55,9 @@ def main() -> None:
 
     scratch = [from_scratch(seed, args.iterations) for seed in seeds]
     task: dict[str, list[dict[str, Any]]] = {}
-    for name, run in learners().items():
+    runs = dict(learners())
+    runs = {"GLAS": runs.pop("GLAS"), RESETTING: partial(run_glas, profile="resetting"), **runs}
+    for name, run in runs.items():
         task[name] = [run(seed, args.budget).to_json() for seed in seeds]
 
     summary: dict[str, Any] = {}
@@ -101,15 +106,17 @@ def main() -> None:
             f"| {name} | {s['reached']}/{args.seeds} | {shown} | {s['median_seconds']:.1f} "
             f"| {s['total_seconds']:.0f} |"
         )
-    glas, lstm = summary.get("GLAS"), summary.get("LSTM (supervised)")
-    if glas and lstm and glas["median_loops"] and lstm["median_loops"]:
-        print()
-        loops_ratio = lstm["median_loops"] / glas["median_loops"]
-        time_ratio = glas["median_seconds"] / lstm["median_seconds"]
-        print(
-            f"GLAS needs {loops_ratio:.1f}× fewer outer loops than the supervised LSTM (medians), "
-            f"at {time_ratio:.2f}× its wall time per run"
-        )
+    lstm = summary.get("LSTM (supervised)")
+    for name in ("GLAS", RESETTING):
+        glas = summary[name]
+        if lstm and glas["median_loops"] and lstm["median_loops"]:
+            print()
+            loops_ratio = lstm["median_loops"] / glas["median_loops"]
+            time_ratio = glas["median_seconds"] / lstm["median_seconds"]
+            print(
+                f"{name} needs {loops_ratio:.1f}× fewer outer loops than the supervised LSTM "
+                f"(medians), at {time_ratio:.2f}× its wall time per run"
+            )
 
 
 if __name__ == "__main__":
