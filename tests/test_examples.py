@@ -33,6 +33,18 @@ def test_global_workspace() -> None:
     assert "speech     sound=60, alarm=False" in out
 
 
+def test_the_resetting_walk_forgets_what_it_has_not_learned() -> None:
+    pytest.importorskip("gymnasium")
+    assert run_example("resetting_walk.py").splitlines() == [
+        "stimuli   1 A Z B X",
+        "published  L L I L R",
+        "resetting  L L I L L",
+        # seed 0, as the baselines' own tests find
+        "published: 1,000 correct in a row after 250 outer loops, with a tree of 9 nodes",
+        "resetting: 1,000 correct in a row after 189 outer loops, with a tree of 9 nodes",
+    ]
+
+
 def test_real_time() -> None:
     out = run_example("real_time.py")
     assert "ticks in 0.5 s" in out and out.rstrip().endswith("failures: none")
