@@ -31,6 +31,16 @@ def test_glas_learns_repeat_first_from_the_reward() -> None:
     assert glas.returns == run_episodes("GLAS", REPEAT_FIRST, 0, 40).returns
 
 
+def test_glas_plays_with_the_walk_it_is_named_for() -> None:
+    task = "popgym-RepeatPreviousEasy-v0"
+    published = run_episodes("GLAS", task, 0, 70)
+    resetting = run_episodes("GLAS, resetting walk", task, 0, 70)
+    # the same returns for 50 episodes; by episode 70 the walks part, the resetting one lower
+    # (-0.471 against -0.396: RepeatPrevious wants a card kept across the next ones)
+    assert published.returns[:50] == resetting.returns[:50]
+    assert resetting.score < published.score and resetting.learner == "GLAS, resetting walk"
+
+
 def test_the_lstm_from_reward_is_seeded() -> None:
     pytest.importorskip("torch")
     first = run_episodes("LSTM (reward)", REPEAT_FIRST, 3, 5)

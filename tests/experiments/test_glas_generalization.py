@@ -57,7 +57,7 @@ def test_glas_tasks_runs_only_when_named_and_reports_every_task(tmp_path: Path) 
     assert popgym["episodes"] == 10 and popgym["seeds"] == [0]
     assert list(popgym["tasks"]) == ["RepeatPrevious", "RepeatFirst", "CountRecall", "Autoencode"]
     for row in popgym["tasks"].values():
-        assert set(row) == {"GLAS", "LSTM (reward)", "random"}
+        assert set(row) == {"GLAS", "GLAS, resetting walk", "LSTM (reward)", "random"}
         assert all(-1.0 <= r["median_score"] <= 1.0 for r in row.values())
 
 

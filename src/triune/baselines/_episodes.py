@@ -4,25 +4,33 @@ Each learner plays ``episodes`` episodes of a Gymnasium task from one seed, its 
 numbered by :class:`~triune.envs.discrete.DiscreteObservations` (the first of each episode
 marked), and the score is the task's own: the mean episode return over the last
 :data:`SCORED` episodes (popgym's returns lie in [-1, 1]). Learners: on-line GLAS (default
-settings, learning from the reward), an LSTM trained from the reward (REINFORCE), and a
-uniformly random policy as the floor.
+settings, learning from the reward), the same with the resetting walk, an LSTM trained from
+the reward (REINFORCE), and a uniformly random policy as the floor.
 """
 
 from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
 from triune.errors import ValidationError
 
+if TYPE_CHECKING:
+    from triune.glas import Profile
+
 SCORED = 10
 """The last episodes whose mean return is the score."""
 
-EpisodicLearner = Literal["GLAS", "LSTM (reward)", "random"]
-EPISODIC_LEARNERS: tuple[EpisodicLearner, ...] = ("GLAS", "LSTM (reward)", "random")
+EpisodicLearner = Literal["GLAS", "GLAS, resetting walk", "LSTM (reward)", "random"]
+EPISODIC_LEARNERS: tuple[EpisodicLearner, ...] = (
+    "GLAS",
+    "GLAS, resetting walk",
+    "LSTM (reward)",
+    "random",
+)
 
 
 @dataclass(frozen=True)
@@ -76,8 +84,9 @@ def run_episodes(learner: EpisodicLearner, task: str, seed: int, episodes: int) 
     if episodes < 1:
         raise ValidationError(f"episodes must be >= 1, got {episodes}")
     start = time.perf_counter()
-    if learner == "GLAS":
-        returns, nodes = _glas(task, seed, episodes)
+    if learner in ("GLAS", "GLAS, resetting walk"):
+        profile: Profile = "published" if learner == "GLAS" else "resetting"
+        returns, nodes = _glas(task, seed, episodes, profile)
         return EpisodesResult(learner, task, seed, returns, time.perf_counter() - start, nodes)
     if learner not in EPISODIC_LEARNERS:
         raise ValidationError(
@@ -120,13 +129,15 @@ def _play(env: Any, seed: int, episodes: int, choose: Any, policy: Any) -> list[
     return returns
 
 
-def _glas(task: str, seed: int, episodes: int) -> tuple[list[float], int | None]:
+def _glas(task: str, seed: int, episodes: int, profile: Profile) -> tuple[list[float], int | None]:
     from gymnasium.wrappers import RecordEpisodeStatistics
 
     from triune.core import Event
     from triune.glas import AgentConfig, EnvironmentStepped, OnlineAgent
 
-    agent = OnlineAgent(RecordEpisodeStatistics(make_task(task)), AgentConfig(seed=seed))
+    agent = OnlineAgent(
+        RecordEpisodeStatistics(make_task(task)), AgentConfig(seed=seed, profile=profile)
+    )
     returns: list[float] = []
 
     def stepped(event: Event) -> None:

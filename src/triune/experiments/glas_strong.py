@@ -54,8 +54,8 @@ def run(context: Context) -> Outcome:
 
     seeds = [context.seed + i for i in range(1 if context.quick else 20)]
     glas_budget = 800 if context.quick else 3000
-    budgets = {"GLAS": glas_budget, RESETTING: glas_budget}
-    budgets["LSTM"] = 2000 if context.quick else 6000
+    lstm_budget = 2000 if context.quick else 6000
+    budgets = {"GLAS": glas_budget, RESETTING: glas_budget, "LSTM": lstm_budget}
     # The LSTM's runs are the longer: they go first, so no process waits on one at the end.
     pairs = [(name, seed) for name in ("LSTM", "GLAS", RESETTING) for seed in seeds]
     with context.progress.task(

@@ -92,7 +92,7 @@ def run(context: Context) -> Outcome:
     ]
     with context.progress.task(
         f"{len(TASKS)} tasks × {len(LEARNERS)} learners × {len(seeds)} seeds, then "
-        f"{len(POPGYM)} popgym tasks × 3 learners × {len(pop_seeds)} seeds",
+        f"{len(POPGYM)} popgym tasks × {len(EPISODIC_LEARNERS)} learners × {len(pop_seeds)} seeds",
         total=len(items) + len(pop_items),
     ) as task_bar:
         popgym_results = context.map(_run_popgym, pop_items, task_bar.advance)
@@ -217,13 +217,15 @@ def _popgym_summary(
         f"mean return of the last {SCORED} episodes (the suite's own rewards; 1 is every answer "
         "right), medians over seeds.",
         "",
-        "| task | GLAS | GLAS tree nodes | LSTM from reward | random |",
-        "|---|---:|---:|---:|---:|",
+        "| task | GLAS | GLAS tree nodes | GLAS, resetting walk | its tree nodes "
+        "| LSTM from reward | random |",
+        "|---|---:|---:|---:|---:|---:|---:|",
     ]
     for name, row in table.items():
+        glas, resetting = row["GLAS"], row[RESETTING]
         lines.append(
-            f"| {name} | {row['GLAS']['median_score']:.3f} | "
-            f"{never_text(row['GLAS']['median_nodes'])} | "
+            f"| {name} | {glas['median_score']:.3f} | {never_text(glas['median_nodes'])} | "
+            f"{resetting['median_score']:.3f} | {never_text(resetting['median_nodes'])} | "
             f"{row['LSTM (reward)']['median_score']:.3f} | "
             f"{row['random']['median_score']:.3f} |"
         )
