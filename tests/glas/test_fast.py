@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import Any
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -33,6 +37,17 @@ def populations(draw: st.DrawFn) -> tuple[np.ndarray, np.ndarray, np.ndarray, Ev
     return parents, stimuli, actions, Events.from_rows(rows), s_count
 
 
+@contextmanager
+def numpy_path(cache: list[Any]) -> Iterator[None]:
+    """Within the block, ``cache`` holds ``None``: what it caches runs on the numpy path."""
+    saved = list(cache)
+    cache[:] = [None]
+    try:
+        yield
+    finally:
+        cache[:] = saved
+
+
 def both(case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], assign: bool,
          profile: Profile) -> tuple[Evaluation, Evaluation]:  # fmt: skip
     parents, stimuli, actions, events, s_count = case
@@ -43,12 +58,8 @@ def both(case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], assign: b
                         n_actions=4, profile=profile)  # fmt: skip
 
     compiled = run()
-    saved = list(fast._KERNEL)
-    fast._KERNEL[:] = [None]
-    try:
+    with numpy_path(fast._KERNEL):
         plain = run()
-    finally:
-        fast._KERNEL[:] = saved
     return compiled, plain
 
 
@@ -92,12 +103,8 @@ def test_the_exhaustive_search_s_batches_are_the_same_compiled(
         return
     structure = _Structure(tuple(int(p) for p in parents[0]))
     compiled = structure.evaluate(stimuli, events, s_count, 4, profile)
-    saved = list(fast._KERNEL)
-    fast._KERNEL[:] = [None]
-    try:
+    with numpy_path(fast._KERNEL):
         plain = structure.evaluate(stimuli, events, s_count, 4, profile)
-    finally:
-        fast._KERNEL[:] = saved
     assert compiled[0].tobytes() == plain[0].tobytes()  # fitness, the same bits
     assert np.array_equal(compiled[1], plain[1])  # actions
 
@@ -190,11 +197,7 @@ def test_annealing_compiled_moves_as_the_numpy_path_does(
         return result.tree.to_json(), result.fitness, result.evaluations, result.history
 
     compiled = search()
-    saved = list(fast._ANNEALING)
-    fast._ANNEALING[:] = [None]
-    try:
+    with numpy_path(fast._ANNEALING):
         plain = search()
-    finally:
-        fast._ANNEALING[:] = saved
     assert fast.annealing_steps() is not None
     assert compiled == plain

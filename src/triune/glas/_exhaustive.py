@@ -187,21 +187,23 @@ class _Structure:
         held = holds.any(axis=1)
         nxt = np.empty((count, n, n_stimuli), dtype=np.int8)
         answer = np.empty_like(nxt)
+
+        def from_start(c: int) -> Ints:
+            """Where node c's start node moves on s: to its first child holding s, if any."""
+            st = self.start_of[c]
+            return np.where((first_child[st] >= 0) & ~holds[:, st, :], first_child[st], np.int8(st))
+
         for c in range(n):
             here = np.int8(c)
             kind = self.kinds[c]
             if profile != "thesis":
-                st = self.start_of[c]
-                from_start = np.where(
-                    (first_child[st] >= 0) & ~holds[:, st, :], first_child[st], np.int8(st)
-                )
                 if kind in (START, INTERMEDIATE):
                     ch = first_child[c]
                     resets = profile == "resetting" and kind == INTERMEDIATE
-                    stay = np.where(holds[:, c, :], here, from_start) if resets else here
+                    stay = np.where(holds[:, c, :], here, from_start(c)) if resets else here
                     base = np.where((ch >= 0) & ~holds[:, c, :], ch, stay)
                 elif kind == END:
-                    base = from_start
+                    base = from_start(c)
                 else:
                     base = np.zeros_like(first_start)
                 moved = np.where(has_start, first_start, base)
