@@ -23,6 +23,10 @@ class StateError(TriuneError, RuntimeError):
     """An operation the mind's current state forbids (for example stepping while running)."""
 
 
+class StaleViewError(StateError):
+    """A command was decided on a view of a screen that has changed since; nothing was done."""
+
+
 class StopTimeoutError(TriuneError, TimeoutError):
     """Real-time mode could not stop every codelet thread within the allowed time."""
 

@@ -1,20 +1,15 @@
 """triune's web server: a Starlette application on uvicorn, in a thread, safe by default.
 
-The screen (and any other page triune serves) builds its routes and hands them to
-:class:`WebServer`, which adds what every page needs:
+The screen, the inspector and the replay build their routes and hand them to
+:class:`WebServer`, which puts :class:`~triune._web._guard.Guard` in front (the host check,
+the sign-in, the origin check and the security headers) and adds the bounds every page needs:
 
-- **Host check.** A request whose ``Host`` is not one of the bound address's names with
-  its port (``127.0.0.1:P``, ``localhost:P``, ``[::1]:P`` on loopback; the given host
-  with ``allow_remote``) is refused with 421, so a DNS-rebinding page cannot reach it.
-- **Same origin and a token for every state change.** A request other than GET, HEAD
-  and OPTIONS needs the header ``X-Triune-Token`` with the server's token, and, when it
-  carries ``Origin`` or ``Sec-Fetch-Site``, must come from the page's own origin;
-  otherwise 403. A cross-site form or ``fetch`` can send neither the header nor the origin.
-- **Headers.** A Content-Security-Policy allowing only the server's own scripts, styles
-  and connections, no framing (``frame-ancestors 'none'``), ``nosniff``, no referrer.
 - **Bounds.** Idle connections are closed after ``idle_timeout`` seconds; at most
-  ``max_connections`` are served at once (more get 503); :meth:`WebServer.stop` ends
-  every stream and returns within about a second, idle connections or not.
+  ``max_connections`` are served at once (more get 503), of which at most ``max_streams``
+  event streams, so that a control request always gets through; :meth:`WebServer.stop`
+  ends every stream and returns within about a second, idle connections or not.
+- **Streams without threads.** An event stream waits on the server's
+  :class:`~triune._web._streams.Broadcast` on the event loop, never in a thread of a pool.
 
 Loopback is the default: binding any other address needs ``allow_remote=True`` and logs
 a warning. Needs the extra ``web`` (Starlette and uvicorn).
@@ -22,39 +17,20 @@ a warning. Needs the extra ``web`` (Starlette and uvicorn).
 
 from __future__ import annotations
 
-import asyncio
-import hmac
 import ipaddress
 import logging
 import secrets
 import socket
 import threading
-from collections.abc import Awaitable, Callable, Iterable, MutableMapping
 from typing import Any, Self
 
 from triune._extras import require
+from triune._web._guard import SIGN_IN_PATH, Guard, cookie_name
+from triune._web._streams import Broadcast, Messages, Stream, event_stream_response
 from triune.errors import StateError, ValidationError
 
 log = logging.getLogger("triune.web")
 
-Scope = MutableMapping[str, Any]
-Message = MutableMapping[str, Any]
-Receive = Callable[[], Awaitable[Message]]
-Send = Callable[[Message], Awaitable[None]]
-ASGIApp = Callable[[Scope, Receive, Send], Awaitable[None]]
-
-TOKEN_HEADER = "x-triune-token"
-SAFE_METHODS = frozenset({"GET", "HEAD", "OPTIONS"})
-SECURITY_HEADERS = {
-    "content-security-policy": (
-        "default-src 'none'; script-src 'self'; style-src 'self'; connect-src 'self'; "
-        "img-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'"
-    ),
-    "x-content-type-options": "nosniff",
-    "x-frame-options": "DENY",
-    "referrer-policy": "no-referrer",
-    "cache-control": "no-store",
-}
 LOOPBACK_NAMES = ("127.0.0.1", "localhost", "[::1]")
 
 
@@ -75,103 +51,6 @@ def is_loopback(host: str) -> bool:
         return ipaddress.ip_address(host.strip("[]")).is_loopback
     except ValueError:
         return False
-
-
-class Guard:
-    """ASGI middleware: the host check, the same-origin and token check, the headers."""
-
-    def __init__(self, app: ASGIApp, hosts: Iterable[str], token: str) -> None:
-        self.app = app
-        self.hosts = frozenset(hosts)
-        self.token = token
-
-    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] != "http":
-            await self.app(scope, receive, send)
-            return
-        headers = {k.decode("latin-1"): v.decode("latin-1") for k, v in scope["headers"]}
-        host = headers.get("host", "")
-        if host not in self.hosts:
-            await _refuse(send, 421, f"this server does not answer for the host {host[:80]!r}")
-            return
-        if scope["method"] not in SAFE_METHODS:
-            problem = self._unsafe_problem(headers, host)
-            if problem:
-                await _refuse(send, 403, problem)
-                return
-
-        async def send_with_headers(message: Message) -> None:
-            if message["type"] == "http.response.start":
-                message["headers"] = [
-                    *message.get("headers", []),
-                    *((k.encode(), v.encode()) for k, v in SECURITY_HEADERS.items()),
-                ]
-            await send(message)
-
-        await self.app(scope, receive, send_with_headers)
-
-    def _unsafe_problem(self, headers: dict[str, str], host: str) -> str | None:
-        origin = headers.get("origin")
-        if origin is not None and origin != f"http://{host}":
-            return f"a state change from another origin ({origin[:80]}) is refused"
-        site = headers.get("sec-fetch-site")
-        if site is not None and site not in ("same-origin", "none"):
-            return f"a state change from a {site[:40]} page is refused"
-        given = headers.get(TOKEN_HEADER, "")
-        if not hmac.compare_digest(given.encode("latin-1"), self.token.encode("latin-1")):
-            return "a state change needs the header X-Triune-Token with the session's token"
-        return None
-
-
-async def _refuse(send: Send, status: int, error: str) -> None:
-    import json
-
-    body = json.dumps({"error": error}).encode("utf-8")
-    headers = [
-        (b"content-type", b"application/json"),
-        (b"content-length", str(len(body)).encode()),
-        *((k.encode(), v.encode()) for k, v in SECURITY_HEADERS.items()),
-    ]
-    await send({"type": "http.response.start", "status": status, "headers": headers})
-    await send({"type": "http.response.body", "body": body})
-
-
-class Broadcast:
-    """Wakes the event streams on the server's loop when a thread publishes something new.
-
-    :attr:`generation` counts the notifications; a stream reads it, looks at the state,
-    then waits for a generation beyond the one it read, so no notification is missed.
-    """
-
-    def __init__(self) -> None:
-        self._lock = threading.Lock()
-        self._waiters: set[tuple[asyncio.AbstractEventLoop, asyncio.Event]] = set()
-        self.generation = 0
-
-    def notify(self) -> None:
-        """Wake every stream (callable from any thread)."""
-        with self._lock:
-            self.generation += 1
-            waiters = list(self._waiters)
-        for loop, event in waiters:
-            loop.call_soon_threadsafe(event.set)
-
-    async def wait(self, after: int, timeout: float) -> bool:
-        """Wait until the generation passes ``after``; False after ``timeout`` seconds."""
-        event = asyncio.Event()
-        waiter = (asyncio.get_running_loop(), event)
-        with self._lock:
-            if self.generation > after:
-                return True
-            self._waiters.add(waiter)
-        try:
-            await asyncio.wait_for(event.wait(), timeout)
-            return True
-        except TimeoutError:
-            return False
-        finally:
-            with self._lock:
-                self._waiters.discard(waiter)
 
 
 def _idle_timeout_protocol() -> type:
@@ -221,14 +100,19 @@ async def _not_allowed(request: Any, exc: Exception) -> Any:
 class WebServer:
     """Serve a Starlette application with uvicorn in a background thread.
 
+    Every request needs the sign-in cookie or the token (see :class:`Guard`); the server
+    prints nothing itself: :attr:`sign_in_url` is the address to give the user.
+
     Args:
         routes: Starlette routes.
         host: The address to listen on (loopback unless ``allow_remote``).
         port: The port (0: any free one; :attr:`port` says which).
         allow_remote: Allow binding an address other than loopback (logs a warning).
-        token: The token state-changing requests must carry (default: a new random one).
+        token: The token that signs in (default: a new random one).
         idle_timeout: Seconds an idle connection is kept open.
         max_connections: Connections served at once; more are answered 503.
+        max_streams: Event streams served at once (fewer than ``max_connections``, so that
+            a control request always gets through); more are answered 503.
         name: Names the server in messages.
 
     Raises:
@@ -247,6 +131,7 @@ class WebServer:
         token: str | None = None,
         idle_timeout: float = 5.0,
         max_connections: int = 32,
+        max_streams: int = 8,
         name: str = "web server",
     ) -> None:
         require_web()
@@ -257,10 +142,11 @@ class WebServer:
                 f"{name}: {host} is not this machine's loopback; anyone who can reach it could "
                 "drive the page: pass allow_remote (--allow-remote) to serve it anyway"
             )
-        if idle_timeout <= 0 or max_connections < 1:
+        if not idle_timeout > 0 or max_connections < 2 or not 1 <= max_streams < max_connections:
             raise ValidationError(
-                f"{name}: idle_timeout must be > 0 and max_connections >= 1, got "
-                f"{idle_timeout} and {max_connections}"
+                f"{name}: idle_timeout must be > 0, max_connections >= 2 and max_streams from "
+                f"1 to max_connections - 1, got {idle_timeout}, {max_connections} and "
+                f"{max_streams}"
             )
         if not is_loopback(host):
             log.warning("%s: serving on %s, reachable from other machines", name, host)
@@ -269,8 +155,12 @@ class WebServer:
         self.token = token or secrets.token_urlsafe(24)
         self.idle_timeout = idle_timeout
         self.max_connections = max_connections
+        self.max_streams = max_streams
         self.stopping = threading.Event()
         self.broadcast = Broadcast()
+        self._streams_lock = threading.Lock()
+        self._streams = 0
+        self._ended = 0  # how many times end_streams() ended every stream
         try:
             family = socket.AF_INET6 if ":" in host.strip("[]") else socket.AF_INET
             self._socket = socket.socket(family, socket.SOCK_STREAM)
@@ -280,10 +170,14 @@ class WebServer:
             self._socket.close()
             raise StateError(f"{name}: cannot listen on {host}:{port}: {exc}") from exc
         self.port = int(self._socket.getsockname()[1])
+        self.cookie = cookie_name(self.port)
+        """The name of the sign-in cookie (it names the port: two servers never share one)."""
         self.app = Guard(
             Starlette(routes=routes, exception_handlers={404: _not_found, 405: _not_allowed}),
             self.hosts(),
             self.token,
+            self.cookie,
+            name,
         )
         self._server: Any = None
         self._thread: threading.Thread | None = None
@@ -299,6 +193,49 @@ class WebServer:
     def url(self) -> str:
         """The server's address, for example ``http://127.0.0.1:8765/``."""
         return f"http://{self.hosts()[0]}/"
+
+    @property
+    def sign_in_url(self) -> str:
+        """The address that signs a browser in: it holds the token, so give it only to the user."""
+        return f"{self.url.rstrip('/')}{SIGN_IN_PATH}?token={self.token}"
+
+    @property
+    def streams(self) -> int:
+        """How many event streams are open now."""
+        with self._streams_lock:
+            return self._streams
+
+    def event_stream(self, messages: Messages) -> Any:
+        """A response streaming ``messages``, or 503 when ``max_streams`` are open already.
+
+        ``messages`` gets the stream's :class:`Stream`, which says when to stop (the server
+        stopping, :meth:`end_streams`) and waits for the :attr:`broadcast`'s news.
+        """
+        from starlette.responses import JSONResponse
+
+        with self._streams_lock:
+            full = self._streams >= self.max_streams
+            if not full:
+                self._streams += 1
+        if full:
+            return JSONResponse(
+                {"error": f"at most {self.max_streams} pages may follow this server at once"},
+                status_code=503,
+                headers={"Retry-After": "1"},
+            )
+        ended = self._ended
+        stream = Stream(self.broadcast, lambda: not self.stopping.is_set() and self._ended == ended)
+        return event_stream_response(messages(stream), self._release_stream)
+
+    def _release_stream(self) -> None:
+        with self._streams_lock:
+            self._streams -= 1
+
+    def end_streams(self) -> None:
+        """End every open event stream now (pages following the server reconnect)."""
+        with self._streams_lock:
+            self._ended += 1
+        self.broadcast.notify()
 
     def start(self) -> None:
         """Start serving; returns once the server accepts connections."""
@@ -353,9 +290,19 @@ class ServesPages:
         return self._web.url
 
     @property
+    def sign_in_url(self) -> str:
+        """The address that signs the user's browser in (it holds the token)."""
+        return self._web.sign_in_url
+
+    @property
     def token(self) -> str:
-        """The token a state-changing request must carry in the header ``X-Triune-Token``."""
+        """The session's token: a program sends it as ``Authorization: Bearer TOKEN``."""
         return self._web.token
+
+    @property
+    def web(self) -> WebServer:
+        """The web server underneath (its streams, its bounds)."""
+        return self._web
 
     def start(self) -> Self:
         """Start serving; return self."""
