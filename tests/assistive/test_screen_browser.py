@@ -6,37 +6,33 @@ import contextlib
 import http.server
 import shutil
 import threading
+import time
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 from playwright.sync_api import Page, expect, sync_playwright
 
+from tests.web_client import CHROMIUM_FLAGS, open_stream
 from triune.assistive import ScreenServer, ScreenSession, SuggestionAgent
 
 CHROMIUM = shutil.which("chromium")
 pytestmark = pytest.mark.skipif(
     CHROMIUM is None, reason="Chromium is not installed (CI installs it)"
 )
-FLAGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-]
 
 
 @contextlib.contextmanager
 def served(session: ScreenSession, **options: Any) -> Iterator[tuple[ScreenServer, Page]]:
     """The session served, and a page of headless Chromium open on it."""
     with ScreenServer(session, rate=0, **options) as server, sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
-        page = browser.new_page()
-        page.goto(server.url)
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
+        page = browser.new_context().new_page()
+        page.goto(server.sign_in_url)  # the sign-in sets the cookie and opens the screen
+        page.wait_for_url(server.url)
+        expect(page.locator("body")).not_to_have_class("stale")  # the page follows the server
         yield server, page
         browser.close()
 
@@ -69,8 +65,11 @@ def test_the_keys_drive_the_three_channels_and_the_page_follows_the_agent(
     expect(page.locator("#suggestion")).to_have_text(suggested)
     expect(cells.nth(5)).to_have_text(f"Accept Suggestion: {suggested}")
 
-    for key in ["1", "ArrowRight", "1", "1", "1"]:  # five moves: Accept Suggestion
+    # five moves to Accept Suggestion, each once the screen shows the one before (a key
+    # pressed on a view the server has left behind would be refused)
+    for box, key in enumerate(["1", "ArrowRight", "1", "1", "1"], start=1):
         page.keyboard.press(key)
+        expect(cells.nth(box)).to_contain_class("marked")
     expect(cells.nth(5)).to_have_class("cell suggested marked")
     page.keyboard.press("Enter")
     expect(page.locator("#interactions")).to_have_text("6")
@@ -82,8 +81,9 @@ def test_the_keys_drive_the_three_channels_and_the_page_follows_the_agent(
 
 def test_the_buttons_are_the_same_channels(screen: tuple[ScreenServer, Page]) -> None:
     server, page = screen
-    for _ in range(4):
+    for box in range(1, 5):
         page.click("button[data-channel=move]")
+        expect(page.locator("#grid .cell").nth(box)).to_contain_class("marked")
     page.click("button[data-channel=select]")
     expect(page.locator("#title")).to_have_text("Do")
     expect(page.locator("#grid .cell")).to_have_text(["Water", "Coffee", "OJ"])
@@ -146,8 +146,7 @@ def test_a_page_of_another_origin_cannot_drive_the_screen(
 ) -> None:
     server, page = screen
     attacker.page = ATTACK.format(screen=server.url)
-    assert page.context.browser is not None
-    attack_page = page.context.browser.new_page()
+    attack_page = page.context.new_page()  # in the user's browser, signed in to the screen
     with attack_page.expect_navigation(url=f"{server.url}channel/select"):
         attack_page.goto(f"http://127.0.0.1:{attacker.server_address[1]}/")
     assert attacker.asked[0] == "/"
@@ -253,3 +252,137 @@ def test_the_screen_reads_from_across_a_room(screen: tuple[ScreenServer, Page]) 
         " return [document.activeElement.tagName, parseFloat(s.outlineWidth)]; }"
     )
     assert focused[0] == "BUTTON" and focused[1] >= 6
+
+
+# -- the page never shows what the server does not have --------------------------------------
+
+MARKED = "() => [...document.querySelectorAll('#grid .cell')].findIndex(c => c.matches('.marked'))"
+
+
+def marked(page: Page) -> int | None:
+    """The box the page shows (``None`` when it shows none, as while reconnecting)."""
+    index = int(page.evaluate(MARKED))
+    return None if index < 0 else index
+
+
+CHANGED = "The screen changed before your command arrived: nothing was done."
+ANSWERED = """([box, changed]) => {
+  const cells = [...document.querySelectorAll('#grid .cell')];
+  return cells.findIndex(c => c.matches('.marked')) === box
+    || document.getElementById('message').textContent === changed;
+}"""
+
+
+def press_and_look(page: Page, key: str, box_after: int) -> bool:
+    """Press ``key`` and wait for the screen's answer: whether the box is at ``box_after``."""
+    page.keyboard.press(key)
+    page.wait_for_function(ANSWERED, arg=[box_after, CHANGED])
+    return marked(page) == box_after
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_a_user_reading_the_page_gets_what_it_read(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    agent = SuggestionAgent(backend="engine")
+    wants = [str(w) for w in rng.choice(["COFFEE", "WATER", "OJ", "TV", "LUNCH"], 2, False)]
+    agent.controller.at(str(rng.choice(agent.controller.building.rooms_offering(wants[0]))))
+    agent.controller.add_objectives(wants)
+    session = ScreenSession(agent, hold=float(rng.choice([0.0, 1.0])))
+    with ScreenServer(session, rate=20) as server, sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
+        page = browser.new_context().new_page()
+        page.goto(server.sign_in_url)
+        cells = page.locator("#grid .cell")
+        expect(cells.nth(5)).to_have_class("cell suggested", timeout=20_000)  # the agent's turn
+        while True:
+            expect(page.locator("body")).not_to_have_class("stale")  # the page follows
+            read = page.locator("#suggestion").inner_text()  # what the user reads, acts on
+            box = marked(page)
+            assert box is not None
+            page.wait_for_timeout(float(rng.uniform(0, 400)))  # the agent goes on meanwhile
+            if box != 5:
+                press_and_look(page, "1", box + 1)  # refused when the screen changed
+                continue
+            before = page.locator("#interactions").inner_text()
+            page.keyboard.press("Enter")
+            page.wait_for_function(
+                "([n, changed]) => document.getElementById('interactions').textContent != n"
+                " || document.getElementById('message').textContent === changed",
+                arg=[before, CHANGED],
+            )
+            if page.locator("#message").inner_text() != CHANGED:
+                break
+        expect(page.locator("#events li").last).to_contain_text(
+            f'do action="{read}" suggested=true'
+        )
+        done = [e for e in server.session.events if e["event"] == "do"]
+        assert done == [{"step": done[0]["step"], "event": "do", "action": read, "suggested": True}]
+        browser.close()
+
+
+def test_a_ninth_viewer_waits_and_follows_once_a_stream_is_free(
+    screen: tuple[ScreenServer, Page],
+) -> None:
+    server, page = screen  # the first viewer
+    streams = [open_stream(server.url + "events", server.token) for _ in range(7)]
+    try:
+        assert server.web.streams == 8
+        assert page.context.browser is not None
+        ninth = page.context.new_page()
+        ninth.goto(server.url)
+        expect(ninth.locator("body")).to_have_class("stale")
+        expect(ninth.locator("#connection")).to_contain_text("Reconnecting")
+        expect(ninth.locator("#grid .cell")).to_have_count(9)  # the menu, from /state
+        assert marked(ninth) is None  # but no box: it may be moving
+        ninth.keyboard.press("1")
+        assert server.session.screen.interactions == 0  # nothing sent while stale
+        streams.pop().close()
+        expect(ninth.locator("body")).not_to_have_class("stale", timeout=10_000)
+        assert marked(ninth) == 0
+        ninth.keyboard.press("1")
+        expect(ninth.locator("#grid .cell").nth(1)).to_contain_class("marked")
+        expect(page.locator("#grid .cell").nth(1)).to_contain_class("marked")
+    finally:
+        for stream in streams:
+            stream.close()
+
+
+SEND_IF_STALE = """() => {
+  const stale = document.body.classList.contains("stale");
+  if (stale) document.dispatchEvent(new KeyboardEvent("keydown", { key: "Enter" }));
+  return stale;
+}"""
+
+
+def test_with_its_stream_cut_the_page_never_shows_a_box_the_server_left(
+    tmp_path: Path,
+) -> None:
+    period = 0.4
+    session = ScreenSession(coffee_agent(), sweep=True)
+    with ScreenServer(session, rate=0, sweep_period=period) as server, sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
+        page = browser.new_context().new_page()
+        posted: list[str] = []
+        page.on("request", lambda r: posted.append(r.url) if r.method == "POST" else None)
+        page.goto(server.sign_in_url)
+        expect(page.locator("body")).not_to_have_class("stale")
+        wrong_since: float | None = None
+        longest = 0.0
+        cuts = sent_stale = 0
+        end = time.monotonic() + 5.0
+        while time.monotonic() < end:
+            if cuts < 3 and time.monotonic() > end - (3 - cuts) * 1.5:
+                server.web.end_streams()  # the stream dies mid-session
+                cuts += 1
+            if page.evaluate(SEND_IF_STALE):
+                sent_stale += 1
+            shown, now = marked(page), time.monotonic()
+            if shown is not None and shown != server.session.screen.box:
+                wrong_since = now if wrong_since is None else wrong_since
+                longest = max(longest, now - wrong_since)
+            else:
+                wrong_since = None
+        assert cuts == 3 and sent_stale > 0  # the page was stale, and keys were pressed then
+        assert longest < period, longest
+        assert posted == [] and server.session.screen.interactions == 0
+        browser.close()

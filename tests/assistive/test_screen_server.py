@@ -18,6 +18,7 @@ from typing import Any
 
 import pytest
 
+from tests.web_client import get, get_json, next_data, open_stream, post, raw
 from triune.assistive import ScreenServer, ScreenSession, SuggestionAgent
 from triune.errors import StateError, ValidationError
 
@@ -34,59 +35,66 @@ def server() -> Iterator[ScreenServer]:
         yield running
 
 
-def get(url: str) -> tuple[int, bytes]:
-    try:
-        with urllib.request.urlopen(url, timeout=5) as answer:
-            return answer.status, answer.read()
-    except urllib.error.HTTPError as error:
-        return error.code, error.read()
-
-
-def post(url: str, token: str | None = None, **headers: str) -> tuple[int, Any]:
-    if token is not None:
-        headers["X-Triune-Token"] = token
-    request = urllib.request.Request(url, method="POST", data=b"", headers=headers)
-    try:
-        with urllib.request.urlopen(request, timeout=5) as answer:
-            return answer.status, json.loads(answer.read())
-    except urllib.error.HTTPError as error:
-        return error.code, json.loads(error.read())
+def command(server: ScreenServer, channel: str, **headers: str) -> tuple[int, Any]:
+    """A command on the view as it is now, signed in."""
+    version = server.view()["version"]
+    return post(server.url + "channel/" + channel, server.token, {"version": version}, **headers)
 
 
 def test_the_page_and_the_state(server: ScreenServer) -> None:
-    status, page = get(server.url)
+    status, page = get(server.url, server.token)
     assert status == 200 and b'<div id="grid"' in page and b'src="/screen.js"' in page
-    status, body = get(server.url + "state")
+    status, body = get(server.url + "state", server.token)
     state = json.loads(body)
     assert status == 200 and state["room"] == "HALL1" and state["menu"] == "main"
     assert len(state["options"]) == 9 and state["box"] == 0 and state["version"] == 0
 
 
 def test_channels_drive_the_screen_and_unknown_paths_are_named(server: ScreenServer) -> None:
-    status, state = post(server.url + "channel/move", server.token)
+    status, state = command(server, "move")
     assert status == 200 and state["box"] == 1 and state["interactions"] == 1
-    status, error = post(server.url + "channel/jump", server.token)
+    assert state["version"] == 1
+    status, error = command(server, "jump")
     assert status == 404 and error == {"error": "no channel 'jump'; channels: move, select, cancel"}
-    status, body = get(server.url + "nowhere")
+    status, body = get(server.url + "nowhere", server.token)
     assert status == 404 and json.loads(body) == {"error": "no page '/nowhere'"}
 
 
+def test_a_command_for_a_view_that_has_changed_does_nothing(server: ScreenServer) -> None:
+    seen = server.view()["version"]
+    assert command(server, "move")[0] == 200  # another driver moved the box meanwhile
+    status, answer = post(server.url + "channel/select", server.token, {"version": seen})
+    assert status == 409 and "nothing was done" in answer["error"]
+    assert answer["view"]["box"] == 1 and answer["view"]["version"] == seen + 1
+    assert server.view()["menu"] == "main" and server.view()["interactions"] == 1
+
+
+@pytest.mark.parametrize(
+    "body",
+    [None, {}, {"version": "1"}, {"version": -1}, {"version": 1.0}, [0], {"version": True}],
+)
+def test_a_command_must_name_a_version(server: ScreenServer, body: Any) -> None:
+    status, answer = post(server.url + "channel/move", server.token, body)
+    assert status == 400 and '{"version": N}' in answer["error"]
+    assert server.view()["interactions"] == 0
+
+
+def test_a_command_s_body_is_bounded(server: ScreenServer) -> None:
+    padded = {"version": 0, "padding": "x" * 2000}
+    status, answer = post(server.url + "channel/move", server.token, padded)
+    assert status == 400 and "at most 1024 bytes" in answer["error"]
+    assert server.view()["interactions"] == 0
+
+
 def test_the_event_stream_sends_the_view_and_then_each_change(server: ScreenServer) -> None:
-    with urllib.request.urlopen(server.url + "events", timeout=5) as stream:
+    with open_stream(server.url + "events", server.token) as stream:
         assert stream.headers["Content-Type"].startswith("text/event-stream")
-
-        def next_view() -> dict[str, Any]:
-            while True:
-                line = stream.readline().decode("utf-8")
-                if line.startswith("data: "):
-                    return dict(json.loads(line[len("data: ") :]))
-
-        assert next_view()["box"] == 0
-        server.command("move")
-        assert next_view()["box"] == 1
+        assert next_data(stream)["box"] == 0
         server.advance(22)  # the agent's first suggestion (see test_session)
-        view = next_view()
+        view = next_data(stream)
         assert view["suggestion"] == "WATER" and view["step"] == 22
+        server.command("move")
+        assert next_data(stream)["box"] == 1
 
 
 def test_stepping_alone_is_no_news_but_a_suggestion_is(server: ScreenServer) -> None:
@@ -99,7 +107,7 @@ def test_stepping_alone_is_no_news_but_a_suggestion_is(server: ScreenServer) -> 
 def test_the_ticker_steps_the_session_and_stop_leaves_no_thread() -> None:
     before = set(threading.enumerate())
     with ScreenServer(hall_session(), rate=200) as running:
-        stream = urllib.request.urlopen(running.url + "events", timeout=5)  # left open
+        stream = open_stream(running.url + "events", running.token)  # left open
         deadline = time.monotonic() + 10
         while running.view()["step"] < 10 and time.monotonic() < deadline:
             time.sleep(0.01)
@@ -119,8 +127,12 @@ def test_the_cli_serves_for_a_while_and_says_where() -> None:
          "--port", "0", "--rate", "0", "--duration", "0.2"],
         capture_output=True, text=True, check=True, timeout=60,
     )  # fmt: skip
-    first, last = result.stdout.splitlines()
-    assert first.startswith("screen at http://127.0.0.1:") and "(user at ROOM3); token " in first
+    first, sign_in, last = result.stdout.splitlines()
+    assert first.startswith("screen at http://127.0.0.1:") and first.endswith(
+        "(user at ROOM3); Ctrl-C stops"
+    )
+    url = first.split()[2]
+    assert sign_in.startswith(f"sign in at {url}sign-in?token=")
     assert last == "0 steps, 0 interactions"
 
 
@@ -139,50 +151,91 @@ def test_a_taken_port_is_named_and_a_bad_command_writes_no_log(tmp_path: Path) -
     assert not log.exists()
 
 
-def raw(server: ScreenServer, request: bytes) -> bytes:
-    """Send ``request`` as it is (any Host header) and return the whole answer."""
-    host, port = server.url.removeprefix("http://").rstrip("/").rsplit(":", 1)
-    with socket.create_connection((host, int(port)), timeout=5) as connection:
-        connection.sendall(request)
-        answer = b""
-        while chunk := connection.recv(65536):
-            answer += chunk
-        return answer
-
-
-def test_a_command_needs_the_token_and_the_page_s_own_origin(server: ScreenServer) -> None:
-    move = server.url + "channel/move"
-    assert post(move)[0] == 403
-    assert post(move, "wrong" + server.token)[0] == 403
-    status, error = post(move, server.token, Origin="http://evil.example")
+def test_a_command_needs_the_page_s_own_origin(server: ScreenServer) -> None:
+    status, error = command(server, "move", Origin="http://evil.example")
     assert status == 403 and "another origin (http://evil.example)" in error["error"]
-    assert post(move, server.token, **{"Sec-Fetch-Site": "cross-site"})[0] == 403
-    assert post(move, server.token, **{"Sec-Fetch-Site": "same-site"})[0] == 403
+    assert command(server, "move", **{"Sec-Fetch-Site": "cross-site"})[0] == 403
+    assert command(server, "move", **{"Sec-Fetch-Site": "same-site"})[0] == 403
     assert server.view()["interactions"] == 0
     origin = server.url.rstrip("/")
-    assert post(move, server.token, Origin=origin, **{"Sec-Fetch-Site": "same-origin"})[0] == 200
+    assert command(server, "move", Origin=origin, **{"Sec-Fetch-Site": "same-origin"})[0] == 200
     assert server.view()["interactions"] == 1
 
 
-def test_the_page_carries_the_token_and_strict_headers(server: ScreenServer) -> None:
-    with urllib.request.urlopen(server.url, timeout=5) as answer:
+def test_nothing_is_served_without_the_sign_in(server: ScreenServer) -> None:
+    token = server.token.encode()
+    for path in ("", "state", "screen.js", "screen.css", "nowhere"):
+        status, body = get(server.url + path)
+        assert status == 401 and token not in body, path
+        assert b"sign in first" in body
+        status, body = get(server.url + path, "wrong" + server.token)
+        assert status == 401 and token not in body
+    status, body = get(server.url, Accept="text/html,application/xhtml+xml")
+    assert status == 401 and b"<h1>Sign in first</h1>" in body and token not in body
+    status, body = get(server.url + "events")
+    assert status == 401 and server.web.streams == 0
+    for channel in ("move", "select", "cancel"):
+        status, answer = post(server.url + "channel/" + channel, None, {"version": 0})
+        assert status == 401 and server.token not in json.dumps(answer)
+    assert server.view()["interactions"] == 0
+
+
+def test_the_sign_in_address_sets_a_strict_cookie_named_for_the_port(
+    server: ScreenServer,
+) -> None:
+    status, body = get(server.url + "sign-in?token=nottheone")
+    assert status == 401 and server.token.encode() not in body
+    request = urllib.request.Request(server.sign_in_url)
+    with urllib.request.urlopen(request, timeout=5) as answer:
+        cookie = answer.headers["Set-Cookie"]
+        page = answer.read().decode("utf-8")
+    port = server.url.rstrip("/").rsplit(":", 1)[1]
+    assert cookie == f"triune-{port}={server.token}; HttpOnly; SameSite=Strict; Path=/"
+    assert '<meta http-equiv="refresh" content="0; url=/">' in page  # same-origin, on to /
+    name, value = cookie.split(";")[0].split("=", 1)
+    status, _ = get(server.url + "state", Cookie=f"other=1; {name}={value}")
+    assert status == 200
+    assert get(server.url + "state", Cookie=f"triune-1={value}")[0] == 401  # another port's
+
+
+def test_the_old_token_header_still_works_and_says_it_goes(
+    server: ScreenServer, caplog: pytest.LogCaptureFixture
+) -> None:
+    with caplog.at_level(logging.WARNING, logger="triune.web"):
+        status, _ = get(server.url + "state", **{"X-Triune-Token": server.token})
+        assert get(server.url + "state", **{"X-Triune-Token": server.token})[0] == 200
+    assert status == 200
+    assert caplog.text.count("X-Triune-Token is deprecated") == 1
+
+
+def test_the_page_carries_no_token_and_strict_headers(server: ScreenServer) -> None:
+    request = urllib.request.Request(
+        server.url, headers={"Authorization": f"Bearer {server.token}"}
+    )
+    with urllib.request.urlopen(request, timeout=5) as answer:
         page = answer.read().decode("utf-8")
         headers = answer.headers
-    assert f'<meta name="triune-token" content="{server.token}">' in page
+    assert server.token not in page
     assert "<script>" not in page and "<style>" not in page  # the policy forbids inline code
     policy = headers["Content-Security-Policy"]
     assert "script-src 'self'" in policy and "frame-ancestors 'none'" in policy
     assert "default-src 'none'" in policy
     assert headers["X-Content-Type-Options"] == "nosniff"
-    status, script = get(server.url + "screen.js")
-    assert status == 200 and b"X-Triune-Token" in script
+    status, script = get(server.url + "screen.js", server.token)
+    assert (
+        status == 200
+        and b"{ version: view.version }" in script
+        and server.token.encode() not in script
+    )
 
 
 @pytest.mark.parametrize(
     "host", [b"evil.example", b"evil.example:80", b"127.0.0.1", b"127.0.0.1:1", b""]
 )
 def test_a_request_for_another_host_is_refused(server: ScreenServer, host: bytes) -> None:
-    answer = raw(server, b"GET /state HTTP/1.1\r\nHost: " + host + b"\r\nConnection: close\r\n\r\n")
+    answer = raw(
+        server.url, b"GET /state HTTP/1.1\r\nHost: " + host + b"\r\nConnection: close\r\n\r\n"
+    )
     assert answer.startswith(b"HTTP/1.1 421 ")
 
 
@@ -190,11 +243,13 @@ def test_every_loopback_name_with_the_port_is_accepted(server: ScreenServer) -> 
     port = server.url.rstrip("/").rsplit(":", 1)[1].encode()
     for name in (b"127.0.0.1", b"localhost", b"[::1]"):
         answer = raw(
-            server,
+            server.url,
             b"GET /state HTTP/1.1\r\nHost: "
             + name
             + b":"
             + port
+            + b"\r\nAuthorization: Bearer "
+            + server.token.encode()
             + b"\r\nConnection: close\r\n\r\n",
         )
         assert answer.startswith(b"HTTP/1.1 200 "), name
@@ -225,27 +280,28 @@ def test_idle_connections_are_closed_and_stop_is_prompt_even_with_them() -> None
 
     assert in_time(closed, 0.2)
     kept = socket.create_connection((host, int(port)), timeout=5)
-    stream = urllib.request.urlopen(running.url + "events", timeout=5)
+    stream = open_stream(running.url + "events", running.token)
     assert in_time(running.stop, 1.0)
     for connection in (silent, started, kept):
         connection.close()
     stream.close()
 
 
-def test_event_streams_are_bounded() -> None:
+def test_event_streams_are_bounded_and_a_command_always_gets_through() -> None:
     with ScreenServer(hall_session(), rate=0, max_streams=2) as running:
-        streams = [urllib.request.urlopen(running.url + "events", timeout=5) for _ in range(2)]
+        streams = [open_stream(running.url + "events", running.token) for _ in range(2)]
         for stream in streams:
             assert stream.readline().startswith(b"data: ")
-        status, body = get(running.url + "events")
+        status, body = get(running.url + "events", running.token)
         assert status == 503 and b"at most 2 pages" in body
+        assert command(running, "move")[0] == 200  # the streams leave room for commands
         streams[0].close()
 
         def a_third_is_served_again() -> None:
-            while get(running.url + "state")[0] == 200:
+            while get(running.url + "state", running.token)[0] == 200:
                 with (
                     contextlib.suppress(urllib.error.HTTPError),
-                    urllib.request.urlopen(running.url + "events", timeout=5) as third,
+                    open_stream(running.url + "events", running.token) as third,
                 ):
                     if third.readline().startswith(b"data: "):
                         return
@@ -253,6 +309,21 @@ def test_event_streams_are_bounded() -> None:
 
         assert in_time(a_third_is_served_again, 1.0)
         streams[1].close()
+
+
+def test_streams_must_leave_room_for_commands() -> None:
+    with pytest.raises(ValidationError, match="max_streams from 1 to max_connections - 1"):
+        ScreenServer(hall_session(), rate=0, max_connections=8, max_streams=8)
+
+
+def test_ending_every_stream_ends_them_and_they_may_come_back(server: ScreenServer) -> None:
+    stream = open_stream(server.url + "events", server.token)
+    next_data(stream)
+    server.web.end_streams()
+    assert stream.read().strip() == b""  # the server ended it
+    stream.close()
+    with open_stream(server.url + "events", server.token) as again:
+        assert next_data(again)["version"] == server.view()["version"]
 
 
 def test_the_cli_writes_the_token_file_and_a_leaving_client_prints_nothing(
@@ -265,14 +336,16 @@ def test_the_cli_writes_the_token_file_and_a_leaving_client_prints_nothing(
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )  # fmt: skip
     assert process.stdout is not None
-    first = process.stdout.readline()
-    url = first.split()[2]
+    url = process.stdout.readline().split()[2]
+    sign_in = process.stdout.readline()
     token = token_file.read_text().strip()
-    assert f"token {token};" in first and token_file.stat().st_mode & 0o777 == 0o600
-    stream = urllib.request.urlopen(url + "events", timeout=5)
+    assert sign_in.strip().endswith(f"?token={token}")
+    assert token_file.stat().st_mode & 0o777 == 0o600
+    stream = open_stream(url + "events", token)
     stream.readline()
     stream.close()  # the page goes away mid-stream
-    assert post(url + "channel/move", token)[0] == 200
+    version = get_json(url + "state", token)["version"]
+    assert post(url + "channel/move", token, {"version": version})[0] == 200
     out, err = process.communicate(timeout=60)
     assert process.returncode == 0 and err == ""
     assert out.strip().endswith("1 interactions")
@@ -292,7 +365,11 @@ def test_allow_remote_warns_and_answers_only_for_the_given_host(
         def ask(name: bytes) -> bytes:
             with socket.create_connection(("127.0.0.1", int(port)), timeout=5) as connection:
                 connection.sendall(
-                    b"GET /state HTTP/1.1\r\nHost: " + name + b"\r\nConnection: close\r\n\r\n"
+                    b"GET /state HTTP/1.1\r\nHost: "
+                    + name
+                    + b"\r\nAuthorization: Bearer "
+                    + running.token.encode()
+                    + b"\r\nConnection: close\r\n\r\n"
                 )
                 return connection.recv(65536)
 

@@ -1,36 +1,40 @@
 """The menu screen in a web browser: a :class:`ScreenSession` served by triune's web server.
 
 ``GET /`` is the page (with ``/screen.js`` and ``/screen.css``); ``GET /state`` the
-session's view as JSON; ``POST /channel/NAME`` (``move``, ``select``, ``cancel``) a command
-on one of the three channels, answered with the new view; ``GET /events`` a stream of
-server-sent events, one view each time what the user sees changes. A ticker thread steps
-the session ``rate`` times a second (0: only when asked, through :meth:`ScreenServer.advance`).
+session's view as JSON, with its ``version``; ``POST /channel/NAME`` (``move``, ``select``,
+``cancel``) a command on one of the three channels, with the JSON body ``{"version": n}``
+naming the view it was decided on, answered with the new view (409 and nothing done when
+the screen has changed since); ``GET /events`` a stream of server-sent events, one view each
+time what the user sees changes. A ticker thread steps the session ``rate`` times a second
+(0: only when asked, through :meth:`ScreenServer.advance`).
 
-The user drives a wheelchair with this screen, so nothing but the screen itself may act: a
-command needs the session's token in the header ``X-Triune-Token`` (the page embeds it;
-:attr:`ScreenServer.token` gives it to a local driver such as a BCI decoder) and must come
-from the page's own origin. The web server checks the ``Host``, sets a strict
-Content-Security-Policy, bounds connections and streams, and listens on 127.0.0.1 unless
-told otherwise.
+The user drives a wheelchair with this screen, so nothing but the user may act: every
+request needs the sign-in cookie (set by :attr:`ScreenServer.sign_in_url`) or the header
+``Authorization: Bearer TOKEN`` (a driver's way in, such as a BCI decoder's), and a
+command must come from the page's own origin. The web server checks the ``Host``, sets a
+strict Content-Security-Policy, bounds connections and streams, and listens on 127.0.0.1
+unless told otherwise.
 """
 
 from __future__ import annotations
 
 import json
 import threading
-from collections.abc import AsyncIterator
+from collections.abc import AsyncGenerator
 from importlib import resources
 from typing import Any, Self
 
-from triune._web import ServesPages, WebServer, require_web
+from triune._web import ServesPages, Stream, WebServer, require_web
 from triune.assistive._menu import CHANNELS
 from triune.assistive._session import ScreenSession
-from triune.errors import ValidationError
+from triune.errors import StaleViewError, ValidationError
 
 _FILES = {
     "screen.js": "text/javascript; charset=utf-8",
     "screen.css": "text/css; charset=utf-8",
 }
+MAX_COMMAND_BYTES = 1024
+"""The largest body a command may have (``{"version": n}`` takes a few bytes)."""
 
 
 class ScreenServer(ServesPages):
@@ -42,10 +46,11 @@ class ScreenServer(ServesPages):
         port: The port (0: any free one; :attr:`url` says which).
         rate: Session steps a second; 0 steps only through :meth:`advance`.
         allow_remote: Allow listening on an address other than loopback.
-        token: The token commands must carry (default: a new random one, :attr:`token`).
+        token: The token that signs in (default: a new random one, :attr:`token`).
         idle_timeout: Seconds an idle connection stays open.
         max_connections: Connections served at once.
-        max_streams: Event streams (pages) served at once; more are answered 503.
+        max_streams: Event streams (pages) served at once, fewer than ``max_connections``;
+            more are answered 503 (the page retries).
         keep_alive: Seconds between keep-alive comments on a quiet event stream.
         sweep_period: Seconds between the moves of the box, when the session sweeps (0:
             only when asked, through :meth:`sweep`).
@@ -75,24 +80,18 @@ class ScreenServer(ServesPages):
             raise ValidationError(
                 f"screen server: sweep_period must be >= 0 seconds, got {sweep_period}"
             )
-        if max_streams < 1 or keep_alive <= 0:
-            raise ValidationError(
-                f"screen server: max_streams must be >= 1 and keep_alive > 0, got "
-                f"{max_streams} and {keep_alive}"
-            )
+        if not keep_alive > 0:
+            raise ValidationError(f"screen server: keep_alive must be > 0, got {keep_alive}")
         require_web()
         self.session = session
         self.rate = rate
         self.sweep_period = sweep_period
-        self.max_streams = max_streams
         self.keep_alive = keep_alive
         self.lock = threading.Lock()
         self._changed = threading.Condition(self.lock)
-        self._version = 0
-        self._seen = self._visible()
-        self._streams = 0
+        self._published = session.version
         files = resources.files("triune.assistive").joinpath("screen")
-        self._page = files.joinpath("screen.html").read_text("utf-8")
+        self._page = files.joinpath("screen.html").read_bytes()
         self._files = {name: files.joinpath(name).read_bytes() for name in _FILES}
         self._web = WebServer(
             self._routes(),
@@ -102,6 +101,7 @@ class ScreenServer(ServesPages):
             token=token,
             idle_timeout=idle_timeout,
             max_connections=max_connections,
+            max_streams=max_streams,
             name="screen server",
         )
         self._ticker: threading.Thread | None = None
@@ -141,41 +141,27 @@ class ScreenServer(ServesPages):
                 self.session.sweep_tick()
             self._publish()
 
-    def command(self, channel: str) -> dict[str, Any]:
-        """A channel command, as ``POST /channel/NAME`` does; returns the new view."""
+    def command(self, channel: str, version: int | None = None) -> dict[str, Any]:
+        """A channel command, as ``POST /channel/NAME`` does; returns the new view.
+
+        Raises:
+            StaleViewError: ``version`` is not the screen's version now; nothing was done.
+        """
         with self._changed:
-            self.session.command(channel)
-            self._publish()
-            return self._versioned()
+            try:
+                self.session.command(channel, version)
+            finally:
+                self._publish()
+            return self.session.view()
 
     def view(self) -> dict[str, Any]:
         """The session's view, with ``version``: it grows each time what the user sees changes."""
         with self._changed:
-            return self._versioned()
-
-    def next_view(self, after: int, timeout: float) -> tuple[int, dict[str, Any]] | None:
-        """Wait for a view newer than version ``after``; None on timeout or when stopping."""
-        with self._changed:
-            self._changed.wait_for(
-                lambda: self._version > after or self._web.stopping.is_set(), timeout=timeout
-            )
-            if self._version <= after:
-                return None
-            return self._version, self._versioned()
-
-    def _versioned(self) -> dict[str, Any]:
-        return {**self.session.view(), "version": self._version}
-
-    def _visible(self) -> str:
-        view = self.session.view()
-        del view["step"]  # the step count alone is no news to the user
-        return json.dumps(view, sort_keys=True)
+            return self.session.view()
 
     def _publish(self) -> None:
-        visible = self._visible()
-        if visible != self._seen:
-            self._seen = visible
-            self._version += 1
+        if self.session.version != self._published:
+            self._published = self.session.version
             self._changed.notify_all()
             self._web.broadcast.notify()
 
@@ -189,11 +175,11 @@ class ScreenServer(ServesPages):
 
     def _routes(self) -> list[Any]:
         from starlette.requests import Request
-        from starlette.responses import HTMLResponse, JSONResponse, Response, StreamingResponse
+        from starlette.responses import JSONResponse, Response
         from starlette.routing import Route
 
         async def page(request: Request) -> Response:
-            return HTMLResponse(self._page.replace("{{TOKEN}}", self.token))
+            return Response(self._page, media_type="text/html; charset=utf-8")
 
         def static(name: str) -> Any:
             async def serve(request: Request) -> Response:
@@ -211,23 +197,16 @@ class ScreenServer(ServesPages):
                     {"error": f"no channel {name!r}; channels: {', '.join(CHANNELS)}"},
                     status_code=404,
                 )
-            return JSONResponse(self.command(name))
+            version, problem = await _version_of(request)
+            if problem is not None:
+                return JSONResponse({"error": problem}, status_code=400)
+            try:
+                return JSONResponse(self.command(name, version))
+            except StaleViewError as exc:
+                return JSONResponse({"error": str(exc), "view": self.view()}, status_code=409)
 
         async def events(request: Request) -> Response:
-            with self.lock:
-                full = self._streams >= self.max_streams
-                if not full:
-                    self._streams += 1
-            if full:
-                return JSONResponse(
-                    {"error": f"at most {self.max_streams} pages may follow the screen at once"},
-                    status_code=503,
-                )
-            return StreamingResponse(
-                self._stream(),
-                media_type="text/event-stream",
-                headers={"Cache-Control": "no-cache"},
-            )
+            return self._web.event_stream(self._messages)  # type: ignore[no-any-return]
 
         return [
             Route("/", page),
@@ -237,18 +216,33 @@ class ScreenServer(ServesPages):
             Route("/events", events),
         ]
 
-    async def _stream(self) -> AsyncIterator[bytes]:
-        broadcast, stopping = self._web.broadcast, self._web.stopping
+    async def _messages(self, stream: Stream) -> AsyncGenerator[bytes, None]:
         sent = -1
-        try:
-            while not stopping.is_set():
-                generation = broadcast.generation
-                view = self.view()
-                if view["version"] > sent:
-                    sent = view["version"]
-                    yield b"data: " + json.dumps(view).encode("utf-8") + b"\n\n"
-                elif not await broadcast.wait(generation, self.keep_alive):
-                    yield b": keep-alive\n\n"
-        finally:
-            with self.lock:
-                self._streams -= 1
+        while stream.open:
+            generation = stream.broadcast.generation
+            view = self.view()
+            if view["version"] > sent:
+                sent = view["version"]
+                yield b"data: " + json.dumps(view).encode("utf-8") + b"\n\n"
+            elif not await stream.wait(generation, self.keep_alive) and stream.open:
+                yield b": keep-alive\n\n"
+
+
+async def _version_of(request: Any) -> tuple[int | None, str | None]:
+    """The ``version`` a command's JSON body names, or the problem with the body."""
+    body = b""
+    async for chunk in request.stream():
+        body += chunk
+        if len(body) > MAX_COMMAND_BYTES:
+            return None, f"a command's body is at most {MAX_COMMAND_BYTES} bytes"
+    try:
+        data = json.loads(body)
+    except (UnicodeDecodeError, json.JSONDecodeError):
+        data = None
+    version = data.get("version") if isinstance(data, dict) else None
+    if type(version) is not int or version < 0:
+        return None, (
+            'a command names the version of the view it acts on: send the JSON body {"version": '
+            "N}, N the version of the last view read (GET /state or the event stream)"
+        )
+    return version, None

@@ -8,11 +8,17 @@ import datetime as dt
 import json
 import os
 import sys
-import threading
 from pathlib import Path
 from typing import Any
 
-from triune._cli_tools import EXIT_FAILED, help_handler, non_negative
+from triune._cli_tools import (
+    EXIT_FAILED,
+    check_serving,
+    help_handler,
+    non_negative,
+    serve,
+    serving_arguments,
+)
 from triune._files import check_output
 from triune._graphviz import FORMATS, render
 from triune._seeding import derive_rng
@@ -30,7 +36,7 @@ from triune.assistive._profile import (
 from triune.assistive._render import building_dot, network_dot
 from triune.assistive._routine import RoutineLearner
 from triune.assistive._screen_server import ScreenServer
-from triune.assistive._session import ScreenSession
+from triune.assistive._session import HOLD, MAX_HOLD, ScreenSession
 from triune.assistive._user_agents import SIMULATED_AGENTS
 from triune.assistive._user_simulation import LAST_DAYS, simulate_days, summary
 from triune.errors import ValidationError
@@ -72,17 +78,25 @@ def add_parser(sub: Any) -> None:
         "suggestion agent behind it, and print its address. Three channels drive it: move "
         "(key 1 or →), select (2 or Enter), cancel (3 or Esc). Selecting 'Go to' and a room "
         "starts a trip; the wheelchair reaches the next room every --travel-steps steps. "
-        "A command (POST /channel/NAME) needs the session's token in the header X-Triune-Token "
-        "(printed at start-up; --token-file writes it for a local driver) and comes from the "
-        "page's own origin; other requests are refused.",
+        "A suggestion, once shown, holds: the agent's newer one replaces it only at the main "
+        "menu, with the box at home and no input for --hold seconds. Every request needs the "
+        "sign-in printed at start-up (a browser opens the sign-in address; a local driver sends "
+        "Authorization: Bearer with the token of --token-file), and a command names the version "
+        "of the view it acts on; other requests are refused.",
     )
     _add_user_arguments(p)
-    p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
-    p.add_argument("--port", type=int, default=8765, help="port (default 8765; 0: any free one)")
+    serving_arguments(p, 8765)
     p.add_argument("--rate", type=float, default=10.0, help="agent steps a second (0: paused)")
     p.add_argument("--travel-steps", type=int, default=30, help="steps from room to room")
+    p.add_argument(
+        "--hold",
+        type=float,
+        default=HOLD,
+        metavar="SECONDS",
+        help=f"seconds without input, at the main menu with the box at home, before a newer "
+        f"suggestion replaces the one shown (default {HOLD:g})",
+    )
     p.add_argument("--log", help="write each event (selection, arrival, suggestion) as a JSON line")
-    p.add_argument("--duration", type=float, help="stop after this many seconds")
     p.add_argument(
         "--sweep",
         type=float,
@@ -101,16 +115,6 @@ def add_parser(sub: Any) -> None:
         "--routine-days", type=int, default=14, help="days the routine is learned from (14)"
     )
     p.add_argument("--routine-seed", type=non_negative, default=0, help="seeds those days")
-    p.add_argument(
-        "--allow-remote",
-        action="store_true",
-        help="allow --host to be an address other than loopback (other machines can reach it)",
-    )
-    p.add_argument(
-        "--token-file",
-        help="write the session's token there (mode 600), for a local driver that sends "
-        "commands in the header X-Triune-Token",
-    )
     p.set_defaults(handler=_screen)
 
     p = commands.add_parser(
@@ -230,17 +234,19 @@ def _suggest(args: argparse.Namespace) -> int:
 
 
 def _screen(args: argparse.Namespace) -> int:
-    if args.duration is not None and args.duration < 0:
-        raise ValidationError(f"--duration must be >= 0 seconds, got {args.duration}")
-    for output in (args.log, args.token_file):
-        if output:
-            check_output(output)
-    if args.sweep is not None and args.sweep <= 0:
+    check_serving(args)
+    if args.log:
+        check_output(args.log)
+    if args.sweep is not None and not args.sweep > 0:
         raise ValidationError(f"--sweep must be a period > 0 seconds, got {args.sweep}")
+    if not 0 <= args.hold <= MAX_HOLD:
+        raise ValidationError(f"--hold must be from 0 to {MAX_HOLD:g} seconds, got {args.hold}")
     sweeping = args.sweep is not None
     agent = _agent(args)
     learner = _learned_routine(args, agent.building) if args.routine else None
-    session = ScreenSession(agent, travel_steps=args.travel_steps, sweep=sweeping, learner=learner)
+    session = ScreenSession(
+        agent, travel_steps=args.travel_steps, sweep=sweeping, learner=learner, hold=args.hold
+    )
     server = ScreenServer(
         session,
         host=args.host,
@@ -252,15 +258,8 @@ def _screen(args: argparse.Namespace) -> int:
     with contextlib.ExitStack() as stack:
         if args.log:  # opened once everything else is known to be right
             session.log = stack.enter_context(Path(args.log).open("w", encoding="utf-8"))
-        if args.token_file:
-            _write_private(args.token_file, server.token + "\n")
         stack.enter_context(server)
-        print(
-            f"screen at {server.url} (user at {session.room}); token {server.token}; Ctrl-C stops",
-            flush=True,
-        )
-        with contextlib.suppress(KeyboardInterrupt):
-            threading.Event().wait(args.duration)
+        serve(server, args, f"screen at {server.url} (user at {session.room})")
     print(f"{session.step} steps, {session.screen.interactions} interactions")
     return 0
 
@@ -327,14 +326,6 @@ def _simulate(args: argparse.Namespace) -> int:
         print(f"the routine GLAS learned from the last {len(learner.days)} days:")
         print(tree_text(learner.tree))
     return 0
-
-
-def _write_private(path: str, text: str) -> None:
-    """Write ``text`` to a file only its owner can read."""
-    descriptor = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
-    with os.fdopen(descriptor, "w", encoding="utf-8") as file:
-        file.write(text)
-    os.chmod(path, 0o600)
 
 
 def _render(args: argparse.Namespace) -> int:
