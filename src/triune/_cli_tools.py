@@ -3,8 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+import os
+import threading
 from collections.abc import Callable
+from pathlib import Path
+from typing import Protocol
 
+from triune._files import check_output
 from triune._parallel import check_dask
 from triune.errors import ValidationError
 
@@ -66,3 +72,70 @@ def spread_arguments(parser: argparse.ArgumentParser, runs: str) -> None:
         help=f"spread {runs} over a Dask cluster instead: a scheduler's address "
         "(tcp://host:8786) or local:N for N local workers (needs the extra 'dask')",
     )
+
+
+def serving_arguments(parser: argparse.ArgumentParser, port: int) -> None:
+    """Where a page is served, for how long, where its token goes (see :func:`check_serving`)."""
+    parser.add_argument(
+        "--port", type=int, default=port, help=f"port (default {port}; 0: any free one)"
+    )
+    parser.add_argument("--host", default="127.0.0.1", help="address (default 127.0.0.1)")
+    parser.add_argument(
+        "--allow-remote",
+        action="store_true",
+        help="allow --host to be an address other than loopback (other machines can reach it)",
+    )
+    parser.add_argument("--duration", type=float, help="serve this many seconds, then stop")
+    parser.add_argument(
+        "--token-file",
+        metavar="PATH",
+        help="write the session's token there (mode 600), for a local program that sends "
+        "Authorization: Bearer TOKEN",
+    )
+
+
+def check_serving(args: argparse.Namespace) -> None:
+    """Check the serving options before any work: a bad one is refused, nothing written.
+
+    Raises:
+        ValidationError: naming the option and the value.
+    """
+    if args.duration is not None and not args.duration >= 0:
+        raise ValidationError(f"--duration must be >= 0 seconds, got {args.duration}")
+    if args.token_file:
+        check_output(args.token_file)
+
+
+def write_private(path: str | Path, text: str) -> None:
+    """Write ``text`` to a file only its owner can read."""
+    descriptor = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+    with os.fdopen(descriptor, "w", encoding="utf-8") as file:
+        file.write(text)
+    os.chmod(path, 0o600)
+
+
+class Serving(Protocol):
+    """A started page server: where it is, and how to sign in."""
+
+    @property
+    def url(self) -> str: ...
+
+    @property
+    def sign_in_url(self) -> str: ...
+
+    @property
+    def token(self) -> str: ...
+
+
+def serve(server: Serving, args: argparse.Namespace, what: str) -> None:
+    """Say where ``server`` is and how to sign in, then serve until ``--duration`` or Ctrl-C.
+
+    ``what`` begins the first line ("screen at URL (user at ROOM3)"); the second gives the
+    sign-in address, which holds the token; ``--token-file`` gets the token alone.
+    """
+    if args.token_file:
+        write_private(args.token_file, server.token + "\n")
+    print(f"{what}; Ctrl-C stops", flush=True)
+    print(f"sign in at {server.sign_in_url}", flush=True)
+    with contextlib.suppress(KeyboardInterrupt):
+        threading.Event().wait(args.duration)

@@ -12,13 +12,20 @@ import json
 import logging
 import os
 import sys
-import threading
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 from triune import __version__
-from triune._cli_tools import EXIT_FAILED, EXIT_USAGE, non_negative, spread_arguments
+from triune._cli_tools import (
+    EXIT_FAILED,
+    EXIT_USAGE,
+    check_serving,
+    non_negative,
+    serve,
+    serving_arguments,
+    spread_arguments,
+)
 from triune._files import check_output
 from triune._web import require_web
 from triune.core import Mind, Tracer, TraceRecorder, format_cycle
@@ -28,6 +35,9 @@ EXIT_OK = 0
 
 
 Handler = Callable[[argparse.Namespace], int]
+
+INSPECTOR_PORT = 8766
+"""Where ``triune inspect`` and ``triune replay`` serve by default."""
 
 
 def _cmd_version(_args: argparse.Namespace) -> int:
@@ -161,7 +171,7 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
     require_web()  # before the user's function runs
     from triune.inspector import InspectorServer, keep_network_file
 
-    _check_duration(args)
+    check_serving(args)
     network = args.target.endswith((".yaml", ".yml", ".json"))
     if args.real_time and (network or args.steps is not None):
         what = "a network file runs stepped" if network else "--steps counts steps"
@@ -197,9 +207,7 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
         stack.enter_context(server)
         if args.run:
             server.runner.run()
-        print(f"inspector at {server.url}; token {server.token}; Ctrl-C stops", flush=True)
-        with contextlib.suppress(KeyboardInterrupt):
-            threading.Event().wait(args.duration)
+        serve(server, args, f"inspector at {server.url}")
     if args.real_time:
         print(f"{server.log.last_step() or 0} ticks of {args.tick:g} s")
     else:
@@ -211,30 +219,15 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     require_web()
     from triune.inspector import ReplayServer
 
-    _check_duration(args)
+    check_serving(args)
     _check_tick(args)
     server = ReplayServer(
         args.file, host=args.host, port=args.port, allow_remote=args.allow_remote, tick=args.tick
     )
     with server:
         unit = "steps" if server.ticks_from is None else f"ticks of {args.tick:g} s"
-        print(
-            f"replay of {args.file} ({server.last_step} {unit}) at {server.url}; Ctrl-C stops",
-            flush=True,
-        )
-        with contextlib.suppress(KeyboardInterrupt):
-            threading.Event().wait(args.duration)
+        serve(server, args, f"replay of {args.file} ({server.last_step} {unit}) at {server.url}")
     return EXIT_OK
-
-
-def _serving_options(p: argparse.ArgumentParser) -> None:
-    """Where a page is served, and for how long: the options of inspect and replay."""
-    p.add_argument("--port", type=int, default=8766, help="port (default 8766; 0: any free one)")
-    p.add_argument("--host", default="127.0.0.1", help="address (default 127.0.0.1)")
-    p.add_argument(
-        "--allow-remote", action="store_true", help="allow an address other than loopback"
-    )
-    p.add_argument("--duration", type=float, help="serve this many seconds, then stop")
 
 
 def _tick_option(p: argparse.ArgumentParser, when: str) -> None:
@@ -249,11 +242,6 @@ def _check_tick(args: argparse.Namespace) -> None:
         raise TriuneError(f"--tick must be from 0.001 to 3600 seconds, got {args.tick}")
 
 
-def _check_duration(args: argparse.Namespace) -> None:
-    if args.duration is not None and args.duration < 0:
-        raise TriuneError(f"--duration must be >= 0 seconds, got {args.duration}")
-
-
 def _add_inspect(sub: Any) -> None:
     p = sub.add_parser(
         "inspect",
@@ -264,14 +252,14 @@ def _add_inspect(sub: Any) -> None:
             "as a graph, every codelet's activation and last turn, every memory's value, "
             "version and writer, the spotlight; run, pause, one step, speed; scrub back to any "
             "step kept (all of them with --record). GET /mind gives the mind in the shape of "
-            "CST's MindJson. Controls need the token printed at start-up."
+            "CST's MindJson. Every request needs the sign-in printed at start-up."
         ),
     )
     p.add_argument(
         "target", metavar="TARGET", help="module:function, file.py:function or a network file"
     )
     p.add_argument("--seed", type=non_negative, default=0, help="seed passed to the function")
-    _serving_options(p)
+    serving_arguments(p, INSPECTOR_PORT)
     p.add_argument("--speed", type=float, default=10.0, help="steps a second when running")
     p.add_argument("--steps", type=non_negative, help="stop running after this many steps")
     p.add_argument("--run", action="store_true", help="start running at once")
@@ -294,7 +282,7 @@ def _add_inspect(sub: Any) -> None:
         ),
     )
     p.add_argument("file", metavar="FILE", help="a trace store (.sqlite)")
-    _serving_options(p)
+    serving_arguments(p, INSPECTOR_PORT)
     _tick_option(p, "for a recording of a mind in real time")
     p.set_defaults(handler=_cmd_replay)
 

@@ -13,6 +13,8 @@ from typing import Any
 
 import pytest
 
+from tests import web_client
+from tests.web_client import bearer
 from triune import GlobalWorkspace, Mind, codelet
 from triune.core import TraceRecorder
 from triune.errors import FileFormatError
@@ -39,17 +41,15 @@ def triune(*args: str) -> subprocess.CompletedProcess[str]:
     )
 
 
-def get(url: str) -> tuple[int, Any]:
-    try:
-        with urllib.request.urlopen(url, timeout=5) as answer:
-            return answer.status, json.loads(answer.read())
-    except urllib.error.HTTPError as error:
-        return error.code, json.loads(error.read() or b"{}")
+def get(url: str, token: str | None) -> tuple[int, Any]:
+    """GET ``url`` (signed in with ``token``): the status and the JSON answer."""
+    code, body = web_client.get(url, token)
+    return code, json.loads(body or b"{}")
 
 
 def post(url: str, token: str | None = None) -> tuple[int, Any]:
-    headers = {} if token is None else {"X-Triune-Token": token}
-    request = urllib.request.Request(url, method="POST", data=b"", headers=headers)
+    """POST nothing to ``url`` (signed in with ``token``): the status and the JSON answer."""
+    request = urllib.request.Request(url, method="POST", data=b"", headers=bearer(token))
     try:
         with urllib.request.urlopen(request, timeout=5) as answer:
             return answer.status, json.loads(answer.read())
@@ -83,18 +83,19 @@ def test_the_mind_is_given_in_the_shape_of_csts_mind_json() -> None:
 
 
 def test_controls_need_the_token_and_step_the_mind(server: InspectorServer) -> None:
-    assert post(server.url + "control/step")[0] == 403
+    assert post(server.url + "control/step")[0] == 401
+    assert post(server.url + "control/step", "not-the-token")[0] == 401
     assert server.mind.step_count == 0
     for _ in range(3):
         code, status = post(server.url + "control/step", server.token)
         assert code == 200
     assert status["step"] == 3 and status["first_kept"] == 1 and status["last_kept"] == 3
-    code, step = get(server.url + "steps/2")
+    code, step = get(server.url + "steps/2", server.token)
     assert code == 200 and step["step"] == 2 and step["outcomes"]["inc"] == "ran"
     assert step["writes"]["x"] == {"value": 2, "version": 2, "writer": "inc"}
     assert step["values"]["x"]["value"] == 2 and step["spotlights"][0]["coalition"] == ["inc"]
-    assert get(server.url + "steps/9")[0] == 404
-    code, mind = get(server.url + "mind")
+    assert get(server.url + "steps/9", server.token)[0] == 404
+    code, mind = get(server.url + "mind", server.token)
     assert code == 200 and mind["memories"][0]["I"] == 3
     assert post(server.url + "control/fly", server.token)[0] == 404
     assert post(server.url + "speed/-1", server.token)[0] == 400
@@ -103,7 +104,7 @@ def test_controls_need_the_token_and_step_the_mind(server: InspectorServer) -> N
 def test_running_and_pausing_and_the_stream_of_steps(server: InspectorServer) -> None:
     post(server.url + "speed/0", server.token)
     post(server.url + "control/run", server.token)
-    with urllib.request.urlopen(server.url + "events", timeout=5) as stream:
+    with web_client.open_stream(server.url + "events", server.token) as stream:
         line = b""
         while not line.startswith(b"data: "):
             line = stream.readline()
@@ -128,7 +129,10 @@ def test_steps_older_than_the_page_keeps_come_from_the_trace_store(tmp_path: Pat
         assert server.log.at(1) is None  # dropped from memory
         server_step = server.step_view(4)
         assert server_step is not None and server_step["values"]["x"]["value"] == 4
-    with InspectorServer(counting_mind(), trace=trace, keep=2) as reader:
+    again = counting_mind()
+    again.run(5)  # the same run, at its step 5: its steps are in the store, none kept
+    with InspectorServer(again, trace=trace, keep=2) as reader:
+        assert reader.step_view(6) is None  # beyond the mind's step: unknown at once
         old = reader.step_view(1)
         assert old is not None and old["values"]["x"] == {"value": 1, "version": 1, "writer": "inc"}
         assert old["outcomes"] == {"inc": "ran", "global_workspace": "ran"}
@@ -165,7 +169,8 @@ def test_the_command_serves_runs_and_stops(tmp_path: Path) -> None:
         str(trace),
     )
     assert done.returncode == 0, done.stderr
-    assert "inspector at http://127.0.0.1:" in done.stdout and "token " in done.stdout
+    assert "inspector at http://127.0.0.1:" in done.stdout
+    assert "sign in at http://127.0.0.1:" in done.stdout and "/sign-in?token=" in done.stdout
     assert done.stdout.strip().endswith("5 steps")
 
 
@@ -180,16 +185,17 @@ def recording(tmp_path: Path) -> Path:
 
 def test_a_replay_serves_every_recorded_step_and_no_controls(recording: Path) -> None:
     with ReplayServer(recording) as replay:
-        code, status = get(replay.url + "status")
+        code, status = get(replay.url + "status", replay.token)
         assert code == 200 and status["replay"] and status["last_kept"] == 6
-        code, mind = get(replay.url + "mind")
+        code, mind = get(replay.url + "mind", replay.token)
         assert [m["name"] for m in mind["memories"]] == ["x", "pool"]
         assert mind["memories"][0]["I"] == 0  # as the snapshot had it, before any write
         assert [m["name"] for m in mind["codelets"][0]["inputs"]] == ["x"]
-        code, step = get(replay.url + "steps/3")
+        code, step = get(replay.url + "steps/3", replay.token)
         assert code == 200 and step["values"]["x"] == {"value": 3, "version": 3, "writer": "inc"}
-        assert get(replay.url + "steps/7")[0] == 404
-        assert post(replay.url + "control/step", "any")[0] in (403, 404, 405)
+        assert get(replay.url + "steps/7", replay.token)[0] == 404
+        assert post(replay.url + "control/step", "any")[0] == 401
+        assert post(replay.url + "control/step", replay.token)[0] in (404, 405)
 
 
 def test_histories_of_a_codelet_and_a_memory_over_the_steps_kept(
@@ -197,31 +203,31 @@ def test_histories_of_a_codelet_and_a_memory_over_the_steps_kept(
 ) -> None:
     for _ in range(3):
         post(server.url + "control/step", server.token)
-    code, inc = get(server.url + "history/codelet/inc")
+    code, inc = get(server.url + "history/codelet/inc", server.token)
     assert code == 200 and inc["steps"] == [1, 2, 3] and inc["outcomes"] == ["ran"] * 3
     assert inc["activations"] == [0.0] * 3 and inc["thresholds"] == [0.0] * 3
-    code, x = get(server.url + "history/memory/x")
+    code, x = get(server.url + "history/memory/x", server.token)
     assert code == 200 and x == {
         "steps": [1, 2, 3],
         "values": [1, 2, 3],
         "versions": [1, 2, 3],
         "writers": ["inc"] * 3,
     }
-    assert get(server.url + "history/memory/nothing")[0] == 404
-    assert get(server.url + "history/codelet/x")[0] == 404  # a memory, not a codelet
-    assert get(server.url + "history/other/x")[0] == 404
+    assert get(server.url + "history/memory/nothing", server.token)[0] == 404
+    assert get(server.url + "history/codelet/x", server.token)[0] == 404  # a memory, not a codelet
+    assert get(server.url + "history/other/x", server.token)[0] == 404
 
 
 def test_a_replay_gives_the_recorded_histories(recording: Path) -> None:
     with ReplayServer(recording) as replay:
-        code, x = get(replay.url + "history/memory/x")
+        code, x = get(replay.url + "history/memory/x", replay.token)
         assert code == 200 and x["steps"] == [1, 2, 3, 4, 5, 6] and x["values"][-1] == 6
-        code, inc = get(replay.url + "history/codelet/inc")
+        code, inc = get(replay.url + "history/codelet/inc", replay.token)
         assert code == 200 and inc["outcomes"] == ["ran"] * 6
         assert inc["activations"] == [0.0] * 6 and inc["thresholds"] == [0.0] * 6  # snapshot's
-        code, step = get(replay.url + "steps/4")
+        code, step = get(replay.url + "steps/4", replay.token)
         assert step["activations"] == {"inc": [0.0, 0.0], "global_workspace": [0.0, 0.0]}
-        assert get(replay.url + "history/memory/nothing")[0] == 404
+        assert get(replay.url + "history/memory/nothing", replay.token)[0] == 404
 
 
 def test_memories_kept_in_a_shared_store_say_which(tmp_path: Path) -> None:
@@ -286,20 +292,23 @@ def test_a_behavior_is_explained_with_the_numbers_of_bn_explain(
     with InspectorServer(mind, scenario=lambda: load_network(EXAMPLE)) as server:
         for _ in range(12):
             post(server.url + "control/step", server.token)
-        assert get(server.url + "status")[1]["network"] is True
-        code, shown = get(server.url + "explain/EAT/11")  # the mind's step 11: engine step 10
+        assert get(server.url + "status", server.token)[1]["network"] is True
+        # the mind's step 11 is the engine's step 10
+        code, shown = get(server.url + "explain/EAT/11", server.token)
         assert code == 200
         assert (
             main(["bn", "explain", str(EXAMPLE), "--step", "10", "--behavior", "EAT", "--json"])
             == 0
         )
         assert shown == json.loads(capsys.readouterr().out)
-        assert get(server.url + "explain/FLY/3")[0] == 404
-        assert get(server.url + "explain/EAT/0")[0] == 404
-        again = get(server.url + "explain/EAT/2")[1]  # an earlier step: the engine goes back
+        assert get(server.url + "explain/FLY/3", server.token)[0] == 404
+        assert get(server.url + "explain/EAT/0", server.token)[0] == 404
+        again = get(server.url + "explain/EAT/2", server.token)[1]  # an earlier step, kept
         assert again["step"] == 1 and again["behavior"] == "EAT"
+        code, ahead = get(server.url + "explain/EAT/100000", server.token)  # not reached
+        assert code == 404 and "not a step of this run yet" in ahead["error"]
     with InspectorServer(counting_mind()) as plain:
-        code, answer = get(plain.url + "explain/EAT/1")
+        code, answer = get(plain.url + "explain/EAT/1", plain.token)
         assert code == 404 and "runs no network file" in answer["error"]
 
 
@@ -315,10 +324,11 @@ def test_a_replay_of_a_network_file_explains_with_the_numbers_of_bn_explain(
     assert main(["bn", "explain", str(EXAMPLE), "--step", "10", "--behavior", "EAT", "--json"]) == 0
     expected = json.loads(capsys.readouterr().out)
     with ReplayServer(trace) as replay:
-        assert get(replay.url + "status")[1]["network"] is True
-        code, shown = get(replay.url + "explain/EAT/11")  # the mind's step 11: engine step 10
+        assert get(replay.url + "status", replay.token)[1]["network"] is True
+        # the mind's step 11 is the engine's step 10
+        code, shown = get(replay.url + "explain/EAT/11", replay.token)
         assert code == 200 and shown == expected
-        assert get(replay.url + "explain/FLY/3")[0] == 404
+        assert get(replay.url + "explain/FLY/3", replay.token)[0] == 404
 
 
 def test_a_recording_whose_kept_network_is_broken_is_refused(tmp_path: Path) -> None:
@@ -340,12 +350,12 @@ def test_a_glas_agent_shows_its_iterations_and_the_tree_in_use() -> None:
 
     agent = OnlineAgent("triune/OneTwoAX-v0", AgentConfig(seed=0, every=50, first_nodes=(2, 3)))
     with InspectorServer(agent.mind) as server:
-        code, view = get(server.url + "glas")
+        code, view = get(server.url + "glas", server.token)
         assert code == 200 and view["iterations"] == [] and view["tree"] is None
         while agent.events < 100:
             server.runner.step()
-        assert get(server.url + "status")[1]["glas"] is True
-        code, view = get(server.url + "glas")
+        assert get(server.url + "status", server.token)[1]["glas"] is True
+        code, view = get(server.url + "glas", server.token)
         assert [i["events"] for i in view["iterations"]] == [50, 100]
         assert [i["normalized_fitness"] for i in view["iterations"]] == [
             i.normalized_fitness for i in agent.iterations
@@ -354,7 +364,7 @@ def test_a_glas_agent_shows_its_iterations_and_the_tree_in_use() -> None:
         assert tree is not None and view["tree"] == tree.to_json()
         assert 1 <= view["node"] <= tree.n and f"walk is at node {view['node']}" in view["text"]
     with InspectorServer(counting_mind()) as plain:
-        assert get(plain.url + "glas")[0] == 404
+        assert get(plain.url + "glas", plain.token)[0] == 404
 
 
 def test_the_stream_says_only_what_changed_since_its_last_message() -> None:

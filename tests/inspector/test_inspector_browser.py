@@ -10,6 +10,7 @@ import pytest
 from playwright.sync_api import Page, expect, sync_playwright
 
 from tests.inspector.test_inspector import counting_mind
+from tests.web_client import CHROMIUM_FLAGS
 from triune.core import TraceRecorder
 from triune.inspector import InspectorServer, ReplayServer
 
@@ -17,17 +18,16 @@ CHROMIUM = shutil.which("chromium")
 pytestmark = pytest.mark.skipif(
     CHROMIUM is None, reason="Chromium is not installed (CI installs it)"
 )
-FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run"]
 
 
 @pytest.fixture
 def page() -> Iterator[tuple[InspectorServer, Page]]:
     with InspectorServer(counting_mind()) as server, sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
         tab = browser.new_page()
         errors: list[str] = []
         tab.on("pageerror", lambda error: errors.append(str(error)))
-        tab.goto(server.url)
+        tab.goto(server.sign_in_url)
         yield server, tab
         browser.close()
         assert errors == []
@@ -105,9 +105,9 @@ def test_a_replay_shows_a_recorded_step_without_controls(tmp_path: Path) -> None
     with TraceRecorder.of_mind(trace, mind):
         mind.run(5)
     with ReplayServer(trace) as replay, sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
         tab = browser.new_page()
-        tab.goto(replay.url)
+        tab.goto(replay.sign_in_url)
         expect(tab.locator("#state")).to_have_text("recorded")
         expect(tab.locator("#controls")).to_be_hidden()
         expect(tab.locator('#memories tr[data-memory="x"] td.value')).to_have_text("5")
@@ -125,9 +125,9 @@ def test_a_network_file_shows_its_behaviors_and_explains_one(tmp_path: Path) -> 
         InspectorServer(mind, scenario=lambda: load_network(example)) as server,
         sync_playwright() as playwright,
     ):
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
         tab = browser.new_page()
-        tab.goto(server.url)
+        tab.goto(server.sign_in_url)
         for _ in range(6):
             tab.click("#one")
         expect(tab.locator("#step")).to_have_text("6")
@@ -158,9 +158,9 @@ def test_a_glas_agent_shows_its_learning_in_the_page() -> None:
 
     agent = OnlineAgent("triune/OneTwoAX-v0", AgentConfig(seed=0, every=50, first_nodes=(2, 3)))
     with InspectorServer(agent.mind) as server, sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
         tab = browser.new_page()
-        tab.goto(server.url)
+        tab.goto(server.sign_in_url)
         while agent.events < 100:
             server.runner.step()
         tab.click("#one")  # one more step, so that the page hears of the last ones
@@ -184,9 +184,9 @@ def test_a_real_time_mind_is_run_paused_and_scrubbed_by_tick() -> None:
         InspectorServer(mind, real_time=True, tick=NEVER) as server,
         sync_playwright() as playwright,
     ):
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
         tab = browser.new_page()
-        tab.goto(server.url)
+        tab.goto(server.sign_in_url)
         expect(tab.locator("#step-name")).to_have_text("Tick")
         expect(tab.locator("#one")).to_be_hidden()
         for tick in (1, 2):

@@ -76,7 +76,7 @@ def test_ticks_end_by_themselves_while_the_mind_runs() -> None:
 def test_the_server_runs_and_pauses_a_real_time_mind_and_refuses_steps() -> None:
     mind = ticking_mind()
     with InspectorServer(mind, real_time=True, tick=NEVER) as server:
-        code, status = get(server.url + "status")
+        code, status = get(server.url + "status", server.token)
         assert code == 200 and status["mode"] == "real_time" and not status["running"]
         code, status = post(server.url + "control/run", server.token)
         assert code == 200 and status["running"] and mind.mode == "real_time"
@@ -88,9 +88,9 @@ def test_the_server_runs_and_pauses_a_real_time_mind_and_refuses_steps() -> None
         code, refusal = post(server.url + "speed/5", server.token)
         assert code == 409 and "own periods" in refusal["error"]
         assert end_tick(server) == 1
-        code, tick = get(server.url + "steps/1")
+        code, tick = get(server.url + "steps/1", server.token)
         assert code == 200 and tick["values"]["x"]["value"] == mind.memory("x").info
-        assert get(server.url + "status")[1]["step"] == 1
+        assert get(server.url + "status", server.token)[1]["step"] == 1
 
 
 def test_the_command_inspects_in_real_time(tmp_path: Path) -> None:
@@ -123,20 +123,20 @@ def test_a_recording_in_real_time_is_replayed_tick_by_tick(tmp_path: Path) -> No
         indexes = {row[0] for row in db.execute("SELECT name FROM sqlite_master")}
     assert "events_by_time" in indexes
     with ReplayServer(trace, tick=NEVER) as replay:  # one tick holds the whole run
-        code, status = get(replay.url + "status")
+        code, status = get(replay.url + "status", replay.token)
         assert code == 200 and status["mode"] == "real_time" and status["last_kept"] == 1
-        code, tick = get(replay.url + "steps/1")
+        code, tick = get(replay.url + "steps/1", replay.token)
         assert code == 200 and tick["outcomes"] == {"inc": "ran"}
         assert tick["values"]["x"] == {
             "value": final.info,
             "version": final.version,
             "writer": "inc",
         }
-        assert get(replay.url + "steps/2")[0] == 404
+        assert get(replay.url + "steps/2", replay.token)[0] == 404
     with ReplayServer(trace, tick=0.005) as replay:
-        last = get(replay.url + "status")[1]["last_kept"]
+        last = get(replay.url + "status", replay.token)[1]["last_kept"]
         shown = [
-            get(replay.url + f"steps/{t}")[1]["values"].get("x", {}).get("value", 0)
+            get(replay.url + f"steps/{t}", replay.token)[1]["values"].get("x", {}).get("value", 0)
             for t in range(1, last + 1)
         ]
         assert shown == sorted(shown) and shown[-1] == final.info

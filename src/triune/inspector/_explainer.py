@@ -1,8 +1,12 @@
 """Why a behavior was or was not selected at a step, for a network file the inspector runs.
 
-The network runs in the mind; its explanation comes from the engine running the same file
-to the same step, which gives the same numbers (the mind's run is the engine's, step for
-step), so that the page shows exactly what ``triune bn explain`` prints.
+The network runs in the mind; its explanation comes from the engine running a copy of the
+same file, which gives the same numbers (the mind's run is the engine's, step for step), so
+that the page shows exactly what ``triune bn explain`` prints. The copy keeps pace with what
+it explains: beside a live mind it takes one step each time the mind does, and for a
+recording it runs ahead in a thread of its own up to the recording's last step. An answer
+is then a look-up: asking for a step the copy has not reached, or no longer keeps, is
+refused at once (:class:`NotExplainedError`), never worked out by running the file again.
 """
 
 from __future__ import annotations
@@ -13,11 +17,22 @@ from pathlib import Path
 from typing import Any
 
 from triune.bn import Recorder, Scenario, parse_network, read_network_data
-from triune.core import TraceReader, TraceRecorder
+from triune.core import Event, Mind, StepEnded, TraceReader, TraceRecorder
 from triune.errors import FileFormatError, ValidationError
 
 NETWORK_FILE = "network_file"
 """The source under which a recording keeps the network file its mind runs."""
+KEEP = 10_000
+"""How many recent steps an explainer keeps."""
+
+
+class NotExplainedError(ValidationError):
+    """A step the explainer has not reached yet, or will never explain; ``gone`` says which."""
+
+    def __init__(self, message: str, *, gone: bool) -> None:
+        super().__init__(message)
+        self.gone = gone
+        """Whether the step will never be explained (``True``) or is only not reached yet."""
 
 
 def keep_network_file(recorder: TraceRecorder, path: str | Path) -> None:
@@ -48,37 +63,98 @@ def recorded_network(reader: TraceReader) -> Callable[[], Scenario] | None:
 
 
 class Explainer:
-    """Runs a fresh copy of the network's scenario on the engine, as far as it is asked.
+    """A copy of a network file's scenario, run on the engine, and the steps it kept.
+
+    Steps are the engine's, from 0 (a mind's step t is the engine's step t − 1).
 
     Args:
         scenario: Makes a fresh scenario from the file (the same one the mind runs).
-        keep: The engine steps kept; asking for an older one runs the file again from 0.
+        keep: How many recent steps to keep.
     """
 
-    def __init__(self, scenario: Callable[[], Scenario], keep: int = 100_000) -> None:
-        self._make = scenario
-        self._keep = keep
+    def __init__(self, scenario: Callable[[], Scenario], keep: int = KEEP) -> None:
         self._lock = threading.Lock()
         self._scenario = scenario()
         self._recorder = Recorder(self._scenario.network, follow=True, keep=keep)
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        self._unfollow: Callable[[], None] | None = None
+
+    @property
+    def done(self) -> int:
+        """How many steps the copy has run."""
+        with self._lock:
+            return self._scenario.network.step_count
+
+    def kept(self) -> tuple[int, int] | None:
+        """The first and last steps that can be explained now (``None``: none yet)."""
+        with self._lock:
+            return self._kept()
+
+    def _kept(self) -> tuple[int, int] | None:
+        done = self._scenario.network.step_count
+        if not done:
+            return None
+        return done - len(self._recorder.results), done - 1
+
+    def advance(self, steps: int = 1) -> None:
+        """Run the copy ``steps`` steps further."""
+        for _ in range(steps):
+            with self._lock:
+                self._scenario.step()
+
+    def follow(self, mind: Mind) -> None:
+        """Keep pace with ``mind``: one step each time it ends one (caught up with it first)."""
+        self.advance(max(0, mind.step_count - self.done))
+
+        def stepped(_event: Event) -> None:
+            self.advance()
+
+        self._unfollow = mind.events.subscribe(stepped, [StepEnded])
+
+    def run_ahead(self, steps: int) -> None:
+        """Run the copy to ``steps`` steps in a thread of its own (stopped by :meth:`close`)."""
+
+        def run() -> None:
+            while not self._stop.is_set() and self.done < steps:
+                self.advance()
+
+        self._thread = threading.Thread(target=run, name="triune:explainer", daemon=True)
+        self._thread.start()
+
+    def close(self) -> None:
+        """Stop following the mind or running ahead."""
+        if self._unfollow is not None:
+            self._unfollow()
+            self._unfollow = None
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join()
+        self._recorder.close()
 
     def explain(self, behavior: str, step: int) -> dict[str, Any]:
         """Behavior ``behavior`` at engine step ``step`` (from 0), as ``bn explain --json``.
 
         Raises:
             ValidationError: no such behavior.
+            NotExplainedError: the step is not reached yet or no longer kept.
         """
         with self._lock:
-            if behavior not in self._scenario.network.names:
-                known = ", ".join(self._scenario.network.names)
+            names = self._scenario.network.names
+            if behavior not in names:
+                known = ", ".join(names[:50]) + (", ..." if len(names) > 50 else "")
                 raise ValidationError(f"there is no behavior {behavior!r}; behaviors: {known}")
-            done = self._scenario.network.step_count
-            first = done - len(self._recorder.results)
-            if step < first:  # dropped: start again
-                self._recorder.close()
-                self._scenario = self._make()
-                self._recorder = Recorder(self._scenario.network, follow=True, keep=self._keep)
-                done = 0
-            for _ in self._scenario.run(max(0, step + 1 - done)):
-                pass
+            kept = self._kept()
+            if kept is None or step > kept[1]:
+                reached = "no step yet" if kept is None else f"step {kept[1]}"
+                raise NotExplainedError(
+                    f"step {step} is not reached yet (the explainer is at {reached})",
+                    gone=False,
+                )
+            if step < kept[0]:
+                raise NotExplainedError(
+                    f"step {step} is no longer kept (the explainer keeps steps {kept[0]} to "
+                    f"{kept[1]})",
+                    gone=True,
+                )
             return self._recorder.explain(step, behavior).to_json()

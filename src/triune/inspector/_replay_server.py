@@ -4,15 +4,15 @@ from __future__ import annotations
 
 import asyncio
 import json
-from collections.abc import AsyncIterator
+from collections.abc import AsyncGenerator
 from pathlib import Path
 from typing import Any
 
 from triune._checks import finite
-from triune._web import ServesPages, WebServer, require_web
+from triune._web import ServesPages, Stream, WebServer, require_web
 from triune.core import TraceReader
-from triune.errors import FileFormatError
-from triune.inspector._explainer import Explainer, recorded_network
+from triune.errors import FileFormatError, ValidationError
+from triune.inspector._explainer import KEEP, Explainer, NotExplainedError, recorded_network
 from triune.inspector._replay import (
     codelet_history_from_trace,
     memory_history_from_trace,
@@ -20,8 +20,11 @@ from triune.inspector._replay import (
     step_from_trace,
     tick_from_trace,
 )
-from triune.inspector._server import api_routes, explain_route, page_routes
+from triune.inspector._server import api_routes, page_routes
 from triune.inspector._tick_log import TICK
+
+EXPLAINED = 100_000
+"""A replay explains at most the first this many steps of a recording."""
 
 
 class ReplayServer(ServesPages):
@@ -32,13 +35,18 @@ class ReplayServer(ServesPages):
     is shown in ticks of ``tick`` seconds from its first event, as the live inspector shows
     one. Nothing can be changed: there are no controls. A recording
     that kept its network file (as ``triune inspect FILE --record`` does) also explains any
-    behavior at any step (``GET /explain/{behavior}/{t}``), running the kept file again.
+    behavior at any step (``GET /explain/{behavior}/{t}``): a copy of the kept file runs in
+    a thread of its own up to the recording's last step as soon as the replay starts (the
+    first :data:`EXPLAINED` steps of a longer recording), and a step it has not reached yet
+    is answered 404 with ``Retry-After``. Every request needs the sign-in, as on the live
+    inspector.
 
     Args:
         path: The trace store file (recorded with the mind's snapshot, as ``--record`` does).
         host: The address to listen on (loopback unless ``allow_remote``).
         port: The port (0: any free one).
         allow_remote: Allow listening on an address other than loopback.
+        token: The token that signs in (default: a new random one, :attr:`token`).
         tick: For a recording of a mind in real time, the length of a tick, in seconds.
 
     Raises:
@@ -52,6 +60,7 @@ class ReplayServer(ServesPages):
         host: str = "127.0.0.1",
         port: int = 0,
         allow_remote: bool = False,
+        token: str | None = None,
         tick: float = TICK,
     ) -> None:
         require_web()
@@ -68,7 +77,9 @@ class ReplayServer(ServesPages):
         count from then); ``None`` for a stepped one."""
         if self.ticks_from is not None and span is not None:
             self.last_step = int((span[1] - span[0]) // self.tick) + 1
-        self.explainer = None if network is None else Explainer(network)
+        self.explainer = None
+        if network is not None and self.ticks_from is None and self.last_step:
+            self.explainer = Explainer(network, max(KEEP, min(self.last_step, EXPLAINED)))
         if not snapshots:
             raise FileFormatError(
                 f"{self.path}: the recording has no snapshot of a mind to show (record with "
@@ -78,8 +89,26 @@ class ReplayServer(ServesPages):
         self._names = [m["name"] for m in self.mind["memories"]]
         self._codelets = [c["name"] for c in self.mind["codelets"]]
         self._web = WebServer(
-            self._routes(), host=host, port=port, allow_remote=allow_remote, name="replay"
+            self._routes(),
+            host=host,
+            port=port,
+            allow_remote=allow_remote,
+            token=token,
+            name="replay",
         )
+
+    def start(self) -> ReplayServer:
+        """Start serving (and the explainer's copy of the network running ahead); return self."""
+        super().start()
+        if self.explainer is not None and self.last_step:
+            self.explainer.run_ahead(min(self.last_step, EXPLAINED))
+        return self
+
+    def stop(self) -> None:
+        """Stop serving and explaining."""
+        super().stop()
+        if self.explainer is not None:
+            self.explainer.close()
 
     def status(self) -> dict[str, Any]:
         """The last recorded step, and the steps that can be shown."""
@@ -97,6 +126,8 @@ class ReplayServer(ServesPages):
 
     def step_view(self, step: int) -> dict[str, Any] | None:
         """A recorded step (or tick) with every memory's value at its end; ``None``: none."""
+        if not 1 <= step <= (self.last_step or 0):
+            return None
         with TraceReader(self.path) as reader:
             if self.ticks_from is not None:
                 return tick_from_trace(reader, step, self.ticks_from, self.tick, self._names)
@@ -112,20 +143,37 @@ class ReplayServer(ServesPages):
                 return codelet_history_from_trace(reader, name)
             return memory_history_from_trace(reader, name)
 
-    def _routes(self) -> list[Any]:
-        return [
-            *page_routes(""),  # no token: a replay has no controls
-            *api_routes(lambda: self.mind, self.status, self.step_view, self._stream, self.history),
-            explain_route(self.explainer),
-        ]
+    def mind_view(self) -> dict[str, Any]:
+        """The mind as the recording's first snapshot describes it."""
+        return self.mind
 
-    async def _stream(self) -> AsyncIterator[bytes]:
+    def explain(self, behavior: str, step: int) -> dict[str, Any]:
+        """Behavior ``behavior`` at the recording's step ``step``, as ``bn explain --json``.
+
+        Raises:
+            ValidationError: no kept network, no such behavior, or a step the explainer has
+                not reached yet or never will (:class:`NotExplainedError`).
+        """
+        if self.explainer is None:
+            raise ValidationError("this recording kept no network file")
+        last = min(self.last_step or 0, EXPLAINED)
+        if not 1 <= step <= last:
+            raise NotExplainedError(
+                f"step {step} is not a step the replay explains (1 to {last})", gone=True
+            )
+        return self.explainer.explain(behavior, step - 1)  # the engine counts from 0
+
+    def _routes(self) -> list[Any]:
+        return [*page_routes(), *api_routes(self)]
+
+    async def messages(self, stream: Stream) -> AsyncGenerator[bytes, None]:
+        """The last recorded step once, then keep-alives (a recording does not change)."""
         last = self.last_step
         view = None if last is None else await asyncio.to_thread(self.step_view, last)
         if view is not None:
             writes = {n: [w["value"], w["version"], w["writer"]] for n, w in view["values"].items()}
             message = {"status": self.status(), "step": view, "writes": writes}
             yield b"data: " + json.dumps(message).encode("utf-8") + b"\n\n"
-        while not self._web.stopping.is_set():
-            await asyncio.sleep(1.0)
-            yield b": keep-alive\n\n"
+        while stream.open:
+            if not await stream.wait(stream.broadcast.generation, 1.0) and stream.open:
+                yield b": keep-alive\n\n"

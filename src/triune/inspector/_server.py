@@ -2,30 +2,32 @@
 
 ``GET /`` is the page (``/inspector.js``, ``/inspector.css``); ``GET /mind`` the mind in the
 shape of CST's ``MindJson``; ``GET /status`` the step, whether it runs, its speed and the
-steps kept; ``GET /steps/{t}`` a recorded step with every memory's value as it was then;
+steps kept; ``GET /steps/{t}`` a step with every memory's value as it was then;
 ``GET /events`` server-sent events, at most eleven a second, each the status, what changed in
 the latest step since the last message, and every memory written since the last message
 (its value, version and writer).
 ``POST /control/run``, ``/control/pause``, ``/control/step`` and ``/speed/{s}`` drive
-the mind: they need the session's token and the page's own origin, as every state change
-on triune's web server does. Read-only otherwise; loopback unless ``allow_remote``.
+the mind. Every request needs the sign-in (the cookie the sign-in address sets, or
+``Authorization: Bearer TOKEN``), and a state change the page's own origin, as everywhere on
+triune's web server. Each route checks its arguments before any work: a step beyond the
+current one, or one neither kept nor recorded, is answered 404 at once. Loopback unless
+``allow_remote``.
 """
 
 from __future__ import annotations
 
 import asyncio
 import json
-import secrets
-from collections.abc import AsyncIterator, Callable
+from collections.abc import AsyncGenerator, Callable
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
-from triune._web import ServesPages, WebServer, require_web
+from triune._web import ServesPages, Stream, WebServer, require_web
 from triune.bn import Scenario
 from triune.core import Mind, TraceReader
 from triune.errors import StateError, ValidationError
-from triune.inspector._explainer import Explainer
+from triune.inspector._explainer import Explainer, NotExplainedError
 from triune.inspector._glas_view import GlasView
 from triune.inspector._mind_json import mind_json
 from triune.inspector._replay import step_from_trace
@@ -52,11 +54,12 @@ class InspectorServer(ServesPages):
         limit: Stop running after this many steps in all.
         trace: A trace store file of this run, for steps older than the page keeps.
         allow_remote: Allow listening on an address other than loopback.
-        token: The token controls need (default: a new random one, :attr:`token`).
-        keep: How many recent steps the server keeps in memory.
+        token: The token that signs in (default: a new random one, :attr:`token`).
+        keep: How many recent steps the server keeps in memory (the explainer too).
         scenario: For a network file run in the mind (``triune.bn.scenario_mind``), what makes
             a fresh copy of its scenario: ``GET /explain/{behavior}/{t}`` then explains a
-            behavior at the mind's step t as ``triune bn explain`` does.
+            behavior at the mind's step t as ``triune bn explain`` does, from a copy that
+            takes a step each time the mind does.
         real_time: Run the mind in real time (run starts it, pause stops it; no single steps
             and no speed): what happens is grouped into ticks of ``tick`` seconds, and the
             page goes back by tick and time.
@@ -92,17 +95,19 @@ class InspectorServer(ServesPages):
         self.runner: Runner | RealTimeRunner = (
             RealTimeRunner(mind) if real_time else Runner(mind, speed, limit)
         )
-        self.explainer = None if scenario is None else Explainer(scenario)
+        self.explainer = None if scenario is None else Explainer(scenario, keep)
+        if self.explainer is not None:
+            self.explainer.follow(mind)
         self.glas = GlasView(mind) if GlasView.applies(mind) else None
-        self._token = token or secrets.token_urlsafe(24)
         self._web = WebServer(
             self._routes(),
             host=host,
             port=port,
             allow_remote=allow_remote,
-            token=self._token,
+            token=token,
             name="inspector",
         )
+        self.log.on_keep = self._web.broadcast.notify
 
     def stop(self) -> None:
         """Stop stepping and serving; end every stream and join every thread."""
@@ -112,6 +117,8 @@ class InspectorServer(ServesPages):
             self.log.changed.notify_all()
         super().stop()
         self.log.close()
+        if self.explainer is not None:
+            self.explainer.close()
         if self.glas is not None:
             self.glas.close()
 
@@ -121,8 +128,7 @@ class InspectorServer(ServesPages):
         """The step, whether it runs, the speed, and the first and last steps kept."""
         first, last = self.log.kept()
         return {
-            # an int read: no lock (the runner holds it per step); in real time, the last tick
-            "step": (last or 0) if self.real_time else self.mind.step_count,
+            "step": self.current_step(),
             "mode": "real_time" if self.real_time else "stepped",
             "running": self.runner.running,
             "speed": self.runner.speed,
@@ -138,8 +144,20 @@ class InspectorServer(ServesPages):
         with self.runner.lock:
             return mind_json(self.mind)
 
+    def current_step(self) -> int:
+        """The last step the mind has run (the last tick, in real time)."""
+        if self.real_time:
+            return self.log.last_step() or 0
+        return self.mind.step_count  # an int read: no lock (the runner holds it per step)
+
     def step_view(self, step: int) -> dict[str, Any] | None:
-        """Step ``step``'s summary and every memory's value at its end; ``None``: unknown."""
+        """Step ``step``'s summary and every memory's value at its end; ``None``: unknown.
+
+        A step beyond the current one is unknown at once; one older than those kept is read
+        from the trace store, if the run is recorded.
+        """
+        if not 1 <= step <= self.current_step():
+            return None
         summary = self.log.at(step)
         if summary is None and self.trace is not None and self.trace.exists():
             with TraceReader(self.trace) as reader:
@@ -147,8 +165,24 @@ class InspectorServer(ServesPages):
                 return step_from_trace(reader, step, memories, [c.name for c in self.mind.codelets])
         if summary is None:
             return None
-        values = self.log.writes_between(-1, step)  # every kept write
+        values = self.log.writes_at(step)
         return {**summary, "values": {name: write_json(w) for name, w in values.items()}}
+
+    def explain(self, behavior: str, step: int) -> dict[str, Any]:
+        """Behavior ``behavior`` at the mind's step ``step``, as ``triune bn explain --json``.
+
+        Raises:
+            ValidationError: no network file, no such behavior, or a step beyond the
+                current one or no longer kept (:class:`NotExplainedError`).
+        """
+        if self.explainer is None:
+            raise ValidationError("this mind runs no network file")
+        if not 1 <= step <= self.current_step():
+            raise NotExplainedError(
+                f"step {step} is not a step of this run yet (it is at step {self.current_step()})",
+                gone=False,
+            )
+        return self.explainer.explain(behavior, step - 1)  # the engine counts from 0
 
     def history(self, what: str, name: str) -> dict[str, list[Any]] | None:
         """A codelet's or memory's history over the kept steps; ``None``: no such one."""
@@ -204,23 +238,22 @@ class InspectorServer(ServesPages):
             return JSONResponse(await asyncio.to_thread(read))
 
         return [
-            *page_routes(self._token),
-            *api_routes(self.mind_view, self.status, self.step_view, self._stream, self.history),
-            explain_route(self.explainer),
+            *page_routes(),
+            *api_routes(self),
             Route("/glas", glas),
             Route("/control/{action}", control, methods=["POST"]),
             Route("/speed/{speed}", speed, methods=["POST"]),
         ]
 
-    async def _stream(self) -> AsyncIterator[bytes]:
-        stopping = self._web.stopping
+    async def messages(self, stream: Stream) -> AsyncGenerator[bytes, None]:
         clock = asyncio.get_running_loop().time
         period = 1.0 / UPDATES_PER_SECOND
         shown = Shown()
         sent = -1
         uncounted = False  # the last message left the counts and times out
         due = counted = clock() - 1.0
-        while not stopping.is_set():
+        while stream.open:
+            generation = stream.broadcast.generation
             latest = self.log.latest_kept()
             fresh = latest is not None and latest.step > sent
             if latest is not None and (fresh or uncounted):
@@ -240,18 +273,18 @@ class InspectorServer(ServesPages):
                 # A schedule, not a pause after the work (a late message is made up for once).
                 due = max(due + period, clock() - period)
                 await asyncio.sleep(max(0.0, due - clock()))
-            elif not await asyncio.to_thread(self.log.wait, sent, 1.0):
+            elif not await stream.wait(generation, 1.0) and stream.open:
                 yield b": keep-alive\n\n"
 
 
-def page_routes(token: str) -> list[Any]:
-    """The routes of the page itself: ``/`` (with the session's token) and its script and style."""
+def page_routes() -> list[Any]:
+    """The routes of the page itself: ``/`` and its script and style."""
     from starlette.requests import Request
     from starlette.responses import HTMLResponse, Response
     from starlette.routing import Route
 
     files = resources.files("triune.inspector").joinpath("page")
-    html = files.joinpath("inspector.html").read_text("utf-8").replace("{{TOKEN}}", token)
+    html = files.joinpath("inspector.html").read_text("utf-8")
     contents = {name: files.joinpath(name).read_bytes() for name in _FILES}
 
     async def page(request: Request) -> Response:
@@ -266,56 +299,70 @@ def page_routes(token: str) -> list[Any]:
     return [Route("/", page), *(Route(f"/{name}", static(name)) for name in _FILES)]
 
 
-def explain_route(explainer: Explainer | None) -> Any:
-    """``GET /explain/{behavior}/{t}``: a behavior at the mind's step t, as ``bn explain``."""
+MAX_STEP_DIGITS = 15
+"""A step in a path has at most this many digits (more is no step of any run)."""
+
+
+def step_number(text: str) -> int | None:
+    """The step a path names, or ``None`` when it names none (not digits, or too many)."""
+    if not (text.isascii() and text.isdigit() and len(text) <= MAX_STEP_DIGITS):
+        return None
+    return int(text)
+
+
+class Inspected(Protocol):
+    """What the read-only routes ask of a live inspector or a replay."""
+
+    @property
+    def web(self) -> WebServer:
+        """The web server, for the event stream."""
+        ...
+
+    def mind_view(self) -> dict[str, Any]:
+        """The mind as CST's ``MindJson``."""
+        ...
+
+    def status(self) -> dict[str, Any]:
+        """The step, whether it runs, and the steps that can be shown."""
+        ...
+
+    def step_view(self, step: int) -> dict[str, Any] | None:
+        """A step with every memory's value at its end; ``None``: unknown."""
+        ...
+
+    def history(self, what: str, name: str) -> dict[str, list[Any]] | None:
+        """A codelet's (``"codelet"``) or memory's history by name; ``None``: unknown."""
+        ...
+
+    def explain(self, behavior: str, step: int) -> dict[str, Any]:
+        """A behavior at a step, as ``bn explain --json`` (``ValidationError``: none)."""
+        ...
+
+    def messages(self, stream: Stream) -> AsyncGenerator[bytes, None]:
+        """The event stream's messages."""
+        ...
+
+
+def api_routes(target: Inspected) -> list[Any]:
+    """The read-only API, live or replayed.
+
+    ``/mind``, ``/status``, ``/steps/{t}``, ``/history/{codelet|memory}/{name}``,
+    ``/explain/{behavior}/{t}`` and ``/events``.
+    """
     from starlette.requests import Request
     from starlette.responses import JSONResponse, Response
     from starlette.routing import Route
 
-    async def explain(request: Request) -> Response:
-        behavior, text = request.path_params["behavior"], request.path_params["step"]
-        if explainer is None:
-            return JSONResponse({"error": "this mind runs no network file"}, status_code=404)
-        if not text.isdigit() or int(text) < 1:
-            return JSONResponse({"error": f"step {text[:20]!r}: give a step >= 1"}, 404)
-        try:  # the mind's step t is the engine's step t - 1
-            answer = await asyncio.to_thread(explainer.explain, behavior, int(text) - 1)
-        except ValidationError as exc:
-            return JSONResponse({"error": str(exc)}, status_code=404)
-        return JSONResponse(answer)
-
-    return Route("/explain/{behavior}/{step}", explain)
-
-
-History = Callable[[str, str], dict[str, list[Any]] | None]
-"""A codelet's (``"codelet"``) or memory's (``"memory"``) history by name; ``None``: unknown."""
-
-
-def api_routes(
-    mind: Callable[[], dict[str, Any]],
-    status: Callable[[], dict[str, Any]],
-    step: Callable[[int], dict[str, Any] | None],
-    stream: Callable[[], AsyncIterator[bytes]],
-    history: History,
-) -> list[Any]:
-    """The read-only API, live or replayed.
-
-    ``/mind``, ``/status``, ``/steps/{t}``, ``/history/{codelet|memory}/{name}`` and
-    ``/events``.
-    """
-    from starlette.requests import Request
-    from starlette.responses import JSONResponse, Response, StreamingResponse
-    from starlette.routing import Route
-
     async def get_mind(request: Request) -> Response:
-        return JSONResponse(await asyncio.to_thread(mind))
+        return JSONResponse(await asyncio.to_thread(target.mind_view))
 
     async def get_status(request: Request) -> Response:
-        return JSONResponse(status())
+        return JSONResponse(target.status())
 
     async def get_step(request: Request) -> Response:
         text = request.path_params["step"]
-        view = await asyncio.to_thread(step, int(text)) if text.isdigit() else None
+        step = step_number(text)
+        view = None if step is None else await asyncio.to_thread(target.step_view, step)
         if view is None:
             return JSONResponse(
                 {"error": f"step {text[:20]!r} is not kept or recorded (see /status)"},
@@ -327,22 +374,35 @@ def api_routes(
         what, name = request.path_params["what"], request.path_params["name"]
         answer = None
         if what in ("codelet", "memory"):
-            answer = await asyncio.to_thread(history, what, name)
+            answer = await asyncio.to_thread(target.history, what, name)
         if answer is None:
             return JSONResponse(
                 {"error": f"no {what[:20]} {name[:60]!r} in this mind"}, status_code=404
             )
         return JSONResponse(answer)
 
+    async def get_explanation(request: Request) -> Response:
+        behavior, text = request.path_params["behavior"], request.path_params["step"]
+        step = step_number(text)
+        if step is None or step < 1:
+            return JSONResponse({"error": f"step {text[:20]!r}: give a step >= 1"}, 404)
+        try:
+            answer = await asyncio.to_thread(target.explain, behavior, step)
+        except NotExplainedError as exc:
+            headers = {} if exc.gone else {"Retry-After": "1"}
+            return JSONResponse({"error": str(exc)}, status_code=404, headers=headers)
+        except ValidationError as exc:
+            return JSONResponse({"error": str(exc)}, status_code=404)
+        return JSONResponse(answer)
+
     async def get_events(request: Request) -> Response:
-        return StreamingResponse(
-            stream(), media_type="text/event-stream", headers={"Cache-Control": "no-cache"}
-        )
+        return target.web.event_stream(target.messages)  # type: ignore[no-any-return]
 
     return [
         Route("/mind", get_mind),
         Route("/status", get_status),
         Route("/steps/{step}", get_step),
         Route("/history/{what}/{name}", get_history),
+        Route("/explain/{behavior}/{step}", get_explanation),
         Route("/events", get_events),
     ]

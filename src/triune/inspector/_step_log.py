@@ -27,6 +27,9 @@ _PLAIN_TYPES = frozenset(_PLAIN)
 
 KEEP = 10_000
 """How many recent steps a :class:`StepLog` keeps."""
+CHECKPOINT = 100
+"""Every this many steps a :class:`StepLog` notes every memory's last write, so that the
+values at any step are a merge of fewer than this many steps."""
 
 
 def outcome_text(outcome: str | CodeletFailure | None) -> str:
@@ -203,6 +206,14 @@ class StepLog:
         self.steps: deque[Kept] = deque(maxlen=whole(keep, "step log", "keep", 1))
         """The recent steps, oldest first."""
         self.changed = threading.Condition()
+        self.on_keep: Callable[[], None] | None = None
+        """Called (in the mind's thread) each time a step is kept: a server wakes its streams."""
+        self._every = min(CHECKPOINT, self.steps.maxlen or 1)
+        self._unnoted = 0
+        self._merged: dict[str, tuple[Any, int, str | None]] = {}  # up to the last checkpoint
+        self._checkpoints: deque[tuple[int, dict[str, tuple[Any, int, str | None]]]] = deque(
+            maxlen=(self.steps.maxlen or 1) // self._every + 2
+        )
         self._spotlights: list[Any] = []
         self._memories: dict[str, Memory] = {}  # every memory by name, looked up again on a miss
         self._plain: frozenset[str] = frozenset()  # those that are plain memory objects
@@ -248,6 +259,21 @@ class StepLog:
             return self.changed.wait_for(
                 lambda: bool(self.steps) and self.steps[-1].step > after, timeout
             )
+
+    def writes_at(self, step: int) -> dict[str, tuple[Any, int, str | None]]:
+        """Every memory's last write up to the end of ``step``, by name (since the log began).
+
+        A row is value, version, writer. Older writes than the steps kept count too: the
+        log notes every memory's last write every :data:`CHECKPOINT` steps.
+        """
+        with self.changed:
+            base: dict[str, tuple[Any, int, str | None]] = {}
+            after = -1
+            for at, merged in reversed(self._checkpoints):
+                if at <= step:
+                    base, after = merged, at
+                    break
+        return {**base, **self.writes_between(after, step)}
 
     def writes_between(self, after: int, last: int) -> dict[str, tuple[Any, int, str | None]]:
         """Every memory's last write in the steps after ``after`` up to ``last``, by name.
@@ -322,6 +348,26 @@ class StepLog:
         with self.changed:
             self.steps.append(kept)
             self.changed.notify_all()
+            self._unnoted += 1
+            if self._unnoted >= self._every:  # every step since the last note is still kept
+                self._note(kept.step)
+        if self.on_keep is not None:
+            self.on_keep()
+
+    def _note(self, step: int) -> None:
+        """Note every memory's last write up to ``step`` (the changed lock held)."""
+        since = self._checkpoints[-1][0] if self._checkpoints else -1
+        news = []
+        for kept in reversed(self.steps):
+            if kept.step <= since:
+                break
+            news.append(kept.written)
+        merged = self._merged
+        for w in reversed(news):
+            rows = zip(w.values, w.versions, w.writers, strict=True)
+            merged.update(zip(w.names, rows, strict=True))
+        self._checkpoints.append((step, dict(merged)))
+        self._unnoted = 0
 
     def _heard(self, event: Event) -> None:
         if type(event) is WorkspaceBroadcast:

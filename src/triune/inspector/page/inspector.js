@@ -2,9 +2,8 @@
 // The inspector's page. It draws the mind once (from /mind), then follows the server's
 // stream: each message carries what changed in the latest step and every memory written
 // since the last message, and only the cells that changed are touched. Moving the scrubber asks for an
-// older step. Controls carry the session's token (the server refuses them otherwise, so no
-// other page can drive the mind).
-const TOKEN = document.querySelector('meta[name="triune-token"]').content;
+// older step. Every request carries the sign-in cookie, which only this server's own pages
+// send (the server refuses anything else, so no other page can read or drive the mind).
 const SVG = "http://www.w3.org/2000/svg";
 let structure = null;  // the mind as /mind gives it
 let values = {};       // memory name → {value, version, writer}, live
@@ -268,7 +267,7 @@ function onMessage(message) {
 }
 
 async function post(path) {
-  const answer = await fetch(path, { method: "POST", headers: { "X-Triune-Token": TOKEN } });
+  const answer = await fetch(path, { method: "POST" });
   const body = await answer.json();
   if (!answer.ok) document.getElementById("error").textContent = body.error;
   else showStatus(body);
@@ -448,5 +447,21 @@ fetch("/mind").then(r => r.json()).then(mind => {
   build(mind);
   show(lastStep, values);
   fetch("/status").then(r => r.json()).then(showStatus);
-  new EventSource("/events").onmessage = e => onMessage(JSON.parse(e.data));
+  follow(0);
 });
+
+// The stream reconnects after a growing wait when it ends (the server stopped, or it serves
+// as many pages as it may): the page says so meanwhile.
+function follow(retries) {
+  const stream = new EventSource("/events");
+  stream.onmessage = e => {
+    retries = 0;
+    set(document.getElementById("error"), "");
+    onMessage(JSON.parse(e.data));
+  };
+  stream.onerror = () => {
+    stream.close();
+    set(document.getElementById("error"), "Not following the mind: reconnecting…");
+    setTimeout(() => follow(retries + 1), Math.min(4000, 250 * 2 ** retries));
+  };
+}
