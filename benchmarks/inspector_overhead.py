@@ -78,7 +78,7 @@ def inspected(seconds: float) -> tuple[float, int]:
             executable_path="/usr/bin/chromium", args=["--headless", "--no-sandbox"]
         )
         page = browser.new_page()
-        page.goto(server.url)
+        page.goto(server.sign_in_url)
         page.wait_for_selector("#codelets tbody tr")
         shown = "window.inspectorUpdates || 0"  # the messages the page has shown
         start_steps, start, start_shown = mind.step_count, time.perf_counter(), page.evaluate(shown)

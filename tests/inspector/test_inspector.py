@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import json
+import signal
 import subprocess
 import sys
+import threading
 import urllib.error
 import urllib.request
 from collections.abc import Iterator
@@ -390,3 +392,60 @@ def test_the_stream_says_only_what_changed_since_its_last_message() -> None:
     assert news["counts"] == {"inc": 2} and set(news["micros"]) == {"inc", "global_workspace"}
     assert news["step"] == 2
     log.close()
+
+
+def test_open_streams_hold_no_thread_and_a_control_gets_through(server: InspectorServer) -> None:
+    threads = threading.active_count()
+    streams = [
+        web_client.open_stream(server.url + "events", server.token)
+        for _ in range(server.web.max_streams)
+    ]
+    try:
+        assert server.web.streams == server.web.max_streams
+        assert threading.active_count() == threads  # asynchronous: no thread each
+        code, answer = get(server.url + "events", server.token)  # one too many
+        assert code == 503 and "at most 8 pages" in answer["error"]
+        for expected in (1, 2):
+            code, status = post(server.url + "control/step", server.token)
+            assert code == 200 and status["step"] == expected
+        assert all(next_step(stream) >= 1 for stream in streams)  # each heard of the steps
+    finally:
+        for stream in streams:
+            stream.close()
+
+
+def next_step(stream: Any) -> int:
+    """The step of the next message on an inspector's stream that carries one."""
+    while True:
+        message = web_client.next_data(stream)
+        if "step" in message:
+            return int(message["step"]["step"])
+
+
+def test_ctrl_c_stops_a_busy_server_within_two_seconds(tmp_path: Path) -> None:
+    token_file = tmp_path / "token"
+    command = [sys.executable, "-m", "triune.cli", "inspect", str(EXAMPLE), "--port", "0"]
+    process = subprocess.Popen(
+        [*command, "--run", "--speed", "0", "--token-file", str(token_file)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    streams: list[Any] = []
+    try:
+        assert process.stdout is not None
+        url = process.stdout.readline().split(" at ", 1)[1].split(";")[0].split(" ")[0]
+        assert process.stdout.readline().startswith("sign in at " + url + "sign-in?token=")
+        token = token_file.read_text().strip()
+        streams = [web_client.open_stream(url + "events", token) for _ in range(8)]
+        asked = threading.Thread(target=lambda: get(url + "explain/EAT/1000000", token))
+        asked.start()  # refused at once, but asked while every stream is busy
+        process.send_signal(signal.SIGINT)
+        process.wait(timeout=2)
+        asked.join(timeout=2)
+    finally:
+        for stream in streams:
+            stream.close()
+        process.kill()
+        process.wait()
+    assert process.returncode == 0, process.stderr.read() if process.stderr else ""

@@ -260,7 +260,12 @@ class InspectorServer(ServesPages):
                 # Counts and times change at every step: while the mind runs, once a second;
                 # else at once, and once more after a run, so that they end up right.
                 counting = not fresh or not self.runner.running or clock() >= counted + 1.0
-                writes = self.log.writes_between(sent, latest.step) if fresh else {}
+                if not fresh:
+                    writes = {}
+                elif sent < 0:  # the first message: every memory's last write, as a page needs
+                    writes = self.log.writes_at(latest.step)
+                else:
+                    writes = self.log.writes_between(sent, latest.step)
                 sent = latest.step
                 counts = None
                 if counting:

@@ -30,6 +30,9 @@ KEEP = 10_000
 CHECKPOINT = 100
 """Every this many steps a :class:`StepLog` notes every memory's last write, so that the
 values at any step are a merge of fewer than this many steps."""
+SHARED = 1_000
+"""How many distinct lists of names (codelets, memories, writers) a :class:`StepLog` shares
+among its steps before it starts sharing afresh."""
 
 
 def outcome_text(outcome: str | CodeletFailure | None) -> str:
@@ -215,6 +218,7 @@ class StepLog:
             maxlen=(self.steps.maxlen or 1) // self._every + 2
         )
         self._spotlights: list[Any] = []
+        self._shared: dict[tuple[Any, ...], tuple[Any, ...]] = {}
         self._memories: dict[str, Memory] = {}  # every memory by name, looked up again on a miss
         self._plain: frozenset[str] = frozenset()  # those that are plain memory objects
         self._unsubscribe = self._follow()
@@ -327,14 +331,19 @@ class StepLog:
         with self.changed:
             kept = list(self.steps)
         history: dict[str, list[Any]] = {"steps": [], **{column: [] for column in columns}}
+        steps = history["steps"]
+        reads = [(history[column], read) for column, read in columns.items()]
+        where: dict[int, int] = {}  # by the list's id: steps mostly share their lists
         for k in kept:
-            try:
-                i = names(k).index(name)
-            except ValueError:
+            listed = names(k)
+            i = where.get(id(listed))
+            if i is None:
+                i = where[id(listed)] = listed.index(name) if name in listed else -1
+            if i < 0:
                 continue
-            history["steps"].append(k.step)
-            for column, read in columns.items():
-                history[column].append(read(k, i))
+            steps.append(k.step)
+            for values, read in reads:
+                values.append(read(k, i))
         return history
 
     def kept(self) -> tuple[int | None, int | None]:
@@ -353,6 +362,13 @@ class StepLog:
                 self._note(kept.step)
         if self.on_keep is not None:
             self.on_keep()
+
+    def _share(self, names: tuple[Any, ...]) -> tuple[Any, ...]:
+        """One tuple for the lists of names steps repeat (less memory, histories found once)."""
+        shared = self._shared.setdefault(names, names)
+        if len(self._shared) > SHARED:
+            self._shared = {names: names}
+        return shared
 
     def _note(self, step: int) -> None:
         """Note every memory's last write up to ``step`` (the changed lock held)."""
@@ -392,9 +408,9 @@ class StepLog:
         spotlights, self._spotlights = self._spotlights, []
         kept = Kept(
             event.step if event.step is not None else 0,
-            (event.codelets, event.outcomes, array("d", event.seconds)),  # a quarter the size
+            (self._share(event.codelets), event.outcomes, array("d", event.seconds)),
             (event.activations, event.thresholds),
-            Written(names, values, array("q", versions), writers),
+            Written(self._share(names), values, array("q", versions), self._share(writers)),
             spotlights,
         )
         self._keep(kept)
