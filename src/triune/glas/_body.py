@@ -112,9 +112,17 @@ class EnvironmentLink:
         }
 
     def restore(self, state: dict[str, Any]) -> None:
-        """Take back a state of :meth:`state` (the environment must have ``set_state()``)."""
-        self.env.reset(seed=self.seed)  # through the wrappers, which keep their own bookkeeping
+        """Take back a state of :meth:`state` (the environment must have ``set_state()``).
+
+        Raises:
+            StateError: the environment has no ``set_state()``.
+        """
         env = self.env.unwrapped
+        if not callable(getattr(env, "set_state", None)):
+            raise StateError(
+                f"{type(env).__name__} cannot be restored to a saved state: it has no set_state()"
+            )
+        self.env.reset(seed=self.seed)  # through the wrappers, which keep their own bookkeeping
         env.np_random.bit_generator.state = state["np_random"]
         env.set_state(state["env"])
         self.started = bool(state["started"])

@@ -41,7 +41,12 @@ from triune.glas._body import Actuator, EnvironmentLink, Sensor
 from triune.glas._checkpoint import VERSION as CHECKPOINT_VERSION
 from triune.glas._checkpoint import check_consistency, read_checkpoint, upgrade_version_1
 from triune.glas._checkpoint_schema import FORMAT as CHECKPOINT_FORMAT
-from triune.glas._checkpoint_schema import MEMORIES
+from triune.glas._checkpoint_schema import (
+    MAX_COUNT,
+    MAX_EVALUATION_STIMULI,
+    MAX_EVERY,
+    MEMORIES,
+)
 from triune.glas._executive import (
     ActionSelection,
     EpsilonGreedy,
@@ -51,6 +56,7 @@ from triune.glas._executive import (
     Walker,
 )
 from triune.glas._incremental import IncrementalLearner
+from triune.glas._learn import MAX_NODES
 from triune.glas._tree import SolutionTree
 from triune.glas._walk import Profile, check_profile
 
@@ -63,10 +69,12 @@ class AgentConfig:
 
     Attributes:
         seed: Seeds the mind (exploration, learning) and the environment.
-        every: N_e, new events per learning iteration.
+        every: N_e, new events per learning iteration (at most 1,000,000).
         exploration: The exploration policy.
-        evaluation_stimuli: Stimuli of the fresh stream the greedy accuracy is measured on.
-        first_nodes: N swept by the first learning iteration.
+        evaluation_stimuli: Stimuli of the fresh stream the greedy accuracy is measured on
+            (at most 1,000,000).
+        first_nodes: N swept by the first learning iteration (each from 1 to 64, the
+            largest tree the learners search).
         profile: The walk and fitness the trees are learned and acted with: ``published``
             (the thesis' implementation, the default) or ``resetting`` (an intermediate
             node seeing a stimulus none of its children holds moves on as an end node does);
@@ -81,18 +89,22 @@ class AgentConfig:
     profile: Profile = "published"
 
     def __post_init__(self) -> None:
-        whole(self.seed, "on-line GLAS", "seed")
-        whole(self.every, "on-line GLAS", "every (N_e)", 1)
-        whole(self.evaluation_stimuli, "on-line GLAS", "evaluation_stimuli", 1)
+        whole(self.seed, "on-line GLAS", "seed", 0, MAX_COUNT)
+        whole(self.every, "on-line GLAS", "every (N_e)", 1, MAX_EVERY)
+        whole(
+            self.evaluation_stimuli, "on-line GLAS", "evaluation_stimuli", 1, MAX_EVALUATION_STIMULI
+        )
         if not isinstance(self.exploration, EpsilonGreedy):
             raise ValidationError(
                 f"on-line GLAS: exploration must be an EpsilonGreedy, got {brief(self.exploration)}"
             )
         nodes = tuple(self.first_nodes)
-        if not nodes:
-            raise ValidationError("on-line GLAS: first_nodes must name at least one N")
+        if not 1 <= len(nodes) <= MAX_NODES:
+            raise ValidationError(
+                f"on-line GLAS: first_nodes must name from 1 to {MAX_NODES} N, got {len(nodes)}"
+            )
         for n in nodes:
-            whole(n, "on-line GLAS", "first_nodes", 1)
+            whole(n, "on-line GLAS", "first_nodes", 1, MAX_NODES)
         object.__setattr__(self, "first_nodes", nodes)  # a list given becomes a tuple
         check_profile(self.profile)
 
@@ -325,7 +337,11 @@ class OnlineAgent:
         try:
             agent = cls(target, AgentConfig.from_json(data["config"]), **data["env_kwargs"])
         except Exception as exc:
-            if type(exc).__module__.startswith("gymnasium") or isinstance(exc, TypeError):
+            # the environment's own refusals (an unknown id, argument or generator) and ours
+            # (one that on-line GLAS cannot learn in, as CartPole with its continuous states)
+            if type(exc).__module__.startswith("gymnasium") or isinstance(
+                exc, TypeError | ValidationError
+            ):
                 raise FileFormatError(
                     f"{path}: env_id, env_kwargs: cannot make the environment: {clip(str(exc))}"
                 ) from None
@@ -336,6 +352,8 @@ class OnlineAgent:
         )
         try:
             agent.link.restore(data["link"])
+        except StateError as exc:
+            raise FileFormatError(f"{path}: env_id: {exc}") from None
         except (KeyError, TypeError, ValueError, IndexError) as exc:
             raise FileFormatError(
                 f"{path}: link: the environment cannot take this state: {clip(str(exc))}"
