@@ -200,6 +200,11 @@ def parse_building(data: Any, source: str = "<building>") -> Building:
         fields = _keys(entry, where, ROOM_KEYS, source)
         room = _name(fields.get("name"), f"{where}: field 'name'", source)
         where = f"rooms[{i}] ({clip(room)})"
+        if "_AT_" in room:  # DO_<action>_AT_<room> is read back at its last _AT_
+            raise FileFormatError(
+                f"{source}: {where}: field 'name': a room's name may not hold '_AT_' (the "
+                "agent names its behaviors DO_<action>_AT_<room>, and two could be the same)"
+            )
         if room in first:
             raise FileFormatError(
                 f"{source}: {where}: duplicate room (first at rooms[{first[room]}])"
