@@ -25,11 +25,16 @@ def is_number(value: Any) -> TypeGuard[float]:
     return isinstance(value, numbers.Real) and not isinstance(value, bool)
 
 
-def whole(value: Any, owner: str, field: str, minimum: int = 0) -> int:
-    """``value`` as an ``int`` of at least ``minimum``."""
+def whole(value: Any, owner: str, field: str, minimum: int = 0, maximum: int | None = None) -> int:
+    """``value`` as an ``int`` of at least ``minimum`` (and at most ``maximum``, if given)."""
     if not is_whole(value) or value < minimum:
         raise ValidationError(
             f"{owner}: {field} must be a whole number >= {minimum}, got {brief(value)}"
+        )
+    if maximum is not None and value > maximum:
+        raise ValidationError(
+            f"{owner}: {field} must be a whole number from {minimum} to {maximum:,}, "
+            f"got {brief(value)}"
         )
     return int(value)
 

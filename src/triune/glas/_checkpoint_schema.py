@@ -2,6 +2,12 @@
 
 Version 1 listed each codelet's state by hand; version 2 holds the environment link and the
 mind's own state (``Mind.state()``), in which each codelet keeps what it declares.
+
+Every number has an upper bound: the generators' states :data:`RNG_LIMIT`, counts
+:data:`MAX_COUNT`, and what sets the work of learning its own (``every`` :data:`MAX_EVERY`,
+``evaluation_stimuli`` :data:`MAX_EVALUATION_STIMULI`, ``first_nodes`` at most
+:data:`~triune.glas._learn.MAX_NODES` of them, each at most that); lists are bounded by the
+file's size (at most 64 MiB).
 """
 
 from __future__ import annotations
@@ -9,6 +15,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from triune.glas._learn import MAX_NODES
 from triune.glas._walk import PROFILES
 
 FORMAT = "triune-glas-checkpoint"
@@ -17,9 +24,16 @@ MEMORIES = ("stimulus", "reward", "action", "sequence", "tree")
 TREE_TAG = "triune.glas.solution_tree"
 RNG_LIMIT = 2**128
 """The largest integer a checkpoint may hold: a PCG64 generator's state is 128 bits."""
+MAX_COUNT = 2**63 - 1
+"""The largest count (steps, events, versions, seeds) a checkpoint may hold."""
+MAX_EVERY = 1_000_000
+"""The most new events a learning iteration may wait for (``every``)."""
+MAX_EVALUATION_STIMULI = 1_000_000
+"""The longest stream the greedy accuracy may be measured on (``evaluation_stimuli``)."""
 
-_INT = {"type": "integer"}
-_COUNT = {"type": "integer", "minimum": 0}
+_INT = {"type": "integer", "minimum": -MAX_COUNT, "maximum": MAX_COUNT}
+_COUNT = {"type": "integer", "minimum": 0, "maximum": MAX_COUNT}
+_STATE = {"type": "integer", "minimum": 0, "maximum": RNG_LIMIT}
 _NUMBER = {"type": "number"}
 _CODE_OR_NONE = {"type": ["integer", "null"], "minimum": 0}
 
@@ -36,7 +50,7 @@ def _object(properties: Mapping[str, Any], optional: Sequence[str] = ()) -> dict
 _RNG = _object(
     {
         "bit_generator": {"const": "PCG64"},
-        "state": _object({"state": _COUNT, "inc": _COUNT}),
+        "state": _object({"state": _STATE, "inc": _STATE}),
         "has_uint32": {"enum": [0, 1]},
         "uinteger": _COUNT,
     }
@@ -76,13 +90,18 @@ SCHEMA_V1: dict[str, Any] = _object(
         "config": _object(
             {
                 "seed": _COUNT,
-                "every": {"type": "integer", "minimum": 1},
+                "every": {"type": "integer", "minimum": 1, "maximum": MAX_EVERY},
                 "exploration": _object({"start": _UNIT, "decay": _UNIT, "floor": _UNIT}),
-                "evaluation_stimuli": {"type": "integer", "minimum": 1},
+                "evaluation_stimuli": {
+                    "type": "integer",
+                    "minimum": 1,
+                    "maximum": MAX_EVALUATION_STIMULI,
+                },
                 "first_nodes": {
                     "type": "array",
-                    "items": {"type": "integer", "minimum": 1},
+                    "items": {"type": "integer", "minimum": 1, "maximum": MAX_NODES},
                     "minItems": 1,
+                    "maxItems": MAX_NODES,
                 },
                 "profile": {"enum": list(PROFILES)},
             },
@@ -195,7 +214,7 @@ SCHEMA_V2: dict[str, Any] = _object(
             {
                 "format": {"const": "triune-mind-state"},
                 "version": {"const": 1},
-                "seed": {"type": ["integer", "null"]},
+                "seed": {"type": ["integer", "null"], "minimum": 0, "maximum": MAX_COUNT},
                 "step": _COUNT,
                 "memories": _object(
                     {
