@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import builtins
+import dataclasses
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -15,7 +16,7 @@ from triune._seeding import derive_rng
 from triune.errors import ValidationError
 from triune.glas._events import Events
 from triune.glas._methods import method
-from triune.glas._optimizers import Problem
+from triune.glas._optimizers import MAX_NEIGHBORHOOD, Problem, neighborhood_size
 from triune.glas._tree import SolutionTree
 from triune.glas._walk import Profile, check_profile
 
@@ -200,6 +201,28 @@ def learn(
     return result
 
 
+def check_polish(problem: Problem, name: str, counts: Sequence[int]) -> None:
+    """Refuse, before any work, an N whose two-gene polish would be too large.
+
+    Raises:
+        ValidationError: the polish of optimizer ``name`` would evaluate more than
+            :data:`~triune.glas._optimizers.MAX_NEIGHBORHOOD` trees in a round.
+    """
+    chosen = method(name)
+    if not getattr(chosen.optimizer, "polish", False):
+        return
+    exact = dataclasses.replace(problem, exact_actions=chosen.exact_actions)
+    for n in counts:
+        size = neighborhood_size(exact, n)
+        if size > MAX_NEIGHBORHOOD:
+            raise ValidationError(
+                f"GLAS: the two-gene polish of optimizer {name!r} at N={n} with "
+                f"{problem.n_stimuli:,} stimulus codes would evaluate {size:,} trees a round, "
+                f"more than the {MAX_NEIGHBORHOOD:,} allowed; learn fewer nodes, fewer codes, "
+                "or with an optimizer that does not polish (ga-thesis, sa)"
+            )
+
+
 def sweep(
     events: Events,
     nodes: int | Sequence[int] = tuple(range(2, 10)),
@@ -231,8 +254,10 @@ def sweep(
     if not seeds or any(not is_whole(s) or s < 0 for s in seeds):
         raise ValidationError(f"GLAS: seeds must be whole numbers >= 0, got {clip(repr(seeds))}")
     counts = [nodes] if isinstance(nodes, int) else list(nodes)
-    if not counts or any(not is_whole(n) or n < 1 for n in counts):
-        raise ValidationError(f"GLAS: node counts must be integers >= 1, got {nodes!r}")
+    if not counts or any(not is_whole(n) or not 1 <= n <= MAX_NODES for n in counts):
+        raise ValidationError(
+            f"GLAS: node counts must be integers from 1 to {MAX_NODES}, got {clip(repr(nodes))}"
+        )
     s_count = n_stimuli or (
         len(stimulus_names) if stimulus_names else int(events.stimuli.max(initial=0)) + 1
     )
@@ -248,6 +273,8 @@ def sweep(
         tuple(stimulus_names) if stimulus_names else None,
         tuple(action_names) if action_names else None,
     )
+    for name in optimizers:
+        check_polish(problem, name, counts)
     runs = [(name, seed) for name in optimizers for seed in seeds]
     jobs = [Job(problem, n, name, seed) for name, seed in runs for n in counts]
     results = []

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 from abc import ABC, abstractmethod
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import ClassVar
 
@@ -182,21 +183,62 @@ def check_n(n: int) -> None:
     whole(n, "GLAS", "the number of nodes N", 1)
 
 
-def neighborhood(problem: Problem, n: int, genome: Ints, pairs: bool = True) -> Ints:
-    """Every genome one gene change away from ``genome`` (and two, with ``pairs``), itself first."""
+POLISH_BATCH = 20_000
+"""Trees of a polish's neighborhood evaluated at once (its memory is bounded by this)."""
+MAX_NEIGHBORHOOD = 5_000_000
+"""The most trees a two-gene polish may evaluate in one round; learning refuses, before any
+work, an N and a number of stimulus codes whose neighborhood is larger (see
+:func:`neighborhood_size`)."""
+
+
+def _moves(problem: Problem, n: int, genome: Ints | None) -> list[tuple[int, int]]:
+    """Every single-gene change: (position, value); every value but the gene's own."""
     genes = mutable_genes(problem, n)
     bounds = upper_bounds(problem, n)
-    moves = [
+    return [
         (int(j), v)
         for j in genes
         for v in range(1 if j < n else 0, (1 if j < n else 0) + int(bounds[j]))
-        if v != genome[j]
+        if genome is None or v != genome[j]
     ]
-    out = [genome.copy()]
+
+
+def neighborhood_size(problem: Problem, n: int, pairs: bool = True) -> int:
+    """How many trees :func:`neighborhood` holds for any genome of ``n`` nodes (itself too)."""
+    bounds = upper_bounds(problem, n)
+    per_gene = [int(bounds[j]) - 1 for j in mutable_genes(problem, n)]
+    single = sum(per_gene)
+    if not pairs:
+        return 1 + single
+    return 1 + single + (single * single - sum(m * m for m in per_gene)) // 2
+
+
+def neighborhood(problem: Problem, n: int, genome: Ints, pairs: bool = True) -> Ints:
+    """Every genome one gene change away from ``genome`` (and two, with ``pairs``), itself first."""
+    return np.concatenate(list(neighborhoods(problem, n, genome, pairs)))
+
+
+def neighborhoods(
+    problem: Problem, n: int, genome: Ints, pairs: bool = True, batch: int = POLISH_BATCH
+) -> Iterator[Ints]:
+    """:func:`neighborhood` in order, at most ``batch`` genomes at a time."""
+    out: list[Ints] = []
+    for changed in _neighbors(problem, n, genome, pairs):
+        out.append(changed)
+        if len(out) == batch:
+            yield np.asarray(out)
+            out = []
+    if out:
+        yield np.asarray(out)
+
+
+def _neighbors(problem: Problem, n: int, genome: Ints, pairs: bool) -> Iterator[Ints]:
+    moves = _moves(problem, n, genome)
+    yield genome.copy()
     for j, v in moves:
         changed = genome.copy()
         changed[j] = v
-        out.append(changed)
+        yield changed
     if pairs:
         for a in range(len(moves)):
             j1, v1 = moves[a]
@@ -204,29 +246,31 @@ def neighborhood(problem: Problem, n: int, genome: Ints, pairs: bool = True) -> 
                 if j1 != j2:
                     changed = genome.copy()
                     changed[j1], changed[j2] = v1, v2
-                    out.append(changed)
-    return np.asarray(out)
+                    yield changed
 
 
 def polish(problem: Problem, n: int, genome: Ints, value: float) -> tuple[Ints, float, int]:
     """Hill-climb from ``genome`` until no neighbor is better.
 
-    The neighborhood is every one- and two-gene change. Returns the genome, its fitness and
-    the number of trees evaluated.
+    The neighborhood is every one- and two-gene change, evaluated :data:`POLISH_BATCH` trees
+    at a time. Returns the genome, its fitness and the number of trees evaluated.
     """
     evaluations = 0
     while True:
-        candidates = neighborhood(problem, n, genome)
-        result = problem.evaluate(
-            candidates[:, :n], candidates[:, n : 2 * n], candidates[:, 2 * n :]
-        )
-        evaluations += candidates.shape[0]
-        best = int(result.fitness.argmax())
-        if result.fitness[best] <= value + 1e-12:
+        best_fitness, best_genome = -np.inf, genome
+        for candidates in neighborhoods(problem, n, genome):
+            result = problem.evaluate(
+                candidates[:, :n], candidates[:, n : 2 * n], candidates[:, 2 * n :]
+            )
+            evaluations += candidates.shape[0]
+            best = int(result.fitness.argmax())
+            if result.fitness[best] > best_fitness:  # the first of the best, as one argmax
+                best_fitness = float(result.fitness[best])
+                best_genome = candidates[best].copy()
+                best_genome[2 * n :] = result.actions[best]
+        if best_fitness <= value + 1e-12:
             return genome, value, evaluations
-        genome = candidates[best].copy()
-        genome[2 * n :] = result.actions[best]
-        value = float(result.fitness[best])
+        genome, value = best_genome, best_fitness
 
 
 def genome_tree(problem: Problem, n: int, genome: Ints) -> SolutionTree:
