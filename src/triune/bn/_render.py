@@ -38,19 +38,30 @@ def network_links(behaviors: Sequence[Behavior], soft: bool = True) -> list[Link
     precondition; a conflicter link from x to y for each proposition x deletes
     that y has as a precondition; x and y are always two distinct behaviors.
     Predecessor links (a successor link read backwards) are not listed. With
-    ``soft=False`` soft preconditions make no links.
+    ``soft=False`` soft preconditions make no links. The time is linear in the behaviors
+    and the links found (each proposition's behaviors are looked up, not every pair).
     """
-    out = []
-    for x in behaviors:
-        for y in behaviors:
-            needs = [(p, False) for p in y.preconditions]
-            if soft:
-                needs += [(p, True) for p in y.soft_preconditions]
-            for p, is_soft in needs:
-                if p in x.add and x is not y:
-                    out.append(Link("successor", x.name, y.name, p, is_soft))
-                if p in x.delete and x is not y:
-                    out.append(Link("conflicter", x.name, y.name, p, is_soft))
+    needing: dict[str, list[tuple[int, int, bool]]] = {}  # who needs each proposition, where
+    for j, y in enumerate(behaviors):
+        needs = [(p, False) for p in y.preconditions]
+        if soft:
+            needs += [(p, True) for p in y.soft_preconditions]
+        for place, (p, is_soft) in enumerate(needs):
+            needing.setdefault(p, []).append((j, place, is_soft))
+    out: list[Link] = []
+    for x in behaviors:  # by x, then y, then y's needs in order: as a pass over every pair
+        found: list[tuple[int, int, int, Link]] = []
+        for p in dict.fromkeys([*x.add, *x.delete]):
+            for j, place, is_soft in needing.get(p, ()):
+                y = behaviors[j]
+                if y is x:
+                    continue
+                if p in x.add:
+                    found.append((j, place, 0, Link("successor", x.name, y.name, p, is_soft)))
+                if p in x.delete:
+                    found.append((j, place, 1, Link("conflicter", x.name, y.name, p, is_soft)))
+        found.sort(key=lambda f: f[:3])
+        out.extend(f[3] for f in found)
     return out
 
 

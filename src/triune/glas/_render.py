@@ -4,9 +4,16 @@ from __future__ import annotations
 
 from triune.glas._tree import SolutionTree
 
+DRAWN_DEPTH = 24
+"""How deep :func:`tree_text` draws the tree's lines; deeper nodes are drawn at that depth with
+their depth written out, so the text stays linear in the tree's size."""
+
 
 def tree_text(tree: SolutionTree, title: str | None = None) -> str:
     """One line per node: its number, its place in the tree, its kind, stimulus and action.
+
+    The lines of the tree are drawn down to :data:`DRAWN_DEPTH` levels; a node deeper than
+    that is drawn at that indentation with its depth beside it.
 
     Examples:
         >>> t = SolutionTree([0, 1, 2], [0, 1, 3], [0, 1, 2], stimulus_names="U 1 2 A".split(),
@@ -18,19 +25,23 @@ def tree_text(tree: SolutionTree, title: str | None = None) -> str:
            3     └─ 3     end           A         R
     """
     kinds = tree.kinds()
+    children = tree.all_children()
     rows: list[tuple[int, str]] = []
-    pending: list[tuple[int, str, bool]] = [(1, "", True)]  # depth first, without recursion
+    pending: list[tuple[int, str, bool, int]] = [(1, "", True, 0)]  # depth first, no recursion
     while pending:
-        node, prefix, last = pending.pop()
+        node, prefix, last, depth = pending.pop()
         if node == 1:
             shape, child_prefix = "root", ""
+        elif depth > DRAWN_DEPTH:  # the prefix stops growing: the depth is written instead
+            shape = f"{prefix}{'└─' if last else '├─'} {node} (depth {depth})"
+            child_prefix = prefix
         else:
             shape = f"{prefix}{'└─' if last else '├─'} {node}"
             child_prefix = prefix + ("   " if last else "│  ")
         rows.append((node, shape))
-        children = tree.children(node)
-        for i, child in reversed(list(enumerate(children))):
-            pending.append((child, child_prefix, i == len(children) - 1))
+        below = children[node - 1]
+        for i in range(len(below) - 1, -1, -1):
+            pending.append((below[i], child_prefix, i == len(below) - 1, depth + 1))
     width = max(10, *(len(shape) for _, shape in rows))
     lines = [] if title is None else [title]
     lines.append(f"{'node':>4}  {'tree':<{width}}  {'kind':<12}  {'stimulus':<8}  action")

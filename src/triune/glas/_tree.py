@@ -182,6 +182,13 @@ class SolutionTree:
         """The children of 1-based ``node``, in order."""
         return [k + 1 for k in range(1, self.n) if self.parents[k] == node]
 
+    def all_children(self) -> list[list[int]]:
+        """Every node's children, in order, at once: entry ``k`` for 1-based node ``k + 1``."""
+        out: list[list[int]] = [[] for _ in range(self.n)]
+        for k in range(1, self.n):
+            out[self.parents[k] - 1].append(k + 1)
+        return out
+
     def start_of(self, node: int) -> int:
         """The start node above 1-based ``node`` (itself for a start node; 1 for the root)."""
         while node != 1 and self.parents[node - 1] != 1:
