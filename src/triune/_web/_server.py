@@ -239,6 +239,9 @@ class WebServer:
 
     def start(self) -> None:
         """Start serving; returns once the server accepts connections."""
+        # anyio imports its asyncio backend when a streaming answer first needs it: imported
+        # here, the first page to follow the server does not wait about 30 ms for it
+        import anyio._backends._asyncio  # noqa: F401
         import uvicorn
 
         config = uvicorn.Config(
