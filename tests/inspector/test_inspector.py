@@ -449,3 +449,14 @@ def test_ctrl_c_stops_a_busy_server_within_two_seconds(tmp_path: Path) -> None:
         process.kill()
         process.wait()
     assert process.returncode == 0, process.stderr.read() if process.stderr else ""
+
+
+@pytest.mark.parametrize("path", ["", "mind", "status", "steps/1", "history/memory/x", "events"])
+def test_without_signing_in_every_route_is_refused_and_never_shows_the_token(
+    server: InspectorServer, path: str
+) -> None:
+    post(server.url + "control/step", server.token)
+    for headers in ({}, {"Accept": "text/html"}, {"Authorization": "Bearer wrong"}):
+        code, body = web_client.get(server.url + path, None, **headers)
+        assert code == 401 and b"sign" in body.lower()
+        assert server.token.encode() not in body
