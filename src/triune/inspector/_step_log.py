@@ -58,8 +58,25 @@ class Written(NamedTuple):
 
     names: tuple[str, ...]
     values: tuple[Any, ...]
-    versions: Sequence[int]
+    packed_versions: bytes
+    """The versions as 64-bit integers (bytes, which the garbage collector need not walk)."""
     writers: tuple[str | None, ...]
+
+    @classmethod
+    def of(
+        cls,
+        names: tuple[str, ...],
+        values: tuple[Any, ...],
+        versions: Sequence[int],
+        writers: tuple[str | None, ...],
+    ) -> Written:
+        """The columns, the versions packed."""
+        return cls(names, values, array("q", versions).tobytes(), writers)
+
+    @property
+    def versions(self) -> Sequence[int]:
+        """Each memory's version."""
+        return memoryview(self.packed_versions).cast("q")
 
     def by_name(self) -> dict[str, tuple[Any, int, str | None]]:
         """Each memory's value, version and writer, by name."""
@@ -84,15 +101,15 @@ class Kept:
     """
 
     __slots__ = (
+        "_written",
         "activations",
         "codelets",
         "outcomes",
-        "seconds",
+        "packed_seconds",
         "spotlights",
         "step",
         "thresholds",
         "time",
-        "written",
     )
 
     def __init__(
@@ -101,14 +118,25 @@ class Kept:
         turns: tuple[tuple[str, ...], tuple[str | CodeletFailure | None, ...], Sequence[float]],
         levels: tuple[tuple[float, ...], tuple[float, ...]],
         written: Written,
-        spotlights: list[Any],
+        spotlights: Sequence[Any],
     ) -> None:
         self.step = step
         self.time = time.time()
-        self.codelets, self.outcomes, self.seconds = turns
+        self.codelets, self.outcomes, seconds = turns
+        self.packed_seconds = array("d", seconds).tobytes()  # bytes: nothing for the collector
         self.activations, self.thresholds = levels
-        self.written = written
-        self.spotlights = spotlights
+        self._written = tuple(written)  # a plain tuple of plain data: the collector skips it
+        self.spotlights = tuple(spotlights)
+
+    @property
+    def written(self) -> Written:
+        """The memories written."""
+        return Written._make(self._written)
+
+    @property
+    def seconds(self) -> Sequence[float]:
+        """How long each turn took."""
+        return memoryview(self.packed_seconds).cast("d")
 
     def summary(self) -> dict[str, Any]:
         """The step as JSON data, in the shape :class:`StepLog` documents."""
@@ -408,9 +436,9 @@ class StepLog:
         spotlights, self._spotlights = self._spotlights, []
         kept = Kept(
             event.step if event.step is not None else 0,
-            (self._share(event.codelets), event.outcomes, array("d", event.seconds)),
+            (self._share(event.codelets), event.outcomes, event.seconds),
             (event.activations, event.thresholds),
-            Written(self._share(names), values, array("q", versions), self._share(writers)),
+            Written.of(self._share(names), values, versions, self._share(writers)),
             spotlights,
         )
         self._keep(kept)

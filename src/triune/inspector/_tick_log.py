@@ -96,7 +96,7 @@ class TickLog(StepLog):
                 self._count,
                 (names, tuple(turns[n][0] for n in names), tuple(turns[n][1] for n in names)),
                 Codelet.levels_of([codelets[n] for n in names]),
-                Written(
+                Written.of(
                     tuple(writes),
                     tuple(w[0] for w in writes.values()),
                     tuple(w[1] for w in writes.values()),
