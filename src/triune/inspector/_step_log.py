@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import struct
 import threading
 import time
 from array import array
@@ -30,6 +31,7 @@ KEEP = 10_000
 CHECKPOINT = 100
 """Every this many steps a :class:`StepLog` notes every memory's last write, so that the
 values at any step are a merge of fewer than this many steps."""
+_VERSION = struct.Struct("q")
 SHARED = 1_000
 """How many distinct lists of names (codelets, memories, writers) a :class:`StepLog` shares
 among its steps before it starts sharing afresh."""
@@ -125,13 +127,18 @@ class Kept:
         self.codelets, self.outcomes, seconds = turns
         self.packed_seconds = array("d", seconds).tobytes()  # bytes: nothing for the collector
         self.activations, self.thresholds = levels
-        self._written = tuple(written)  # a plain tuple of plain data: the collector skips it
+        # a plain tuple of plain data, which the collector skips (a named tuple it walks)
+        self._written = (written.names, written.values, written.packed_versions, written.writers)
         self.spotlights = tuple(spotlights)
 
     @property
     def written(self) -> Written:
         """The memories written."""
         return Written._make(self._written)
+
+    def columns(self) -> tuple[tuple[str, ...], tuple[Any, ...], bytes, tuple[str | None, ...]]:
+        """The memories written as they are kept: names, values, packed versions, writers."""
+        return self._written
 
     @property
     def seconds(self) -> Sequence[float]:
@@ -327,52 +334,51 @@ class StepLog:
 
     def memory_history(self, name: str) -> dict[str, list[Any]]:
         """Every kept write of memory ``name``: the steps, values, versions and writers."""
-        return self._history(
-            name,
-            lambda k: k.written.names,
-            {
-                "values": lambda k, i: k.written.values[i],
-                "versions": lambda k, i: k.written.versions[i],
-                "writers": lambda k, i: k.written.writers[i],
-            },
-        )
+        with self.changed:
+            kept = list(self.steps)
+        steps: list[int] = []
+        values: list[Any] = []
+        versions: list[int] = []
+        writers: list[str | None] = []
+        version_at = _VERSION.unpack_from
+        where: dict[int, int] = {}  # by the names' id: steps mostly share their lists
+        for k in kept:
+            names, written, packed, written_by = k.columns()
+            i = where.get(id(names))
+            if i is None:
+                i = where[id(names)] = names.index(name) if name in names else -1
+            if i >= 0:
+                steps.append(k.step)
+                values.append(written[i])
+                versions.append(version_at(packed, 8 * i)[0])
+                writers.append(written_by[i])
+        return {"steps": steps, "values": values, "versions": versions, "writers": writers}
 
     def codelet_history(self, name: str) -> dict[str, list[Any]]:
         """Codelet ``name``'s activation, threshold and outcome at every kept step it had a turn."""
-        return self._history(
-            name,
-            lambda k: k.codelets,
-            {
-                "activations": lambda k, i: k.activations[i],
-                "thresholds": lambda k, i: k.thresholds[i],
-                "outcomes": lambda k, i: outcome_text(k.outcomes[i]),
-            },
-        )
-
-    def _history(
-        self,
-        name: str,
-        names: Callable[[Kept], Sequence[str]],
-        columns: dict[str, Callable[[Kept, int], Any]],
-    ) -> dict[str, list[Any]]:
-        """``columns`` of ``name`` at each kept step whose ``names`` list it, and the steps."""
         with self.changed:
             kept = list(self.steps)
-        history: dict[str, list[Any]] = {"steps": [], **{column: [] for column in columns}}
-        steps = history["steps"]
-        reads = [(history[column], read) for column, read in columns.items()]
-        where: dict[int, int] = {}  # by the list's id: steps mostly share their lists
+        steps: list[int] = []
+        activations: list[float] = []
+        thresholds: list[float] = []
+        outcomes: list[Any] = []
+        where: dict[int, int] = {}  # by the names' id: steps mostly share their lists
         for k in kept:
-            listed = names(k)
-            i = where.get(id(listed))
+            names = k.codelets
+            i = where.get(id(names))
             if i is None:
-                i = where[id(listed)] = listed.index(name) if name in listed else -1
-            if i < 0:
-                continue
-            steps.append(k.step)
-            for values, read in reads:
-                values.append(read(k, i))
-        return history
+                i = where[id(names)] = names.index(name) if name in names else -1
+            if i >= 0:
+                steps.append(k.step)
+                activations.append(k.activations[i])
+                thresholds.append(k.thresholds[i])
+                outcomes.append(k.outcomes[i])
+        return {
+            "steps": steps,
+            "activations": activations,
+            "thresholds": thresholds,
+            "outcomes": [outcome_text(o) for o in outcomes],
+        }
 
     def kept(self) -> tuple[int | None, int | None]:
         """The first and last steps kept (``None`` before the first)."""
