@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import signal
 import subprocess
 import sys
 import threading
@@ -420,35 +419,6 @@ def next_step(stream: Any) -> int:
         message = web_client.next_data(stream)
         if "step" in message:
             return int(message["step"]["step"])
-
-
-def test_ctrl_c_stops_a_busy_server_within_two_seconds(tmp_path: Path) -> None:
-    token_file = tmp_path / "token"
-    command = [sys.executable, "-m", "triune.cli", "inspect", str(EXAMPLE), "--port", "0"]
-    process = subprocess.Popen(
-        [*command, "--run", "--speed", "0", "--token-file", str(token_file)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    streams: list[Any] = []
-    try:
-        assert process.stdout is not None
-        url = process.stdout.readline().split(" at ", 1)[1].split(";")[0].split(" ")[0]
-        assert process.stdout.readline().startswith("sign in at " + url + "sign-in?token=")
-        token = token_file.read_text().strip()
-        streams = [web_client.open_stream(url + "events", token) for _ in range(8)]
-        asked = threading.Thread(target=lambda: get(url + "explain/EAT/1000000", token))
-        asked.start()  # refused at once, but asked while every stream is busy
-        process.send_signal(signal.SIGINT)
-        process.wait(timeout=2)
-        asked.join(timeout=2)
-    finally:
-        for stream in streams:
-            stream.close()
-        process.kill()
-        process.wait()
-    assert process.returncode == 0, process.stderr.read() if process.stderr else ""
 
 
 @pytest.mark.parametrize("path", ["", "mind", "status", "steps/1", "history/memory/x", "events"])

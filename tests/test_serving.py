@@ -1,0 +1,67 @@
+"""Every command that serves pages stops on Ctrl-C within two seconds, whatever it serves."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import threading
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from tests import web_client
+from tests.inspector.test_inspector import EXAMPLE, counting_mind
+from triune.core import TraceRecorder
+
+pytest.importorskip("starlette")
+
+
+def recording(folder: Path) -> Path:
+    trace = folder / "run.sqlite"
+    mind = counting_mind()
+    with TraceRecorder.of_mind(trace, mind):
+        mind.run(6)
+    return trace
+
+
+COMMANDS = {
+    "inspect": lambda folder: ["inspect", str(EXAMPLE), "--run", "--speed", "0"],
+    "replay": lambda folder: ["replay", str(recording(folder))],
+    "screen": lambda folder: (
+        ["assistive", "screen", "--at", "HALL1", "--rate", "50", "--sweep", "0.05"]
+    ),
+}
+
+
+@pytest.mark.parametrize("command", list(COMMANDS))
+def test_ctrl_c_stops_a_busy_server_within_two_seconds(tmp_path: Path, command: str) -> None:
+    token_file = tmp_path / "token"
+    serving = ["--port", "0", "--token-file", str(token_file)]
+    process = subprocess.Popen(
+        [sys.executable, "-m", "triune.cli", *COMMANDS[command](tmp_path), *serving],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    streams: list[Any] = []
+    try:
+        assert process.stdout is not None
+        first = process.stdout.readline()
+        url = first.split("http://", 1)[1].split("/", 1)[0]
+        url = f"http://{url}/"
+        assert process.stdout.readline().startswith(f"sign in at {url}sign-in?token=")
+        token = token_file.read_text().strip()
+        streams = [web_client.open_stream(url + "events", token) for _ in range(8)]
+        asked = threading.Thread(target=lambda: web_client.get(url + "explain/EAT/1000000", token))
+        asked.start()  # refused at once, but asked while every stream is busy
+        process.send_signal(signal.SIGINT)
+        process.wait(timeout=2)
+        asked.join(timeout=2)
+    finally:
+        for stream in streams:
+            stream.close()
+        process.kill()
+        process.wait()
+    assert process.returncode == 0, process.stderr.read() if process.stderr else ""
