@@ -248,6 +248,11 @@ class MenuScreen:
         if len(self._frames) > 1:
             self._frames.pop()
 
+    @property
+    def at_home(self) -> bool:
+        """Whether the screen is where :meth:`home` puts it: the main menu, the box top left."""
+        return len(self._frames) == 1 and self.box == 0
+
     def home(self, message: str = "") -> None:
         """Back to the main menu, the box at the top left (no interaction: the world moved)."""
         self._frames = [_Frame(main_menu())]

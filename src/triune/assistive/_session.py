@@ -155,12 +155,7 @@ class ScreenSession:
 
     def safe_moment(self) -> bool:
         """Whether a newer suggestion may be shown now: main menu, box at home, no input lately."""
-        screen = self.screen
-        return (
-            screen.menu.name == "main"
-            and screen.box == 0
-            and self.clock() - self._last_input >= self.hold
-        )
+        return self.screen.at_home and self.clock() - self._last_input >= self.hold
 
     # -- the loop ------------------------------------------------------------------------------
 
