@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import signal
 import subprocess
 import sys
@@ -65,3 +66,21 @@ def test_ctrl_c_stops_a_busy_server_within_two_seconds(tmp_path: Path, command: 
         process.kill()
         process.wait()
     assert process.returncode == 0, process.stderr.read() if process.stderr else ""
+
+
+def test_a_stream_waiting_on_an_idle_server_leaves_no_waiter_behind() -> None:
+    from triune._web import Broadcast
+
+    broadcast = Broadcast()
+
+    async def idle() -> list[bool]:
+        return [await broadcast.wait(broadcast.generation, 0.001) for _ in range(50)]
+
+    assert asyncio.run(idle()) == [False] * 50
+    assert broadcast.waiting == 0
+    broadcast.notify()
+
+    async def woken() -> bool:
+        return await broadcast.wait(0, 1.0)
+
+    assert asyncio.run(woken()) and broadcast.waiting == 0

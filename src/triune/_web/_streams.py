@@ -25,6 +25,12 @@ class Broadcast:
         self._waiters: list[tuple[asyncio.AbstractEventLoop, asyncio.Event]] = []
         self.generation = 0
 
+    @property
+    def waiting(self) -> int:
+        """How many streams wait for news now."""
+        with self._lock:
+            return len(self._waiters)
+
     def notify(self) -> None:
         """Wake every stream (callable from any thread; cheap when none waits)."""
         with self._lock:
@@ -36,15 +42,20 @@ class Broadcast:
     async def wait(self, after: int, timeout: float) -> bool:
         """Wait until the generation passes ``after``; False after ``timeout`` seconds."""
         event = asyncio.Event()
+        waiter = (asyncio.get_running_loop(), event)
         with self._lock:
             if self.generation > after:
                 return True
-            self._waiters.append((asyncio.get_running_loop(), event))
+            self._waiters.append(waiter)
         try:
             await asyncio.wait_for(event.wait(), timeout)
             return True
         except TimeoutError:
             return False
+        finally:  # a stream waiting on an idle server must not pile up waiters
+            with self._lock:
+                if waiter in self._waiters:
+                    self._waiters.remove(waiter)
 
 
 class Stream:
