@@ -88,7 +88,6 @@ class ScreenServer(ServesPages):
         self.sweep_period = sweep_period
         self.keep_alive = keep_alive
         self.lock = threading.Lock()
-        self._changed = threading.Condition(self.lock)
         self._published = session.version
         files = resources.files("triune.assistive").joinpath("screen")
         self._page = files.joinpath("screen.html").read_bytes()
@@ -121,8 +120,6 @@ class ScreenServer(ServesPages):
     def stop(self) -> None:
         """Stop ticking and serving; end every stream and join every thread."""
         self._web.stopping.set()
-        with self._changed:
-            self._changed.notify_all()
         for thread in (self._ticker, self._sweeper):
             if thread is not None:
                 thread.join()
@@ -130,13 +127,13 @@ class ScreenServer(ServesPages):
 
     def advance(self, steps: int = 1) -> None:
         """Step the session ``steps`` times now, and publish what changed."""
-        with self._changed:
+        with self.lock:
             self.session.run(steps)
             self._publish()
 
     def sweep(self, periods: int = 1) -> None:
         """Let ``periods`` periods of the automatic sweep pass now, and publish what changed."""
-        with self._changed:
+        with self.lock:
             for _ in range(periods):
                 self.session.sweep_tick()
             self._publish()
@@ -147,7 +144,7 @@ class ScreenServer(ServesPages):
         Raises:
             StaleViewError: ``version`` is not the screen's version now; nothing was done.
         """
-        with self._changed:
+        with self.lock:
             try:
                 self.session.command(channel, version)
             finally:
@@ -156,13 +153,12 @@ class ScreenServer(ServesPages):
 
     def view(self) -> dict[str, Any]:
         """The session's view, with ``version``: it grows each time what the user sees changes."""
-        with self._changed:
+        with self.lock:
             return self.session.view()
 
     def _publish(self) -> None:
         if self.session.version != self._published:
             self._published = self.session.version
-            self._changed.notify_all()
             self._web.broadcast.notify()
 
     def _tick(self) -> None:

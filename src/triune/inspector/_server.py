@@ -113,8 +113,6 @@ class InspectorServer(ServesPages):
         """Stop stepping and serving; end every stream and join every thread."""
         self.runner.close()
         self._web.stopping.set()
-        with self.log.changed:
-            self.log.changed.notify_all()
         super().stop()
         self.log.close()
         if self.explainer is not None:
