@@ -7,7 +7,7 @@ import threading
 import time
 from array import array
 from collections import deque
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from typing import Any, NamedTuple, cast
 
 from triune._checks import whole
@@ -334,51 +334,51 @@ class StepLog:
 
     def memory_history(self, name: str) -> dict[str, list[Any]]:
         """Every kept write of memory ``name``: the steps, values, versions and writers."""
-        with self.changed:
-            kept = list(self.steps)
         steps: list[int] = []
         values: list[Any] = []
         versions: list[int] = []
         writers: list[str | None] = []
         version_at = _VERSION.unpack_from
-        where: dict[int, int] = {}  # by the names' id: steps mostly share their lists
-        for k in kept:
-            names, written, packed, written_by = k.columns()
-            i = where.get(id(names))
-            if i is None:
-                i = where[id(names)] = names.index(name) if name in names else -1
-            if i >= 0:
-                steps.append(k.step)
-                values.append(written[i])
-                versions.append(version_at(packed, 8 * i)[0])
-                writers.append(written_by[i])
+        for k, i in self._listing(name, lambda k: k.columns()[0]):
+            _, written, packed, written_by = k.columns()
+            steps.append(k.step)
+            values.append(written[i])
+            versions.append(version_at(packed, 8 * i)[0])
+            writers.append(written_by[i])
         return {"steps": steps, "values": values, "versions": versions, "writers": writers}
 
     def codelet_history(self, name: str) -> dict[str, list[Any]]:
         """Codelet ``name``'s activation, threshold and outcome at every kept step it had a turn."""
-        with self.changed:
-            kept = list(self.steps)
         steps: list[int] = []
         activations: list[float] = []
         thresholds: list[float] = []
-        outcomes: list[Any] = []
-        where: dict[int, int] = {}  # by the names' id: steps mostly share their lists
-        for k in kept:
-            names = k.codelets
-            i = where.get(id(names))
-            if i is None:
-                i = where[id(names)] = names.index(name) if name in names else -1
-            if i >= 0:
-                steps.append(k.step)
-                activations.append(k.activations[i])
-                thresholds.append(k.thresholds[i])
-                outcomes.append(k.outcomes[i])
+        outcomes: list[str] = []
+        for k, i in self._listing(name, lambda k: k.codelets):
+            steps.append(k.step)
+            activations.append(k.activations[i])
+            thresholds.append(k.thresholds[i])
+            outcomes.append(outcome_text(k.outcomes[i]))
         return {
             "steps": steps,
             "activations": activations,
             "thresholds": thresholds,
-            "outcomes": [outcome_text(o) for o in outcomes],
+            "outcomes": outcomes,
         }
+
+    def _listing(
+        self, name: str, names_of: Callable[[Kept], tuple[str, ...]]
+    ) -> Iterator[tuple[Kept, int]]:
+        """Each kept step whose ``names_of`` lists ``name``, with its place in that list."""
+        with self.changed:
+            kept = list(self.steps)
+        where: dict[int, int] = {}  # by the list's id: steps mostly share their lists
+        for k in kept:
+            names = names_of(k)
+            i = where.get(id(names))
+            if i is None:
+                i = where[id(names)] = names.index(name) if name in names else -1
+            if i >= 0:
+                yield k, i
 
     def kept(self) -> tuple[int | None, int | None]:
         """The first and last steps kept (``None`` before the first)."""
