@@ -312,9 +312,10 @@ def test_a_user_reading_the_page_gets_what_it_read(seed: int) -> None:
             )
             if page.locator("#message").inner_text() != CHANGED:
                 break
-        expect(page.locator("#events li").last).to_contain_text(
-            f'do action="{read}" suggested=true'
-        )
+        # the agent goes on: its next suggestion may already follow the action in the list
+        shown = page.locator("#events li", has_text=f'do action="{read}" suggested=true')
+        expect(shown).to_have_count(1)
+        expect(page.locator("#events li", has_text=": do action=")).to_have_count(1)
         done = [e for e in server.session.events if e["event"] == "do"]
         assert done == [{"step": done[0]["step"], "event": "do", "action": read, "suggested": True}]
         browser.close()
