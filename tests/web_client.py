@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import socket
+import time
 import urllib.error
 import urllib.request
 from typing import Any
@@ -63,13 +64,15 @@ def open_stream(url: str, token: str | None) -> Any:
     return urllib.request.urlopen(urllib.request.Request(url, headers=bearer(token)), timeout=5)
 
 
-def next_data(stream: Any) -> dict[str, Any]:
-    """The next ``data:`` message of an event stream, as JSON."""
-    while True:
+def next_data(stream: Any, within: float = 5.0) -> dict[str, Any]:
+    """The next ``data:`` message of an event stream, as JSON, if it comes ``within`` seconds."""
+    deadline = time.monotonic() + within
+    while time.monotonic() < deadline:
         line = stream.readline().decode("utf-8")
         assert line, "the stream ended"
         if line.startswith("data: "):
             return dict(json.loads(line[len("data: ") :]))
+    raise AssertionError(f"no message came within {within} s (keep-alives only)")
 
 
 def raw(url: str, request: bytes) -> bytes:

@@ -6,6 +6,7 @@ import json
 import subprocess
 import sys
 import threading
+import time
 import urllib.error
 import urllib.request
 from collections.abc import Iterator
@@ -116,6 +117,24 @@ def test_running_and_pausing_and_the_stream_of_steps(server: InspectorServer) ->
     assert (
         message["writes"]["x"][2] == "inc"
     )  # every write since the last message: value, version, writer
+
+
+def test_a_pause_after_the_last_step_is_still_sent_down_the_stream(
+    server: InspectorServer,
+) -> None:
+    post(server.url + "speed/0.5", server.token)  # a step, then two seconds without one
+    with web_client.open_stream(server.url + "events", server.token) as stream:
+        post(server.url + "control/run", server.token)
+        while not web_client.next_data(stream)["status"]["running"]:
+            pass
+        code, status = post(server.url + "control/pause", server.token)
+        assert code == 200 and not status["running"]
+        deadline = time.monotonic() + 1.5  # no step comes for two seconds
+        while (message := web_client.next_data(stream, deadline - time.monotonic()))["status"][
+            "running"
+        ]:
+            pass
+    assert message["status"]["step"] == status["step"]
 
 
 def test_steps_older_than_the_page_keeps_come_from_the_trace_store(tmp_path: Path) -> None:

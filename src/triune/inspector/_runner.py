@@ -41,8 +41,10 @@ class Runner:
         self._running.set()
 
     def pause(self) -> None:
-        """Stop stepping (the step under way finishes)."""
+        """Stop stepping; returns once the step under way has finished."""
         self._running.clear()
+        with self.lock:  # the loop holds it for the whole of a step
+            pass
 
     def step(self) -> int:
         """Run one step now (pausing first); return its number."""

@@ -249,12 +249,15 @@ class InspectorServer(ServesPages):
         shown = Shown()
         sent = -1
         uncounted = False  # the last message left the counts and times out
+        running = self.runner.running  # as the last message said
         due = counted = clock() - 1.0
         while stream.open:
             generation = stream.broadcast.generation
             latest = self.log.latest_kept()
             fresh = latest is not None and latest.step > sent
-            if latest is not None and (fresh or uncounted):
+            # A pause with no step after it changes the status alone: that is sent too.
+            changed = self.runner.running != running
+            if latest is not None and (fresh or uncounted or changed):
                 # Counts and times change at every step: while the mind runs, once a second;
                 # else at once, and once more after a run, so that they end up right.
                 counting = not fresh or not self.runner.running or clock() >= counted + 1.0
@@ -271,7 +274,9 @@ class InspectorServer(ServesPages):
                     counts = {c.name: c.proc_count for c in self.mind.codelets}
                 uncounted = not counting
                 news = shown.news(latest, counts)
-                message = {"status": self.status(), "step": news, "writes": writes}
+                status = self.status()
+                running = status["running"]
+                message = {"status": status, "step": news, "writes": writes}
                 yield b"data: " + json.dumps(message).encode("utf-8") + b"\n\n"
                 # A schedule, not a pause after the work (a late message is made up for once).
                 due = max(due + period, clock() - period)
