@@ -6,8 +6,9 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-dev
 EXTRAS ?= dev,baselines
 JOBS ?= 2
+TEST_JOBS ?= auto
 
-.PHONY: demo reproduce test lint docs package bench clean
+.PHONY: demo reproduce test pytest lint docs docs-check package bench clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -23,10 +24,13 @@ reproduce: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/triune demo
 
-## The whole test suite: lint, formatting, types, import contracts, the tests, then the package.
-test: lint
-	$(BIN)/python -m pytest
-	$(MAKE) package
+## The whole test suite: lint, formatting, types, import contracts and the docs build, the
+## tests (over $(TEST_JOBS) processes) and the package, side by side; any failure fails it.
+test: $(STAMP)
+	$(MAKE) --no-print-directory --output-sync=line -j4 lint docs-check pytest package
+
+pytest: $(STAMP)
+	$(BIN)/python -m pytest -n $(TEST_JOBS)
 
 ## Build the sdist and, from it, the wheel; install the wheel alone (numpy is its only
 ## dependency) in a clean environment and check every command there: what needs no extra
@@ -43,6 +47,9 @@ lint: $(STAMP)
 	$(BIN)/ruff format --check .
 	$(BIN)/mypy
 	$(BIN)/lint-imports
+
+## The documentation site builds with no warning.
+docs-check: $(STAMP)
 	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet --site-dir .site-check
 
 ## The documentation site (the guide and the API reference from the docstrings), served locally.

@@ -1,6 +1,6 @@
 """A GLAS learning sweep on a Dask cluster, the same to the last bit as made here.
 
-Learns Table 5.3's trees for N = 6..8 from four seeds: first serially, then with the
+Learns Table 5.3's trees for N = 6 and 7 from three seeds: first serially, then with the
 searches spread over a Dask cluster through the ``map`` that ``triune.glas.sweep`` takes.
 Without an address the example starts a cluster of two local workers for itself; with one
 (``tcp://host:8786``, a scheduler started by ``dask scheduler``) it uses that cluster.
@@ -39,7 +39,7 @@ def on(client: Client) -> Callable[[Callable[[Any], Any], Iterable[Any]], Iterat
 
 def learn(mapper: Callable[..., Iterator[Any]] = map) -> list[tuple[int, int, float]]:
     """The best N and fitness for each seed."""
-    results = sweep(EVENTS, range(6, 9), seeds=range(4), n_stimuli=7, n_actions=3, map=mapper)
+    results = sweep(EVENTS, range(6, 8), seeds=range(3), n_stimuli=7, n_actions=3, map=mapper)
     return [(r.seed, r.best.nodes, r.best.fitness) for r in results]
 
 

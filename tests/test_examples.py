@@ -129,6 +129,6 @@ def test_a_sweep_on_a_cluster_is_the_sweep_made_here() -> None:
     pytest.importorskip("distributed")
     lines = run_example("cluster_sweep.py").splitlines()
     # the default learner finds Figure 5.9b's optimum, N = 7 and 43.25, from every seed
-    assert lines == [f"seed {s}: best N = 7, fitness 43.2500" for s in range(4)] + [
+    assert lines == [f"seed {s}: best N = 7, fitness 43.2500" for s in range(3)] + [
         "the same as made here: True"
     ]

@@ -32,6 +32,10 @@ def test_glas_strong_runs_to_a_streak_of_1000(tmp_path: Path) -> None:
         assert her.reference == 598 and her.agrees
 
 
+@pytest.mark.over_budget(
+    reason="the quick configuration's 34 learning runs (six tasks and four popgym games, each "
+    "with GLAS, the resetting walk and an LSTM) are the only run of the glas-tasks report"
+)
 def test_glas_tasks_runs_only_when_named_and_reports_every_task(tmp_path: Path) -> None:
     pytest.importorskip("torch")
     assert "glas-tasks" not in [e.name for e in REGISTRY.select()]
