@@ -1,5 +1,7 @@
 # The two commands of the README, and a few more. Each works on a fresh clone:
 # the first run creates .venv and installs triune into it.
+SHELL := /bin/bash
+.SHELLFLAGS := -o pipefail -c
 PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
@@ -11,8 +13,10 @@ TEST_JOBS ?= auto
 .PHONY: demo reproduce test pytest lint docs docs-check package bench clean
 
 $(STAMP): pyproject.toml
+	@echo "Installing triune with the extras $(EXTRAS) into $(VENV) (a few minutes the first time):"
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[$(EXTRAS)]'
+	$(BIN)/python -m pip install --disable-pip-version-check --progress-bar off -e '.[$(EXTRAS)]' \
+		| { grep --line-buffered -E '^(Collecting|Processing|Installing|Successfully)' || true; }
 	touch $@
 
 ## The main job: regenerate every registered result of the thesis into report/, each

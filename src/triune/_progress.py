@@ -1,8 +1,10 @@
 """A small progress display for long runs, written to standard error.
 
-On a terminal a bar redraws in place. Elsewhere (a log file, a pipe, CI) a task writes a
-line when it starts, a line at least every ``heartbeat`` seconds while it runs (from a
-background thread, so that a long unit of work cannot silence it), and a line when it ends.
+On a terminal a bar redraws in place, as work is done and at least once a second while a
+unit of work runs (its elapsed time moves). Elsewhere (a log file, a pipe, CI) a task writes
+a line when it starts, a line at least every ``heartbeat`` seconds while it runs, and a line
+when it ends. Both clocks run in a background thread, so that a long unit of work cannot
+silence them.
 
 It is written here rather than taken from a progress-bar library because those redraw with
 carriage returns, which a log keeps as one endless line, and stay silent on a pipe; a log
@@ -19,7 +21,9 @@ from typing import TextIO
 
 _WIDTH = 24
 _MIN_INTERVAL = 0.1
-"""Seconds between redraws on a terminal."""
+"""The fewest seconds between two redraws on a terminal."""
+TICK = 1.0
+"""The most seconds between two redraws on a terminal."""
 HEARTBEAT = 30.0
 """Seconds between progress lines on a log, by default."""
 
@@ -27,9 +31,9 @@ HEARTBEAT = 30.0
 class Task:
     """One bar: ``advance()`` it as work is done; closing it prints the final line.
 
-    On a terminal the bar redraws in place (at most ten times a second); elsewhere a line
-    at the start, one every ``progress.heartbeat`` seconds while the task is open, and one
-    at the end (see the module's documentation).
+    On a terminal the bar redraws in place (at most ten times a second, at least once a
+    second); elsewhere a line at the start, one every ``progress.heartbeat`` seconds while
+    the task is open, and one at the end (see the module's documentation).
     """
 
     def __init__(self, progress: Progress, label: str, total: int | None) -> None:
@@ -40,15 +44,20 @@ class Task:
         self._start = time.monotonic()
         self._drawn = 0.0
         self._closed = threading.Event()
-        self._beats: threading.Thread | None = None
-        if progress.enabled and not progress.interactive:
+        self._clock: threading.Thread | None = None
+        clock = None
+        if progress.enabled and progress.interactive:
+            clock = self._tick
+        elif progress.enabled:
             progress.write(f"{label} ...")
             if progress.heartbeat > 0:
-                self._beats = threading.Thread(
-                    target=self._beat, name=f"triune:progress:{label}", daemon=True
-                )
-                self._beats.start()
+                clock = self._beat
         self._draw(force=True)
+        if clock is not None:
+            self._clock = threading.Thread(
+                target=clock, name=f"triune:progress:{label}", daemon=True
+            )
+            self._clock.start()
 
     def advance(self, amount: int = 1) -> None:
         """Count ``amount`` more units of work as done."""
@@ -60,8 +69,8 @@ class Task:
         if self._closed.is_set():
             return
         self._closed.set()
-        if self._beats is not None:
-            self._beats.join()
+        if self._clock is not None:
+            self._clock.join()
         elapsed = time.monotonic() - self._start
         if not self._progress.enabled:
             return
@@ -90,6 +99,10 @@ class Task:
         while not self._closed.wait(self._progress.heartbeat):
             elapsed = time.monotonic() - self._start
             self._progress.write(f"{self.label}: {self._count()} after {elapsed:.0f} s")
+
+    def _tick(self) -> None:
+        while not self._closed.wait(self._progress.tick):
+            self._draw(force=True)
 
     def _line(self, elapsed: float) -> str:
         if self.total:
@@ -121,6 +134,7 @@ class Progress:
         interactive: Redraw bars in place; defaults to whether ``stream`` is a terminal.
         heartbeat: On a log, the most seconds between two lines of an open task
             (0 for none but the first and the last).
+        tick: On a terminal, the most seconds between two redraws of an open task.
     """
 
     def __init__(
@@ -130,6 +144,7 @@ class Progress:
         enabled: bool = True,
         interactive: bool | None = None,
         heartbeat: float = HEARTBEAT,
+        tick: float = TICK,
     ) -> None:
         self.stream = stream if stream is not None else sys.stderr
         self.enabled = enabled
@@ -138,6 +153,7 @@ class Progress:
             interactive = bool(isatty and isatty())
         self.interactive = interactive
         self.heartbeat = heartbeat
+        self.tick = tick
         self._lock = threading.Lock()
 
     def task(self, label: str, total: int | None = None) -> Task:

@@ -244,6 +244,20 @@ def test_progress_on_a_terminal_redraws_a_bar_in_place() -> None:
     assert "[" + "#" * 24 + "] 100% 4/4" in text
 
 
+def test_progress_on_a_terminal_moves_while_a_long_unit_of_work_runs() -> None:
+    stream = io.StringIO()
+    with Progress(stream, interactive=True, tick=0.01).task("sweep", total=2) as task:
+        task.advance()
+        # one long unit of work: the clock redraws the bar while its elapsed time moves
+        for _ in range(1000):
+            seconds = {d.split()[-2] for d in stream.getvalue().split("\r") if "1/2" in d}
+            if len(seconds) >= 3:
+                break
+            threading.Event().wait(0.01)
+    assert len(seconds) >= 3
+    assert not [t for t in threading.enumerate() if t.name == "triune:progress:sweep"]
+
+
 def test_disabled_progress_is_silent() -> None:
     stream = io.StringIO()
     progress = Progress(stream, enabled=False)
