@@ -67,4 +67,3 @@ def pytest_runtest_makereport(
             f"{item.nodeid} took {spent:.1f} s, over the budget of {budget:g} s a test may "
             "take: make it faster, or mark it @pytest.mark.over_budget(reason=...)"
         )
-
