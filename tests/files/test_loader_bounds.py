@@ -25,6 +25,7 @@ from triune.glas import SolutionTree, learn, load_events
 from triune.glas._optimizers import (
     MAX_NEIGHBORHOOD,
     Problem,
+    _moves,
     neighborhood,
     neighborhood_size,
     neighborhoods,
@@ -120,6 +121,22 @@ def problem(n_stimuli: int, exact: bool = True) -> Problem:
     return Problem(load_events(EVENTS), n_stimuli, 3, "published", exact, None, None)
 
 
+def by_definition(problem: Problem, n: int, genome: Any, pairs: bool) -> list[list[int]]:
+    """The neighborhood written as its definition reads: itself, one change, two changes."""
+    moves = _moves(problem, n, genome)
+    out = [list(genome)]
+    for j, v in moves:
+        out.append([v if k == j else g for k, g in enumerate(genome)])
+    if pairs:
+        for a, (j1, v1) in enumerate(moves):
+            for j2, v2 in moves[a + 1 :]:
+                if j1 != j2:
+                    changed = list(genome)
+                    changed[j1], changed[j2] = v1, v2
+                    out.append(changed)
+    return [[int(g) for g in row] for row in out]
+
+
 @settings(max_examples=40)
 @given(
     n=st.integers(1, 5),
@@ -148,6 +165,7 @@ def test_the_neighborhood_is_counted_exactly_and_batched_in_order(
     whole = neighborhood(problem(n_stimuli, exact), n, genome, pairs)
     assert whole.shape[0] == neighborhood_size(problem(n_stimuli, exact), n, pairs)
     assert (whole[0] == genome).all()  # itself first
+    assert whole.tolist() == by_definition(problem(n_stimuli, exact), n, genome, pairs)
     parts = list(neighborhoods(problem(n_stimuli, exact), n, genome, pairs, batch))
     assert all(1 <= p.shape[0] <= batch for p in parts)
     assert (np.concatenate(parts) == whole).all()

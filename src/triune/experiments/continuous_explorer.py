@@ -41,6 +41,11 @@ def run_forager(kind: str, seed: int, ticks: int, gamma: float, theta: float) ->
     }
 
 
+def _run_item(item: tuple[str, int, int, float, float]) -> dict[str, Any]:
+    """:func:`run_forager` on one item (picklable, for the context's processes)."""
+    return run_forager(*item)
+
+
 def _mean(runs: list[dict[str, Any]]) -> dict[str, float]:
     return {key: float(np.mean([r[key] for r in runs])) for key in runs[0]}
 
@@ -54,17 +59,17 @@ def run(context: Context) -> Outcome:
     """Run the three networks over seeds and a sweep of γ and θ."""
     seeds = [context.seed + i for i in range(3 if context.quick else 10)]
     ticks = 200 if context.quick else 500
-    rows: list[dict[str, Any]] = []
+    settings = [(g, t, kind) for g in GAMMAS for t in THETAS for kind in FORAGER_KINDS]
+    items = [(kind, s, ticks, g, t) for g, t, kind in settings for s in seeds]
     with context.progress.task(
         f"three foragers, {len(seeds)} seeds, {len(GAMMAS) * len(THETAS)} settings",
-        total=len(GAMMAS) * len(THETAS) * len(FORAGER_KINDS),
+        total=len(items),
     ) as task:
-        for gamma in GAMMAS:
-            for theta in THETAS:
-                for kind in FORAGER_KINDS:
-                    runs = [run_forager(kind, s, ticks, gamma, theta) for s in seeds]
-                    rows.append({"gamma": gamma, "theta": theta, "kind": kind, **_mean(runs)})
-                    task.advance()
+        runs = context.map(_run_item, items, task.advance)
+    rows: list[dict[str, Any]] = []
+    for k, (gamma, theta, kind) in enumerate(settings):
+        mean = _mean(runs[k * len(seeds) : (k + 1) * len(seeds)])
+        rows.append({"gamma": gamma, "theta": theta, "kind": kind, **mean})
 
     def at(gamma: float, theta: float, kind: str) -> dict[str, Any]:
         return next(r for r in rows if (r["gamma"], r["theta"], r["kind"]) == (gamma, theta, kind))

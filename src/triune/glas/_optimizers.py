@@ -221,32 +221,34 @@ def neighborhood(problem: Problem, n: int, genome: Ints, pairs: bool = True) -> 
 def neighborhoods(
     problem: Problem, n: int, genome: Ints, pairs: bool = True, batch: int = POLISH_BATCH
 ) -> Iterator[Ints]:
-    """:func:`neighborhood` in order, at most ``batch`` genomes at a time."""
-    out: list[Ints] = []
-    for changed in _neighbors(problem, n, genome, pairs):
-        out.append(changed)
-        if len(out) == batch:
-            yield np.asarray(out)
-            out = []
-    if out:
-        yield np.asarray(out)
+    """:func:`neighborhood` in order, at most ``batch`` genomes at a time.
 
-
-def _neighbors(problem: Problem, n: int, genome: Ints, pairs: bool) -> Iterator[Ints]:
+    The order: ``genome`` itself; each single-gene change, by position then value; then each
+    pair of changes at two different positions, the first change's order then the second's.
+    Each batch is built at once from the moves' positions and values.
+    """
     moves = _moves(problem, n, genome)
-    yield genome.copy()
-    for j, v in moves:
-        changed = genome.copy()
-        changed[j] = v
-        yield changed
+    positions = np.asarray([j for j, _ in moves], dtype=np.intp)
+    values = np.asarray([v for _, v in moves], dtype=genome.dtype)
+    m = len(moves)
     if pairs:
-        for a in range(len(moves)):
-            j1, v1 = moves[a]
-            for j2, v2 in moves[a + 1 :]:
-                if j1 != j2:
-                    changed = genome.copy()
-                    changed[j1], changed[j2] = v1, v2
-                    yield changed
+        first, second = np.triu_indices(m, k=1)
+        apart = positions[first] != positions[second]
+        first, second = first[apart], second[apart]
+    else:
+        first = second = np.zeros(0, dtype=np.intp)
+    total = 1 + m + first.size
+    for start in range(0, total, batch):
+        rows = np.arange(start, min(total, start + batch))
+        out = np.tile(genome, (rows.size, 1))
+        single = (rows >= 1) & (rows <= m)
+        move = rows[single] - 1
+        out[single, positions[move]] = values[move]
+        pair = rows > m
+        k = rows[pair] - m - 1
+        out[pair, positions[first[k]]] = values[first[k]]
+        out[pair, positions[second[k]]] = values[second[k]]
+        yield out
 
 
 def polish(problem: Problem, n: int, genome: Ints, value: float) -> tuple[Ints, float, int]:
