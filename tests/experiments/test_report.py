@@ -158,6 +158,19 @@ def test_an_empty_registry_writes_a_report_saying_so(tmp_path: Path) -> None:
     assert "No experiment is registered yet." in (tmp_path / "out" / "report.md").read_text()
 
 
+def test_the_header_names_the_studies_that_run_only_when_named(tmp_path: Path) -> None:
+    reg = ExperimentRegistry()
+    reg.add(Experiment("agreeing", "An agreeing one", "Table 5.1", agreeing))
+    reg.add(Experiment("long", "A long study", "the literature", agreeing, named_only=True))
+    reproduce([], tmp_path / "all", progress=QUIET, registry=reg)
+    text = (tmp_path / "all" / "report.md").read_text()
+    assert "run only when named (`triune reproduce NAME`): `long` (A long study)." in text
+    assert "## A long study" not in text
+    reproduce(["long"], tmp_path / "named", progress=QUIET, registry=reg)
+    text = (tmp_path / "named" / "report.md").read_text()
+    assert "## A long study (`long`)" in text and "run only when named" not in text
+
+
 def test_an_experiment_that_checks_nothing_is_failed(tmp_path: Path) -> None:
     reg = ExperimentRegistry()
     reg.add(Experiment("unjudged", "Judges nothing", "x", unjudged))

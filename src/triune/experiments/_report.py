@@ -135,7 +135,10 @@ def reproduce(
         (scratch / RESULTS_FILE).write_text(
             json.dumps(_results(entries, meta), indent=2) + "\n", encoding="utf-8"
         )
-        (scratch / REPORT_FILE).write_text(render_markdown(entries, meta), encoding="utf-8")
+        left_out = [e for e in registry if e.named_only and e not in experiments]
+        (scratch / REPORT_FILE).write_text(
+            render_markdown(entries, meta, left_out), encoding="utf-8"
+        )
         if target.exists():
             shutil.rmtree(target)
         os.replace(scratch, target)
@@ -237,8 +240,10 @@ def _verdict(check: Check) -> str:
     return check.verdict if check.agrees else f"**{check.verdict}**"
 
 
-def render_markdown(entries: Sequence[Entry], meta: dict[str, Any]) -> str:
-    """The report's Markdown text."""
+def render_markdown(
+    entries: Sequence[Entry], meta: dict[str, Any], left_out: Sequence[Experiment] = ()
+) -> str:
+    """The report's Markdown text; ``left_out``: the experiments that run only when named."""
     configuration = (
         "the quick (reduced) configuration" if meta["quick"] else "the full configuration"
     )
@@ -253,6 +258,14 @@ def render_markdown(entries: Sequence[Entry], meta: dict[str, Any]) -> str:
     if not entries:
         lines += ["No experiment is registered yet.", ""]
         return "\n".join(lines)
+    if left_out:
+        lines += [
+            "Not in this report: the long studies that add no result of the thesis and run "
+            "only when named (`triune reproduce NAME`): "
+            + "; ".join(f"`{e.name}` ({_cell(e.title)})" for e in left_out)
+            + ".",
+            "",
+        ]
     lines += [
         "An experiment *agrees* when every check that can be compared agrees with its "
         "reference, *differs* when some check does not (its section lists which), and "

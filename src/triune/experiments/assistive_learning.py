@@ -6,6 +6,9 @@ on the same wants and interface errors: ``none``, ``thesis``, ``markov1``, ``lea
 and the thesis' network together) and ``oracle``. Runs are spread over the context's processes
 (``triune reproduce --jobs N``); each is seeded on its own, so the result does not depend on
 how they are spread.
+
+It runs only when named (``triune reproduce assistive-learning``): its 300 simulated months
+take about as long as the thesis' results together, and it reproduces none of them.
 """
 
 from __future__ import annotations
@@ -69,6 +72,7 @@ def run_all(
     title="The triune agent: GLAS learns the user's routine, the behavior network deliberates",
     reproduces="an extension: the thesis' conclusion asks for GLAS in the behavior network "
     "and an assistant that learns the user's preferences",
+    named_only=True,
 )
 def run(context: Context) -> Outcome:
     """Five agents, three profiles, on the same wants and errors."""

@@ -9,6 +9,9 @@ supervised LSTM run in the same harness as the two-epoch criterion, on the same 
 so does GLAS with the resetting walk (an intermediate node seeing a stimulus none of its
 children holds moves on as an end node does), which needs no error to forget a context it has
 not learned.
+
+It runs only when named (``triune reproduce glas-strong``): its sixty runs to a streak of
+1,000 take longer than the thesis' results together, and it reproduces none of them.
 """
 
 from __future__ import annotations
@@ -47,6 +50,7 @@ def median_or_none(values: list[int] | list[float]) -> float | None:
     title="On-line GLAS and the LSTM under the strong criterion: 1,000 correct in a row",
     reproduces="the standard 1-2-AX task of the later literature (HER, DNC, LSTM)",
     extras=("gym", "baselines"),
+    named_only=True,
 )
 def run(context: Context) -> Outcome:
     """GLAS and the LSTM to 1,000 consecutive correct greedy answers, over seeds."""
