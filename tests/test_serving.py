@@ -36,12 +36,20 @@ COMMANDS = {
 }
 
 
+AS_IN_A_TERMINAL = (
+    "import signal, sys; signal.signal(signal.SIGINT, signal.default_int_handler); "
+    "from triune.cli import main; sys.exit(main(sys.argv[1:]))"
+)
+"""``triune`` as a terminal starts it: a suite run in the background (``make test &``, a CI
+runner) hands its children SIGINT ignored, and a command started so rightly ignores Ctrl-C."""
+
+
 @pytest.mark.parametrize("command", list(COMMANDS))
 def test_ctrl_c_stops_a_busy_server_within_two_seconds(tmp_path: Path, command: str) -> None:
     token_file = tmp_path / "token"
     serving = ["--port", "0", "--token-file", str(token_file)]
     process = subprocess.Popen(
-        [sys.executable, "-m", "triune.cli", *COMMANDS[command](tmp_path), *serving],
+        [sys.executable, "-c", AS_IN_A_TERMINAL, *COMMANDS[command](tmp_path), *serving],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
