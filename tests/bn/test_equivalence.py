@@ -5,12 +5,13 @@ from __future__ import annotations
 import itertools
 from dataclasses import dataclass
 
+import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tests.bn.reference import ReferenceNetwork
-from triune.bn import THETA_DECAY, Behavior, BehaviorNetwork, Goals, Parameters
+from triune.bn import THETA_DECAY, Behavior, BehaviorNetwork, Goals, Parameters, step_terms
 
 PROPS = [f"p{i}" for i in range(7)]
 
@@ -115,3 +116,29 @@ def test_invariants(bs: list[Behavior], world: World, params: Parameters) -> Non
             assert result.selected_activation is not None
             assert result.selected_activation >= theta_now
         assert not (result.goals & set(state) & (world.once_only - world.permanent))
+
+
+@settings(max_examples=150, deadline=None)
+@given(bs=behaviors(), world=worlds, params=parameters, holds=st.integers(1, 3))
+def test_a_state_that_holds_gives_the_terms_computed_anew(
+    bs: list[Behavior], world: World, params: Parameters, holds: int
+) -> None:
+    """What a step keeps from a state while it holds changes no number, to the last bit."""
+    network = BehaviorNetwork(
+        bs, params, goals=Goals(world.permanent, world.once_only, world.protected)
+    )
+    for state in world.timeline:
+        network.set_state(state)
+        for _ in range(holds):
+            network.set_state(set(state))  # the same state again: what was kept holds
+            links = network.links
+            alpha = np.array([network.activation(n) for n in links.names])
+            ours = network.step()
+            s = np.array([p in state for p in links.propositions], dtype=bool)
+            g = np.array([p in ours.goals for p in links.propositions], dtype=bool)
+            r = np.array(
+                [p in world.protected and p in state for p in links.propositions], dtype=bool
+            )
+            anew = step_terms(links, alpha, s, g, r)
+            assert ours.terms.raw.tobytes() == anew.raw.tobytes()
+            assert ours.terms.executable.tolist() == anew.executable.tolist()

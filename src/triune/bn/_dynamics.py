@@ -70,7 +70,49 @@ class Terms:
     executability: Floats | None = None
 
 
-def step_terms(links: Links, alpha: Floats, s: Bools, g: Bools | Floats, r: Bools) -> Terms:
+@dataclass(frozen=True, eq=False)
+class StateTerms:
+    """What a step computes from the world state S(t) alone, for as long as it holds.
+
+    Each link's weight is multiplied by whether it is on (1 or 0) before the activations
+    are: ``α · (w · on)`` is ``(α · w) · on`` to the bit for any finite α, so a step from
+    these gives the same numbers as one that computes them anew.
+    """
+
+    executable: Bools
+    state: Floats
+    backward_weights: Floats
+    forward_weights: Floats
+    take_weights: Floats
+    rev_on: Bools
+
+
+def state_terms(links: Links, s: Bools) -> StateTerms:
+    """The terms of a step that depend on the truth vector ``s`` of S(t) alone."""
+    n = links.n
+    executable = links.executable(s)
+    sf = s.astype(np.float64)
+    state = scatter(links.pre_b, links.w_state * sf[links.pre_p], n)
+    bw_on = ~executable[links.bw_x] & ~s[links.bw_j]
+    fw_on = executable[links.fw_x] & ~s[links.fw_j]
+    pairs = links.pair_x.size
+    take_weights = links.tk_w * sf[links.tk_j]
+    pair_on = scatter(links.tk_pair, sf[links.tk_j], pairs) > 0
+    rev = links.pair_rev
+    rev_on = np.where(rev >= 0, pair_on[np.maximum(rev, 0)], False) if pairs else pair_on
+    return StateTerms(
+        executable, state, links.bw_w * bw_on, links.fw_w * fw_on, take_weights, rev_on
+    )
+
+
+def step_terms(
+    links: Links,
+    alpha: Floats,
+    s: Bools,
+    g: Bools | Floats,
+    r: Bools,
+    fixed: StateTerms | None = None,
+) -> Terms:
     """Compute every term of a step from the previous activations ``alpha``.
 
     Args:
@@ -80,24 +122,22 @@ def step_terms(links: Links, alpha: Floats, s: Bools, g: Bools | Floats, r: Bool
         g: G(t), the current goals, as a vector (as floats when a learner's advice adds
             to them).
         r: R(t) = P ∩ S(t), as a vector.
+        fixed: :func:`state_terms` of ``links`` and ``s``, when kept from an earlier step
+            in the same state (else computed here).
     """
     n = links.n
-    executable = links.executable(s)
-    sf = s.astype(np.float64)
-    state = scatter(links.pre_b, links.w_state * sf[links.pre_p], n)
+    fixed = fixed if fixed is not None else state_terms(links, s)
     goals = scatter(links.add_b, links.w_goal * g[links.add_p], n)
     protect = scatter(links.del_b, links.w_protect * r[links.del_p], n)
-    bw_on = ~executable[links.bw_x] & ~s[links.bw_j]
-    backward = scatter(links.bw_y, alpha[links.bw_x] * links.bw_w * bw_on, n)
-    fw_on = executable[links.fw_x] & ~s[links.fw_j]
-    forward = scatter(links.fw_y, alpha[links.fw_x] * links.fw_w * fw_on, n)
-    take = _take(links, alpha, s, sf)
-    raw = alpha + state + goals - protect + backward + forward - take
+    backward = scatter(links.bw_y, alpha[links.bw_x] * fixed.backward_weights, n)
+    forward = scatter(links.fw_y, alpha[links.fw_x] * fixed.forward_weights, n)
+    take = _take(links, alpha, fixed)
+    raw = alpha + fixed.state + goals - protect + backward + forward - take
     clamped, scale, scaled = normalize(raw, links.parameters.pi)
     return Terms(
         alpha,
-        executable,
-        state,
+        fixed.executable,
+        fixed.state,
         goals,
         protect,
         backward,
@@ -124,16 +164,13 @@ def normalize(raw: Floats, pi: float) -> tuple[Floats, float, Floats]:
     return clamped, scale, scaled
 
 
-def _take(links: Links, alpha: Floats, s: Bools, sf: Floats) -> Floats:
+def _take(links: Links, alpha: Floats, fixed: StateTerms) -> Floats:
     n, pairs = links.n, links.pair_x.size
     if pairs == 0:
         return np.zeros(n)
-    link_value = alpha[links.pair_x[links.tk_pair]] * links.tk_w * sf[links.tk_j]
+    link_value = alpha[links.pair_x[links.tk_pair]] * fixed.take_weights
     pair_sum = scatter(links.tk_pair, link_value, pairs)
-    pair_on = scatter(links.tk_pair, sf[links.tk_j], pairs) > 0
-    rev = links.pair_rev
-    rev_on = np.where(rev >= 0, pair_on[np.maximum(rev, 0)], False)
-    spared = weaker(alpha[links.pair_x], alpha[links.pair_y]) & rev_on
+    spared = weaker(alpha[links.pair_x], alpha[links.pair_y]) & fixed.rev_on
     taken = np.where(spared, 0.0, np.minimum(pair_sum, alpha[links.pair_y]))
     return scatter(links.pair_y, taken, n)
 

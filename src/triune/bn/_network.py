@@ -13,7 +13,14 @@ from triune._jsonable import to_jsonable
 from triune._limits import brief
 from triune.bn._advice import checked_advice, with_advice
 from triune.bn._behavior import Behavior, resource_amounts
-from triune.bn._dynamics import Selection, Terms, select, step_terms
+from triune.bn._dynamics import (
+    Selection,
+    StateTerms,
+    Terms,
+    select,
+    state_terms,
+    step_terms,
+)
 from triune.bn._extended import (
     extended_terms,
     goal_vectors,
@@ -225,6 +232,7 @@ class BehaviorNetwork:
         self._step = 0
         self._links: Links | None = None
         self._vectors: tuple[Any, ...] | None = None
+        self._fixed: tuple[tuple[int, int], StateTerms] | None = None
         self._tau: tuple[tuple[int, int], Floats] | None = None
         self._advice: dict[str, float] = {}
         self._uses: tuple[tuple[Any, ...], Any] | None = None
@@ -291,7 +299,7 @@ class BehaviorNetwork:
         if self._links is None:
             self._check_behaviors()
             self._links = compile_links(self._behaviors, self._parameters)
-            self._vectors = None
+            self._vectors = self._fixed = None
         return self._links
 
     @property
@@ -337,9 +345,11 @@ class BehaviorNetwork:
 
     def set_state(self, propositions: Iterable[str] | Mapping[str, float]) -> None:
         """Replace the world state: the true propositions, or (extended) their truth values."""
-        self._truth = {p: v for p, v in self._truth_values(propositions).items() if v > 0.0}
-        self._state = set(self._truth)
-        self._state_version += 1
+        truth = {p: v for p, v in self._truth_values(propositions).items() if v > 0.0}
+        if list(truth.items()) != list(self._truth.items()):  # else what is kept holds
+            self._truth = truth
+            self._state = set(truth)
+            self._state_version += 1
 
     def update_state(
         self, set: Iterable[str] | Mapping[str, float] = (), unset: Iterable[str] = ()
@@ -444,7 +454,7 @@ class BehaviorNetwork:
             else:
                 s, g, r = self._truth_vectors(links)
                 goals = with_advice(links, g, self._advice) if self._advice else g
-                terms = step_terms(links, alpha, s, goals, r)
+                terms = step_terms(links, alpha, s, goals, r, self._state_terms(links, s))
         if not np.isfinite(terms.scaled).all():
             raise StateError(
                 f"behavior network: activations overflowed at step {self._step} "
@@ -520,6 +530,13 @@ class BehaviorNetwork:
     def truth_vectors(self) -> tuple[Bools, Bools, Bools]:
         """S(t), G(t) and R(t) as boolean vectors over ``links.propositions``."""
         return self._truth_vectors(self.links)
+
+    def _state_terms(self, links: Links, s: Bools) -> StateTerms:
+        """The step's terms that depend on S(t) alone, kept while the state holds."""
+        key = (id(links), self._state_version)
+        if self._fixed is None or self._fixed[0] != key:
+            self._fixed = (key, state_terms(links, s))
+        return self._fixed[1]
 
     def _truth_vectors(self, links: Links) -> tuple[Bools, Bools, Bools]:
         key = (id(links), self._state_version)
