@@ -10,7 +10,7 @@ EXTRAS ?= dev,baselines
 JOBS ?= 2
 TEST_JOBS ?= auto
 
-.PHONY: demo reproduce test pytest lint docs docs-check package bench clean
+.PHONY: demo reproduce test pytest kernels lint docs docs-check package bench clean
 
 $(STAMP): pyproject.toml
 	@echo "Installing triune with the extras $(EXTRAS) into $(VENV) (a few minutes the first time):"
@@ -28,13 +28,18 @@ reproduce: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/triune demo
 
-## The whole test suite: lint, formatting, types, import contracts and the docs build, the
-## tests (over $(TEST_JOBS) processes) and the package, side by side; any failure fails it.
+## The whole test suite: lint, formatting, types, import contracts, the docs build and the
+## package side by side (while GLAS's compiled kernels fill their cache), then the tests over
+## $(TEST_JOBS) processes, with the machine to themselves; any failure fails it.
 test: $(STAMP)
-	$(MAKE) --no-print-directory --output-sync=line -j4 lint docs-check pytest package
+	$(MAKE) --no-print-directory --output-sync=line -j4 lint docs-check package kernels
+	$(MAKE) --no-print-directory pytest
 
 pytest: $(STAMP)
 	$(BIN)/python -m pytest -n $(TEST_JOBS)
+
+kernels: $(STAMP)
+	$(BIN)/python -c 'from tests._compiled import compile_kernels; compile_kernels()'
 
 ## Build the sdist and, from it, the wheel; install the wheel alone (numpy is its only
 ## dependency) in a clean environment and check every command there: what needs no extra
