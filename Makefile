@@ -36,7 +36,7 @@ test: $(STAMP)
 	$(MAKE) --no-print-directory pytest
 
 pytest: $(STAMP)
-	$(BIN)/python -m pytest -n $(TEST_JOBS)
+	$(BIN)/python -m pytest -n $(TEST_JOBS) --durations=15
 
 kernels: $(STAMP)
 	$(BIN)/python -c 'from tests._compiled import compile_kernels; compile_kernels()'

@@ -146,15 +146,15 @@ def test_glas_learn_sweeps_seeds_and_optimizers_the_same_on_a_cluster(
     cluster: Any, capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     args = ["glas", "learn", str(TABLE_5_3_EVENTS), "--nodes", "4", "--seeds", "0-2"]
-    args += ["--optimizer", "default,sa", "--json", "--quiet"]
+    args += ["--optimizer", "default,ga-thesis", "--json", "--quiet"]
     assert main(args) == 0
     serial = json.loads(capsys.readouterr().out)
     assert main([*args, "--dask", cluster.scheduler_address]) == 0
     assert json.loads(capsys.readouterr().out) == serial
     runs = serial["runs"]
     assert [(r["optimizer"], r["seed"]) for r in runs] == [
-        (o, s) for o in ("default", "sa") for s in (0, 1, 2)
+        (o, s) for o in ("default", "ga-thesis") for s in (0, 1, 2)
     ]
     alone = ["glas", "learn", str(TABLE_5_3_EVENTS), "--nodes", "4", "--seed", "1"]
-    assert main([*alone, "--optimizer", "sa", "--json", "--quiet"]) == 0
+    assert main([*alone, "--optimizer", "ga-thesis", "--json", "--quiet"]) == 0
     assert json.loads(capsys.readouterr().out) == {k: runs[4][k] for k in ("results", "best")}

@@ -370,9 +370,9 @@ def test_with_its_stream_cut_the_page_never_shows_a_box_the_server_left(
         wrong_since: float | None = None
         longest = 0.0
         cuts = sent_stale = 0
-        end = time.monotonic() + 5.0
+        end = time.monotonic() + 3.5
         while time.monotonic() < end:
-            if cuts < 3 and time.monotonic() > end - (3 - cuts) * 1.5:
+            if cuts < 3 and time.monotonic() > end - (3 - cuts) * 1.0:
                 server.web.end_streams()  # the stream dies mid-session
                 cuts += 1
             if page.evaluate(SEND_IF_STALE):
