@@ -19,11 +19,15 @@ import time
 from types import TracebackType
 from typing import TextIO
 
+from triune._limits import clip
+
 _WIDTH = 24
 _MIN_INTERVAL = 0.1
 """The fewest seconds between two redraws on a terminal."""
 TICK = 1.0
 """The most seconds between two redraws on a terminal."""
+UNIT_LENGTH = 40
+"""The most characters the line gives the unit under way."""
 HEARTBEAT = 30.0
 """Seconds between progress lines on a log, by default."""
 
@@ -41,6 +45,8 @@ class Task:
         self.label = label
         self.total = total
         self.done = 0
+        self.unit: str | None = None
+        """The unit of work under way, as the line names it (``None``: not named)."""
         self._start = time.monotonic()
         self._drawn = 0.0
         self._closed = threading.Event()
@@ -62,6 +68,11 @@ class Task:
     def advance(self, amount: int = 1) -> None:
         """Count ``amount`` more units of work as done."""
         self.done += amount
+        self._draw()
+
+    def under_way(self, unit: str | None) -> None:
+        """Name the unit of work under way on the line (``None``: name none)."""
+        self.unit = None if unit is None else clip(unit, UNIT_LENGTH)
         self._draw()
 
     def close(self) -> None:
@@ -98,21 +109,24 @@ class Task:
     def _beat(self) -> None:
         while not self._closed.wait(self._progress.heartbeat):
             elapsed = time.monotonic() - self._start
-            self._progress.write(f"{self.label}: {self._count()} after {elapsed:.0f} s")
+            at = f", at {self.unit}" if self.unit else ""
+            self._progress.write(f"{self.label}: {self._count()} after {elapsed:.0f} s{at}")
 
     def _tick(self) -> None:
         while not self._closed.wait(self._progress.tick):
             self._draw(force=True)
 
     def _line(self, elapsed: float) -> str:
+        at = f"  {self.unit}" if self.unit and not self._closed.is_set() else ""
         if self.total:
             share = min(1.0, self.done / self.total)
             filled = round(share * _WIDTH)
             bar = "#" * filled + "-" * (_WIDTH - filled)
             return (
-                f"{self.label:<24} [{bar}] {share:4.0%} {self.done}/{self.total} {elapsed:6.1f} s"
+                f"{self.label:<24} [{bar}] {share:4.0%} {self.done}/{self.total} "
+                f"{elapsed:6.1f} s{at}"
             )
-        return f"{self.label:<24} {self.done} done {elapsed:6.1f} s"
+        return f"{self.label:<24} {self.done} done {elapsed:6.1f} s{at}"
 
     def _draw(self, force: bool = False) -> None:
         progress = self._progress

@@ -271,6 +271,31 @@ def test_progress_on_a_terminal_moves_while_a_long_unit_of_work_runs() -> None:
     assert not [t for t in threading.enumerate() if t.name == "triune:progress:sweep"]
 
 
+def test_a_map_names_the_unit_under_way(tmp_path: Path) -> None:
+    stream = io.StringIO()
+    progress = Progress(stream, interactive=True, tick=3600)
+    context = Context(seed=0, quick=True, directory=tmp_path, progress=progress)
+    items = [("LSTM (supervised)", 0), ("GLAS", 1), ("GLAS", 2)]
+    named: list[str | None] = []
+
+    def run(item: tuple[str, int]) -> int:
+        named.append(task.unit)  # made here, in order: the line names this very run
+        return item[1]
+
+    with progress.task("runs", total=3) as task:
+        assert context.map(run, items, task) == [0, 1, 2]
+    assert named == ["LSTM (supervised), 0", "GLAS, 1", "GLAS, 2"] and task.unit is None
+    assert "3/3" in stream.getvalue() and "runs" in stream.getvalue()
+    log = io.StringIO()
+    with Progress(log, interactive=False, heartbeat=0.01).task("runs", total=1) as beating:
+        beating.under_way("GLAS, 7")
+        for _ in range(1000):
+            if ", at GLAS, 7" in log.getvalue():
+                break
+            threading.Event().wait(0.01)
+    assert "runs: 0/1 (0%) after 0 s, at GLAS, 7" in log.getvalue()
+
+
 def test_disabled_progress_is_silent() -> None:
     stream = io.StringIO()
     progress = Progress(stream, enabled=False)

@@ -13,7 +13,7 @@ from typing import Any, Literal, TypeVar, get_args
 import numpy as np
 
 from triune._parallel import Mapper
-from triune._progress import Progress
+from triune._progress import Progress, Task
 from triune.errors import ExperimentError
 
 
@@ -167,19 +167,27 @@ class Context:
         self,
         fn: Callable[[Any], R],
         items: Sequence[Any],
-        advance: Callable[[], None] | None = None,
+        advance: Task | Callable[[], None] | None = None,
     ) -> list[R]:
         """``fn`` over ``items``, the results in order, made by :attr:`mapper`.
 
         Unless the runs are made here, ``fn`` and the items must be picklable. Each run
         must depend on its item alone (its own seed), so that the results do not depend on
-        where it ran. ``advance`` is called as each result comes.
+        where it ran. ``advance`` is called as each result comes; a progress
+        :class:`~triune._progress.Task` is advanced, and its line names the item whose
+        result comes next (the oldest under way).
         """
+        task = advance if isinstance(advance, Task) else None
+        step = advance.advance if isinstance(advance, Task) else advance
         out: list[R] = []
+        if task is not None and items:
+            task.under_way(unit_name(items[0]))
         for result in self.mapper(fn, items):
             out.append(result)
-            if advance is not None:
-                advance()
+            if task is not None:
+                task.under_way(unit_name(items[len(out)]) if len(out) < len(items) else None)
+            if step is not None:
+                step()
         return out
 
     def figure_path(self, stem: str, suffix: str = ".png") -> tuple[Path, str]:
@@ -198,6 +206,14 @@ class Context:
             return importlib.import_module("matplotlib.pyplot")
         except ImportError:
             return None
+
+
+def unit_name(item: Any) -> str:
+    """An item of a map as a progress line names it: a tuple's words and numbers, or its text."""
+    if isinstance(item, tuple):
+        parts = [unit_name(x) for x in item if isinstance(x, str | int | float | tuple)]
+        return ", ".join(parts)
+    return str(item) if isinstance(item, str | int | float) else type(item).__name__
 
 
 Run = Callable[[Context], Outcome]

@@ -83,7 +83,7 @@ def run(context: Context) -> Outcome:
         f"{len(SHIPPED_PROFILES)} users × {len(AGENTS)} agents × {len(seeds)} seeds, {days} days",
         total=total,
     ) as task:
-        runs = run_all(context, SHIPPED_PROFILES, seeds, days, task.advance)
+        runs = run_all(context, SHIPPED_PROFILES, seeds, days, task)
     first = shipped_profile(SHIPPED_PROFILES[0], load_building())  # the users share both
     wants = first.wants_per_day
     table = _table(runs, wants)

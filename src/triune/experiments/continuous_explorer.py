@@ -65,7 +65,7 @@ def run(context: Context) -> Outcome:
         f"three foragers, {len(seeds)} seeds, {len(GAMMAS) * len(THETAS)} settings",
         total=len(items),
     ) as task:
-        runs = context.map(_run_item, items, task.advance)
+        runs = context.map(_run_item, items, task)
     rows: list[dict[str, Any]] = []
     for k, (gamma, theta, kind) in enumerate(settings):
         mean = _mean(runs[k * len(seeds) : (k + 1) * len(seeds)])

@@ -88,7 +88,7 @@ def run(context: Context) -> Outcome:
     ) as task:
         items = [(agent, seed, ticks, THETA) for agent in AGENTS for seed in seeds]
         items += [(a, s, ticks, t) for t in thetas for a in AGENTS for s in seeds]
-        results = iter(context.map(_run_item, items, task.advance))
+        results = iter(context.map(_run_item, items, task))
         for agent in AGENTS:
             runs[agent] = [next(results) for _ in seeds]
         for theta in thetas:

@@ -99,7 +99,7 @@ def run(context: Context) -> Outcome:
         f"three sweeps of N = 2..9, exhaustive searches up to N = {exhaustive_up_to}",
         total=len(searches),
     ) as task:
-        results = iter(context.map(_search, searches, task.advance))
+        results = iter(context.map(_search, searches, task))
     one_start = None if context.quick else next(results)
     for optimizer, profile in runs:
         per_n = [next(results).results[0] for _ in nodes]

@@ -153,9 +153,7 @@ def run(context: Context) -> Outcome:
         f"{len(task_seeds)} seeds)",
         total=len(items),
     ) as task:
-        results = context.map(
-            partial(_contend, contenders, budget, iterations), items, task.advance
-        )
+        results = context.map(partial(_contend, contenders, budget, iterations), items, task)
     runs = [r for (name, _), r in zip(items, results, strict=True) if name == FIGURE_6_2]
     task_runs: dict[str, list[Any]] = {name: [] for name in contenders}
     for (name, _), result in zip(items, results, strict=True):

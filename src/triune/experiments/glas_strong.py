@@ -65,7 +65,7 @@ def run(context: Context) -> Outcome:
     with context.progress.task(
         f"strong criterion, 3 learners × {len(seeds)} seeds", total=len(pairs)
     ) as task:
-        results = context.map(_contend, [(n, budgets[n], s) for n, s in pairs], task.advance)
+        results = context.map(_contend, [(n, budgets[n], s) for n, s in pairs], task)
     by_name: dict[str, list[Any]] = {"GLAS": [], RESETTING: [], "LSTM": []}
     for (name, _), result in zip(pairs, results, strict=True):
         by_name[name].append(result)

@@ -95,8 +95,8 @@ def run(context: Context) -> Outcome:
         f"{len(POPGYM)} popgym tasks × {len(EPISODIC_LEARNERS)} learners × {len(pop_seeds)} seeds",
         total=len(items) + len(pop_items),
     ) as task_bar:
-        popgym_results = context.map(_run_popgym, pop_items, task_bar.advance)
-        results = context.map(_run, items, task_bar.advance)
+        popgym_results = context.map(_run_popgym, pop_items, task_bar)
+        results = context.map(_run, items, task_bar)
     popgym = _popgym_table(popgym_results)
     table: dict[str, dict[str, dict[str, Any]]] = {task: {} for task in TASKS}
     firsts = items[:: len(seeds)]  # one (learner, task) a chunk of seeds
