@@ -184,10 +184,10 @@ class Context:
             task.under_way(unit_name(items[0]))
         for result in self.mapper(fn, items):
             out.append(result)
-            if task is not None:
-                task.under_way(unit_name(items[len(out)]) if len(out) < len(items) else None)
             if step is not None:
                 step()
+            if task is not None:
+                task.under_way(unit_name(items[len(out)]) if len(out) < len(items) else None)
         return out
 
     def figure_path(self, stem: str, suffix: str = ".png") -> tuple[Path, str]:
