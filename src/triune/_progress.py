@@ -13,6 +13,7 @@ needs whole lines at a steady pace, and a numpy-only install needs no other pack
 
 from __future__ import annotations
 
+import os
 import sys
 import threading
 import time
@@ -26,6 +27,8 @@ _MIN_INTERVAL = 0.1
 """The fewest seconds between two redraws on a terminal."""
 TICK = 1.0
 """The most seconds between two redraws on a terminal."""
+DEFAULT_COLUMNS = 100
+"""A row's characters when the stream tells none."""
 UNIT_LENGTH = 40
 """The most characters the line gives the unit under way."""
 HEARTBEAT = 30.0
@@ -117,16 +120,25 @@ class Task:
             self._draw(force=True)
 
     def _line(self, elapsed: float) -> str:
+        """The bar as one terminal row, padded over the row drawn before.
+
+        Where the row is short the label is cut first, then the bar narrows, then goes; the
+        count, the elapsed time and the run under way stay as long as they fit.
+        """
         at = f"  {self.unit}" if self.unit and not self._closed.is_set() else ""
-        if self.total:
-            share = min(1.0, self.done / self.total)
-            filled = round(share * _WIDTH)
-            bar = "#" * filled + "-" * (_WIDTH - filled)
-            return (
-                f"{self.label:<24} [{bar}] {share:4.0%} {self.done}/{self.total} "
-                f"{elapsed:6.1f} s{at}"
-            )
-        return f"{self.label:<24} {self.done} done {elapsed:6.1f} s{at}"
+        row = self._progress.columns() - 1  # a full row would wrap, and \r redraws one row
+        tail = f"{self.done} done {elapsed:6.1f} s{at}"
+        total = self.total or 0
+        for width in (_WIDTH, _WIDTH // 2, 0) if total else ():
+            share = min(1.0, self.done / total)
+            filled = round(share * width)
+            bar = f"[{'#' * filled}{'-' * (width - filled)}] " if width else ""
+            tail = f"{bar}{share:4.0%} {self.done}/{total} {elapsed:6.1f} s{at}"
+            if len(tail) + 9 <= row:
+                break
+        room = max(8, row - len(tail) - 1)
+        label = clip(self.label, room)
+        return clip(f"{label:<{min(24, room)}} {tail}", row).ljust(row)
 
     def _draw(self, force: bool = False) -> None:
         progress = self._progress
@@ -149,6 +161,8 @@ class Progress:
         heartbeat: On a log, the most seconds between two lines of an open task
             (0 for none but the first and the last).
         tick: On a terminal, the most seconds between two redraws of an open task.
+        columns: On a terminal, the characters of a row; defaults to the terminal's width
+            (100 when the stream has none).
     """
 
     def __init__(
@@ -159,6 +173,7 @@ class Progress:
         interactive: bool | None = None,
         heartbeat: float = HEARTBEAT,
         tick: float = TICK,
+        columns: int | None = None,
     ) -> None:
         self.stream = stream if stream is not None else sys.stderr
         self.enabled = enabled
@@ -168,7 +183,17 @@ class Progress:
         self.interactive = interactive
         self.heartbeat = heartbeat
         self.tick = tick
+        self._columns = columns
         self._lock = threading.Lock()
+
+    def columns(self) -> int:
+        """The characters of a terminal row (asked of the terminal at each redraw)."""
+        if self._columns is not None:
+            return max(20, self._columns)
+        try:
+            return max(20, os.get_terminal_size(self.stream.fileno()).columns)
+        except (AttributeError, OSError, ValueError):
+            return DEFAULT_COLUMNS
 
     def task(self, label: str, total: int | None = None) -> Task:
         """Start a bar for ``total`` units of work (``None`` when unknown)."""

@@ -296,6 +296,23 @@ def test_a_map_names_the_unit_under_way(tmp_path: Path) -> None:
     assert "runs: 0/1 (0%) after 0 s, at GLAS, 7" in log.getvalue()
 
 
+def test_a_bar_fits_its_terminal_row_and_covers_the_row_before() -> None:
+    stream = io.StringIO()
+    progress = Progress(stream, interactive=True, tick=0.01, columns=60)
+    label = "Figure 6.2 (20 agents) and the standard task (3 learners × 20 seeds)"
+    with progress.task(label, total=80) as task:
+        task.advance()
+        task.under_way("LSTM (supervised), 3")
+        for _ in range(1000):  # the clock redraws the row with the run under way
+            if " s  LSTM (supervised), 3" in stream.getvalue():
+                break
+            threading.Event().wait(0.01)
+    rows = stream.getvalue().rstrip("\n").split("\r")[1:]
+    assert len(rows) >= 3 and all(len(row) == 59 for row in rows)  # padded over the last
+    assert any("1/80" in row and row.endswith(" s  LSTM (supervised), 3") for row in rows)
+    assert rows[-1].startswith("Figure 6.2 (") and "LSTM" not in rows[-1]  # none at the end
+
+
 def test_disabled_progress_is_silent() -> None:
     stream = io.StringIO()
     progress = Progress(stream, enabled=False)
