@@ -125,6 +125,10 @@ def test_closed_loop() -> None:
     assert delivered >= 1 and "GO_OUT, GO_OUT, GO_OUT, GO_OUT, PICK, GO_HOME" in out
 
 
+@pytest.mark.over_budget(
+    reason="a Python process that starts a Dask cluster of two more: start-up, not work, "
+    "is most of its 4 to 8 s"
+)
 def test_a_sweep_on_a_cluster_is_the_sweep_made_here() -> None:
     pytest.importorskip("distributed")
     lines = run_example("cluster_sweep.py").splitlines()

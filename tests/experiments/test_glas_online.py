@@ -4,11 +4,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
 from triune.experiments import REGISTRY, Context, Progress
 from triune.experiments.glas_online import CHAPTER_5_TREE, holds_rare_contexts, positive_share
 from triune.glas import SolutionTree
 
 
+@pytest.mark.over_budget(
+    reason="the quick configuration's nine learning runs (3 agents of Figure 6.2, 3 learners × 2 "
+    "seeds) are the only run of the glas-online report: 6 s here, 8.3 s in a loaded CI run"
+)
 def test_the_quick_run(tmp_path: Path) -> None:
     outcome = REGISTRY.get("glas-online").run(
         Context(seed=0, quick=True, directory=tmp_path, progress=Progress(enabled=False))
