@@ -231,8 +231,8 @@ class BehaviorNetwork:
         self._theta_now = self._parameters.theta
         self._step = 0
         self._links: Links | None = None
-        self._vectors: tuple[Any, ...] | None = None
-        self._fixed: tuple[tuple[int, int], StateTerms] | None = None
+        self._vectors: tuple[tuple[int, int], Bools, StateTerms | None] | None = None
+        """S(t)'s truth vector and (once a step needs them) its terms, for the state they hold."""
         self._tau: tuple[tuple[int, int], Floats] | None = None
         self._advice: dict[str, float] = {}
         self._uses: tuple[tuple[Any, ...], Any] | None = None
@@ -299,7 +299,7 @@ class BehaviorNetwork:
         if self._links is None:
             self._check_behaviors()
             self._links = compile_links(self._behaviors, self._parameters)
-            self._vectors = self._fixed = None
+            self._vectors = None
         return self._links
 
     @property
@@ -454,7 +454,7 @@ class BehaviorNetwork:
             else:
                 s, g, r = self._truth_vectors(links)
                 goals = with_advice(links, g, self._advice) if self._advice else g
-                terms = step_terms(links, alpha, s, goals, r, self._state_terms(links, s))
+                terms = step_terms(links, alpha, s, goals, r, self._state_terms(links))
         if not np.isfinite(terms.scaled).all():
             raise StateError(
                 f"behavior network: activations overflowed at step {self._step} "
@@ -531,18 +531,25 @@ class BehaviorNetwork:
         """S(t), G(t) and R(t) as boolean vectors over ``links.propositions``."""
         return self._truth_vectors(self.links)
 
-    def _state_terms(self, links: Links, s: Bools) -> StateTerms:
-        """The step's terms that depend on S(t) alone, kept while the state holds."""
-        key = (id(links), self._state_version)
-        if self._fixed is None or self._fixed[0] != key:
-            self._fixed = (key, state_terms(links, s))
-        return self._fixed[1]
-
-    def _truth_vectors(self, links: Links) -> tuple[Bools, Bools, Bools]:
+    def _state_vector(self, links: Links) -> Bools:
+        """S(t) as a truth vector, kept while the state holds."""
         key = (id(links), self._state_version)
         if self._vectors is None or self._vectors[0] != key:
-            self._vectors = (key, _vector(links, self._state))
-        s: Bools = self._vectors[1]
+            self._vectors = (key, _vector(links, self._state), None)
+        return self._vectors[1]
+
+    def _state_terms(self, links: Links) -> StateTerms:
+        """The step's terms that depend on S(t) alone, kept with its truth vector."""
+        s = self._state_vector(links)
+        assert self._vectors is not None
+        key, _, fixed = self._vectors
+        if fixed is None:
+            fixed = state_terms(links, s)
+            self._vectors = (key, s, fixed)
+        return fixed
+
+    def _truth_vectors(self, links: Links) -> tuple[Bools, Bools, Bools]:
+        s = self._state_vector(links)
         g = _vector(links, self.goals.current())
         r = _vector(links, self.goals.protected) & s
         return s, g, r

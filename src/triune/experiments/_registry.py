@@ -177,8 +177,7 @@ class Context:
         :class:`~triune._progress.Task` is advanced, and its line names the item whose
         result comes next (the oldest under way).
         """
-        task = advance if isinstance(advance, Task) else None
-        step = advance.advance if isinstance(advance, Task) else advance
+        task, step = (advance, advance.advance) if isinstance(advance, Task) else (None, advance)
         out: list[R] = []
         if task is not None and items:
             task.under_way(unit_name(items[0]))
