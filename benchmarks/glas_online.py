@@ -26,6 +26,7 @@ from benchmarks.core_throughput import machine, printed_as_json
 from triune.baselines import learners, run_glas
 from triune.envs.onetwoax import OneTwoAXEnv
 from triune.experiments.glas_strong import RESETTING
+from triune.glas import RESETTING as RESETTING_WALK
 from triune.glas import AgentConfig, OnlineAgent
 
 
@@ -56,7 +57,7 @@ def main() -> None:
     scratch = [from_scratch(seed, args.iterations) for seed in seeds]
     task: dict[str, list[dict[str, Any]]] = {}
     runs = dict(learners())
-    runs = {"GLAS": runs.pop("GLAS"), RESETTING: partial(run_glas, profile="resetting"), **runs}
+    runs = {"GLAS": runs.pop("GLAS"), RESETTING: partial(run_glas, profile=RESETTING_WALK), **runs}
     for name, run in runs.items():
         task[name] = [run(seed, args.budget).to_json() for seed in seeds]
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from triune.baselines import run_glas
 from triune.envs import STIMULI
-from triune.glas import Profile, SolutionTree, walk
+from triune.glas import PUBLISHED, RESETTING, SolutionTree, walk
 
 ACTIONS = ("I", "L", "R")
 U, ONE, TWO, A, B, X, Y, C, Z = range(9)
@@ -27,10 +27,10 @@ tree = SolutionTree(
 )
 stimuli = [ONE, A, Z, B, X]
 print("stimuli  ", " ".join(STIMULI[s] for s in stimuli))
-walks: tuple[Profile, ...] = ("published", "resetting")
+walks = (PUBLISHED, RESETTING)
 for profile in walks:
     answers = walk(tree, stimuli, profile).actions
-    print(f"{profile:<10}", " ".join(ACTIONS[a] for a in answers))
+    print(f"{profile.name:<10}", " ".join(ACTIONS[a] for a in answers))
 
 for profile in walks:
     result = run_glas(0, 3000, "strong", profile=profile)

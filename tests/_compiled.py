@@ -25,14 +25,14 @@ def compile_kernels() -> None:
     """
     import numpy as np
 
-    from triune.glas import Events, IncrementalLearner, exhaustive, learn, load_events
+    from triune.glas import PROFILES, Events, IncrementalLearner, exhaustive, learn, load_events
 
     text = resources.files("triune.data").joinpath("table-5.3-events.csv")
     with resources.as_file(text) as path:
         kept = load_events(path)
     copied = Events(kept.stimuli.astype(np.int32), kept.actions.astype(np.int32), kept.rewards)
     for events in (kept, copied):
-        for profile in ("published", "thesis", "resetting"):
+        for profile in PROFILES:
             learn(events, [2], profile=profile, n_stimuli=7, n_actions=3)
         exhaustive(events, 2, n_stimuli=7, n_actions=3)
     learner = IncrementalLearner(n_stimuli=7, n_actions=3, first_nodes=(2,))

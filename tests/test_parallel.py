@@ -19,7 +19,7 @@ from triune import _parallel
 from triune._parallel import check_dask, spread
 from triune.cli import main
 from triune.errors import ValidationError
-from triune.glas import Job, Problem, load_events, run_job
+from triune.glas import PUBLISHED, Job, Problem, load_events, run_job
 
 distributed = pytest.importorskip("distributed")
 
@@ -28,7 +28,7 @@ TABLE_5_3_EVENTS = Path(__file__).resolve().parents[1] / "src/triune/data/table-
 
 def _jobs(count: int) -> list[Job]:
     """Searches of Table 5.3's events, each taking a fraction of a second."""
-    problem = Problem(load_events(TABLE_5_3_EVENTS), 7, 3, "published", False)
+    problem = Problem(load_events(TABLE_5_3_EVENTS), 7, 3, PUBLISHED, False)
     return [Job(problem, 6 + seed % 3, "default", seed) for seed in range(count)]
 
 

@@ -13,6 +13,7 @@ from triune.baselines import (
     run_qlearning,
 )
 from triune.errors import ValidationError
+from triune.glas import RESETTING
 
 
 def test_the_criterion_needs_two_clean_consecutive_epochs() -> None:
@@ -57,8 +58,8 @@ def test_glas_under_the_strong_criterion_runs_longer_than_under_the_standard() -
 
 
 def test_glas_with_the_resetting_walk_makes_no_error_after_its_first_epoch() -> None:
-    standard = run_glas(0, 400, profile="resetting")
-    strong = run_glas(0, 400, "strong", profile="resetting")
+    standard = run_glas(0, 400, profile=RESETTING)
+    strong = run_glas(0, 400, "strong", profile=RESETTING)
     # every error of seed 0 falls in epoch 0 (loops 0-24): epochs 1 and 2 are clean, so the
     # standard criterion is met at 75 (150 with the published walk), and 1,000 answers in a
     # row end in loop 189 (250)

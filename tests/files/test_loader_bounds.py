@@ -21,7 +21,7 @@ from triune.assistive import load_building
 from triune.bn import Behavior
 from triune.bn._render import network_links
 from triune.errors import FileFormatError, ValidationError
-from triune.glas import SolutionTree, learn, load_events
+from triune.glas import PUBLISHED, SolutionTree, learn, load_events
 from triune.glas._optimizers import (
     MAX_NEIGHBORHOOD,
     Problem,
@@ -118,7 +118,7 @@ def test_the_bounds_themselves_are_taken(checkpoint: dict[str, Any], tmp_path: P
 
 
 def problem(n_stimuli: int, exact: bool = True) -> Problem:
-    return Problem(load_events(EVENTS), n_stimuli, 3, "published", exact, None, None)
+    return Problem(load_events(EVENTS), n_stimuli, 3, PUBLISHED, exact, None, None)
 
 
 def by_definition(problem: Problem, n: int, genome: Any, pairs: bool) -> list[list[int]]:

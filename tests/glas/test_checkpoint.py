@@ -10,7 +10,7 @@ import pytest
 
 import triune.envs  # noqa: F401  # registers triune/OneTwoAX-v0
 from triune.errors import FileFormatError
-from triune.glas import AgentConfig, OnlineAgent
+from triune.glas import PUBLISHED, AgentConfig, OnlineAgent
 
 
 @pytest.fixture(scope="module")
@@ -105,7 +105,7 @@ def test_a_checkpoint_of_the_first_version_resumes_exactly() -> None:
     straight.run(events=200)
     resumed = OnlineAgent.resume(VERSION_1)
     assert resumed.events == 120 and resumed.mind.step_count > 120
-    assert resumed.config.profile == "published"  # the file names none: it was the only walk
+    assert resumed.config.profile == PUBLISHED  # the file names none: it was the only walk
     resumed.run(events=200)
     assert resumed.mind.memory("sequence").info == straight.mind.memory("sequence").info
     assert [i.to_json() for i in resumed.iterations] == [i.to_json() for i in straight.iterations]

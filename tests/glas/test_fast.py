@@ -12,7 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import triune.glas._fast as fast
-from triune.glas import PROFILES, Evaluation, Events, Profile, evaluate
+from tests.glas.rules import ANY_PROFILE
+from triune.glas import Evaluation, Events, WalkProfile, evaluate
 
 pytest.importorskip("numba")
 
@@ -49,7 +50,7 @@ def numpy_path(cache: list[Any]) -> Iterator[None]:
 
 
 def both(case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], assign: bool,
-         profile: Profile) -> tuple[Evaluation, Evaluation]:  # fmt: skip
+         profile: WalkProfile) -> tuple[Evaluation, Evaluation]:  # fmt: skip
     parents, stimuli, actions, events, s_count = case
     given_actions = None if assign else actions
 
@@ -67,10 +68,10 @@ def both(case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], assign: b
 @given(
     case=populations(),
     assign=st.booleans(),
-    profile=st.sampled_from(PROFILES),
+    profile=ANY_PROFILE,
 )
 def test_the_compiled_walk_equals_the_numpy_path_bit_for_bit(
-    case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], assign: bool, profile: Profile
+    case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], assign: bool, profile: WalkProfile
 ) -> None:
     assert fast.kernel() is not None
     compiled, plain = both(case, assign, profile)
@@ -92,9 +93,9 @@ def test_the_environment_can_choose_the_numpy_path(monkeypatch: pytest.MonkeyPat
 
 
 @settings(max_examples=150, deadline=None)
-@given(case=populations(), profile=st.sampled_from(PROFILES))
+@given(case=populations(), profile=ANY_PROFILE)
 def test_the_exhaustive_search_s_batches_are_the_same_compiled(
-    case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], profile: Profile
+    case: tuple[np.ndarray, np.ndarray, np.ndarray, Events, int], profile: WalkProfile
 ) -> None:
     from triune.glas._exhaustive import COMPILED_UP_TO, _Structure
 

@@ -9,6 +9,7 @@ import pytest
 
 from triune.cli import main
 from triune.core import TraceReader
+from triune.glas import RESETTING
 
 TABLE_5_3 = str(
     Path(__file__).resolve().parents[2] / "src" / "triune" / "data" / "table-5.3-events.csv"
@@ -189,7 +190,8 @@ def test_online_learns_with_the_walk_it_is_given(
     checkpoint = tmp_path / "agent.json"
     common = ["glas", "online", "--generator", "standard", "--events", "100", "--json"]
     code, out, _ = run(capsys, *common, "--profile", "resetting", "--checkpoint", str(checkpoint))
-    assert code == 0 and json.loads(checkpoint.read_text())["config"]["profile"] == "resetting"
+    saved = json.loads(checkpoint.read_text())["config"]["profile"]
+    assert code == 0 and saved == RESETTING.to_json()
     code_default, default, _ = run(capsys, *common)
     assert code_default == 0
     # the first tree learned from the same 100 random events differs with the walk

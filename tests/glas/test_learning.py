@@ -14,17 +14,22 @@ from hypothesis import strategies as st
 from triune.errors import ValidationError
 from triune.glas import (
     METHODS,
+    PUBLISHED,
+    RESETTING,
+    THESIS,
     GeneticAlgorithm,
     NodeResult,
     Problem,
     SimulatedAnnealing,
     SolutionTree,
+    WalkProfile,
     exhaustive,
     fitness,
     learn,
     load_events,
     parse_nodes,
     tree_count,
+    walk_profile,
 )
 from triune.glas._genetic import _breed
 from triune.glas._optimizers import (
@@ -40,8 +45,8 @@ THESIS_N7 = 43.25  # Figure 5.9b; the exhaustive search agrees (test_exhaustive_
 
 
 @cache
-def optimum(n: int, profile: str = "published") -> float:
-    return exhaustive(EVENTS, n, n_stimuli=7, n_actions=3, profile=profile).fitness  # type: ignore[arg-type]
+def optimum(n: int, profile: WalkProfile = PUBLISHED) -> float:
+    return exhaustive(EVENTS, n, n_stimuli=7, n_actions=3, profile=profile).fitness
 
 
 def test_the_exhaustive_optima_of_figure_5_9() -> None:
@@ -98,14 +103,14 @@ def test_the_genetic_algorithm_gets_close_at_n7() -> None:
 
 
 def test_the_thesis_profile_optimum_is_reached_too() -> None:
-    best = learn(EVENTS, 6, profile="thesis", seed=0, n_stimuli=7, n_actions=3).best
-    assert round(best.fitness, 6) == round(optimum(6, "thesis"), 6)
+    best = learn(EVENTS, 6, profile=THESIS, seed=0, n_stimuli=7, n_actions=3).best
+    assert round(best.fitness, 6) == round(optimum(6, THESIS), 6)
 
 
 def test_the_resetting_profile_optimum_is_reached_and_is_its_walk_s_fitness() -> None:
-    result = exhaustive(EVENTS, 5, n_stimuli=7, n_actions=3, profile="resetting")
-    assert fitness(result.tree, EVENTS, "resetting").fitness == result.fitness
-    best = learn(EVENTS, 5, profile="resetting", seed=0, n_stimuli=7, n_actions=3).best
+    result = exhaustive(EVENTS, 5, n_stimuli=7, n_actions=3, profile=RESETTING)
+    assert fitness(result.tree, EVENTS, RESETTING).fitness == result.fitness
+    best = learn(EVENTS, 5, profile=RESETTING, seed=0, n_stimuli=7, n_actions=3).best
     assert round(best.fitness, 6) == round(result.fitness, 6)
 
 
@@ -172,7 +177,11 @@ def test_unknown_names_are_listed() -> None:
         ValidationError, match="unknown optimizer 'best'; optimizers: default, ga, ga-thesis, sa"
     ):
         learn(EVENTS, 3, optimizer="best")
-    with pytest.raises(ValidationError, match="unknown profile 'paper'"):
+    with pytest.raises(
+        ValidationError, match="unknown profile 'paper'; profiles: published, thesis, resetting"
+    ):
+        walk_profile("paper")
+    with pytest.raises(ValidationError, match="profile must be a WalkProfile.*'paper'"):
         learn(EVENTS, 3, profile="paper")  # type: ignore[arg-type]
     assert list(METHODS) == ["default", "ga", "ga-thesis", "sa"]
 

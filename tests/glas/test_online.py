@@ -15,6 +15,8 @@ from triune.core import Event
 from triune.envs import OneTwoAXEnv
 from triune.errors import ValidationError
 from triune.glas import (
+    PUBLISHED,
+    RESETTING,
     AgentConfig,
     EpsilonGreedy,
     OnlineAgent,
@@ -108,14 +110,14 @@ def test_a_resumed_run_continues_exactly(tmp_path: Path) -> None:
 def test_an_agent_learns_and_acts_with_its_walk_and_keeps_it_in_checkpoints(
     tmp_path: Path,
 ) -> None:
-    config = AgentConfig(seed=3, every=50, profile="resetting")
+    config = AgentConfig(seed=3, every=50, profile=RESETTING)
     straight = OnlineAgent("triune/OneTwoAX-v0", config, generator="standard")
     straight.run(events=200)
     tree = straight.tree
     assert tree is not None
     stimuli, correct, _ = straight.evaluation_stream()
-    resetting = walk(tree, stimuli, "resetting").actions
-    assert resetting != walk(tree, stimuli, "published").actions  # the walks part on this stream
+    resetting = walk(tree, stimuli, RESETTING).actions
+    assert resetting != walk(tree, stimuli, PUBLISHED).actions  # the walks part on this stream
     hits = sum(a == c for a, c in zip(resetting, correct, strict=True))
     assert straight.accuracy(tree) == hits / len(stimuli)
     walker = Walker(tree, straight.link.n_stimuli, straight.selector.profile)
@@ -124,7 +126,7 @@ def test_an_agent_learns_and_acts_with_its_walk_and_keeps_it_in_checkpoints(
     first.run(events=120)
     first.checkpoint(tmp_path / "agent.json")
     second = OnlineAgent.resume(tmp_path / "agent.json")
-    assert second.config.profile == "resetting"
+    assert second.config.profile == RESETTING
     second.run(events=200)
     assert [i.to_json() for i in second.iterations] == [i.to_json() for i in straight.iterations]
 

@@ -9,11 +9,15 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.glas.rules import ANY_PROFILE
 from triune.glas import (
     PROFILES,
+    PUBLISHED,
+    RESETTING,
+    THESIS,
     Events,
-    Profile,
     SolutionTree,
+    WalkProfile,
     evaluate,
     fitness,
     load_events,
@@ -27,14 +31,14 @@ IGNORE, L, R = range(3)
 
 
 @pytest.mark.parametrize("profile", PROFILES)
-def test_table_5_1_gets_l_l_l_r_l_l_l_r(profile: Profile) -> None:
+def test_table_5_1_gets_l_l_l_r_l_l_l_r(profile: WalkProfile) -> None:
     stimuli = [ONE, B, A, X, TWO, Y, B, Y]  # Table 5.1
     assert walk(ONE_TWO_AX, stimuli, profile).actions == [L, L, L, R, L, L, L, R]
 
 
 def test_fitness_on_table_5_3_published() -> None:
     """ρ − (N + 1) + n_start / (N + 1) = 51 − 8 + 2/8 = 43.25 (Figure 5.9b)."""
-    result = fitness(ONE_TWO_AX, load_events(TABLE_5_3), "published")
+    result = fitness(ONE_TWO_AX, load_events(TABLE_5_3), PUBLISHED)
     assert (result.reward, result.n_start) == (51.0, 2)
     assert result.fitness == 43.25
 
@@ -51,7 +55,7 @@ def test_fitness_on_table_5_3_thesis() -> None:
     against L) and 27 (R against L): ρ = 21 events of reward 1 + events 3, 7, 15
     of reward 10 = 51. φ = 51 + 0.75 − 7 = 44.75.
     """
-    result = fitness(ONE_TWO_AX, load_events(TABLE_5_3), "thesis")
+    result = fitness(ONE_TWO_AX, load_events(TABLE_5_3), THESIS)
     assert result.nodes == [
         2,
         2,
@@ -94,8 +98,8 @@ def test_fitness_on_table_5_3_resetting() -> None:
     A either: node 3 answers, with L as node 5 would. Event 20, X at start node 3, stays.
     The actions are the published ones, so f = 51 − 8 + 2/8 = 43.25 again.
     """
-    published = fitness(ONE_TWO_AX, load_events(TABLE_5_3), "published")
-    result = fitness(ONE_TWO_AX, load_events(TABLE_5_3), "resetting")
+    published = fitness(ONE_TWO_AX, load_events(TABLE_5_3), PUBLISHED)
+    result = fitness(ONE_TWO_AX, load_events(TABLE_5_3), RESETTING)
     assert result.nodes[18:20] == [3, 3]
     assert published.nodes[18:20] == [5, 5]
     assert result.nodes[:18] + result.nodes[20:] == published.nodes[:18] + published.nodes[20:]
@@ -168,10 +172,10 @@ def test_every_branch_of_the_walk(
 ) -> None:
     tree = SolutionTree(parents, stimuli, [0] + [1] * (len(parents) - 1))
     events = Events.from_rows([(s, 1, 1.0) for s in seq])
-    cases: list[tuple[Profile, list[int]]] = [
-        ("published", published),
-        ("thesis", thesis),
-        ("resetting", resetting),
+    cases: list[tuple[WalkProfile, list[int]]] = [
+        (PUBLISHED, published),
+        (THESIS, thesis),
+        (RESETTING, resetting),
     ]
     for profile, expected in cases:
         assert walk(tree, seq, profile).nodes == expected, (name, profile)
@@ -189,7 +193,7 @@ def test_every_branch_of_the_walk(
 
 def test_the_root_answers_unknown_stimuli_with_ignore() -> None:
     tree = SolutionTree([0, 1, 2], [0, ONE, A], [0, 1, 2])
-    assert walk(tree, [ONE, B, A], "published").actions == [L, IGNORE, R]
+    assert walk(tree, [ONE, B, A], PUBLISHED).actions == [L, IGNORE, R]
 
 
 @st.composite
@@ -215,9 +219,9 @@ def trees_and_events(draw: st.DrawFn) -> tuple[list[SolutionTree], Events, int]:
 
 
 @settings(max_examples=300, deadline=None)
-@given(case=trees_and_events(), profile=st.sampled_from(PROFILES))
+@given(case=trees_and_events(), profile=ANY_PROFILE)
 def test_the_population_evaluator_equals_the_one_tree_walk(
-    case: tuple[list[SolutionTree], Events, int], profile: Profile
+    case: tuple[list[SolutionTree], Events, int], profile: WalkProfile
 ) -> None:
     trees, events, s_count = case
     batch = evaluate(
@@ -237,9 +241,9 @@ def test_the_population_evaluator_equals_the_one_tree_walk(
 
 
 @settings(max_examples=100, deadline=None)
-@given(case=trees_and_events(), profile=st.sampled_from(PROFILES))
+@given(case=trees_and_events(), profile=ANY_PROFILE)
 def test_exact_actions_are_optimal_for_the_walk(
-    case: tuple[list[SolutionTree], Events, int], profile: Profile
+    case: tuple[list[SolutionTree], Events, int], profile: WalkProfile
 ) -> None:
     """No choice of actions beats the assigned ones (tried: every action at each node)."""
     trees, events, s_count = case

@@ -19,7 +19,7 @@ import numpy as np
 from triune.errors import ValidationError
 
 if TYPE_CHECKING:
-    from triune.glas import Profile
+    from triune.glas import WalkProfile
 
 SCORED = 10
 """The last episodes whose mean return is the score."""
@@ -84,9 +84,9 @@ def run_episodes(learner: EpisodicLearner, task: str, seed: int, episodes: int) 
     if episodes < 1:
         raise ValidationError(f"episodes must be >= 1, got {episodes}")
     start = time.perf_counter()
-    if learner in ("GLAS", "GLAS, resetting walk"):
-        profile: Profile = "published" if learner == "GLAS" else "resetting"
-        returns, nodes = _glas(task, seed, episodes, profile)
+    walks = _glas_walks()
+    if learner in walks:
+        returns, nodes = _glas(task, seed, episodes, walks[learner])
         return EpisodesResult(learner, task, seed, returns, time.perf_counter() - start, nodes)
     if learner not in EPISODIC_LEARNERS:
         raise ValidationError(
@@ -129,7 +129,16 @@ def _play(env: Any, seed: int, episodes: int, choose: Any, policy: Any) -> list[
     return returns
 
 
-def _glas(task: str, seed: int, episodes: int, profile: Profile) -> tuple[list[float], int | None]:
+def _glas_walks() -> dict[str, WalkProfile]:
+    """The on-line GLAS learners, by name: the walk each learns and acts with."""
+    from triune.glas import PUBLISHED, RESETTING
+
+    return {"GLAS": PUBLISHED, "GLAS, resetting walk": RESETTING}
+
+
+def _glas(
+    task: str, seed: int, episodes: int, profile: WalkProfile
+) -> tuple[list[float], int | None]:
     from gymnasium.wrappers import RecordEpisodeStatistics
 
     from triune.core import Event

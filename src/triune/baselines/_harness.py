@@ -15,7 +15,7 @@ from triune.envs.onetwoax import OneTwoAXEnv
 from triune.errors import ValidationError
 
 if TYPE_CHECKING:
-    from triune.glas import Profile
+    from triune.glas import WalkProfile
 
 LOOPS_PER_EPOCH = 25
 STREAK = 1000
@@ -77,18 +77,19 @@ def run_glas(
     budget: int,
     criterion_kind: CriterionKind = "standard",
     env: Environment = standard_env,
-    profile: Profile = "published",
+    profile: WalkProfile | None = None,
 ) -> RunResult:
     """The on-line GLAS agent until the criterion or ``budget`` outer loops.
 
     ``env`` makes the task (the standard 1-2-AX task by default); the agent has the default
-    settings but for ``profile``, the walk it learns and acts with.
+    settings but for ``profile``, the walk it learns and acts with (the published one by
+    default).
     """
-    from triune.glas import AgentConfig, EnvironmentStepped, OnlineAgent
+    from triune.glas import PUBLISHED, AgentConfig, EnvironmentStepped, OnlineAgent
 
     criterion = new_criterion(criterion_kind)
     start = time.perf_counter()
-    agent = OnlineAgent(env(), AgentConfig(seed=seed, profile=profile))
+    agent = OnlineAgent(env(), AgentConfig(seed=seed, profile=profile or PUBLISHED))
     loop = 0
 
     def stepped(event: Event) -> None:

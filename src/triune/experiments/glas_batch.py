@@ -16,13 +16,14 @@ from functools import partial
 from importlib import resources
 from typing import Any
 
+from triune import glas
 from triune._graphviz import render
 from triune.envs import ACTIONS, STIMULI
 from triune.experiments._registry import Check, Context, Figure, Outcome, register
 from triune.glas import (
     LearnResult,
-    Profile,
     SolutionTree,
+    WalkProfile,
     exhaustive,
     learn,
     parse_events,
@@ -31,7 +32,7 @@ from triune.glas import (
     walk,
 )
 
-PROFILES: tuple[Profile, ...] = ("published", "thesis")
+PROFILES: tuple[WalkProfile, ...] = (glas.PUBLISHED, glas.THESIS)
 """The thesis' two profiles: its implementation's, and its expressions as written."""
 THESIS = {6: 40.2857, 7: 43.2500, 8: 42.3333}
 """Figure 5.9's fitnesses (published profile): (a), (b) and (d)."""
@@ -63,10 +64,10 @@ def run(context: Context) -> Outcome:
     events = table_5_3()
     nodes = list(range(2, 10))
     exhaustive_up_to = 5 if context.quick else 6
-    runs: list[tuple[str, Profile]] = [
-        ("default", "published"),
-        ("default", "thesis"),
-        ("ga-thesis", "published"),
+    runs: list[tuple[str, WalkProfile]] = [
+        ("default", glas.PUBLISHED),
+        ("default", glas.THESIS),
+        ("ga-thesis", glas.PUBLISHED),
     ]
     sweeps: dict[str, Any] = {}
     # Every search is one run of the context's map, the longest (N = 7 with one start
@@ -106,10 +107,10 @@ def run(context: Context) -> Outcome:
         sweeps[f"{optimizer}/{profile}"] = LearnResult(
             tuple(per_n), optimizer, profile, context.seed
         )
-    oracle: dict[Profile, dict[int, float]] = {"published": {}, "thesis": {}}
+    oracle: dict[str, dict[int, float]] = {p.name: {} for p in PROFILES}
     for profile in PROFILES:
         for n in range(2, exhaustive_up_to + 1):
-            oracle[profile][n] = next(results).fitness
+            oracle[profile.name][n] = next(results).fitness
 
     published = sweeps["default/published"]
     by_n = {r.nodes: r for r in published.results}
@@ -208,15 +209,15 @@ def run(context: Context) -> Outcome:
             )
         )
     learner_optimal = True
-    for profile, optimum in oracle.items():
-        key = f"default/{profile}"
+    for name, optimum in oracle.items():
+        key = f"default/{name}"
         found = {r.nodes: r.fitness for r in sweeps[key].results}
         misses = [n for n, v in optimum.items() if round(found[n], 9) < round(v, 9)]
         learner_optimal = learner_optimal and not misses
         checks.append(
             Check(
                 f"default learner reaches the exhaustive optimum, "
-                f"N = 2..{exhaustive_up_to} ({profile})",
+                f"N = 2..{exhaustive_up_to} ({name})",
                 "the optimum of every N",
                 "all" if not misses else f"misses N = {misses}",
                 not misses,
@@ -270,7 +271,7 @@ def run(context: Context) -> Outcome:
 
 
 def _plot(
-    context: Context, sweeps: dict[str, Any], oracle: dict[Profile, dict[int, float]]
+    context: Context, sweeps: dict[str, Any], oracle: dict[str, dict[int, float]]
 ) -> list[Figure]:
     plt = context.pyplot()
     if plt is None:
@@ -296,7 +297,7 @@ def _plot(
         label="thesis, Figure 5.9",
     )
     for profile, color in zip(PROFILES, ("tab:blue", "tab:orange"), strict=True):
-        opt = oracle[profile]
+        opt = oracle[profile.name]
         ax.scatter(
             list(opt),
             list(opt.values()),

@@ -17,6 +17,8 @@ It runs only when named (``triune reproduce glas-strong``): its sixty runs to a 
 from __future__ import annotations
 
 import statistics
+from collections.abc import Callable
+from functools import partial
 from typing import Any
 
 from triune.experiments._registry import Check, Context, Outcome, register
@@ -136,16 +138,22 @@ def _glas_checks(name: str, glas: dict[str, Any]) -> list[Check]:
     ]
 
 
-def _contend(item: tuple[str, int, int]) -> Any:
-    """One learner's run to the strong criterion (picklable, for the context's processes)."""
+def contenders() -> dict[str, Callable[..., Any]]:
+    """The learners run to a criterion, by name; each takes (seed, budget, criterion, env)."""
+    from triune import glas
     from triune.baselines import run_glas, run_lstm
 
+    return {
+        "GLAS": partial(run_glas, profile=glas.PUBLISHED),
+        RESETTING: partial(run_glas, profile=glas.RESETTING),
+        "LSTM": run_lstm,
+    }
+
+
+def _contend(item: tuple[str, int, int]) -> Any:
+    """One learner's run to the strong criterion (picklable, for the context's processes)."""
     name, budget, seed = item
-    if name == "LSTM":
-        return run_lstm(seed, budget, "strong")
-    return run_glas(
-        seed, budget, "strong", profile="resetting" if name == RESETTING else "published"
-    )
+    return contenders()[name](seed, budget, "strong")
 
 
 def never_text(value: float | None) -> str:

@@ -21,7 +21,7 @@ from functools import partial
 from typing import TYPE_CHECKING, Any
 
 from triune.experiments._registry import Check, Context, Outcome, register
-from triune.experiments.glas_strong import RESETTING, median_or_none, never_text
+from triune.experiments.glas_strong import RESETTING, contenders, median_or_none, never_text
 
 if TYPE_CHECKING:  # the extras are imported inside the runs, so that listing needs none
     from triune.baselines import EpisodicLearner
@@ -56,16 +56,9 @@ def make_env(kind: str, options: dict[str, Any]) -> Any:
 
 def _run(item: tuple[str, str, int, int]) -> Any:
     """One learner on one task from one seed (picklable, for the context's processes)."""
-    from triune.baselines import run_glas, run_lstm
-
     learner, task, budget, seed = item
     kind, options = TASKS[task]
-    env = partial(make_env, kind, options)
-    if learner == "LSTM":
-        return run_lstm(seed, budget, "standard", env)
-    return run_glas(
-        seed, budget, "standard", env, "resetting" if learner == RESETTING else "published"
-    )
+    return contenders()[learner](seed, budget, "standard", partial(make_env, kind, options))
 
 
 @register(

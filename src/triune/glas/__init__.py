@@ -17,19 +17,30 @@ from triune.glas._learn import (
 )
 from triune.glas._methods import METHODS, Method, method
 from triune.glas._optimizers import Optimizer, Problem, Result, polish
+from triune.glas._profile import (
+    PROFILE_NAMES,
+    PROFILES,
+    PUBLISHED,
+    RESETTING,
+    THESIS,
+    EndNode,
+    FitnessFormula,
+    OwnStimulus,
+    UnknownStimulus,
+    Unmatched,
+    WalkProfile,
+    walk_profile,
+)
 from triune.glas._render import tree_dot, tree_text
 from triune.glas._tree import SolutionTree
 from triune.glas._walk import (
-    PROFILES,
     Evaluation,
     Fitness,
-    Profile,
     Tables,
     WalkResult,
     compile_tables,
     evaluate,
     fitness,
-    fitness_value,
     walk,
     walk_tables,
 )
@@ -37,10 +48,16 @@ from triune.glas._walk import (
 __all__ = [
     "METHODS",
     "PROFILES",
+    "PROFILE_NAMES",
+    "PUBLISHED",
+    "RESETTING",
+    "THESIS",
+    "EndNode",
     "Evaluation",
     "Events",
     "ExhaustiveResult",
     "Fitness",
+    "FitnessFormula",
     "GeneticAlgorithm",
     "IncrementalLearner",
     "Job",
@@ -49,18 +66,20 @@ __all__ = [
     "Method",
     "NodeResult",
     "Optimizer",
+    "OwnStimulus",
     "Problem",
-    "Profile",
     "Result",
     "SimulatedAnnealing",
     "SolutionTree",
     "Tables",
+    "UnknownStimulus",
+    "Unmatched",
+    "WalkProfile",
     "WalkResult",
     "compile_tables",
     "evaluate",
     "exhaustive",
     "fitness",
-    "fitness_value",
     "insert_above",
     "learn",
     "load_events",
@@ -76,6 +95,7 @@ __all__ = [
     "tree_dot",
     "tree_text",
     "walk",
+    "walk_profile",
     "walk_tables",
 ]
 

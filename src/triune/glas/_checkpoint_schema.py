@@ -16,7 +16,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from triune.glas._learn import MAX_NODES
-from triune.glas._walk import PROFILES
+from triune.glas._profile import PROFILE_NAMES, RULES
 
 FORMAT = "triune-glas-checkpoint"
 VERSIONS = (1, 2)
@@ -56,6 +56,17 @@ _RNG = _object(
     }
 )
 _TREE = {"type": "object"}  # checked by SolutionTree.from_json
+_PROFILE = {
+    "type": ["string", "object"],
+    "if": {"type": "string"},
+    "then": {"enum": list(PROFILE_NAMES)},  # checkpoints that name a shipped profile
+    "else": _object(
+        {
+            "name": {"type": "string", "minLength": 1},
+            **{key: {"enum": [m.value for m in kind]} for key, kind in RULES.items()},
+        }
+    ),
+}
 _ITERATION = _object(
     {
         "iteration": {"type": "integer", "minimum": 1},
@@ -103,7 +114,7 @@ SCHEMA_V1: dict[str, Any] = _object(
                     "minItems": 1,
                     "maxItems": MAX_NODES,
                 },
-                "profile": {"enum": list(PROFILES)},
+                "profile": _PROFILE,
             },
             optional=("profile",),  # checkpoints from before the resetting walk: published
         ),

@@ -21,8 +21,9 @@ from triune.core import Codelet, Event, Group
 from triune.errors import StateError, ValidationError
 from triune.glas._events import Events
 from triune.glas._incremental import IncrementalLearner, LearningStep
+from triune.glas._profile import PUBLISHED, WalkProfile
 from triune.glas._tree import SolutionTree
-from triune.glas._walk import Profile, compile_tables
+from triune.glas._walk import compile_tables
 
 
 @dataclass(frozen=True)
@@ -59,7 +60,9 @@ class EpsilonGreedy:
 class Walker:
     """One tree's action selection, one stimulus at a time (its transition table)."""
 
-    def __init__(self, tree: SolutionTree, n_stimuli: int, profile: Profile = "published") -> None:
+    def __init__(
+        self, tree: SolutionTree, n_stimuli: int, profile: WalkProfile = PUBLISHED
+    ) -> None:
         tables = compile_tables(
             np.asarray([tree.parents]), np.asarray([tree.stimuli]), n_stimuli, profile
         )
@@ -85,7 +88,7 @@ class ActionSelection(Codelet):
         n_stimuli: int,
         n_actions: int,
         exploration: EpsilonGreedy,
-        profile: Profile = "published",
+        profile: WalkProfile = PUBLISHED,
     ) -> None:
         super().__init__(
             "action_selection",

@@ -18,8 +18,9 @@ import numpy as np
 from triune.errors import ValidationError
 from triune.glas._events import Events
 from triune.glas._fast import kernel
-from triune.glas._tree import END, INTERMEDIATE, START, SolutionTree
-from triune.glas._walk import Floats, Ints, Profile, check_profile
+from triune.glas._profile import PUBLISHED, WalkProfile
+from triune.glas._tree import SolutionTree
+from triune.glas._walk import Floats, Ints, compile_tables, walk_tables
 
 BATCH = 20_000
 """Trees evaluated at once."""
@@ -72,7 +73,7 @@ def exhaustive(
     *,
     n_stimuli: int,
     n_actions: int,
-    profile: Profile = "published",
+    profile: WalkProfile = PUBLISHED,
     tolerance: float = 1e-9,
     start_nodes: int | None = None,
     progress: Callable[[int], None] | None = None,
@@ -84,13 +85,12 @@ def exhaustive(
         n: Number of nodes (at least 1).
         n_stimuli: Stimulus codes S.
         n_actions: Action codes.
-        profile: One of :data:`~triune.glas.PROFILES`.
+        profile: The walk's rules and fitness.
         tolerance: Fitnesses within this of the best count as reaching it.
         start_nodes: Search only the trees with this many start nodes (children of the
             root); all trees by default.
         progress: Called with the number of trees done after each batch.
     """
-    check_profile(profile)
     if n < 1:
         raise ValidationError(f"GLAS exhaustive search: N must be at least 1, got {n}")
     structures = parent_vectors(n, start_nodes)
@@ -134,31 +134,21 @@ def exhaustive(
 
 
 class _Structure:
-    """One parent vector, shared by a batch of stimulus vectors.
-
-    The walk's tables are built node by node over the batch instead of for each tree (the same
-    tables as :func:`~triune.glas.compile_tables`, cheaper when the parents are fixed).
-    """
+    """One parent vector, shared by a batch of stimulus vectors."""
 
     def __init__(self, parent_vector: tuple[int, ...]) -> None:
-        tree = SolutionTree(parent_vector, [0] * len(parent_vector), [0] * len(parent_vector))
         self.parents = parent_vector
-        self.n = tree.n
-        self.kinds = tree.kinds()
-        self.starts = [k for k in range(self.n) if self.kinds[k] == START]
-        self.children = [[c - 1 for c in tree.children(k + 1)] for k in range(self.n)]
-        self.start_of = [tree.start_of(k + 1) - 1 for k in range(self.n)]
-        self.n_start = len(self.starts)
-        self.intermediate = np.asarray([k == INTERMEDIATE for k in self.kinds])
 
     def evaluate(
-        self, stimuli: Ints, events: Events, n_stimuli: int, n_actions: int, profile: Profile
+        self, stimuli: Ints, events: Events, n_stimuli: int, n_actions: int, profile: WalkProfile
     ) -> tuple[Floats, Ints]:
+        """Each tree's fitness and best actions; rewards summed node by node, in node order."""
         count, n = stimuli.shape
+        parents = np.broadcast_to(np.asarray(self.parents, dtype=np.intp), (count, n))
         fast = kernel()
         if fast is not None and n <= COMPILED_UP_TO and count and len(events):
-            _, actions, reward, _, n_inter = fast(
-                np.broadcast_to(np.asarray(self.parents, dtype=np.intp), (count, n)).copy(),
+            _, actions, reward, n_start, n_inter = fast(
+                parents.copy(),
                 np.ascontiguousarray(stimuli, dtype=np.intp),
                 np.ascontiguousarray(events.stimuli, dtype=np.intp),
                 np.ascontiguousarray(events.actions, dtype=np.intp),
@@ -166,86 +156,23 @@ class _Structure:
                 np.zeros((count, n), dtype=np.intp),
                 n_stimuli,
                 n_actions,
-                profile != "thesis",
-                profile == "resetting",
+                *profile.rules(),
                 True,
                 True,
             )
-            return self._fitness(reward, n_inter, n, len(events), profile), actions
-        holds = stimuli[:, :, None] == np.arange(n_stimuli)[None, None, :]
-        none = np.full((count, n_stimuli), -1, dtype=np.int8)
-        first_start = none.copy()
-        for k in reversed(self.starts):
-            first_start = np.where(holds[:, k, :], np.int8(k), first_start)
-        has_start = first_start >= 0
-        first_child = []
-        for c in range(n):
-            fc = none
-            for k in reversed(self.children[c]):
-                fc = np.where(holds[:, k, :], np.int8(k), fc)
-            first_child.append(fc)
-        held = holds.any(axis=1)
-        nxt = np.empty((count, n, n_stimuli), dtype=np.int8)
-        answer = np.empty_like(nxt)
-
-        def from_start(c: int) -> Ints:
-            """Where node c's start node moves on s: to its first child holding s, if any."""
-            st = self.start_of[c]
-            return np.where((first_child[st] >= 0) & ~holds[:, st, :], first_child[st], np.int8(st))
-
-        for c in range(n):
-            here = np.int8(c)
-            kind = self.kinds[c]
-            if profile != "thesis":
-                if kind in (START, INTERMEDIATE):
-                    ch = first_child[c]
-                    resets = profile == "resetting" and kind == INTERMEDIATE
-                    stay = np.where(holds[:, c, :], here, from_start(c)) if resets else here
-                    base = np.where((ch >= 0) & ~holds[:, c, :], ch, stay)
-                elif kind == END:
-                    base = from_start(c)
-                else:
-                    base = np.zeros_like(first_start)
-                moved = np.where(has_start, first_start, base)
-                nxt[:, c, :] = np.where(held, moved, here)
-                answer[:, c, :] = np.where(held, nxt[:, c, :], np.int8(0))
-            else:
-                if kind in (START, INTERMEDIATE):
-                    ch = first_child[c]
-                    base = np.where(ch >= 0, ch, here)
-                elif kind == END:
-                    base = np.full_like(first_start, self.start_of[c])
-                else:
-                    base = np.zeros_like(first_start)
-                nxt[:, c, :] = np.where(has_start, first_start, base)
-                answer[:, c, :] = nxt[:, c, :]
-        flat_next = nxt.reshape(-1)
-        flat_answer = answer.reshape(-1)
-        offset = np.arange(count, dtype=np.intp) * (n * n_stimuli)
-        current = np.zeros(count, dtype=np.intp)
-        nodes = np.empty((count, len(events)), dtype=np.intp)
-        for e, s in enumerate(events.stimuli.tolist()):
-            index = offset + current * n_stimuli + s
-            nodes[:, e] = flat_answer[index]
-            current = flat_next[index].astype(np.intp)
-        rows = np.arange(count, dtype=np.intp)[:, None]
-        key = ((rows * n + nodes) * n_actions + events.actions[None, :]).reshape(-1)
-        weights = np.broadcast_to(events.rewards[None, :], nodes.shape).reshape(-1)
-        sums = np.bincount(key, weights=weights, minlength=count * n * n_actions).reshape(
-            count, n, n_actions
-        )
-        best = sums[:, 1:, :].argmax(axis=2)
-        reward = sums[:, 0, 0] + sums[:, 1:, :].max(axis=2).sum(axis=1)
-        actions = np.concatenate([np.zeros((count, 1), dtype=np.intp), best], axis=1)
-        n_inter = self.intermediate[nodes].sum(axis=1)
-        return self._fitness(reward, n_inter, n, len(events), profile), actions
-
-    def _fitness(
-        self, reward: Floats, n_inter: Ints, n: int, n_events: int, profile: Profile
-    ) -> Floats:
-        if profile != "thesis":
-            value = reward - (n + 1) + self.n_start / (n + 1)
         else:
-            iota = 1.0 - (n_inter / n_events if n_events else 0.0)
-            value = reward + iota - n
-        return np.asarray(value, dtype=np.float64)
+            tables = compile_tables(parents, stimuli, n_stimuli, profile)
+            nodes = walk_tables(tables, events.stimuli)
+            rows = np.arange(count, dtype=np.intp)[:, None]
+            key = ((rows * n + nodes) * n_actions + events.actions[None, :]).reshape(-1)
+            weights = np.broadcast_to(events.rewards[None, :], nodes.shape).reshape(-1)
+            sums = np.bincount(key, weights=weights, minlength=count * n * n_actions).reshape(
+                count, n, n_actions
+            )
+            best = sums[:, 1:, :].argmax(axis=2)
+            reward = sums[:, 0, 0] + sums[:, 1:, :].max(axis=2).sum(axis=1)
+            actions = np.concatenate([np.zeros((count, 1), dtype=np.intp), best], axis=1)
+            n_start = tables.start.sum(axis=1)
+            n_inter = np.take_along_axis(tables.intermediate, nodes, axis=1).sum(axis=1)
+        value = profile.score(reward, n, n_start, n_inter, len(events))
+        return np.asarray(value, dtype=np.float64), actions

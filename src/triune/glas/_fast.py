@@ -180,14 +180,18 @@ def _walk_population(
     actions: NDArray[np.intp],
     n_stimuli: int,
     n_actions: int,
-    published: bool,
-    resetting: bool,
+    root_answers: bool,
+    own_stays: bool,
+    through_start: bool,
+    unmatched_moves: bool,
     assign: bool,
     reward_by_node: bool = False,
 ) -> tuple[
     NDArray[np.intp], NDArray[np.intp], NDArray[np.float64], NDArray[np.intp], NDArray[np.intp]
 ]:
     """The walk of every tree of a population, and what its fitness needs.
+
+    The four flags are a profile's rules (:meth:`~triune.glas.WalkProfile.rules`).
 
     Returns the answering nodes P×E, the actions P×N (the best ones with ``assign``), and per
     tree the reward of the chosen actions, its start nodes and the events an intermediate node
@@ -242,27 +246,22 @@ def _walk_population(
                 above = start_of[c]
                 moves_on = starts[c] or intermediates[c]
                 is_end = c > 0 and not moves_on and child_count[c] == 0
-                child = first_child[c, s]
-                if published:
-                    from_start = first_child[above, s]
-                    if from_start < 0 or stimuli[p, above] == s:
-                        from_start = above
-                    move = c
-                    if stimuli[p, c] != s:
-                        if child >= 0:
-                            move = child
-                        elif resetting and intermediates[c]:
-                            move = from_start
-                    base = move if moves_on else (from_start if is_end else c)
-                    if held[s]:
-                        nxt[c, s] = first_start[s] if first_start[s] >= 0 else base
-                        answer[c, s] = nxt[c, s]
-                    else:
-                        nxt[c, s] = c
-                        answer[c, s] = 0
+                if root_answers and not held[s]:
+                    nxt[c, s] = c
+                    answer[c, s] = 0
                 else:
-                    move = child if child >= 0 else c
-                    base = move if moves_on else (above if is_end else c)
+                    from_end = above
+                    if through_start:
+                        from_end = first_child[above, s]
+                        if from_end < 0 or (own_stays and stimuli[p, above] == s):
+                            from_end = above
+                    child = first_child[c, s]
+                    move = c
+                    if child >= 0 and not (own_stays and stimuli[p, c] == s):
+                        move = child
+                    elif unmatched_moves and intermediates[c] and stimuli[p, c] != s:
+                        move = from_end  # no child holds s: it moves on as an end node
+                    base = move if moves_on else (from_end if is_end else c)
                     nxt[c, s] = first_start[s] if first_start[s] >= 0 else base
                     answer[c, s] = nxt[c, s]
             nodes[p, e] = answer[current, s]

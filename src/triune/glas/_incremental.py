@@ -22,8 +22,9 @@ import numpy as np
 from triune.glas._events import Events
 from triune.glas._learn import learn
 from triune.glas._optimizers import Problem, neighborhood
+from triune.glas._profile import PUBLISHED, WalkProfile
 from triune.glas._tree import SolutionTree
-from triune.glas._walk import Floats, Ints, Profile
+from triune.glas._walk import Floats, Ints
 
 CHUNK = 1500
 """Trees evaluated per batch (memory grows with trees × events)."""
@@ -170,7 +171,7 @@ class IncrementalLearner:
     Attributes:
         n_stimuli: Stimulus codes.
         n_actions: Action codes.
-        profile: One of :data:`~triune.glas.PROFILES`.
+        profile: The walk's rules and fitness (:class:`~triune.glas.WalkProfile`).
         first_nodes: The N swept by the first iteration.
         stimulus_names: Names given to the trees.
         action_names: Names given to the trees.
@@ -178,7 +179,7 @@ class IncrementalLearner:
 
     n_stimuli: int
     n_actions: int
-    profile: Profile = "published"
+    profile: WalkProfile = PUBLISHED
     first_nodes: tuple[int, ...] = tuple(range(2, 10))
     stimulus_names: tuple[str, ...] | None = None
     action_names: tuple[str, ...] | None = None

@@ -17,8 +17,8 @@ from triune.errors import ValidationError
 from triune.glas._events import Events
 from triune.glas._methods import method
 from triune.glas._optimizers import MAX_NEIGHBORHOOD, Problem, neighborhood_size
+from triune.glas._profile import PUBLISHED, WalkProfile
 from triune.glas._tree import SolutionTree
-from triune.glas._walk import Profile, check_profile
 
 MAX_NODES = 64
 """The largest tree, in nodes, the learners search."""
@@ -56,7 +56,7 @@ class LearnResult:
 
     results: tuple[NodeResult, ...]
     method: str
-    profile: Profile
+    profile: WalkProfile
     seed: int
 
     @property
@@ -157,7 +157,7 @@ def learn(
     nodes: int | Sequence[int] = tuple(range(2, 10)),
     *,
     optimizer: str = "default",
-    profile: Profile = "published",
+    profile: WalkProfile = PUBLISHED,
     seed: int = 0,
     n_stimuli: int | None = None,
     n_actions: int | None = None,
@@ -172,7 +172,7 @@ def learn(
         events: The sequence to learn from.
         nodes: One N, or several (a sweep, as in the thesis' Figure 5.8).
         optimizer: A name of :data:`~triune.glas.METHODS`.
-        profile: One of :data:`~triune.glas.PROFILES`.
+        profile: The walk's rules and fitness (:class:`~triune.glas.WalkProfile`).
         seed: Seeds every search (each N gets its own generator from it).
         n_stimuli: Stimulus codes; default the names' count, else the largest code seen + 1.
         n_actions: Action codes; likewise.
@@ -228,7 +228,7 @@ def sweep(
     nodes: int | Sequence[int] = tuple(range(2, 10)),
     *,
     optimizers: Sequence[str] = ("default",),
-    profile: Profile = "published",
+    profile: WalkProfile = PUBLISHED,
     seeds: Sequence[int] = (0,),
     n_stimuli: int | None = None,
     n_actions: int | None = None,
@@ -246,7 +246,6 @@ def sweep(
         ValidationError: as :func:`learn`; also no optimizer, no seed, or a seed that is
             not a whole number >= 0.
     """
-    check_profile(profile)
     if not optimizers:
         raise ValidationError("GLAS: name at least one optimizer")
     for name in optimizers:

@@ -57,8 +57,8 @@ from triune.glas._executive import (
 )
 from triune.glas._incremental import IncrementalLearner
 from triune.glas._learn import MAX_NODES
+from triune.glas._profile import PUBLISHED, WalkProfile
 from triune.glas._tree import SolutionTree
-from triune.glas._walk import Profile, check_profile
 
 
 @dataclass(frozen=True)
@@ -75,10 +75,11 @@ class AgentConfig:
             (at most 1,000,000).
         first_nodes: N swept by the first learning iteration (each from 1 to 64, the
             largest tree the learners search).
-        profile: The walk and fitness the trees are learned and acted with: ``published``
-            (the thesis' implementation, the default) or ``resetting`` (an intermediate
-            node seeing a stimulus none of its children holds moves on as an end node does);
-            ``thesis`` too.
+        profile: The walk and fitness the trees are learned and acted with:
+            :data:`~triune.glas.PUBLISHED` (the thesis' implementation, the default),
+            :data:`~triune.glas.RESETTING` (an intermediate node seeing a stimulus none of
+            its children holds moves on as an end node does), :data:`~triune.glas.THESIS`,
+            or any other :class:`~triune.glas.WalkProfile`.
     """
 
     seed: int = 0
@@ -86,7 +87,7 @@ class AgentConfig:
     exploration: EpsilonGreedy = field(default_factory=EpsilonGreedy)
     evaluation_stimuli: int = 1000
     first_nodes: tuple[int, ...] = tuple(range(2, 10))
-    profile: Profile = "published"
+    profile: WalkProfile = PUBLISHED
 
     def __post_init__(self) -> None:
         whole(self.seed, "on-line GLAS", "seed", 0, MAX_COUNT)
@@ -106,7 +107,11 @@ class AgentConfig:
         for n in nodes:
             whole(n, "on-line GLAS", "first_nodes", 1, MAX_NODES)
         object.__setattr__(self, "first_nodes", nodes)  # a list given becomes a tuple
-        check_profile(self.profile)
+        if not isinstance(self.profile, WalkProfile):
+            raise ValidationError(
+                f"on-line GLAS: profile must be a WalkProfile (walk_profile(name) gives a "
+                f"shipped one), got {brief(self.profile)}"
+            )
 
     def to_json(self) -> dict[str, Any]:
         """As JSON data."""
@@ -116,7 +121,7 @@ class AgentConfig:
             "exploration": vars(self.exploration),
             "evaluation_stimuli": self.evaluation_stimuli,
             "first_nodes": list(self.first_nodes),
-            "profile": self.profile,
+            "profile": self.profile.to_json(),
         }
 
     @classmethod
@@ -128,7 +133,7 @@ class AgentConfig:
             EpsilonGreedy(**data["exploration"]),
             data["evaluation_stimuli"],
             tuple(data["first_nodes"]),
-            data.get("profile", "published"),
+            WalkProfile.from_json(data.get("profile", "published"), "checkpoint: config.profile"),
         )
 
 

@@ -25,13 +25,12 @@ import numpy as np
 from triune._checks import whole
 from triune.errors import ValidationError
 from triune.glas._events import Events
+from triune.glas._profile import PUBLISHED, WalkProfile
 from triune.glas._tree import SolutionTree
 from triune.glas._walk import (
     Evaluation,
     Ints,
-    Profile,
     check_codes,
-    check_profile,
     evaluate_codes_checked,
 )
 
@@ -44,7 +43,7 @@ class Problem:
         events: The sequence of events.
         n_stimuli: Stimulus codes (including 0, unknown).
         n_actions: Action codes (including 0, ignore).
-        profile: One of :data:`~triune.glas.PROFILES`.
+        profile: The walk's rules and fitness (:class:`~triune.glas.WalkProfile`).
         exact_actions: Assign each node its best action instead of searching actions.
         stimulus_names: Names for the trees found (optional).
         action_names: Names for the trees found (optional).
@@ -53,13 +52,17 @@ class Problem:
     events: Events
     n_stimuli: int
     n_actions: int
-    profile: Profile = "published"
+    profile: WalkProfile = PUBLISHED
     exact_actions: bool = False
     stimulus_names: tuple[str, ...] | None = None
     action_names: tuple[str, ...] | None = None
 
     def __post_init__(self) -> None:
-        check_profile(self.profile)
+        if not isinstance(self.profile, WalkProfile):
+            raise ValidationError(
+                f"GLAS problem: profile must be a WalkProfile (walk_profile(name) gives a "
+                f"shipped one), got {self.profile!r}"
+            )
         if self.n_stimuli < 1 or self.n_actions < 1:
             raise ValidationError(
                 "GLAS problem: there must be at least one stimulus and action code"

@@ -1,15 +1,6 @@
 """GLAS action selection: the walk of a solution tree over a stimulus sequence, and its fitness.
 
-Three profiles (``docs/glas.md`` states each rule by rule):
-
-- ``published`` (the default): the semantics of the implementation that
-  produced the thesis' Figure 5.9 and its numbers;
-- ``thesis``: Algorithm 2 and Expressions 5.1/5.2 as written;
-- ``resetting``: the published walk and fitness, except that an intermediate
-  node seeing a stimulus none of its children holds (and not its own) moves on
-  as an end node does, so that a context a tree has not learned forgets what
-  came before instead of keeping it.
-
+The walk follows a :class:`~triune.glas.WalkProfile`'s rules (``docs/glas.md`` states each).
 :func:`walk` follows the rules one stimulus at a time, as ``docs/glas.md`` states
 them; it is the reference. :func:`compile_tables` turns a whole population of
 trees into transition tables (node × stimulus → next node, and the node that
@@ -20,7 +11,6 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -28,22 +18,19 @@ from numpy.typing import NDArray
 from triune.errors import ValidationError
 from triune.glas._events import Events
 from triune.glas._fast import kernel
-from triune.glas._tree import END, INTERMEDIATE, ROOT, START, SolutionTree
-
-Profile = Literal["published", "thesis", "resetting"]
-PROFILES: tuple[Profile, ...] = ("published", "thesis", "resetting")
+from triune.glas._profile import (
+    PUBLISHED,
+    EndNode,
+    OwnStimulus,
+    UnknownStimulus,
+    Unmatched,
+    WalkProfile,
+)
+from triune.glas._tree import END, INTERMEDIATE, START, SolutionTree
 
 Ints = NDArray[np.intp]
 Floats = NDArray[np.float64]
 Bools = NDArray[np.bool_]
-
-
-def check_profile(profile: str) -> Profile:
-    """Return ``profile`` if it is one of :data:`PROFILES`, else raise naming them."""
-    for known in PROFILES:
-        if profile == known:
-            return known
-    raise ValidationError(f"GLAS: unknown profile {profile!r}; profiles: {', '.join(PROFILES)}")
 
 
 @dataclass(frozen=True)
@@ -59,12 +46,14 @@ class WalkResult:
     actions: list[int]
 
 
-def walk(tree: SolutionTree, stimuli: Sequence[int], profile: Profile = "published") -> WalkResult:
+def walk(
+    tree: SolutionTree, stimuli: Sequence[int], profile: WalkProfile = PUBLISHED
+) -> WalkResult:
     """Run the action selection of ``tree`` over ``stimuli``, rule by rule."""
-    check_profile(profile)
     kinds = tree.kinds()
     stim = tree.stimuli
     starts = [k + 1 for k in range(tree.n) if kinds[k] == START]
+    held = set(stim)
 
     def first_start(s: int) -> int | None:
         return next((k for k in starts if stim[k - 1] == s), None)
@@ -72,49 +61,36 @@ def walk(tree: SolutionTree, stimuli: Sequence[int], profile: Profile = "publish
     def first_child(node: int, s: int) -> int | None:
         return next((k for k in tree.children(node) if stim[k - 1] == s), None)
 
-    held = set(stim)
+    def moved(node: int, s: int) -> int:
+        """Where a start or intermediate node moves on s: to its first child holding s."""
+        if profile.own is OwnStimulus.STAYS and s == stim[node - 1]:
+            return node
+        child = first_child(node, s)
+        return node if child is None else child
+
+    def from_end(node: int, s: int) -> int:
+        """Where an end node moves on s."""
+        start = tree.start_of(node)
+        return moved(start, s) if profile.end is EndNode.THROUGH_START else start
+
     current = 1
     nodes, actions = [], []
     for s in stimuli:
         kind = kinds[current - 1]
-        answer: int
-        if profile != "thesis":
-            if s not in held:
-                answer = 1  # nothing knows s: stay, and the root answers
-            else:
-                start = first_start(s)
-                if start is not None:
-                    current = start
-                elif kind in (START, INTERMEDIATE):
-                    child = first_child(current, s)
-                    if s == stim[current - 1]:
-                        pass
-                    elif child is not None:
-                        current = child
-                    elif profile == "resetting" and kind == INTERMEDIATE:
-                        current = tree.start_of(current)
-                        child = first_child(current, s)
-                        if child is not None and s != stim[current - 1]:
-                            current = child
-                elif kind == END:
-                    current = tree.start_of(current)
-                    child = first_child(current, s)
-                    if child is not None and s != stim[current - 1]:
-                        current = child
-                answer = current
+        answer = current
+        if profile.unknown is UnknownStimulus.ROOT_ANSWERS and s not in held:
+            answer = 1  # nothing knows s: stay, and the root answers
         else:
             start = first_start(s)
-            if kind == ROOT:
-                if start is not None:
-                    current = start
+            unmatched = s != stim[current - 1] and first_child(current, s) is None
+            if start is not None:
+                current = start
+            elif kind == INTERMEDIATE and unmatched and profile.unmatched is Unmatched.MOVES_AS_END:
+                current = from_end(current, s)
             elif kind in (START, INTERMEDIATE):
-                child = first_child(current, s)
-                if start is not None:
-                    current = start
-                elif child is not None:
-                    current = child
-            else:
-                current = start if start is not None else tree.start_of(current)
+                current = moved(current, s)
+            elif kind == END:
+                current = from_end(current, s)
             answer = current
         nodes.append(answer)
         actions.append(tree.actions[answer - 1])
@@ -143,21 +119,7 @@ class Fitness:
     nodes: list[int]
 
 
-def fitness_value(
-    profile: Profile, reward: float, n: int, n_start: int, n_intermediate: int, n_events: int
-) -> float:
-    """The fitness formula of a profile.
-
-    ``published`` and ``resetting``: ρ − (N + 1) + n_start / (N + 1).
-    ``thesis``: ρ + ι − N, with ι = 1 − n_i / n_e (Expressions 5.1 and 5.2).
-    """
-    if profile != "thesis":
-        return reward - (n + 1) + n_start / (n + 1)
-    iota = 1.0 - (n_intermediate / n_events if n_events else 0.0)
-    return reward + iota - n
-
-
-def fitness(tree: SolutionTree, events: Events, profile: Profile = "published") -> Fitness:
+def fitness(tree: SolutionTree, events: Events, profile: WalkProfile = PUBLISHED) -> Fitness:
     """The fitness of ``tree`` on ``events`` (one tree, by :func:`walk`)."""
     result = walk(tree, events.stimuli.tolist(), profile)
     logged = events.actions.tolist()
@@ -166,7 +128,7 @@ def fitness(tree: SolutionTree, events: Events, profile: Profile = "published") 
     kinds = tree.kinds()
     n_start = kinds.count(START)
     n_inter = sum(1 for node in result.nodes if kinds[node - 1] == INTERMEDIATE)
-    value = fitness_value(profile, reward, tree.n, n_start, n_inter, len(events))
+    value = profile.score(reward, tree.n, n_start, n_inter, len(events))
     return Fitness(value, reward, n_start, n_inter, result.actions, result.nodes)
 
 
@@ -188,7 +150,7 @@ class Tables:
 
 
 def compile_tables(
-    parents: Ints, stimuli: Ints, n_stimuli: int, profile: Profile = "published"
+    parents: Ints, stimuli: Ints, n_stimuli: int, profile: WalkProfile = PUBLISHED
 ) -> Tables:
     """Compile the walk of every tree into transition tables.
 
@@ -200,7 +162,7 @@ def compile_tables(
         parents: P×N, 1-based parents (0 for the root).
         stimuli: P×N stimulus codes.
         n_stimuli: S, the number of stimulus codes.
-        profile: One of :data:`PROFILES`.
+        profile: The walk's rules.
     """
     p_count, n = parents.shape
     rows = np.arange(p_count)
@@ -232,24 +194,25 @@ def compile_tables(
     st = start_of.astype(np.int8)[:, :, None]
     start_or_inter = (start | intermediate)[:, :, None]
     is_end = end[:, :, None]
-    if profile != "thesis":
-        # a child holds s, and s is not the node's own stimulus
-        may_move = (first_child_3 >= 0) & ~holds
-        move = np.where(may_move, first_child_3, here)
+    root_answers, own_stays, through_start, unmatched_moves = profile.rules()
+    own = holds & own_stays  # a node's own stimulus, where it keeps the node in place
+    may_move = (first_child_3 >= 0) & ~own
+    move = np.where(may_move, first_child_3, here)
+    if through_start:
         start_may_move = may_move.reshape(p_count * n, n_stimuli)[start_rows].reshape(move.shape)
         from_end = np.where(start_may_move, child_of_start, st)
-        if profile == "resetting":
-            resets = intermediate[:, :, None] & ~may_move & ~holds
-            move = np.where(resets, from_end, move)
-        base = np.where(start_or_inter, move, np.where(is_end, from_end, here))
-        held = holds.any(axis=1)[:, None, :]
-        nxt = np.where(held, np.where(has_fs, fs, base), here)
-        answer = np.where(held, nxt, np.int8(0))
     else:
-        move = np.where(first_child_3 >= 0, first_child_3, here)
-        base = np.where(start_or_inter, move, np.where(is_end, st, here))
-        nxt = np.where(has_fs, fs, base)
-        answer = nxt
+        from_end = np.broadcast_to(st, move.shape)
+    if unmatched_moves:
+        unmatched = intermediate[:, :, None] & (first_child_3 < 0) & ~holds
+        move = np.where(unmatched, from_end, move)
+    base = np.where(start_or_inter, move, np.where(is_end, from_end, here))
+    nxt = np.where(has_fs, fs, base)
+    answer = nxt
+    if root_answers:
+        held = holds.any(axis=1)[:, None, :]
+        nxt = np.where(held, nxt, here)
+        answer = np.where(held, nxt, np.int8(0))
     return Tables(nxt, answer, start, intermediate)
 
 
@@ -293,7 +256,7 @@ def evaluate(
     *,
     n_stimuli: int,
     n_actions: int,
-    profile: Profile = "published",
+    profile: WalkProfile = PUBLISHED,
 ) -> Evaluation:
     """Evaluate a population at once.
 
@@ -331,7 +294,7 @@ def evaluate_codes_checked(
     *,
     n_stimuli: int,
     n_actions: int,
-    profile: Profile = "published",
+    profile: WalkProfile = PUBLISHED,
 ) -> Evaluation:
     """:func:`evaluate`, for events :func:`check_codes` has accepted."""
     p_count, n = parents.shape
@@ -348,8 +311,7 @@ def evaluate_codes_checked(
             else np.ascontiguousarray(actions, dtype=np.intp),
             n_stimuli,
             n_actions,
-            profile != "thesis",
-            profile == "resetting",
+            *profile.rules(),
             actions is None,
         )
     else:
@@ -363,11 +325,7 @@ def evaluate_codes_checked(
         reward = won.cumsum(axis=1)[:, -1] if len(events) else np.zeros(p_count)
         n_start = tables.start.sum(axis=1)
         n_inter = np.take_along_axis(tables.intermediate, nodes, axis=1).sum(axis=1)
-    if profile != "thesis":
-        value = reward - (n + 1) + n_start / (n + 1)
-    else:
-        iota = 1.0 - (n_inter / len(events) if len(events) else 0.0)
-        value = reward + iota - n
+    value = profile.score(reward, n, n_start, n_inter, len(events))
     return Evaluation(value.astype(np.float64), reward.astype(np.float64), actions, nodes)
 
 

@@ -27,9 +27,10 @@ from triune.glas._exhaustive import exhaustive, tree_count
 from triune.glas._learn import LearnResult, NodeResult, parse_nodes, parse_seeds, sweep
 from triune.glas._methods import METHODS
 from triune.glas._online import AgentConfig
+from triune.glas._profile import PROFILE_NAMES, PUBLISHED, WalkProfile, walk_profile
 from triune.glas._render import tree_dot, tree_text
 from triune.glas._tree import SolutionTree
-from triune.glas._walk import PROFILES, fitness, walk
+from triune.glas._walk import fitness, walk
 
 
 def add_parser(sub: Any) -> None:
@@ -45,8 +46,9 @@ def add_parser(sub: Any) -> None:
     def profile(p: argparse.ArgumentParser) -> None:
         p.add_argument(
             "--profile",
-            choices=PROFILES,
-            default="published",
+            type=_shipped_profile,
+            default=PUBLISHED,
+            metavar="{" + ",".join(PROFILE_NAMES) + "}",
             help="walk and fitness semantics (default: published)",
         )
 
@@ -171,6 +173,16 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(handler=_exhaustive)
+
+
+def _shipped_profile(name: str) -> WalkProfile:
+    """``--profile``: a shipped profile's name, read here once."""
+    try:
+        return walk_profile(name)
+    except ValidationError:
+        raise argparse.ArgumentTypeError(
+            f"invalid choice: {name!r} (choose from {', '.join(PROFILE_NAMES)})"
+        ) from None
 
 
 def _fitness(args: argparse.Namespace) -> int:
