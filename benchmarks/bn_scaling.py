@@ -41,6 +41,7 @@ from tests.bn.reference import ReferenceNetwork
 
 from benchmarks.core_throughput import machine, printed_as_json
 from triune.bn import (
+    EXTENDED,
     Behavior,
     BehaviorNetwork,
     Goals,
@@ -103,7 +104,7 @@ def time_both(
     truth = {p: float(rng.uniform(0.01, 1.0)) for p in sorted(state)}
     extended = BehaviorNetwork(
         extended_behaviors,
-        Parameters(mode="extended"),
+        Parameters(mode=EXTENDED),
         state=truth,
         goals=Goals(permanent=goals),
         resources=resources,
@@ -131,7 +132,8 @@ def time_link_loop(
     """Median seconds per step of a Python loop over the compiled links, behavior by behavior."""
     net = BehaviorNetwork(behaviors, Parameters(), state=state, goals=Goals(permanent=goals))
     links = net.links
-    s, g, r = net.truth_vectors()
+    inputs = net.step_inputs()
+    s, g, r = inputs.s, inputs.g, inputs.r
     alpha = np.zeros(links.n)
     theta_now = net.parameters.theta
     samples = []

@@ -30,11 +30,13 @@ class ReferenceNetwork:
         self.once_only_left: set[str] | None = None
 
     def pre(self, b: Behavior) -> set[str]:
-        soft = set(b.soft_preconditions) if self.p.soft else set()
+        soft = set(b.soft_preconditions) if self.p.mode.soft_preconditions else set()
         return set(b.preconditions) | soft
 
     def n_pre(self, b: Behavior) -> int:
-        return len(b.preconditions) + (len(b.soft_preconditions) if self.p.soft else 0)
+        return len(b.preconditions) + (
+            len(b.soft_preconditions) if self.p.mode.soft_preconditions else 0
+        )
 
     def step(
         self,

@@ -7,7 +7,15 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from triune import Mind
-from triune.bn import Behavior, BehaviorNetwork, Goals, NetworkBinding, Parameters, explain
+from triune.bn import (
+    EXTENDED,
+    Behavior,
+    BehaviorNetwork,
+    Goals,
+    NetworkBinding,
+    Parameters,
+    explain,
+)
 from triune.errors import ValidationError
 
 from .test_equivalence import PROPS, World, behaviors, worlds
@@ -42,7 +50,7 @@ def test_advice_is_goal_energy_of_its_weight() -> None:
 def test_an_extended_network_weighs_advice_as_its_goals() -> None:
     net = BehaviorNetwork(
         [Behavior("EAT", add={"fed": 0.8})],
-        Parameters(gamma=0.5, mode="extended"),
+        Parameters(gamma=0.5, mode=EXTENDED),
         state={"fed": 0.25},
     )
     net.advise({"fed": 2.0})

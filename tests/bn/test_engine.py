@@ -11,6 +11,8 @@ import pytest
 
 from tests.bn.reference import ReferenceNetwork
 from triune.bn import (
+    MAES,
+    SPBN,
     Behavior,
     BehaviorNetwork,
     Goals,
@@ -38,7 +40,7 @@ def explorer(soft: bool, theta: float = 1.0) -> BehaviorNetwork:
             Behavior("FORAGE", ["hungry"], [], ["foundFood"], ["exploring"]),
             eat,
         ],
-        Parameters(theta=theta, soft=soft),
+        Parameters(theta=theta, mode=SPBN if soft else MAES),
         goals=Goals(permanent=["exploring", "not_hungry"]),
     )
 
@@ -181,7 +183,7 @@ def test_with_soft_off_soft_preconditions_are_ignored_entirely() -> None:
         Behavior("OTHER", ["hungry"], [], ["y"], []),
     ]
     soft = BehaviorNetwork(behaviors, state=["hungry"]).step()
-    maes = BehaviorNetwork(behaviors, Parameters(soft=False), state=["hungry"]).step()
+    maes = BehaviorNetwork(behaviors, Parameters(mode=MAES), state=["hungry"]).step()
     assert soft.terms.state.tolist() == pytest.approx([0.025, 0.05], abs=TOL)
     assert maes.terms.state.tolist() == pytest.approx([0.0, 0.1], abs=TOL)
 

@@ -11,7 +11,16 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tests.bn.reference import ReferenceNetwork
-from triune.bn import THETA_DECAY, Behavior, BehaviorNetwork, Goals, Parameters, step_terms
+from triune.bn import (
+    MAES,
+    SPBN,
+    THETA_DECAY,
+    Behavior,
+    BehaviorNetwork,
+    Goals,
+    Parameters,
+    step_terms,
+)
 
 PROPS = [f"p{i}" for i in range(7)]
 
@@ -50,7 +59,7 @@ parameters = st.builds(
     delta=st.sampled_from([0.0, 0.02, 0.3]),
     pi=st.sampled_from([0.05, 0.5, 5.0]),
     theta=st.sampled_from([0.0, 0.05, 1.0]),
-    soft=st.booleans(),
+    mode=st.sampled_from([SPBN, MAES]),
 )
 
 

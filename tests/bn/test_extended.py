@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from triune import Mind
-from triune.bn import Behavior, BehaviorNetwork, Goals, NetworkBinding, Parameters
+from triune.bn import EXTENDED, Behavior, BehaviorNetwork, Goals, NetworkBinding, Parameters
 from triune.bn._extended import executability, extended_behavior_terms, extended_terms
 from triune.errors import ValidationError
 
@@ -38,7 +38,7 @@ def chain(
 
 
 def extended(theta: float = 1.0) -> Parameters:
-    return Parameters(phi=0.2, gamma=0.5, delta=0.1, pi=10.0, theta=theta, mode="extended")
+    return Parameters(phi=0.2, gamma=0.5, delta=0.1, pi=10.0, theta=theta, mode=EXTENDED)
 
 
 def test_a_step_weights_every_link_by_truth_values_and_expectations() -> None:
@@ -134,7 +134,7 @@ def test_protected_goals_and_conflicters_weigh_by_truth_and_expectation() -> Non
 def test_once_only_goals_are_dropped_when_fully_true() -> None:
     net = BehaviorNetwork(
         [Behavior("GO", add=["there"])],
-        Parameters(mode="extended"),
+        Parameters(mode=EXTENDED),
         state={"there": 0.9},
         goals=Goals(once_only=["there"]),
     )
@@ -157,7 +157,7 @@ def test_the_spbn_refuses_what_only_an_extended_network_reads() -> None:
 
 
 def test_a_use_of_an_undeclared_or_too_large_resource_is_refused_by_name() -> None:
-    extended = Parameters(mode="extended")
+    extended = Parameters(mode=EXTENDED)
     with pytest.raises(ValidationError, match="'uses' names the resource 'legs'"):
         BehaviorNetwork([Behavior("A", uses={"legs": 1})], extended, resources={"hands": 2}).step()
     with pytest.raises(ValidationError, match="needs 3 of 'hands', of which the network has 2"):
@@ -174,7 +174,7 @@ def test_the_vector_step_equals_the_link_by_link_equations(
 ) -> None:
     net = BehaviorNetwork(
         bs,
-        Parameters(mode="extended", gamma=0.2, delta=0.3),
+        Parameters(mode=EXTENDED, gamma=0.2, delta=0.3),
         state=truth,
         goals=Goals(permanent=goals, protected=protected, importance={g: 0.5 for g in goals}),
     )
@@ -182,7 +182,8 @@ def test_the_vector_step_equals_the_link_by_link_equations(
         net.set_activation(name, 0.1 * (i + 1))
     links = net.links
     alpha = np.asarray([net.activation(n) for n in links.names])
-    tau, g, r = net.extended_vectors()
+    inputs = net.step_inputs()
+    tau, g, r = inputs.tau, inputs.g, inputs.r
     terms = extended_terms(links, alpha, tau, g, r)
     e = executability(links, tau)
     for y in range(links.n):
@@ -206,7 +207,7 @@ def test_on_crisp_values_with_no_goal_true_the_extended_terms_are_the_spbns_to_t
     goals -= state
     spbn = BehaviorNetwork(bs, Parameters(gamma=0.2), state=state, goals=Goals(permanent=goals))
     extended = BehaviorNetwork(
-        bs, Parameters(gamma=0.2, mode="extended"), state=state, goals=Goals(permanent=goals)
+        bs, Parameters(gamma=0.2, mode=EXTENDED), state=state, goals=Goals(permanent=goals)
     )
     for _ in range(3):
         for i, name in enumerate(spbn.names):
@@ -225,7 +226,7 @@ def test_in_a_mind_an_extended_network_steps_exactly_as_the_engine(
     def build() -> BehaviorNetwork:
         return BehaviorNetwork(
             [handed(b) if i % 2 else b for i, b in enumerate(bs)],
-            Parameters(mode="extended", gamma=0.2, theta=0.05),
+            Parameters(mode=EXTENDED, gamma=0.2, theta=0.05),
             goals=Goals(permanent=goals, once_only=set(PROPS[:2]) - goals),
             resources={"hands": 1},
         )

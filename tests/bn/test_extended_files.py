@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from triune.bn import Recorder, Simulation, check_network, load_network, save_network
+from triune.bn import EXTENDED, Recorder, Simulation, check_network, load_network, save_network
 from triune.cli import main
 from triune.errors import FileFormatError
 
@@ -36,7 +36,7 @@ def write(tmp_path: Path, text: str, name: str = "net.yaml") -> Path:
 def test_an_extended_file_loads_steps_and_round_trips(tmp_path: Path) -> None:
     scenario = load_network(write(tmp_path, EATER))
     net = scenario.network
-    assert net.parameters.extended and net.resources == {"hands": 1}
+    assert net.mode is EXTENDED and net.resources == {"hands": 1}
     assert net.truth == {"food": 0.5, "hungry": 0.8, "fed": 0.2}
     assert net.behavior("EAT").expectation("fed") == 0.9
     assert net.goals.importance == {"fed": 2.0} and net.goals.relevance == {"fed": "hungry"}
@@ -55,7 +55,7 @@ def test_an_extended_file_loads_steps_and_round_trips(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     ("text", "message"),
     [
-        ("mode: fuzzy\nbehaviors: []\n", "field 'mode': must be one of spbn, extended"),
+        ("mode: fuzzy\nbehaviors: []\n", "field 'mode': must be one of spbn, maes, extended"),
         ("resources: {hands: 1}\nbehaviors: []\n", "field 'resources': is for extended networks"),
         (
             "behaviors: [{name: A, add: {p: 0.5}}]\n",

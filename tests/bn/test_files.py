@@ -8,7 +8,7 @@ from typing import Any
 
 import pytest
 
-from triune.bn import load_network, parse_network, save_network
+from triune.bn import SPBN, load_network, parse_network, save_network
 from triune.errors import FileFormatError
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "networks" / "explorer.yaml"
@@ -56,7 +56,7 @@ def test_the_issue_example_loads_from_yaml(tmp_path: Path) -> None:
     net = scenario.network
     assert net.names == ("EAT",) and net.state == {"foundFood"}
     assert net.goals.permanent == {"exploring", "not_hungry"}
-    assert net.parameters.pi == 0.5 and net.parameters.soft is True
+    assert net.parameters.pi == 0.5 and net.mode is SPBN
     assert scenario.timeline[0].step == 20 and scenario.source == str(path)
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from triune.bn import MAES, SPBN
 from triune.bn.explorer import table_4_1, table_4_2
 from triune.experiments import REGISTRY, Context, Progress
 from triune.experiments.explorer import _theta_note, _thetas_eating_early, run_agent
@@ -14,7 +15,7 @@ def test_the_two_networks_are_tables_4_1_and_4_2() -> None:
     assert maes.behavior("EAT").preconditions == ("hungry", "foundFood")
     assert spbn.behavior("EAT").preconditions == ("foundFood",)
     assert spbn.behavior("EAT").soft_preconditions == ("hungry",)
-    assert (maes.parameters.soft, spbn.parameters.soft) == (False, True)
+    assert (maes.mode, spbn.mode) == (MAES, SPBN)
     assert maes.goals.permanent == spbn.goals.permanent == {"exploring", "not_hungry"}
 
 

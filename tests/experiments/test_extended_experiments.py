@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+from triune.bn import EXTENDED, MAES, SPBN
 from triune.bn.forager import forager_network
 from triune.bn.kitchen import kitchen_network
 from triune.envs import ForagerWorld, KitchenWorld
@@ -45,7 +46,7 @@ def test_the_networks_differ_only_where_their_kinds_say() -> None:
     assert maes.behavior("EAT").preconditions == ("foundFood", "hungry")
     assert spbn.behavior("EAT").soft_preconditions == ("hungry",)
     assert extended.behavior("FORAGE").expectation("foundFood") == 0.5
-    assert extended.parameters.extended and not spbn.parameters.extended
+    assert (maes.mode, spbn.mode, extended.mode) == (MAES, SPBN, EXTENDED)
     assert dict(extended.behavior("REST").uses) == {"body": 1}
     assert dict(kitchen_network(True).resources) == {"stove": 1, "hands": 1}
     assert dict(kitchen_network(False).behavior("BOIL").uses) == {"body": 1}

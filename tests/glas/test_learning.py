@@ -181,7 +181,7 @@ def test_unknown_names_are_listed() -> None:
         ValidationError, match="unknown profile 'paper'; profiles: published, thesis, resetting"
     ):
         walk_profile("paper")
-    with pytest.raises(ValidationError, match="profile must be a WalkProfile.*'paper'"):
+    with pytest.raises(ValidationError, match=r"profile must be a WalkProfile.*'paper'"):
         learn(EVENTS, 3, profile="paper")  # type: ignore[arg-type]
     assert list(METHODS) == ["default", "ga", "ga-thesis", "sa"]
 

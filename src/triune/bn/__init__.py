@@ -5,6 +5,9 @@
 one codelet per behavior.
 """
 
+from triune.bn._mode_spbn import MAES, SPBN, MaesMode, SpbnMode  # registered first: the default
+
+from triune.bn._mode_extended import EXTENDED, ExtendedMode  # isort: skip
 from triune.bn._behavior import Behavior
 from triune.bn._check import NetworkCheck, NetworkWarning, check_network, network_warnings
 from triune.bn._codelets import BehaviorCodelet, NetworkBinding, SelectionCodelet
@@ -23,6 +26,14 @@ from triune.bn._explain import Explanation, explain
 from triune.bn._files import load_network, parse_network, read_network_data, save_network
 from triune.bn._goals import Goals
 from triune.bn._links import Links, compile_links
+from triune.bn._modes import (
+    FileSyntax,
+    NetworkMode,
+    modes,
+    network_mode,
+    register_mode,
+    unregister_mode,
+)
 from triune.bn._network import BehaviorNetwork, NetworkStepped, StepResult, step_json
 from triune.bn._parameters import THETA_DECAY, Parameters
 from triune.bn._recorder import Recorder
@@ -34,6 +45,9 @@ from triune.bn._timeline_input import TimelineInput
 from triune.bn._world import ActionCodelet, GymWorld, World
 
 __all__ = [
+    "EXTENDED",
+    "MAES",
+    "SPBN",
     "THETA_DECAY",
     "TIE_TOLERANCE",
     "ActionCodelet",
@@ -43,12 +57,16 @@ __all__ = [
     "Contribution",
     "Effect",
     "Explanation",
+    "ExtendedMode",
+    "FileSyntax",
     "Goals",
     "GymWorld",
     "Link",
     "Links",
+    "MaesMode",
     "NetworkBinding",
     "NetworkCheck",
+    "NetworkMode",
     "NetworkStepped",
     "NetworkWarning",
     "Parameters",
@@ -59,6 +77,7 @@ __all__ = [
     "SelectionCodelet",
     "SimulatedStep",
     "Simulation",
+    "SpbnMode",
     "StepResult",
     "Terms",
     "TimelineEvent",
@@ -69,11 +88,14 @@ __all__ = [
     "compile_links",
     "explain",
     "load_network",
+    "modes",
     "network_links",
+    "network_mode",
     "network_warnings",
     "normalize",
     "parse_network",
     "read_network_data",
+    "register_mode",
     "render",
     "save_network",
     "scenario_mind",
@@ -81,5 +103,6 @@ __all__ = [
     "step_json",
     "step_terms",
     "to_dot",
+    "unregister_mode",
     "weaker",
 ]

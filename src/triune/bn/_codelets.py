@@ -39,78 +39,15 @@ from typing import Any
 
 import numpy as np
 
-from triune.bn._advice import checked_advice, with_advice
-from triune.bn._dynamics import Selection, behavior_terms, normalize, select
-from triune.bn._extended import (
-    executability,
-    extended_behavior_terms,
-    goal_vectors,
-    resource_uses,
-    select_concurrent,
-    truth_vector,
-)
-from triune.bn._goals import Goals
-from triune.bn._links import Bools, Floats, Links
+from triune.bn._advice import checked_advice
+from triune.bn._dynamics import Selection, normalize
+from triune.bn._extended import resource_uses
+from triune.bn._links import Floats
 from triune.bn._network import BehaviorNetwork
 from triune.bn._scenario import Scenario
 from triune.bn._timeline_input import TimelineInput
-from triune.bn._world import ActionCodelet, World, state_value
+from triune.bn._world import ActionCodelet, World
 from triune.core import Codelet, Group, MemoryContainer, MemoryObject, Mind
-
-
-class _Inputs:
-    """S(t), G(t), R(t) and executability as vectors, computed once per cycle for every codelet."""
-
-    def __init__(self, links: Links) -> None:
-        self.links = links
-        self._key: tuple[int, ...] | None = None
-        self._value: tuple[Bools, Bools | Floats, Bools, Bools] | None = None
-
-    def vectors(
-        self, state: Iterable[str], goals: Goals, advice: Mapping[str, float], key: tuple[int, ...]
-    ) -> tuple[Bools, Bools | Floats, Bools, Bools]:
-        if self._key != key or self._value is None:
-            index = self.links.proposition_index
-            state_set = set(state)
-            current = goals.permanent | (goals.once_only - state_set)
-            s = _vector(len(index), (index[p] for p in state_set if p in index))
-            g = _vector(len(index), (index[p] for p in current if p in index))
-            r = s & _vector(len(index), (index[p] for p in goals.protected if p in index))
-            goal_vector: Bools | Floats = with_advice(self.links, g, advice) if advice else g
-            self._value = (s, goal_vector, r, self.links.executable(s))
-            self._key = key
-        return self._value
-
-
-class _TruthInputs:
-    """An extended network's truth values, goal strengths, stakes and executability."""
-
-    def __init__(self, links: Links) -> None:
-        self.links = links
-        self._key: tuple[int, ...] | None = None
-        self._value: tuple[Floats, Floats, Floats, Floats] | None = None
-
-    def vectors(
-        self,
-        truth: dict[str, float],
-        goals: Goals,
-        advice: Mapping[str, float],
-        key: tuple[int, ...],
-    ) -> tuple[Floats, Floats, Floats, Floats]:
-        if self._key != key or self._value is None:
-            tau = truth_vector(self.links, truth)
-            g, r = goal_vectors(self.links, goals, truth, tau)
-            if advice:
-                g = with_advice(self.links, g, advice)
-            self._value = (tau, g, r, executability(self.links, tau))
-            self._key = key
-        return self._value
-
-
-def _vector(size: int, positions: Iterable[int]) -> Bools:
-    vector = np.zeros(size, dtype=bool)
-    vector[list(positions)] = True
-    return vector
 
 
 class BehaviorCodelet(Codelet):
@@ -139,12 +76,7 @@ class BehaviorCodelet(Codelet):
         b = self._binding
         alpha = b.previous()
         y = self._index
-        if b.extended:
-            tau, gf, rf, e = b.truth_inputs()
-            terms = extended_behavior_terms(b.links, y, alpha, tau, gf, rf, e)
-        else:
-            s, g, r, executable = b.inputs()
-            terms = behavior_terms(b.links, y, alpha, s, g, r, executable)
+        terms = b.mode.behavior_terms(b.links, y, alpha, b.inputs())
         state, goals, protect, backward, forward, take = terms
         raw = float(alpha[y]) + state + goals - protect + backward + forward - take
         self.write(f"{b.prefix}.proposals", raw, evaluation=raw)
@@ -175,25 +107,21 @@ class SelectionCodelet(Codelet):
         _, _, scaled = normalize(raw, b.parameters.pi)
         theta_now = float(self.read(f"{b.prefix}.theta"))
         selection = b.select(scaled, theta_now)
-        state = b.state.info
-        if b.extended:
-            b.goals.info.drop_achieved([p for p, v in state.items() if v >= 1.0])
-        else:
-            b.goals.info.drop_achieved(state)
+        b.mode.drop_achieved(b.goals.info, b.truth())
         names = b.links.names
         self.write(
             f"{b.prefix}.activation",
             dict(zip(names, selection.activation.tolist(), strict=True)),
         )
         winner = None if selection.selected is None else names[selection.selected]
-        written: str | tuple[str, ...] | None = winner
-        if b.extended:
-            written = tuple(names[x] for x in selection.ran)
+        written = b.mode.selected_value(names, selection)
         self.write(f"{b.prefix}.selected", written, evaluation=selection.selected_activation or 0.0)
         self.write(f"{b.prefix}.theta", selection.theta_after)
         b.history.append((winner, selection.selected_activation))
 
 
+NOTHING = Selection(np.zeros(0), None, None, 0.0, 0.0)
+"""No behavior selected: what a fresh selection memory holds."""
 HISTORY_KEEP = 100_000
 """How many recent selections a :class:`NetworkBinding` keeps by default."""
 
@@ -235,13 +163,13 @@ class NetworkBinding:
         self.prefix = prefix
         self.links = network.links
         self.parameters = network.parameters
-        self.extended = network.parameters.extended
-        """Whether the network is an extended one (truth values, concurrent behaviors)."""
+        self.mode = network.mode
+        """How the network steps: the engine's mode object."""
         self.resources = dict(network.resources)
         self._uses = resource_uses([dict(b.uses) for b in network.behaviors], self.resources)
         self.history: deque[tuple[str | None, float | None]] = deque(maxlen=keep)
         """(selected behavior, its activation) of the most recent ``keep`` steps, in order."""
-        initial = network.truth if self.extended else frozenset(network.state)
+        initial = self.mode.state_value(network.truth)
         self.state: MemoryObject = mind.create_memory_object(
             f"{prefix}.state", initial, group=group
         )
@@ -252,7 +180,7 @@ class NetworkBinding:
             f"{prefix}.activation", network.activations, group=group
         )
         self.selected: MemoryObject = mind.create_memory_object(
-            f"{prefix}.selected", () if self.extended else None, group=group
+            f"{prefix}.selected", self.mode.selected_value(self.links.names, NOTHING), group=group
         )
         self.theta: MemoryObject = mind.create_memory_object(
             f"{prefix}.theta", network.theta_now, group=group
@@ -263,8 +191,8 @@ class NetworkBinding:
         self.proposals: MemoryContainer = mind.create_memory_container(
             f"{prefix}.proposals", "max", group=group
         )
-        self._inputs = _Inputs(self.links)
-        self._truth_inputs = _TruthInputs(self.links)
+        self._inputs: tuple[tuple[int, ...], Any] | None = None
+        self._truth: tuple[int, dict[str, float]] | None = None
         self._previous: tuple[int, np.ndarray[Any, np.dtype[np.float64]]] | None = None
         self.codelets: list[Codelet] = [
             mind.insert_codelet(BehaviorCodelet(self, i), group=group) for i in range(self.links.n)
@@ -273,41 +201,50 @@ class NetworkBinding:
         self.timeline: TimelineInput | None = None
         """The file's timeline, first in each cycle (given a scenario; else ``None``)."""
         if scenario is not None:
-            self.timeline = TimelineInput(scenario.timeline, prefix, extended=self.extended)
+            self.timeline = TimelineInput(scenario.timeline, prefix, mode=self.mode)
             mind.insert_codelet(self.timeline, before=self.codelets[0])
         self.action: ActionCodelet | None = None
         """The codelet that hands each selection to ``world`` (given one; else ``None``)."""
         if world is not None:
-            self.action = ActionCodelet(world, prefix, extended=self.extended)
+            self.action = ActionCodelet(world, prefix, mode=self.mode)
             self.set_state(world.propositions())  # the first cycle sees the world
             mind.insert_codelet(self.action)
 
     def set_state(self, propositions: Iterable[str] | Mapping[str, float]) -> None:
         """Write the world state: the true propositions, or (extended) their truth values."""
-        self.state.set(state_value(propositions, self.extended))
+        self.state.set(self.mode.state_value(propositions))
 
     def advise(self, weights: Mapping[str, float]) -> None:
         """Write a learner's advice (proposition → weight; ``{}`` withdraws it)."""
         self.advice.set(checked_advice(weights, "network binding"))
 
-    def inputs(self) -> tuple[Bools, Bools | Floats, Bools, Bools]:
-        """S(t), G(t) (with the advice), R(t) and executability, over the propositions."""
-        key = (self.state.version, self.activation.version, self.advice.version)
-        return self._inputs.vectors(self.state.info, self.goals.info, self.advice.info, key)
+    def truth(self) -> dict[str, float]:
+        """The truth values the state memory holds, kept while it holds them."""
+        version = self.state.version
+        if self._truth is None or self._truth[0] != version:
+            self._truth = (version, self.mode.truth_of(self.state.info))
+        return self._truth[1]
 
-    def truth_inputs(self) -> tuple[Floats, Floats, Floats, Floats]:
-        """An extended network's truth values, goal strengths, stakes and executability."""
+    def inputs(self) -> Any:
+        """What this cycle's step reads (the mode's inputs), computed once for every codelet.
+
+        The parts that depend on the state alone are kept while the state holds.
+        """
         key = (self.state.version, self.activation.version, self.advice.version)
-        return self._truth_inputs.vectors(self.state.info, self.goals.info, self.advice.info, key)
+        if self._inputs is not None and self._inputs[0] == key:
+            return self._inputs[1]
+        same_state = self._inputs is not None and self._inputs[0][0] == key[0]
+        kept = self._inputs[1] if same_state and self._inputs is not None else None
+        inputs = self.mode.inputs(self.links, self.truth(), self.goals.info, self.advice.info, kept)
+        self._inputs = (key, inputs)
+        return inputs
 
     def select(self, scaled: Floats, theta_now: float) -> Selection:
-        """The selection of a step from the scaled activations (concurrent when extended)."""
-        if not self.extended:
-            _, _, _, executable = self.inputs()
-            return select(scaled, executable, theta_now, self.parameters.theta)
-        *_, e = self.truth_inputs()
+        """The selection of a step from the scaled activations."""
         amounts = list(self.resources.values())
-        return select_concurrent(scaled, e, theta_now, self.parameters.theta, self._uses, amounts)
+        return self.mode.select(
+            scaled, self.inputs(), theta_now, self.parameters.theta, self._uses, amounts
+        )
 
     def previous(self) -> np.ndarray[Any, np.dtype[np.float64]]:
         """The activations at the end of the last step, in declaration order."""

@@ -23,3 +23,10 @@ class Contribution:
     source: str | None
     amount: float
     note: str = ""
+
+
+def goal_note(goal: bool, advised: float) -> str:
+    """How a goal link's energy was weighed: a goal, a learner's advice, or both."""
+    if advised and goal:
+        return f"(goal, and advice {advised:.4g})"
+    return f"(advice {advised:.4g})" if advised else "(goal)"

@@ -2,10 +2,24 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from triune.bn._contribution import Contribution
 from triune.bn._dynamics import weaker
-from triune.bn._links import Floats, Links
-from triune.bn._network import BehaviorNetwork, StepResult
+
+if TYPE_CHECKING:
+    from triune.bn._links import Floats, Links
+    from triune.bn._network import BehaviorNetwork, StepResult
+
+
+def extended_explanation(
+    network: BehaviorNetwork, result: StepResult, y: int
+) -> tuple[list[Contribution], list[str], str]:
+    """Behavior ``y``'s contributions, missing preconditions and why it ran or did not."""
+    truth = result.truth or {}
+    name = result.names[y]
+    missing = [q for q in network.behavior(name).preconditions if truth.get(q, 0.0) <= 0]
+    return extended_contributions(network, result, y), missing, extended_reason(network, result, y)
 
 
 def extended_contributions(

@@ -16,10 +16,8 @@ import numpy as np
 from triune.bn._dynamics import Selection, Terms, normalize, weaker
 from triune.bn._goals import Goals
 from triune.bn._links import Floats, Links, scatter
+from triune.bn._modes import Uses
 from triune.bn._parameters import THETA_DECAY
-
-Uses = Sequence[tuple[tuple[int, int], ...]]
-"""Per behavior, the (resource index, amount) pairs it occupies while it runs."""
 
 
 def truth_vector(links: Links, truth: Mapping[str, float]) -> Floats:

@@ -5,7 +5,8 @@ timeline of changes::
 
     name: explorer                     # optional
     description: Table 4.2             # optional
-    parameters: {phi: 0.1, gamma: 0.01, delta: 0.02, pi: 0.5, theta: 1.0, soft: true}
+    mode: spbn                         # optional: spbn (the default), maes or extended
+    parameters: {phi: 0.1, gamma: 0.01, delta: 0.02, pi: 0.5, theta: 1.0}
     behaviors:
       - {name: EAT, preconditions: [foundFood], soft_preconditions: [hungry],
          add: [not_hungry], delete: [hungry]}
@@ -23,6 +24,7 @@ nothing is half-loaded.
 from __future__ import annotations
 
 import json
+import warnings
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -32,8 +34,9 @@ from triune._files import parse_json, parse_yaml, read_text, write_whole
 from triune._limits import brief, clip, value_kind
 from triune.bn._behavior import Behavior, resource_amounts
 from triune.bn._goals import Goals
+from triune.bn._modes import NetworkMode, modes, network_mode
 from triune.bn._network import BehaviorNetwork
-from triune.bn._parameters import MODES, Parameters
+from triune.bn._parameters import Parameters
 from triune.bn._scenario import (
     GOAL_KEYS,
     GOAL_WEIGHTS,
@@ -117,7 +120,7 @@ def parse_network(data: Any, source: str = "<network>") -> Scenario:
         raise fail.error("the file", "has no 'behaviors' list")
     name = fail.optional_text(top.get("name"), "name")
     description = fail.optional_text(top.get("description"), "description")
-    fail.extended = _mode(fail, top.get("mode", "spbn")) == "extended"
+    fail.mode = _mode(fail, top.get("mode", "spbn"))
     parameters = _parameters(fail, top.get("parameters", {}))
     resources = _resources(fail, top.get("resources", {}))
     behaviors = _behaviors(fail, top["behaviors"], resources)
@@ -142,17 +145,18 @@ def _version(fail: _Failer, value: Any) -> None:
         )
 
 
-def _mode(fail: _Failer, value: Any) -> str:
-    if value not in MODES:
+def _mode(fail: _Failer, value: Any) -> NetworkMode:
+    known = modes()
+    if not isinstance(value, str) or value not in known:
         raise fail.error(
-            "field 'mode'", f"must be one of {', '.join(MODES)}, got {value_kind(value)}"
+            "field 'mode'", f"must be one of {', '.join(known)}, got {value_kind(value)}"
         )
-    return str(value)
+    return network_mode(value)
 
 
 def _resources(fail: _Failer, value: Any) -> dict[str, int]:
-    if value and not fail.extended:
-        raise fail.error("field 'resources'", f"is {EXTENDED_ONLY}")
+    if value and not fail.mode.syntax.resources:
+        raise fail.error("field 'resources'", f"is {fail.only('resources')}")
     try:
         return resource_amounts(value, "the file", "resources")
     except ValidationError as exc:
@@ -185,7 +189,10 @@ def _effects(fail: _Failer, entries: list[Any]) -> dict[str, Effect]:
     return effects
 
 
-EXTENDED_ONLY = "for extended networks only (add 'mode: extended' to the file)"
+SOFT_FALSE = (
+    "parameters: field 'soft': false is Maes' network, now a mode of its own; write "
+    "'mode: maes' instead (soft will not be read after the next release)"
+)
 
 
 class _Failer:
@@ -193,7 +200,12 @@ class _Failer:
 
     def __init__(self, source: str) -> None:
         self.source = source
-        self.extended = False
+        self.mode: NetworkMode = network_mode("spbn")
+
+    def only(self, feature: str) -> str:
+        """Which modes' files may say ``feature`` (a :class:`FileSyntax` field)."""
+        names = [name for name, mode in modes().items() if getattr(mode.syntax, feature)]
+        return f"for {' or '.join(names)} networks only (add 'mode: {names[0]}' to the file)"
 
     def error(self, where: str, problem: str) -> FileFormatError:
         return FileFormatError(f"{self.source}: {where}: {problem}")
@@ -215,17 +227,18 @@ class _Failer:
         return list(value)
 
     def truth(self, value: Any, where: str) -> list[str] | dict[str, float]:
-        """A list of true propositions, or (extended) a mapping proposition → truth value."""
-        return self.weighted(value, where, "truth values", "the truth")
+        """A list of true propositions, or (where the mode reads them) truth values."""
+        return self.weighted(value, where, "truth_values", "the truth")
 
     def weighted(
-        self, value: Any, where: str, plural: str, each: str
+        self, value: Any, where: str, feature: str, each: str
     ) -> list[str] | dict[str, float]:
-        """Names, or (extended) a mapping name → a number in [0, 1] (``each`` of a name)."""
+        """Names, or (where the mode's ``feature`` allows) a mapping name → a number in [0, 1]."""
         if not isinstance(value, Mapping):
             return self.names(value, where)
-        if value and not self.extended:
-            raise self.error(where, f"{plural} are {EXTENDED_ONLY}")
+        if value and not getattr(self.mode.syntax, feature):
+            plural = feature.replace("_", " ")
+            raise self.error(where, f"{plural} are {self.only(feature)}")
         self.names(list(value), where)
         for key, item in value.items():
             if not is_number(item) or not 0.0 <= item <= 1.0:
@@ -240,7 +253,7 @@ class _Failer:
 
 
 def _parameters(fail: _Failer, value: Any) -> Parameters:
-    raw = fail.mapping(value, "parameters", PARAMETER_KEYS)
+    raw = fail.mapping(value, "parameters", (*PARAMETER_KEYS, "soft"))
     for key, item in raw.items():
         if key == "soft":
             if not isinstance(item, bool):
@@ -251,8 +264,16 @@ def _parameters(fail: _Failer, value: Any) -> Parameters:
             raise fail.error(
                 f"parameters: field {key!r}", f"must be a number, got {value_kind(item)}"
             )
+    mode = fail.mode
+    if raw.pop("soft", True) is False:
+        if mode.soft_preconditions and mode is not network_mode("spbn"):
+            raise fail.error(
+                "parameters: field 'soft'", f"false is Maes' network, not one of mode {mode.name}"
+            )
+        warnings.warn(f"{fail.source}: {SOFT_FALSE}", FutureWarning, stacklevel=4)
+        mode = network_mode("maes")
     try:
-        return Parameters(**raw, mode="extended" if fail.extended else "spbn")
+        return Parameters(**raw, mode=mode)
     except ValidationError as exc:
         raise fail.error("parameters", str(exc).removeprefix("parameters: ")) from None
 
@@ -303,8 +324,8 @@ def _uses(
 ) -> dict[str, int] | None:
     if value is None:
         return None
-    if not fail.extended:
-        raise fail.error(where, f"is {EXTENDED_ONLY}")
+    if not fail.mode.syntax.resources:
+        raise fail.error(where, f"is {fail.only('resources')}")
     try:
         uses = resource_amounts(value, "behavior", "uses")
     except ValidationError as exc:
@@ -331,8 +352,8 @@ def _goals(fail: _Failer, value: Any, where: str, *, weighted: bool = True) -> G
         if key not in raw:
             continue
         field = f"{where}: field {key!r}"
-        if not fail.extended:
-            raise fail.error(field, f"is {EXTENDED_ONLY}")
+        if not fail.mode.syntax.goal_strengths:
+            raise fail.error(field, f"is {fail.only('goal_strengths')}")
         entries = fail.mapping(raw[key], field, sorted(named))
         for goal, item in entries.items():
             ok = is_number(item) and item >= 0 if key == "importance" else _is_name(item)

@@ -160,7 +160,11 @@ def compile_links(behaviors: Sequence[Behavior], parameters: Parameters) -> Link
             index.setdefault(p, len(index))
 
     def matching(b: Behavior) -> tuple[str, ...]:
-        return (*b.preconditions, *b.soft_preconditions) if parameters.soft else b.preconditions
+        return (
+            (*b.preconditions, *b.soft_preconditions)
+            if parameters.mode.soft_preconditions
+            else b.preconditions
+        )
 
     size = len(index)
     m_count = np.zeros(size)

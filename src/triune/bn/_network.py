@@ -10,28 +10,15 @@ import numpy as np
 
 from triune._checks import whole
 from triune._jsonable import to_jsonable
-from triune._limits import brief
-from triune.bn._advice import checked_advice, with_advice
+from triune.bn._advice import checked_advice
 from triune.bn._behavior import Behavior, resource_amounts
-from triune.bn._dynamics import (
-    Selection,
-    StateTerms,
-    Terms,
-    select,
-    state_terms,
-    step_terms,
-)
-from triune.bn._extended import (
-    extended_terms,
-    goal_vectors,
-    resource_uses,
-    select_concurrent,
-    truth_vector,
-)
+from triune.bn._dynamics import Terms
+from triune.bn._extended import resource_uses
 from triune.bn._goals import Goals
-from triune.bn._links import Bools, Floats, Links, compile_links
+from triune.bn._links import Floats, Links, compile_links
+from triune.bn._modes import NetworkMode
 from triune.bn._parameters import Parameters
-from triune.bn._truth import state_set, truth_values
+from triune.bn._truth import state_set
 from triune.core import Event, EventBus
 from triune.errors import StateError, ValidationError, WiringError
 
@@ -231,9 +218,8 @@ class BehaviorNetwork:
         self._theta_now = self._parameters.theta
         self._step = 0
         self._links: Links | None = None
-        self._vectors: tuple[tuple[int, int], Bools, StateTerms | None] | None = None
-        """S(t)'s truth vector and (once a step needs them) its terms, for the state they hold."""
-        self._tau: tuple[tuple[int, int], Floats] | None = None
+        self._inputs: tuple[tuple[int, int], Any] | None = None
+        """The last step's inputs, for the links and the state they were computed for."""
         self._advice: dict[str, float] = {}
         self._uses: tuple[tuple[Any, ...], Any] | None = None
 
@@ -299,7 +285,7 @@ class BehaviorNetwork:
         if self._links is None:
             self._check_behaviors()
             self._links = compile_links(self._behaviors, self._parameters)
-            self._vectors = None
+            self._inputs = None
         return self._links
 
     @property
@@ -307,29 +293,13 @@ class BehaviorNetwork:
         """Each resource and its units (an extended network's behaviors share them)."""
         return dict(self._resources)
 
+    @property
+    def mode(self) -> NetworkMode:
+        """How the network steps (its parameters' mode)."""
+        return self._parameters.mode
+
     def _check_behaviors(self) -> None:
-        if not self._parameters.extended:
-            for b in self._behaviors:
-                if b.extended:
-                    raise ValidationError(
-                        f"behavior {b.name!r}: expectations and resource uses need an "
-                        "extended network (mode: extended)"
-                    )
-            return
-        for b in self._behaviors:
-            for resource, amount in b.uses:
-                if resource not in self._resources:
-                    known = ", ".join(self._resources) or "none"
-                    raise ValidationError(
-                        f"behavior {b.name!r}: field 'uses' names the resource "
-                        f"{brief(resource)}, which the network does not have (resources: {known})"
-                    )
-                if amount > self._resources[resource]:
-                    raise ValidationError(
-                        f"behavior {b.name!r}: field 'uses' needs {amount} of "
-                        f"{brief(resource)}, of which the network has "
-                        f"{self._resources[resource]}: it could never run"
-                    )
+        self._parameters.mode.check_behaviors(self._behaviors, self._resources)
 
     # -- world state ---------------------------------------------------------------------
 
@@ -366,7 +336,7 @@ class BehaviorNetwork:
         self._state_version += 1
 
     def _truth_values(self, propositions: Iterable[str] | Mapping[str, float]) -> dict[str, float]:
-        return truth_values(propositions, self._parameters.extended)
+        return self._parameters.mode.truth_values(propositions)
 
     @property
     def advice(self) -> dict[str, float]:
@@ -436,31 +406,22 @@ class BehaviorNetwork:
     def step(self) -> StepResult:
         """Run one step (Expressions 4.3-4.10, as corrected) and return everything it computed."""
         links = self.links
-        extended = self._parameters.extended
-        if extended:
-            truth = self._truth
-            whole_true = [p for p in self.goals.once_only if truth.get(p, 0.0) >= 1.0]
-            achieved = tuple(self.goals.drop_achieved(whole_true))
-        else:
-            self._check_spbn_goals()
-            achieved = tuple(self.goals.drop_achieved(self._state))
+        mode = self._parameters.mode
+        mode.check_goals(self.goals, self._resources)
+        achieved = tuple(mode.drop_achieved(self.goals, self._truth))
         alpha = np.fromiter((self._activation[n] for n in links.names), np.float64, links.n)
+        inputs = self.step_inputs()
         with np.errstate(over="ignore", invalid="ignore"):
-            if extended:
-                tau, gf, rf = self.extended_vectors()
-                if self._advice:
-                    gf = with_advice(links, gf, self._advice)
-                terms = extended_terms(links, alpha, tau, gf, rf)
-            else:
-                s, g, r = self._truth_vectors(links)
-                goals = with_advice(links, g, self._advice) if self._advice else g
-                terms = step_terms(links, alpha, s, goals, r, self._state_terms(links))
+            terms = mode.terms(links, alpha, inputs)
         if not np.isfinite(terms.scaled).all():
             raise StateError(
                 f"behavior network: activations overflowed at step {self._step} "
                 f"(parameters {self._parameters.describe()}); use smaller φ, δ, θ or a larger γ"
             )
-        selection = self._select(terms)
+        uses, amounts = self._resource_uses(links)
+        selection = mode.select(
+            terms.scaled, inputs, self._theta_now, self._parameters.theta, uses, amounts
+        )
         self._activation = dict(zip(links.names, selection.activation.tolist(), strict=True))
         self._theta_now = selection.theta_after
         result = StepResult(
@@ -478,92 +439,40 @@ class BehaviorNetwork:
             achieved=achieved,
             ran=tuple(links.names[x] for x in selection.ran),
             ran_activations=selection.ran_activations,
-            truth=dict(self._truth) if extended else None,
+            truth=mode.step_truth(self._truth),
             advice=dict(self._advice) or None,
         )
         self._step += 1
         self.events.publish(NetworkStepped, result.step, result=result)
         return result
 
-    def _select(self, terms: Terms) -> Selection:
-        p = self._parameters
-        if not p.extended:
-            return select(terms.scaled, terms.executable, self._theta_now, p.theta)
-        assert terms.executability is not None
-        key = (id(self.links), tuple(self._resources.items()))
+    def _resource_uses(self, links: Links) -> tuple[Any, list[int]]:
+        """Each behavior's resource uses as indexes, kept while the links and resources hold."""
+        key = (id(links), tuple(self._resources.items()))
         if self._uses is None or self._uses[0] != key:
             uses = resource_uses([dict(b.uses) for b in self._behaviors], self._resources)
             self._uses = (key, uses)
-        uses = self._uses[1]
-        amounts = list(self._resources.values())
-        return select_concurrent(
-            terms.scaled, terms.executability, self._theta_now, p.theta, uses, amounts
-        )
+        return self._uses[1], list(self._resources.values())
 
-    def _check_spbn_goals(self) -> None:
-        if self.goals.extended or self._resources:
-            what = "goal importance and relevance" if self.goals.extended else "resources"
-            raise ValidationError(
-                f"behavior network: {what} need an extended network (mode: extended)"
-            )
+    def step_inputs(self) -> Any:
+        """What the next step reads of the state, the goals and the advice (the mode's inputs).
 
-    def extended_vectors(self) -> tuple[Floats, Floats, Floats]:
-        """Truth values, goal strengths and protected goals' stakes over ``links.propositions``.
-
-        A goal's strength is its importance times the truth value of its relevance
-        proposition (1 without one); a protected goal's stake is its strength times its
-        own truth value.
+        The parts that depend on the state alone are kept while the state holds.
         """
         links = self.links
         key = (id(links), self._state_version)
-        if self._tau is None or self._tau[0] != key:
-            self._tau = (key, truth_vector(links, self._truth))
-        tau = self._tau[1]
-        g, r = goal_vectors(links, self.goals, self._truth, tau)
-        return tau, g, r
+        kept = self._inputs[1] if self._inputs is not None and self._inputs[0] == key else None
+        inputs = self._parameters.mode.inputs(links, self._truth, self.goals, self._advice, kept)
+        self._inputs = (key, inputs)
+        return inputs
 
     def run(self, steps: int) -> list[StepResult]:
         """Run ``steps`` steps and return their results."""
         steps = whole(steps, "behavior network", "steps")
         return [self.step() for _ in range(steps)]
 
-    def truth_vectors(self) -> tuple[Bools, Bools, Bools]:
-        """S(t), G(t) and R(t) as boolean vectors over ``links.propositions``."""
-        return self._truth_vectors(self.links)
-
-    def _state_vector(self, links: Links) -> Bools:
-        """S(t) as a truth vector, kept while the state holds."""
-        key = (id(links), self._state_version)
-        if self._vectors is None or self._vectors[0] != key:
-            self._vectors = (key, _vector(links, self._state), None)
-        return self._vectors[1]
-
-    def _state_terms(self, links: Links) -> StateTerms:
-        """The step's terms that depend on S(t) alone, kept with its truth vector."""
-        s = self._state_vector(links)
-        assert self._vectors is not None
-        key, _, fixed = self._vectors
-        if fixed is None:
-            fixed = state_terms(links, s)
-            self._vectors = (key, s, fixed)
-        return fixed
-
-    def _truth_vectors(self, links: Links) -> tuple[Bools, Bools, Bools]:
-        s = self._state_vector(links)
-        g = _vector(links, self.goals.current())
-        r = _vector(links, self.goals.protected) & s
-        return s, g, r
-
     def __repr__(self) -> str:
         return (
             f"<BehaviorNetwork {len(self._behaviors)} behaviors, step {self._step}, "
             f"theta_now={self._theta_now:.4g}>"
         )
-
-
-def _vector(links: Links, names: Iterable[str]) -> Bools:
-    vector = np.zeros(len(links.propositions), dtype=bool)
-    index = links.proposition_index
-    positions = [index[p] for p in names if p in index]
-    vector[positions] = True
-    return vector

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import warnings
+from dataclasses import dataclass, field
 
 from triune._checks import finite
+from triune.bn._modes import NetworkMode, modes, network_mode
 from triune.errors import ValidationError
 
 PARAMETER_LIMIT = 1e6
@@ -13,14 +15,15 @@ PARAMETER_LIMIT = 1e6
 THETA_DECAY = 0.9
 """θ_now is lowered by 10% in each step where no behavior is selected (thesis 4.3.1)."""
 
-MODES = ("spbn", "extended")
-"""``spbn``: the thesis' network (one behavior a step, propositions true or false);
-``extended``: Dorer's extended network (truth values, resources, concurrent behaviors)."""
+SOFT_FALSE = (
+    "soft: false is Maes' network, now a mode of its own: give mode 'maes' instead "
+    "(soft will be removed in the next release)"
+)
 
 
 @dataclass(frozen=True)
 class Parameters:
-    """φ, γ, δ, π and θ of thesis section 4.3.1, and the soft-preconditions switch.
+    """φ, γ, δ, π and θ of thesis section 4.3.1, and the network's mode.
 
     The defaults of φ, γ and δ are the values the thesis used (footnote of
     section 4.6). The thesis does not give π and θ; ours are chosen so that:
@@ -44,11 +47,13 @@ class Parameters:
         delta: Energy taken by each protected goal the behavior undoes, δ >= 0.
         pi: Mean activation: the total is scaled down whenever it exceeds n·π; π > 0.
         theta: Selection threshold θ (the value θ_now is reset to), θ >= 0.
-        soft: Whether soft preconditions count; ``False`` ignores them entirely,
-            which is Maes' 1989 network.
-        mode: ``"spbn"`` (the thesis' step) or ``"extended"`` (truth values in [0, 1],
-            goals with importance and relevance, effects with expectations, resources and
-            concurrent behaviors; see ``docs/bn.md``).
+        mode: How the network steps (a :class:`~triune.bn.NetworkMode`): ``SPBN`` (the
+            thesis' step, the default), ``MAES`` (the same step with soft preconditions
+            ignored: Maes' 1989 network) or ``EXTENDED`` (truth values in [0, 1], goals with
+            importance and relevance, effects with expectations, resources and concurrent
+            behaviors; see ``docs/bn.md``).
+        soft: Deprecated: ``False`` reads as ``mode=MAES``, with a warning; it is ``None``
+            once read.
     """
 
     phi: float = 0.1
@@ -56,8 +61,8 @@ class Parameters:
     delta: float = 0.02
     pi: float = 0.5
     theta: float = 1.0
-    soft: bool = True
-    mode: str = "spbn"
+    soft: bool | None = None
+    mode: NetworkMode = field(default_factory=lambda: network_mode("spbn"))
 
     def __post_init__(self) -> None:
         rules = {
@@ -72,19 +77,28 @@ class Parameters:
                 getattr(self, name), "parameters", name, low, PARAMETER_LIMIT, above=not inclusive
             )
             object.__setattr__(self, name, value)
-        if not isinstance(self.soft, bool):
-            raise ValidationError(f"parameters: soft must be true or false, got {self.soft!r}")
-        if self.mode not in MODES:
+        if not isinstance(self.mode, NetworkMode):
             raise ValidationError(
-                f"parameters: mode must be one of {', '.join(MODES)}, got {self.mode!r}"
+                f"parameters: mode must be a NetworkMode (one of {', '.join(modes())}: "
+                f"network_mode(name) gives it), got {self.mode!r}"
             )
-
-    @property
-    def extended(self) -> bool:
-        """Whether this is an extended network (``mode="extended"``)."""
-        return self.mode == "extended"
+        if self.soft is not None:
+            if not isinstance(self.soft, bool):
+                raise ValidationError(f"parameters: soft must be true or false, got {self.soft!r}")
+            if not self.soft:
+                spbn = network_mode("spbn")
+                if self.mode is not spbn and self.mode.soft_preconditions:
+                    raise ValidationError(
+                        f"parameters: soft: false is Maes' network; it cannot be given with "
+                        f"mode {self.mode.name!r}"
+                    )
+                warnings.warn(SOFT_FALSE, DeprecationWarning, stacklevel=3)
+                if self.mode is spbn:
+                    object.__setattr__(self, "mode", network_mode("maes"))
+            object.__setattr__(self, "soft", None)
 
     def describe(self) -> str:
         """The parameters in one line, for messages: ``φ=0.1 γ=0.01 δ=0.02 π=0.5 θ=1``."""
         text = f"φ={self.phi:g} γ={self.gamma:g} δ={self.delta:g} π={self.pi:g} θ={self.theta:g}"
-        return text + (" extended" if self.extended else "")
+        word = self.mode.describe()
+        return f"{text} {word}" if word else text

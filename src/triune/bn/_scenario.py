@@ -13,7 +13,7 @@ from triune.bn._network import BehaviorNetwork, StepResult
 GOAL_KEYS = ("permanent", "once_only", "protected")
 GOAL_WEIGHTS = ("importance", "relevance")
 """What an extended network's goals may say besides their kinds."""
-PARAMETER_KEYS = ("phi", "gamma", "delta", "pi", "theta", "soft")
+PARAMETER_KEYS = ("phi", "gamma", "delta", "pi", "theta")
 
 
 @dataclass(frozen=True)
@@ -130,8 +130,7 @@ class Scenario:
             out["name"] = self.name
         if self.description is not None:
             out["description"] = self.description
-        if p.extended:
-            out["mode"] = p.mode
+        out["mode"] = p.mode.name
         out["parameters"] = {k: getattr(p, k) for k in PARAMETER_KEYS}
         if net.resources:
             out["resources"] = dict(net.resources)

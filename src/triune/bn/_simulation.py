@@ -71,7 +71,7 @@ class Simulation:
             for name in due:
                 behavior = by_name[name]
                 network.update_state(set=behavior.add, unset=behavior.delete)
-        truth = network.truth if network.parameters.extended else None
+        truth = network.mode.step_truth(network.truth)
         return SimulatedStep(result, network.state, tuple(due), truth)
 
     def run(self, steps: int) -> Iterator[SimulatedStep]:

@@ -6,6 +6,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from triune.bn._goals import Goals
+from triune.bn._modes import NetworkMode, StateValue, network_mode
 from triune.bn._scenario import TimelineEvent
 from triune.core import Codelet, Group
 
@@ -19,17 +20,21 @@ class TimelineInput(Codelet):
     Args:
         timeline: The scenario's events.
         prefix: The network's memories' prefix.
-        extended: Whether the network is an extended one (its state holds truth values).
+        mode: The network's mode (what its state memory holds).
     """
 
     default_group = Group.BODY_INTERFACE
 
     def __init__(
-        self, timeline: Sequence[TimelineEvent], prefix: str = "bn", *, extended: bool = False
+        self,
+        timeline: Sequence[TimelineEvent],
+        prefix: str = "bn",
+        *,
+        mode: NetworkMode | None = None,
     ) -> None:
         super().__init__("timeline", outputs=[f"{prefix}.state", f"{prefix}.goals"])
         self.prefix = prefix
-        self.extended = extended
+        self.mode = mode or network_mode("spbn")
         self.timeline = tuple(sorted(timeline, key=lambda e: e.step))
         self.steps = 0
         """How many steps it has applied the timeline for."""
@@ -49,12 +54,12 @@ class TimelineInput(Codelet):
                     goals.remove(event.remove_goals)
                 self.write(f"{self.prefix}.goals", goals)
 
-    def _changed(self, event: TimelineEvent) -> frozenset[str] | dict[str, float]:
-        before = self.read(f"{self.prefix}.state")
-        if not self.extended:
-            return frozenset((set(before) | set(event.set)) - set(event.unset))
+    def _changed(self, event: TimelineEvent) -> StateValue:
+        before = self.mode.truth_of(self.read(f"{self.prefix}.state"))
         truth = {**before, **dict.fromkeys(event.set, 1.0), **event.truth}
-        return {p: v for p, v in truth.items() if p not in event.unset and v > 0.0}
+        return self.mode.state_value(
+            {p: v for p, v in truth.items() if p not in event.unset and v > 0.0}
+        )
 
     def state(self) -> dict[str, Any]:
         """What it keeps of its own: the steps applied."""

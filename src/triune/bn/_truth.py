@@ -23,13 +23,13 @@ def state_set(propositions: Iterable[str]) -> set[str]:
 
 
 def truth_values(
-    propositions: Iterable[str] | Mapping[str, float], extended: bool
+    propositions: Iterable[str] | Mapping[str, float], graded: bool
 ) -> dict[str, float]:
     """Each proposition's truth value (1 for each one named in a list; zeros kept).
 
     Raises:
-        ValidationError: a bad name, a value outside [0, 1], or (not ``extended``) a value
-            between 0 and 1.
+        ValidationError: a bad name, a value outside [0, 1], or a value
+            between 0 and 1 (not ``graded``).
     """
     if not isinstance(propositions, Mapping):
         return dict.fromkeys(sorted(state_set(propositions)), 1.0)
@@ -38,7 +38,7 @@ def truth_values(
         p: unit_interval(v, "world state", f"the truth of {brief(p)}")
         for p, v in propositions.items()
     }
-    if not extended:
+    if not graded:
         partial = sorted(p for p, v in values.items() if v not in (0.0, 1.0))
         if partial:
             raise ValidationError(

@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 from typing import Any, Protocol, runtime_checkable
 
-from triune.bn._truth import truth_values
+from triune.bn._modes import NetworkMode, network_mode
 from triune.core import Codelet, Group
 from triune.errors import ValidationError
 
@@ -112,20 +112,6 @@ class GymWorld:
         self._observation = observation
 
 
-def state_value(
-    propositions: Iterable[str] | Mapping[str, float], extended: bool
-) -> frozenset[str] | dict[str, float]:
-    """What a network's state memory holds: the true propositions, or (extended) truth values.
-
-    Raises:
-        ValidationError: a truth value outside [0, 1], or one between 0 and 1 for the spBN.
-    """
-    values = truth_values(propositions, extended)
-    if extended:
-        return {p: v for p, v in values.items() if v > 0.0}
-    return frozenset(p for p, v in values.items() if v == 1.0)
-
-
 class ActionCodelet(Codelet):
     """Body interface: hands the selected behavior to a world, then writes the world's state.
 
@@ -139,12 +125,14 @@ class ActionCodelet(Codelet):
     Args:
         world: The world.
         prefix: The network's memories' prefix.
-        extended: Whether the network is an extended one.
+        mode: The network's mode (how its selection memory says what ran).
     """
 
     default_group = Group.BODY_INTERFACE
 
-    def __init__(self, world: World, prefix: str = "bn", *, extended: bool = False) -> None:
+    def __init__(
+        self, world: World, prefix: str = "bn", *, mode: NetworkMode | None = None
+    ) -> None:
         if not isinstance(world, World):
             raise ValidationError(
                 f"action codelet: a world needs propositions() and act(behavior), got "
@@ -153,18 +141,17 @@ class ActionCodelet(Codelet):
         super().__init__("act", inputs=[f"{prefix}.selected"], outputs=[f"{prefix}.state"])
         self.world = world
         self.prefix = prefix
-        self.extended = extended
+        self.mode = mode or network_mode("spbn")
         self.acted = 0
         """How many selected behaviors it has handed to the world."""
 
     def proc(self) -> None:
         """Act on the cycle's selection (if any), then write what is true in the world."""
         selected = self.read(f"{self.prefix}.selected")
-        for behavior in selected if self.extended else [selected]:
-            if behavior is not None:
-                self.world.act(behavior)
-                self.acted += 1
-        self.write(f"{self.prefix}.state", state_value(self.world.propositions(), self.extended))
+        for behavior in self.mode.ran(selected):
+            self.world.act(behavior)
+            self.acted += 1
+        self.write(f"{self.prefix}.state", self.mode.state_value(self.world.propositions()))
 
     def state(self) -> dict[str, Any]:
         """What it keeps of its own: how often it acted."""

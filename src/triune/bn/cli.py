@@ -215,7 +215,9 @@ def _render(args: argparse.Namespace) -> int:
         check_output(args.output, FORMATS)
     scenario = load_network(args.file)
     params = scenario.network.parameters
-    dot = to_dot(scenario.network.behaviors, soft=params.soft, title=scenario.name)
+    dot = to_dot(
+        scenario.network.behaviors, soft=params.mode.soft_preconditions, title=scenario.name
+    )
     if args.output is None:
         sys.stdout.write(dot)
         return 0

@@ -9,8 +9,11 @@ finds before it is hungry.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from triune.bn._behavior import Behavior
 from triune.bn._goals import Goals
+from triune.bn._mode_spbn import MAES, SPBN
 from triune.bn._network import BehaviorNetwork
 from triune.bn._parameters import Parameters
 
@@ -26,12 +29,12 @@ EAT_SOFT = Behavior("EAT", ["foundFood"], ["hungry"], ["not_hungry"], ["hungry"]
 def table_4_1(parameters: Parameters | None = None) -> BehaviorNetwork:
     """Maes' explorer (Table 4.1), run without soft preconditions."""
     p = parameters or Parameters()
-    maes = Parameters(p.phi, p.gamma, p.delta, p.pi, p.theta, soft=False)
+    maes = replace(p, mode=MAES)
     return BehaviorNetwork([EXPLORE, FORAGE, EAT_MAES], maes, goals=Goals(permanent=GOALS))
 
 
 def table_4_2(parameters: Parameters | None = None) -> BehaviorNetwork:
     """The soft-preconditions explorer (Table 4.2)."""
     p = parameters or Parameters()
-    soft = Parameters(p.phi, p.gamma, p.delta, p.pi, p.theta, soft=True)
+    soft = replace(p, mode=SPBN)
     return BehaviorNetwork([EXPLORE, FORAGE, EAT_SOFT], soft, goals=Goals(permanent=GOALS))

@@ -4,7 +4,7 @@ The explorer of the thesis' Tables 4.1 and 4.2 with a fourth behavior, REST, for
 degrees (:class:`~triune.envs.ForagerWorld`): hunger and energy are truth values in [0, 1].
 The three networks have the same behaviors and goals (exploring, not_hungry, energetic):
 
-- Maes' (``soft=False``): EAT needs hungry;
+- Maes' (mode ``maes``): EAT needs hungry;
 - the spBN: hungry is a soft precondition of EAT;
 - the extended network: as the spBN, reading the truth values themselves, with the
   expectations of finding food (0.15 exploring, 0.5 foraging), the goal ``exploring``
@@ -18,37 +18,42 @@ from dataclasses import replace
 
 from triune.bn._behavior import Behavior
 from triune.bn._goals import Goals
+from triune.bn._mode_extended import EXTENDED
+from triune.bn._mode_spbn import MAES, SPBN
+from triune.bn._modes import NetworkMode
 from triune.bn._network import BehaviorNetwork
 from triune.bn._parameters import Parameters
 from triune.errors import ValidationError
 
-FORAGER_KINDS = ("maes", "spbn", "extended")
+FORAGER_MODES: dict[str, NetworkMode] = {"maes": MAES, "spbn": SPBN, "extended": EXTENDED}
+"""Each forager's mode, by the forager's name."""
+FORAGER_KINDS = tuple(FORAGER_MODES)
 FORAGER_GOALS = ("exploring", "not_hungry", "energetic")
 
 
 def forager_network(kind: str, parameters: Parameters | None = None) -> BehaviorNetwork:
     """The forager's network of ``kind`` (``maes``, ``spbn`` or ``extended``).
 
-    ``parameters`` gives φ, γ, δ, π and θ; the kind sets ``soft`` and ``mode``.
+    ``parameters`` gives φ, γ, δ, π and θ; the kind sets the mode. A mode that ignores soft
+    preconditions (Maes') gets an EAT that needs hungry; a mode whose files may give
+    expectations and resources (the extended one) gets them.
     """
-    if kind not in FORAGER_KINDS:
+    if kind not in FORAGER_MODES:
         raise ValidationError(
             f"forager: kind must be one of {', '.join(FORAGER_KINDS)}, got {kind!r}"
         )
-    p = replace(
-        parameters or Parameters(),
-        soft=kind != "maes",
-        mode="extended" if kind == "extended" else "spbn",
-    )
-    extended = kind == "extended"
-    body = {"body": 1} if extended else None
+    mode = FORAGER_MODES[kind]
+    p = replace(parameters or Parameters(), mode=mode)
+    degrees = mode.syntax.expectations and mode.syntax.resources
+    body = {"body": 1} if degrees else None
 
     def found(expectation: float) -> dict[str, float] | list[str]:
-        return {"foundFood": expectation} if extended else ["foundFood"]
+        return {"foundFood": expectation} if degrees else ["foundFood"]
 
-    eat = (["foundFood", "hungry"], []) if kind == "maes" else (["foundFood"], ["hungry"])
+    needs_hungry = not mode.soft_preconditions
+    eat = (["foundFood", "hungry"], []) if needs_hungry else (["foundFood"], ["hungry"])
     explore_adds: dict[str, float] | list[str] = (
-        {"exploring": 1.0, "foundFood": 0.15} if extended else ["exploring", "foundFood"]
+        {"exploring": 1.0, "foundFood": 0.15} if degrees else ["exploring", "foundFood"]
     )
     behaviors = [
         Behavior("EXPLORE", ["energetic"], [], explore_adds, [], uses=body),
@@ -57,6 +62,7 @@ def forager_network(kind: str, parameters: Parameters | None = None) -> Behavior
         Behavior("REST", ["tired"], [], ["energetic"], ["tired", "exploring"], uses=body),
     ]
     goals = Goals(
-        permanent=FORAGER_GOALS, relevance={"exploring": "not_hungry"} if extended else None
+        permanent=FORAGER_GOALS,
+        relevance={"exploring": "not_hungry"} if mode.syntax.goal_strengths else None,
     )
     return BehaviorNetwork(behaviors, p, goals=goals, resources=body)

@@ -13,13 +13,14 @@ from dataclasses import replace
 
 from triune.bn._behavior import Behavior
 from triune.bn._goals import Goals
+from triune.bn._mode_extended import EXTENDED
 from triune.bn._network import BehaviorNetwork
 from triune.bn._parameters import Parameters
 
 
 def kitchen_network(concurrent: bool, parameters: Parameters | None = None) -> BehaviorNetwork:
     """The kitchen's network: with a stove and hands (``concurrent``), or with one body."""
-    p = replace(parameters or Parameters(), mode="extended")
+    p = replace(parameters or Parameters(), mode=EXTENDED)
     stove, hands = ({"stove": 1}, {"hands": 1}) if concurrent else ({"body": 1}, {"body": 1})
     resources = {"stove": 1, "hands": 1} if concurrent else {"body": 1}
     behaviors = [

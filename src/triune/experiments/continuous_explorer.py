@@ -30,8 +30,9 @@ def run_forager(kind: str, seed: int, ticks: int, gamma: float, theta: float) ->
     """Run one network in the world of ``seed``; return its meals and shares of time."""
     network = forager_network(kind, Parameters(gamma=gamma, theta=theta))
     world = ForagerWorld(seed=seed)
+    graded = network.mode.syntax.truth_values  # the mode reads degrees as they are
     for _ in range(ticks):
-        network.set_state(world.truth() if kind == "extended" else world.propositions())
+        network.set_state(world.truth() if graded else world.propositions())
         world.act(network.step().ran)
     return {
         "meals": len(world.meals),
