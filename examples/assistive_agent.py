@@ -11,11 +11,13 @@ import datetime as dt
 import sys
 from pathlib import Path
 
-from triune.assistive import SuggestionAgent, load_agenda
+from triune.assistive import MindSuggestionAgent, load_agenda
 
 HERE = Path(__file__).resolve().parent
 
-agent = SuggestionAgent(agenda=load_agenda(HERE / "assistive" / "agenda.ics"), stream=sys.stdout)
+agent = MindSuggestionAgent(
+    agenda=load_agenda(HERE / "assistive" / "agenda.ics"), stream=sys.stdout
+)
 user = agent.controller
 user.set_time(dt.datetime(2026, 12, 16, 12, 15))  # a Wednesday, during lunch
 user.at("ROOM3")

@@ -7,7 +7,7 @@ same screen runs in a browser with ``triune assistive screen --at ROOM3 --goal C
 
 from __future__ import annotations
 
-from triune.assistive import ScreenSession, SuggestionAgent
+from triune.assistive import MindSuggestionAgent, ScreenSession
 
 
 def press(session: ScreenSession, channels: list[str]) -> None:
@@ -19,7 +19,7 @@ def press(session: ScreenSession, channels: list[str]) -> None:
     )
 
 
-agent = SuggestionAgent()
+agent = MindSuggestionAgent()
 agent.controller.at("ROOM3")
 agent.controller.add_objectives(["COFFEE"])
 session = ScreenSession(agent, travel_steps=20)

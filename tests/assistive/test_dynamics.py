@@ -12,7 +12,16 @@ from collections import Counter
 
 import pytest
 
-from triune.assistive import Controller, Suggester, SuggestionAgent, load_building, parse_agenda
+from triune.assistive import (
+    Controller,
+    EngineSuggestionAgent,
+    MindSuggestionAgent,
+    Suggester,
+    SuggestionAgent,
+    load_building,
+    parse_agenda,
+    suggestion_agent,
+)
 from triune.errors import ValidationError
 from triune.experiments._assistive_scenarios import COFFEE_AGENDA, elv2_run, hall1_run, room3_run
 
@@ -52,7 +61,7 @@ def test_at_hall1_the_first_suggestion_is_water_at_step_21() -> None:
     # is anyone's precondition).  θ decays as 0.9^t, so the first step with
     # (t + 1) / 180 >= 0.9^t is t = 21 (22/180 = 0.1222 >= 0.1094; at 20: 0.1167 < 0.1216);
     # the three are tied and WATER is declared first.
-    agent = SuggestionAgent(load_building(), backend="engine")
+    agent = EngineSuggestionAgent(load_building())
     agent.controller.at("HALL1")
     made = []
     for t in range(22):
@@ -111,8 +120,8 @@ def test_at_elv2_with_nothing_no_do_behavior_moves_and_nothing_is_suggested() ->
 
 def test_the_agent_as_a_mind_is_the_engine_step_by_step() -> None:
     stream, engine_stream = io.StringIO(), io.StringIO()
-    mind_agent = SuggestionAgent(stream=stream)
-    engine = SuggestionAgent(backend="engine", stream=engine_stream)
+    mind_agent = MindSuggestionAgent(stream=stream)
+    engine = EngineSuggestionAgent(stream=engine_stream)
     for a in (mind_agent.controller, engine.controller):
         a.at("ROOM3")
         a.plan_to("ROOM2")
@@ -137,7 +146,7 @@ def test_the_agent_as_a_mind_is_the_engine_step_by_step() -> None:
     assert [json.loads(line) for line in stream.getvalue().splitlines()] == made
     assert engine_stream.getvalue() == stream.getvalue()
     mind = mind_agent.mind
-    assert mind is not None and engine.mind is None
+    assert not hasattr(engine, "mind")  # the engine's agent has no mind, not a mind of None
     assert mind.memory("suggestion").info == made[-1]["suggestion"]
     groups = {c.name: c.group for c in mind.codelets}
     assert groups["controller"] == "body_interface" == groups["suggestions"]
@@ -145,14 +154,19 @@ def test_the_agent_as_a_mind_is_the_engine_step_by_step() -> None:
 
 
 def test_an_unknown_backend_is_named() -> None:
-    with pytest.raises(ValidationError, match="backend must be one of mind, engine, got 'gpu'"):
-        SuggestionAgent(backend="gpu")
+    with pytest.raises(ValidationError, match="backend must be one of engine, mind, got 'gpu'"):
+        suggestion_agent(backend="gpu")
+    assert isinstance(suggestion_agent(backend="engine"), EngineSuggestionAgent)
+    assert isinstance(suggestion_agent(), MindSuggestionAgent)
+    with pytest.warns(DeprecationWarning, match="make a MindSuggestionAgent or an Engine"):
+        old = SuggestionAgent(backend="engine")  # type: ignore[abstract, call-arg]
+    assert isinstance(old, EngineSuggestionAgent)
 
 
 def test_the_moved_names_still_work_for_a_release_with_a_warning() -> None:
     with pytest.warns(DeprecationWarning, match="SuggestionAgent\\(building, backend='engine'\\)"):
         old = Suggester(load_building())
-    new = SuggestionAgent(backend="engine")
+    new = EngineSuggestionAgent()
     for agent in (old.controller, new.controller):
         agent.at("HALL1")
     for _ in range(25):

@@ -10,8 +10,10 @@ import pytest
 from triune.assistive import (
     SHIPPED_PROFILES,
     Day,
+    EngineSuggestionAgent,
     LearningAgent,
     Markov1Agent,
+    MindSuggestionAgent,
     Prediction,
     RoutineLearner,
     ThesisAgent,
@@ -20,6 +22,7 @@ from triune.assistive import (
     shipped_profile,
     simulate_days,
 )
+from triune.assistive._learning_agent import CodeletAdviser, DirectAdviser
 from triune.assistive._routine import prediction_advice
 from triune.bn import Parameters
 from triune.errors import ValidationError
@@ -122,12 +125,14 @@ def test_on_a_sure_routine_it_is_the_thesis_agent_then_the_oracle() -> None:
 def test_in_a_mind_it_suggests_as_on_the_engine() -> None:
     two = shipped_profile("two-history", BUILDING)
     engine, mind = LearningAgent(BUILDING), LearningAgent(BUILDING, backend="mind")
-    assert mind.routine is not None and mind.agent.mind is not None
+    assert isinstance(mind.adviser, CodeletAdviser) and isinstance(engine.adviser, DirectAdviser)
+    assert isinstance(mind.agent, MindSuggestionAgent)
+    assert isinstance(engine.agent, EngineSuggestionAgent)
+    assert mind.adviser.routine in mind.agent.mind.codelets
     assert simulate_days(two, BUILDING, engine, 6, seed=3) == simulate_days(
         two, BUILDING, mind, 6, seed=3
     )
     assert mind.prediction == engine.prediction and mind.reason == engine.reason
-    assert mind.agent.binding is not None
     assert mind.agent.binding.advice.info == engine.agent.network.advice
 
 
@@ -161,12 +166,12 @@ def test_the_command_runs_the_learning_agent_on_a_shipped_profile(
 
 
 def test_with_the_go_behaviors_on_the_network_wanders_among_them() -> None:
-    from triune.assistive import SuggestionAgent
+    from triune.assistive import EngineSuggestionAgent
 
     reached = []
     for room in ("ROOM3", "ROOM1", "HALL1", "ROOM2", "ELV2"):
         for advice in ({}, {"DO_RADIO": 10.0}):
-            agent = SuggestionAgent(BUILDING, backend="engine")
+            agent = EngineSuggestionAgent(BUILDING)
             agent.controller.perform_goto = True
             agent.controller.at(room)
             agent.advise(advice)

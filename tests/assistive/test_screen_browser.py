@@ -16,7 +16,7 @@ import pytest
 from playwright.sync_api import Page, expect, sync_playwright
 
 from tests.web_client import CHROMIUM_FLAGS, open_stream
-from triune.assistive import ScreenServer, ScreenSession, SuggestionAgent
+from triune.assistive import EngineSuggestionAgent, MindSuggestionAgent, ScreenServer, ScreenSession
 
 CHROMIUM = shutil.which("chromium")
 pytestmark = pytest.mark.skipif(
@@ -37,8 +37,8 @@ def served(session: ScreenSession, **options: Any) -> Iterator[tuple[ScreenServe
         browser.close()
 
 
-def coffee_agent() -> SuggestionAgent:
-    agent = SuggestionAgent()
+def coffee_agent() -> MindSuggestionAgent:
+    agent = MindSuggestionAgent()
     agent.controller.at("HALL1")
     agent.controller.add_objectives(["COFFEE"])
     return agent
@@ -283,7 +283,7 @@ def press_and_look(page: Page, key: str, box_after: int) -> bool:
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_a_user_reading_the_page_gets_what_it_read(seed: int) -> None:
     rng = np.random.default_rng(seed)
-    agent = SuggestionAgent(backend="engine")
+    agent = EngineSuggestionAgent()
     wants = [str(w) for w in rng.choice(["COFFEE", "WATER", "OJ", "TV", "LUNCH"], 2, False)]
     agent.controller.at(str(rng.choice(agent.controller.building.rooms_offering(wants[0]))))
     agent.controller.add_objectives(wants)

@@ -19,12 +19,12 @@ from typing import Any
 import pytest
 
 from tests.web_client import get, get_json, next_data, open_stream, post, raw
-from triune.assistive import ScreenServer, ScreenSession, SuggestionAgent
+from triune.assistive import MindSuggestionAgent, ScreenServer, ScreenSession
 from triune.errors import StateError, ValidationError
 
 
 def hall_session() -> ScreenSession:
-    agent = SuggestionAgent()
+    agent = MindSuggestionAgent()
     agent.controller.at("HALL1")
     return ScreenSession(agent)
 

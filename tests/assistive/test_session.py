@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from triune.assistive import ScreenSession, SuggestionAgent
+from triune.assistive import EngineSuggestionAgent, MindSuggestionAgent, ScreenSession
 from triune.errors import StaleViewError, ValidationError
 
 ACCEPT = ["move"] * 5 + ["select"]
@@ -18,7 +18,7 @@ GO_TO = ["move"] * 3 + ["select"]
 
 
 def session_at(room: str, *goals: str, travel_steps: int = 30) -> ScreenSession:
-    agent = SuggestionAgent()
+    agent = MindSuggestionAgent()
     agent.controller.at(room)
     agent.controller.add_objectives(goals)
     return ScreenSession(agent, travel_steps=travel_steps)
@@ -80,7 +80,7 @@ def test_arriving_closes_a_do_menu_of_the_room_left_behind() -> None:
 
 
 def test_requests_are_events_and_the_log_gets_json_lines() -> None:
-    agent = SuggestionAgent()
+    agent = MindSuggestionAgent()
     agent.controller.at("HALL1")
     log = io.StringIO()
     session = ScreenSession(agent, log=log)
@@ -92,8 +92,8 @@ def test_requests_are_events_and_the_log_gets_json_lines() -> None:
 
 def test_a_session_needs_a_room_and_a_positive_travel_time() -> None:
     with pytest.raises(ValidationError, match=r"say where the user is \(controller.at\) first"):
-        ScreenSession(SuggestionAgent())
-    agent = SuggestionAgent()
+        ScreenSession(MindSuggestionAgent())
+    agent = MindSuggestionAgent()
     agent.controller.at("HALL1")
     with pytest.raises(ValidationError, match="travel_steps must be >= 1, got 0"):
         ScreenSession(agent, travel_steps=0)
@@ -123,10 +123,10 @@ def test_the_reason_of_a_suggestion_is_one_short_line() -> None:
 def test_a_learner_steers_the_suggestion_and_gives_its_reason() -> None:
     from triune.assistive import RoutineLearner
 
-    learner = RoutineLearner(SuggestionAgent().building.actions())
+    learner = RoutineLearner(MindSuggestionAgent().building.actions())
     for _ in range(3):
         learner.record_day(["COFFEE", "WATER"])
-    agent = SuggestionAgent()
+    agent = MindSuggestionAgent()
     agent.controller.at("HALL1")
     session = ScreenSession(agent, learner=learner)
     # alone, the agent suggests WATER first at HALL1 (the first test); the learner's
@@ -161,7 +161,7 @@ class Clock:
 def coffee_session(clock: Clock, **options: Any) -> ScreenSession:
     # At HALL1 with the objective COFFEE the agent suggests, at its steps 14, 29, 44, 54 and
     # 65 (from 0): COFFEE, COFFEE, WATER, COFFEE, OJ -- the session has each a tick later.
-    agent = SuggestionAgent()
+    agent = MindSuggestionAgent()
     agent.controller.at("HALL1")
     agent.controller.add_objectives(["COFFEE"])
     return ScreenSession(agent, clock=clock, **options)
@@ -265,7 +265,7 @@ def test_the_version_grows_with_what_the_user_sees_and_a_stale_command_does_noth
 
 
 def test_a_hold_out_of_range_is_refused() -> None:
-    agent = SuggestionAgent()
+    agent = MindSuggestionAgent()
     agent.controller.at("HALL1")
     for hold in (-1, 3601, float("nan"), "3"):
         with pytest.raises(ValidationError, match="hold must be from 0 to 3600 seconds"):
@@ -357,7 +357,7 @@ def test_a_scripted_user_always_gets_the_suggestion_it_read(sweep: bool) -> None
     for seed in range(50):
         rng = np.random.default_rng(seed)
         clock = Clock()
-        agent = SuggestionAgent(backend="engine")  # the same network as the mind's, faster
+        agent = EngineSuggestionAgent()  # the same network as the mind's, faster
         building = agent.controller.building
         wants = [str(w) for w in rng.choice(["COFFEE", "WATER", "OJ", "TV", "LUNCH"], 2, False)]
         agent.controller.at(str(rng.choice(building.rooms_offering(wants[0]))))

@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from triune import Mind, codelet
-from triune.assistive import SuggestionAgent
+from triune.assistive import EngineSuggestionAgent
 from triune.core import TraceReader, TraceRecorder
 from triune.errors import FileFormatError, ValidationError, WiringError
 
@@ -83,7 +83,7 @@ def test_a_network_run_answers_when_a_behavior_was_selected(tmp_path: Path) -> N
     # At HALL1 with nothing else the three DO behaviors there gain 1/180 a step and first
     # reach θ_now = 0.9^t at t = 21 (tests/assistive/test_dynamics.py derives it); they are
     # tied and WATER, declared first, wins.
-    agent = SuggestionAgent(backend="engine")
+    agent = EngineSuggestionAgent()
     agent.controller.at("HALL1")
     path = tmp_path / "net.sqlite"
     with TraceRecorder(path) as recorder:

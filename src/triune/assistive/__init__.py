@@ -1,7 +1,7 @@
 """The assistive suggestion agent (thesis chapter 4): a wheelchair user in a smart building."""
 
 from triune.assistive._agenda import Agenda, Event, load_agenda, parse_agenda
-from triune.assistive._agent import ControllerInput, SuggestionAgent, SuggestionOutput
+from triune.assistive._agent import BACKENDS, SuggestionAgent, suggestion_agent
 from triune.assistive._assembly import (
     PERFORM_GOTO,
     assemble,
@@ -17,6 +17,7 @@ from triune.assistive._bci import BciUser, wolpaw_bits
 from triune.assistive._building import Building, Room, load_building, parse_building
 from triune.assistive._controller import Controller
 from triune.assistive._deprecated import Suggester
+from triune.assistive._engine_agent import EngineSuggestionAgent
 from triune.assistive._learning_agent import LearningAgent
 from triune.assistive._menu import (
     CHANNELS,
@@ -27,6 +28,7 @@ from triune.assistive._menu import (
     Selection,
     World,
 )
+from triune.assistive._mind_agent import ControllerInput, MindSuggestionAgent, SuggestionOutput
 from triune.assistive._profile import (
     SHIPPED_PROFILES,
     Phase,
@@ -62,10 +64,12 @@ from triune.assistive._user_agents import (
     OracleAgent,
     ThesisAgent,
     UserAgent,
+    register_user_agent,
 )
 from triune.assistive._user_simulation import Day, simulate_days, summary
 
 __all__ = [
+    "BACKENDS",
     "CHANNELS",
     "COST_MODELS",
     "MAIN_OPTIONS",
@@ -80,12 +84,14 @@ __all__ = [
     "ControllerInput",
     "Cost",
     "Day",
+    "EngineSuggestionAgent",
     "Event",
     "LearningAgent",
     "Markov1Agent",
     "Menu",
     "MenuScreen",
     "MiddleOfMenu",
+    "MindSuggestionAgent",
     "Moment",
     "Move",
     "NoAgent",
@@ -126,9 +132,11 @@ __all__ = [
     "parse_building",
     "parse_profile",
     "reach",
+    "register_user_agent",
     "shipped_profile",
     "simulate_days",
     "study",
+    "suggestion_agent",
     "suggestion_of",
     "summary",
     "time_for",

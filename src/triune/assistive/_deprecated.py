@@ -5,8 +5,8 @@ from __future__ import annotations
 import warnings
 
 from triune.assistive._agenda import Agenda
-from triune.assistive._agent import SuggestionAgent
 from triune.assistive._building import Building
+from triune.assistive._engine_agent import EngineSuggestionAgent
 from triune.bn import Parameters, StepResult
 
 
@@ -30,9 +30,7 @@ class Suggester:
             DeprecationWarning,
             stacklevel=2,
         )
-        self.agent = SuggestionAgent(
-            building, backend="engine", agenda=agenda, parameters=parameters
-        )
+        self.agent = EngineSuggestionAgent(building, agenda=agenda, parameters=parameters)
         self.controller = self.agent.controller
         self.network = self.agent.network
 

@@ -24,13 +24,18 @@ at random.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, ClassVar, Protocol
 
+from triune._limits import brief
 from triune.assistive._agenda import Agenda
 from triune.assistive._agent import SuggestionAgent
 from triune.assistive._building import Building
+from triune.assistive._engine_agent import EngineSuggestionAgent
+from triune.assistive._mind_agent import MindSuggestionAgent
 from triune.assistive._routine import WINDOW, Prediction, RoutineLearner, prediction_advice
-from triune.assistive._routine_codelet import RoutineCodelet, RoutineMemories
+from triune.assistive._routine_codelet import RoutineCodelet
+from triune.errors import ValidationError
 
 if TYPE_CHECKING:
     from triune.assistive._user_agents import Moment
@@ -41,6 +46,77 @@ STEPS_PER_ROOM = 4
 """The steps the network deliberates in each room of the path before the last one."""
 
 
+class Adviser(Protocol):
+    """How the learner's prediction reaches the agent's network."""
+
+    def before_want(self, finished: Sequence[str] | None, history: Sequence[str]) -> None:
+        """Before a want: learn a finished day (if one is given), then take the history."""
+        ...
+
+    def prediction(self) -> Prediction | None:
+        """What the learner predicted for the history, once the agent has stepped."""
+        ...
+
+
+class DirectAdviser:
+    """The learner called beside the network; its advice written into the network."""
+
+    def __init__(self, agent: SuggestionAgent, learner: RoutineLearner) -> None:
+        self.agent = agent
+        self.learner = learner
+        self._prediction: Prediction | None = None
+
+    def before_want(self, finished: Sequence[str] | None, history: Sequence[str]) -> None:
+        if finished is not None:
+            self.learner.record_day(list(finished))
+        self._prediction = self.learner.predict(tuple(history))
+        self.agent.advise(prediction_advice(self._prediction, self.agent.network.parameters))
+
+    def prediction(self) -> Prediction | None:
+        return self._prediction
+
+
+class CodeletAdviser:
+    """The learner as a codelet of the agent's mind, before the network's codelets."""
+
+    def __init__(self, agent: MindSuggestionAgent, learner: RoutineLearner) -> None:
+        self.memories = RoutineCodelet.create_memories(agent.mind)
+        self.routine = agent.mind.insert_codelet(
+            RoutineCodelet(learner, agent.network.parameters), before=agent.binding.codelets[0]
+        )
+        """The learner's codelet."""
+
+    def before_want(self, finished: Sequence[str] | None, history: Sequence[str]) -> None:
+        if finished is not None:
+            self.memories.finished.set(tuple(finished))
+        self.memories.history.set(tuple(history))
+
+    def prediction(self) -> Prediction | None:
+        prediction: Prediction | None = self.memories.prediction.info
+        return prediction
+
+
+def _direct(
+    building: Building, agenda: Agenda | None, learner: RoutineLearner
+) -> tuple[SuggestionAgent, Adviser]:
+    agent = EngineSuggestionAgent(building, agenda=agenda)
+    return agent, DirectAdviser(agent, learner)
+
+
+def _codelet(
+    building: Building, agenda: Agenda | None, learner: RoutineLearner
+) -> tuple[SuggestionAgent, Adviser]:
+    agent = MindSuggestionAgent(building, agenda=agenda)
+    return agent, CodeletAdviser(agent, learner)
+
+
+ADVISED: dict[
+    str, Callable[[Building, Agenda | None, RoutineLearner], tuple[SuggestionAgent, Adviser]]
+] = {"engine": _direct, "mind": _codelet}
+"""A learning agent's network and adviser, by backend: the engine with the learner beside it,
+or a mind with the learner as one of its codelets."""
+
+
 class LearningAgent:
     """GLAS and the behavior network together (see the module's documentation).
 
@@ -49,11 +125,13 @@ class LearningAgent:
         agenda: The user's agenda.
         deliberation: The most steps it deliberates before each want.
         window: The days the learner learns from, the most recent.
-        backend: The network's backend (``"engine"`` or ``"mind"``), as in
-            :class:`~triune.assistive.SuggestionAgent`.
+        backend: The network's backend: ``"engine"`` (an
+            :class:`~triune.assistive.EngineSuggestionAgent`, the learner called beside it) or
+            ``"mind"`` (a :class:`~triune.assistive.MindSuggestionAgent`, the learner a
+            codelet of its mind).
     """
 
-    name = "learning"
+    name: ClassVar[str] = "learning"
 
     def __init__(
         self,
@@ -65,8 +143,14 @@ class LearningAgent:
         backend: str = "engine",
     ) -> None:
         self.building = building
-        self.agent = SuggestionAgent(building, backend=backend, agenda=agenda)
         self.learner = RoutineLearner(building.actions(), window=window)
+        if backend not in ADVISED:
+            raise ValidationError(
+                f"learning agent: backend must be one of {', '.join(ADVISED)}, got {brief(backend)}"
+            )
+        self.agent: SuggestionAgent
+        self.adviser: Adviser
+        self.agent, self.adviser = ADVISED[backend](building, agenda, self.learner)
         self.deliberation = deliberation
         self.prediction: Prediction | None = None
         """What the learner predicted before the latest want (``None``: nothing yet)."""
@@ -74,31 +158,17 @@ class LearningAgent:
         """Why the latest suggestion: the prediction's reason when it is the suggestion."""
         self._day = 0
         self._today: list[str] = []
-        self.routine: RoutineCodelet | None = None
-        """The learner's codelet (``"mind"`` backend), else ``None``."""
-        self._memories: RoutineMemories | None = None
-        mind, binding = self.agent.mind, self.agent.binding
-        if mind is not None and binding is not None:
-            self._memories = RoutineCodelet.create_memories(mind)
-            self.routine = mind.insert_codelet(
-                RoutineCodelet(self.learner, self.agent.network.parameters),
-                before=binding.codelets[0],
-            )
+
+    @classmethod
+    def for_user(cls, building: Building, agenda: Agenda | None) -> LearningAgent:
+        """A fresh agent (on the engine) for a user of ``building`` with ``agenda``."""
+        return cls(building, agenda)
 
     def suggest(self, moment: Moment) -> str | None:
         """Deliberate with the learner's advice along the path to its predicted want."""
         new_day = moment.day != self._day
         self._day = moment.day
-        memories = self._memories
-        if memories is not None:
-            if new_day:
-                memories.finished.set(tuple(self._today))
-            memories.history.set(tuple(moment.history))
-        else:
-            if new_day:
-                self.learner.record_day(self._today)
-            self.prediction = self.learner.predict(moment.history)
-            self.agent.advise(prediction_advice(self.prediction, self.agent.network.parameters))
+        self.adviser.before_want(self._today if new_day else None, moment.history)
         if new_day:
             self._today = []
         self.agent.controller.set_time(moment.time)
@@ -121,8 +191,7 @@ class LearningAgent:
         controller.at(room)
         controller.set_path([])
         made = self.agent.step()
-        if self._memories is not None:
-            self.prediction = self._memories.prediction.info
+        self.prediction = self.adviser.prediction()
         target = None
         if self.prediction is not None:
             target = self.building.nearest_offering(room, [self.prediction.want])

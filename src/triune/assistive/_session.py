@@ -73,7 +73,8 @@ class ScreenSession:
             drive their own).
 
     Examples:
-        >>> agent = SuggestionAgent()
+        >>> from triune.assistive import MindSuggestionAgent
+        >>> agent = MindSuggestionAgent()
         >>> agent.controller.at("HALL1")
         >>> session = ScreenSession(agent)
         >>> session.run(30)

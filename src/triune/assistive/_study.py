@@ -35,8 +35,8 @@ from typing import Literal
 import numpy as np
 
 from triune._seeding import derive_rng
-from triune.assistive._agent import SuggestionAgent
 from triune.assistive._building import Building
+from triune.assistive._engine_agent import EngineSuggestionAgent
 from triune.assistive._menu import MAIN_OPTIONS, MenuScreen
 from triune.errors import ValidationError
 
@@ -240,7 +240,7 @@ def simulate(
     moves: list[Move] = []
     offered = 0
     rooms = [room]
-    agent = SuggestionAgent(building, backend="engine") if suggestions else None
+    agent = EngineSuggestionAgent(building) if suggestions else None
     if agent is not None:
         agent.controller.at(room)
         agent.controller.add_objectives(objectives)

@@ -1,27 +1,30 @@
 """The agents a simulated user is helped by: what each suggests before a want.
 
 - ``none`` suggests nothing;
-- ``thesis`` is the thesis' agent (:class:`~triune.assistive.SuggestionAgent` on its engine):
+- ``thesis`` is the thesis' agent (:class:`~triune.assistive.EngineSuggestionAgent`):
   it knows the user's room, the time and the agenda, and deliberates until it suggests;
 - ``markov1`` suggests the want that has most often followed the last one (the first want
   of a day: the most frequent first want), counted over every day so far;
 - ``learning`` is GLAS and the thesis' network together
   (:class:`~triune.assistive.LearningAgent`);
 - ``oracle`` suggests the true next want: an upper bound.
+
+Each is a class of the :class:`UserAgent` protocol, registered by its name
+(:func:`register_user_agent`): a new agent is one class.
 """
 
 from __future__ import annotations
 
 import datetime as dt
 from collections import Counter
-from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Protocol
+from typing import ClassVar, Protocol, TypeVar
 
 from triune.assistive._agenda import Agenda
-from triune.assistive._agent import SuggestionAgent
 from triune.assistive._building import Building
+from triune.assistive._engine_agent import EngineSuggestionAgent
 from triune.assistive._learning_agent import LearningAgent
+from triune.errors import ValidationError
 
 DELIBERATION = 50
 """The most steps the thesis' agent deliberates before each want."""
@@ -51,7 +54,13 @@ class Moment:
 class UserAgent(Protocol):
     """What the simulation asks of an agent."""
 
-    name: str
+    name: ClassVar[str]
+    """How the command line and the studies name it."""
+
+    @classmethod
+    def for_user(cls, building: Building, agenda: Agenda | None) -> UserAgent:
+        """A fresh agent for a user of ``building`` with ``agenda``."""
+        ...
 
     def suggest(self, moment: Moment) -> str | None:
         """The action it suggests before the want, or ``None``."""
@@ -62,10 +71,32 @@ class UserAgent(Protocol):
         ...
 
 
-class NoAgent:
+SIMULATED_AGENTS: dict[str, type[UserAgent]] = {}
+"""Each agent a simulation can use, by name (``SIMULATED_AGENTS[name].for_user(...)``)."""
+Agent = TypeVar("Agent", bound=type[UserAgent])
+
+
+def register_user_agent(agent: Agent) -> Agent:
+    """Make the agent class known by its ``name`` (a class decorator)."""
+    if agent.name in SIMULATED_AGENTS and SIMULATED_AGENTS[agent.name] is not agent:
+        raise ValidationError(f"simulated agents: {agent.name!r} is registered already")
+    SIMULATED_AGENTS[agent.name] = agent
+    return agent
+
+
+class _NeedsNothing:
+    """An agent made without the building or the agenda."""
+
+    @classmethod
+    def for_user(cls, building: Building, agenda: Agenda | None) -> UserAgent:
+        agent: UserAgent = cls()  # type: ignore[assignment]
+        return agent
+
+
+class NoAgent(_NeedsNothing):
     """Suggests nothing."""
 
-    name = "none"
+    name: ClassVar[str] = "none"
 
     def suggest(self, moment: Moment) -> str | None:
         """Nothing."""
@@ -75,10 +106,10 @@ class NoAgent:
         """Learns nothing."""
 
 
-class OracleAgent:
+class OracleAgent(_NeedsNothing):
     """Suggests the true next want."""
 
-    name = "oracle"
+    name: ClassVar[str] = "oracle"
 
     def suggest(self, moment: Moment) -> str | None:
         """The want itself."""
@@ -88,10 +119,10 @@ class OracleAgent:
         """Needs nothing."""
 
 
-class Markov1Agent:
+class Markov1Agent(_NeedsNothing):
     """Suggests the most frequent next want after the last one, counted over the days."""
 
-    name = "markov1"
+    name: ClassVar[str] = "markov1"
 
     def __init__(self) -> None:
         self.counts: dict[str | None, Counter[str]] = {}
@@ -125,14 +156,18 @@ class ThesisAgent:
         deliberation: The most steps it deliberates before each want.
     """
 
-    name = "thesis"
+    name: ClassVar[str] = "thesis"
 
     def __init__(
         self, building: Building, agenda: Agenda | None = None, deliberation: int = DELIBERATION
     ) -> None:
-        self.agent = SuggestionAgent(building, backend="engine", agenda=agenda)
+        self.agent = EngineSuggestionAgent(building, agenda=agenda)
         self.deliberation = deliberation
         self._day = 0
+
+    @classmethod
+    def for_user(cls, building: Building, agenda: Agenda | None) -> UserAgent:
+        return cls(building, agenda)
 
     def suggest(self, moment: Moment) -> str | None:
         """Deliberate until the network suggests (at most ``deliberation`` steps)."""
@@ -153,31 +188,5 @@ class ThesisAgent:
         self.agent.controller.mark_done(want)
 
 
-def _none(building: Building, agenda: Agenda | None) -> UserAgent:
-    return NoAgent()
-
-
-def _thesis(building: Building, agenda: Agenda | None) -> UserAgent:
-    return ThesisAgent(building, agenda)
-
-
-def _markov1(building: Building, agenda: Agenda | None) -> UserAgent:
-    return Markov1Agent()
-
-
-def _learning(building: Building, agenda: Agenda | None) -> UserAgent:
-    return LearningAgent(building, agenda)
-
-
-def _oracle(building: Building, agenda: Agenda | None) -> UserAgent:
-    return OracleAgent()
-
-
-SIMULATED_AGENTS: dict[str, Callable[[Building, Agenda | None], UserAgent]] = {
-    "none": _none,
-    "thesis": _thesis,
-    "markov1": _markov1,
-    "learning": _learning,
-    "oracle": _oracle,
-}
-"""Each agent a simulation can use, by name: made from the building and the user's agenda."""
+for _agent in (NoAgent, ThesisAgent, Markov1Agent, LearningAgent, OracleAgent):
+    register_user_agent(_agent)

@@ -23,10 +23,10 @@ from triune._files import check_output
 from triune._graphviz import FORMATS, render
 from triune._seeding import derive_rng
 from triune.assistive._agenda import load_agenda
-from triune.assistive._agent import SuggestionAgent
 from triune.assistive._bci import wolpaw_bits
 from triune.assistive._building import Building, load_building
 from triune.assistive._learning_agent import LearningAgent
+from triune.assistive._mind_agent import MindSuggestionAgent
 from triune.assistive._profile import (
     SHIPPED_PROFILES,
     UserProfile,
@@ -174,13 +174,13 @@ def _add_user_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--time", help="the time for the agenda (ISO, e.g. 2026-03-02T12:30)")
 
 
-def _agent(args: argparse.Namespace) -> SuggestionAgent:
+def _agent(args: argparse.Namespace) -> MindSuggestionAgent:
     """The agent the user arguments describe: building, agenda, room, path, goals, time."""
     building = load_building(args.building)
     agenda = load_agenda(args.agenda) if args.agenda else None
     if args.time is not None and agenda is None:
         raise ValidationError("--time needs --agenda")
-    agent = SuggestionAgent(building, agenda=agenda)
+    agent = MindSuggestionAgent(building, agenda=agenda)
     agent.controller.at(args.at)
     if args.to:
         agent.controller.plan_to(args.to)
@@ -211,7 +211,6 @@ def _suggest(args: argparse.Namespace) -> int:
             agent.stream = stack.enter_context(Path(args.stream).open("w", encoding="utf-8"))
         agent.run(args.steps)
     mind = agent.mind
-    assert mind is not None  # the command runs the agent in a mind
     if mind.failure_count:
         failure = mind.errors[0]
         print(f"triune: the agent failed: {failure}", file=sys.stderr)
@@ -293,7 +292,7 @@ def _simulate(args: argparse.Namespace) -> int:
     building = load_building(args.building)
     user = _profile(args.user, building)
     agenda = load_agenda(user.agenda) if user.agenda is not None else None
-    agent = SIMULATED_AGENTS[args.agent](building, agenda)
+    agent = SIMULATED_AGENTS[args.agent].for_user(building, agenda)
     sweeping = args.sweep is not None
     days = simulate_days(user, building, agent, args.days, args.seed, sweep=sweeping)
     result = summary(args.agent, days)

@@ -6,6 +6,7 @@ import datetime as dt
 from collections.abc import Callable
 
 from triune.assistive import (
+    EngineSuggestionAgent,
     SuggestionAgent,
     load_building,
     parse_agenda,
@@ -45,7 +46,7 @@ def record(
 
 def hall1_run(steps: int = 120, coffee_at: int = 60) -> tuple[Recorder, list[tuple[int, str]]]:
     """Figure 4.8: at HALL1, no objectives; the agenda's COFFEE event begins at ``coffee_at``."""
-    agent = SuggestionAgent(load_building(), backend="engine", agenda=parse_agenda(COFFEE_AGENDA))
+    agent = EngineSuggestionAgent(load_building(), agenda=parse_agenda(COFFEE_AGENDA))
     agent.controller.at("HALL1")
     agent.controller.set_time(BEFORE_COFFEE)
 
@@ -58,7 +59,7 @@ def hall1_run(steps: int = 120, coffee_at: int = 60) -> tuple[Recorder, list[tup
 
 def room3_run(steps: int = 300) -> tuple[Recorder, list[tuple[int, str]]]:
     """Figures 4.9 and 4.10: at ROOM3, objectives DO_WATER and DO_RADIO, path COR1 → HALL1."""
-    agent = SuggestionAgent(load_building(), backend="engine")
+    agent = EngineSuggestionAgent(load_building())
     agent.controller.at("ROOM3")
     agent.controller.plan_to("HALL1")
     agent.controller.add_objectives(["WATER", "RADIO"])
@@ -67,7 +68,7 @@ def room3_run(steps: int = 300) -> tuple[Recorder, list[tuple[int, str]]]:
 
 def elv2_run(steps: int = 100) -> tuple[Recorder, list[tuple[int, str]]]:
     """Section 4.6.2: at ELV2 with no objective, path or event."""
-    agent = SuggestionAgent(load_building(), backend="engine")
+    agent = EngineSuggestionAgent(load_building())
     agent.controller.at("ELV2")
     return record(agent, steps)
 
