@@ -45,13 +45,20 @@ def goal_vectors(
     achieved = {p for p in goals.once_only if truth.get(p, 0.0) >= 1.0}
     wanted = [p for p in goals.permanent | (goals.once_only - achieved) if p in index]
     g = np.zeros(size)
-    g[[index[p] for p in wanted]] = [goals.strength(p, truth) for p in wanted]
+    g[[index[p] for p in wanted]] = _strengths(goals, wanted, truth)
     kept = [p for p in goals.protected if p in index]
     at = [index[p] for p in kept]
     r = np.zeros(size)
-    r[at] = [goals.strength(p, truth) for p in kept]
+    r[at] = _strengths(goals, kept, truth)
     r[at] *= tau[at]
     return g, r
+
+
+def _strengths(goals: Goals, names: list[str], truth: Mapping[str, float]) -> list[float]:
+    """Each goal's strength; 1 for all when no goal has an importance or a relevance."""
+    if not goals.importance and not goals.relevance:
+        return [1.0] * len(names)
+    return [goals.strength(p, truth) for p in names]
 
 
 def executability(links: Links, tau: Floats) -> Floats:

@@ -67,6 +67,8 @@ class Goals:
 
     def drop_achieved(self, state: Iterable[str]) -> list[str]:
         """Drop the once-only goals that are true in ``state``; return them, sorted."""
+        if not self.once_only:
+            return []
         dropped = sorted(self.once_only.intersection(state))
         if dropped:
             self.once_only.difference_update(dropped)

@@ -205,12 +205,16 @@ class BehaviorNetwork:
         self._parameters = parameters if parameters is not None else Parameters(**parameter_values)
         self._behaviors: list[Behavior] = []
         self._activation: dict[str, float] = {}
+        self._alpha: tuple[tuple[str, ...], Floats] | None = None
+        """The activations the last step left, in its links' order; ``_activation`` is
+        rebuilt from them when read (``_fresh`` false) and they are dropped on any change."""
+        self._fresh = True
         self.events = EventBus()
         """The network's steps as events (:class:`NetworkStepped`): ``events.subscribe(cb)``."""
         for b in behaviors:
             self.add_behavior(b)
         self._resources = resource_amounts(resources, "behavior network", "resources")
-        self._state: set[str] = set()
+        self._state: frozenset[str] = frozenset()
         self._truth: dict[str, float] = {}
         self._state_version = 0
         self.set_state(state)
@@ -255,17 +259,17 @@ class BehaviorNetwork:
         """
         if not isinstance(behavior, Behavior):
             raise ValidationError(f"behavior network: expected a Behavior, got {behavior!r}")
-        if behavior.name in self._activation:
+        if behavior.name in self._activations():
             raise ValidationError(f"behavior network: duplicate behavior name {behavior.name!r}")
         self._behaviors.append(behavior)
-        self._activation[behavior.name] = 0.0
+        self._changed_activations()[behavior.name] = 0.0
         self._links = None
 
     def remove_behavior(self, name: str) -> Behavior:
         """Remove the behavior called ``name`` and return it."""
         behavior = self.behavior(name)
         self._behaviors.remove(behavior)
-        del self._activation[name]
+        del self._changed_activations()[name]
         self._links = None
         return behavior
 
@@ -306,7 +310,7 @@ class BehaviorNetwork:
     @property
     def state(self) -> frozenset[str]:
         """S(t): the propositions true in the world (in an extended network: above 0)."""
-        return frozenset(self._state)
+        return self._state
 
     @property
     def truth(self) -> dict[str, float]:
@@ -318,7 +322,7 @@ class BehaviorNetwork:
         truth = {p: v for p, v in self._truth_values(propositions).items() if v > 0.0}
         if list(truth.items()) != list(self._truth.items()):  # else what is kept holds
             self._truth = truth
-            self._state = set(truth)
+            self._state = frozenset(truth)
             self._state_version += 1
 
     def update_state(
@@ -332,7 +336,7 @@ class BehaviorNetwork:
         for name in state_set(unset):
             self._truth.pop(name, None)
         self._truth = {p: v for p, v in self._truth.items() if v > 0.0}
-        self._state = {*self._truth}
+        self._state = frozenset(self._truth)
         self._state_version += 1
 
     def _truth_values(self, propositions: Iterable[str] | Mapping[str, float]) -> dict[str, float]:
@@ -381,12 +385,12 @@ class BehaviorNetwork:
     @property
     def activations(self) -> dict[str, float]:
         """Every behavior's current activation, by name."""
-        return dict(self._activation)
+        return dict(self._activations())
 
     def activation(self, name: str) -> float:
         """The current activation of behavior ``name``."""
         self.behavior(name)
-        return self._activation[name]
+        return self._activations()[name]
 
     def set_activation(self, name: str, value: float) -> None:
         """Set a behavior's activation (for experiments that start from a given state)."""
@@ -395,11 +399,12 @@ class BehaviorNetwork:
             raise ValidationError(
                 f"behavior {name!r}: activation must be a finite number >= 0, got {value!r}"
             )
-        self._activation[name] = float(value)
+        self._changed_activations()[name] = float(value)
 
     def reset(self) -> None:
         """Set every activation to 0, θ_now to θ and the step count to 0 (state and goals stay)."""
-        self._activation = dict.fromkeys(self._activation, 0.0)
+        self._activation = dict.fromkeys(self._activations(), 0.0)
+        self._alpha = None
         self._theta_now = self._parameters.theta
         self._step = 0
 
@@ -409,7 +414,7 @@ class BehaviorNetwork:
         mode = self._parameters.mode
         mode.check_goals(self.goals, self._resources)
         achieved = tuple(mode.drop_achieved(self.goals, self._truth))
-        alpha = np.fromiter((self._activation[n] for n in links.names), np.float64, links.n)
+        alpha = self._alpha_vector(links)
         inputs = self.step_inputs()
         with np.errstate(over="ignore", invalid="ignore"):
             terms = mode.terms(links, alpha, inputs)
@@ -422,7 +427,8 @@ class BehaviorNetwork:
         selection = mode.select(
             terms.scaled, inputs, self._theta_now, self._parameters.theta, uses, amounts
         )
-        self._activation = dict(zip(links.names, selection.activation.tolist(), strict=True))
+        selection.activation.flags.writeable = False  # the next step's α(t−1), shared
+        self._alpha, self._fresh = (links.names, selection.activation), False
         self._theta_now = selection.theta_after
         result = StepResult(
             step=self._step,
@@ -433,7 +439,7 @@ class BehaviorNetwork:
             selected_activation=selection.selected_activation,
             theta_before=selection.theta_before,
             theta=selection.theta_after,
-            state=frozenset(self._state),
+            state=self._state,
             goals=self.goals.current(),
             protected=frozenset(self.goals.protected & self._state),
             achieved=achieved,
@@ -445,6 +451,27 @@ class BehaviorNetwork:
         self._step += 1
         self.events.publish(NetworkStepped, result.step, result=result)
         return result
+
+    def _activations(self) -> dict[str, float]:
+        """Every activation by name, rebuilt from the last step's vector when it is newer."""
+        if not self._fresh and self._alpha is not None:
+            names, alpha = self._alpha
+            self._activation = dict(zip(names, alpha.tolist(), strict=True))
+            self._fresh = True
+        return self._activation
+
+    def _changed_activations(self) -> dict[str, float]:
+        """The activations by name, to change: the last step's vector no longer holds."""
+        activation = self._activations()
+        self._alpha = None
+        return activation
+
+    def _alpha_vector(self, links: Links) -> Floats:
+        """α(t−1) in the order of ``links``."""
+        if self._alpha is not None and self._alpha[0] is links.names:
+            return self._alpha[1]
+        activation = self._activations()
+        return np.fromiter((activation[n] for n in links.names), np.float64, links.n)
 
     def _resource_uses(self, links: Links) -> tuple[Any, list[int]]:
         """Each behavior's resource uses as indexes, kept while the links and resources hold."""
