@@ -238,6 +238,8 @@ def _walk_population(
         for k in range(1, n):
             intermediates[k] = not starts[k] and child_count[k] > 0
         nxt[:, :] = -1  # each transition is worked out when the walk first needs it
+        if assign:
+            sums[:, :] = 0.0
         current = 0
         for e in range(n_events):
             s = event_stimuli[e]
@@ -264,13 +266,13 @@ def _walk_population(
                     base = move if moves_on else (from_end if is_end else c)
                     nxt[c, s] = first_start[s] if first_start[s] >= 0 else base
                     answer[c, s] = nxt[c, s]
-            nodes[p, e] = answer[current, s]
-            n_intermediate[p] += intermediates[nodes[p, e]]
+            node = answer[current, s]
+            nodes[p, e] = node
+            n_intermediate[p] += intermediates[node]
+            if assign:  # each node's reward sums, in the events' order as numpy.bincount
+                sums[node, event_actions[e]] += event_rewards[e]
             current = nxt[current, s]
         if assign:
-            sums[:, :] = 0.0
-            for e in range(n_events):
-                sums[nodes[p, e], event_actions[e]] += event_rewards[e]
             for k in range(1, n):
                 top = 0
                 for a in range(1, n_actions):
