@@ -7,7 +7,8 @@ the tree before is compared with this tree's, key by key, timings aside (``secon
 ``median_seconds`` anywhere, and the summary's words, whose tables quote them): a key only one
 of them holds is a difference too.
 
-Usage: ``python benchmarks/reproduce_time.py BEFORE_TREE [--jobs 2] [--keep DIR] [--json]``
+Usage: ``python benchmarks/reproduce_time.py BEFORE_TREE [--quick] [--jobs 2] [--keep DIR]
+[--json]`` (``--quick`` compares the quick runs).
 (``git worktree add /tmp/before b652666`` makes the tree before). A quick run of each tree
 first (``--warm``) compiles both trees' numba kernels into their caches, as a second run finds
 them.
@@ -80,14 +81,17 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--json", action="store_true")
     parser.add_argument("--warm", action="store_true", help="a quick run of each tree first")
+    parser.add_argument(
+        "--quick", action="store_true", help="compare the quick runs (--quick) of both trees"
+    )
     parser.add_argument("--keep", type=Path, help="keep the reports in this folder")
     args = parser.parse_args()
-    jobs = ("--jobs", str(args.jobs))
+    jobs = ("--jobs", str(args.jobs), *(("--quick",) if args.quick else ()))
     with tempfile.TemporaryDirectory() as scratch:
         folder = args.keep or Path(scratch)
         if args.warm:
             for name, tree in (("warm-before", args.before), ("warm-after", HERE)):
-                reproduce(tree, [], folder / name, "--quick", *jobs)
+                reproduce(tree, [], folder / name, "--quick", "--jobs", str(args.jobs))
         before, old = reproduce(args.before, [], folder / "before", *jobs)
         after, new = reproduce(HERE, [], folder / "after", *jobs)
         moved = [name for name in old if name not in new]
@@ -114,7 +118,8 @@ def main() -> None:
     }
     if printed_as_json(result, args.json):
         return
-    print(f"triune reproduce --jobs {args.jobs}, the default experiments of each tree")
+    quick = " --quick" if args.quick else ""
+    print(f"triune reproduce{quick} --jobs {args.jobs}, the default experiments of each tree")
     print(f"  before ({args.before}): {before:7.1f} s")
     print(f"  after:  {after:7.1f} s   {after / before:.2f} of the time")
     if moved:
