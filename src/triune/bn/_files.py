@@ -41,7 +41,6 @@ from triune.bn._scenario import (
     GOAL_KEYS,
     GOAL_WEIGHTS,
     MAX_DELAY,
-    PARAMETER_KEYS,
     Effect,
     Scenario,
     TimelineEvent,
@@ -253,7 +252,7 @@ class _Failer:
 
 
 def _parameters(fail: _Failer, value: Any) -> Parameters:
-    raw = fail.mapping(value, "parameters", (*PARAMETER_KEYS, "soft"))
+    raw = fail.mapping(value, "parameters", (*fail.mode.syntax.parameters, "soft"))
     for key, item in raw.items():
         if key == "soft":
             if not isinstance(item, bool):

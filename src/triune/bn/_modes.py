@@ -34,6 +34,8 @@ Uses = Sequence[tuple[tuple[int, int], ...]]
 """Per behavior, the (resource index, amount) pairs it occupies while it runs."""
 BehaviorTerms = tuple[float, float, float, float, float, float]
 """One behavior's state, goals, protect, backward, forward and take terms."""
+THESIS_PARAMETERS = ("phi", "gamma", "delta", "pi", "theta")
+"""φ, γ, δ, π and θ: the parameters the thesis' step reads."""
 
 
 @dataclass(frozen=True)
@@ -41,12 +43,14 @@ class FileSyntax:
     """What a network file of a mode may say beyond behaviors' names and links.
 
     Attributes:
+        parameters: The fields of ``parameters`` the mode reads.
         truth_values: The state, timeline ``set`` and effects may give truth values in [0, 1].
         resources: The file may declare resources, and behaviors ``uses``.
         expectations: Behaviors may give their effects expectations.
         goal_strengths: Goals may have importance and relevance.
     """
 
+    parameters: tuple[str, ...] = THESIS_PARAMETERS
     truth_values: bool = False
     resources: bool = False
     expectations: bool = False

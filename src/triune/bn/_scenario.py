@@ -13,7 +13,6 @@ from triune.bn._network import BehaviorNetwork, StepResult
 GOAL_KEYS = ("permanent", "once_only", "protected")
 GOAL_WEIGHTS = ("importance", "relevance")
 """What an extended network's goals may say besides their kinds."""
-PARAMETER_KEYS = ("phi", "gamma", "delta", "pi", "theta")
 
 
 @dataclass(frozen=True)
@@ -131,7 +130,7 @@ class Scenario:
         if self.description is not None:
             out["description"] = self.description
         out["mode"] = p.mode.name
-        out["parameters"] = {k: getattr(p, k) for k in PARAMETER_KEYS}
+        out["parameters"] = {k: getattr(p, k) for k in p.mode.syntax.parameters}
         if net.resources:
             out["resources"] = dict(net.resources)
         out["behaviors"] = [
