@@ -72,6 +72,15 @@ def main() -> int:
     )
     if subprocess.run([python, "-c", packaged], capture_output=True).returncode != 0:
         wrong.append("the wheel lacks a package file (the pages', the data, py.typed)")
+    same_names = (
+        "import triune.envs as e; from triune.errors import MissingExtraError\n"
+        "assert {'OneTwoAXEnv', 'TaskEnv', 'register', 'ENV_ID'} <= set(e.__all__)\n"
+        "assert all(hasattr(e, n) for n in e.__all__)\n"
+        "try:\n    e.OneTwoAXEnv()\nexcept MissingExtraError as x:\n"
+        "    assert \"'gym'\" in str(x), x\nelse:\n    raise AssertionError('made')"
+    )
+    if subprocess.run([python, "-c", same_names], capture_output=True).returncode != 0:
+        wrong.append("triune.envs: a name is missing without Gymnasium, or works without it")
     for args in works:
         result = subprocess.run([triune, *args], capture_output=True, text=True, timeout=600)
         if result.returncode != 0:

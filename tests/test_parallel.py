@@ -19,7 +19,8 @@ from triune import _parallel
 from triune._parallel import check_dask, spread
 from triune.cli import main
 from triune.errors import ValidationError
-from triune.glas import PUBLISHED, Job, Problem, load_events, run_job
+from triune.glas import PUBLISHED, Problem, load_events
+from triune.glas._learn import Job, run_job
 
 distributed = pytest.importorskip("distributed")
 

@@ -27,11 +27,11 @@ from triune.glas import (
     fitness,
     learn,
     load_events,
-    parse_nodes,
     tree_count,
     walk_profile,
 )
 from triune.glas._genetic import _breed
+from triune.glas._learn import parse_nodes
 from triune.glas._optimizers import (
     draw_genes,
     mutable_genes,

@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import json
 import warnings
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -33,6 +33,7 @@ from triune._checks import is_number, is_whole
 from triune._files import parse_json, parse_yaml, read_text, write_whole
 from triune._limits import brief, clip, value_kind
 from triune.bn._behavior import Behavior, resource_amounts
+from triune.bn._file_fields import FieldChecks, after_field, is_name
 from triune.bn._goals import Goals
 from triune.bn._modes import NetworkMode, modes, network_mode
 from triune.bn._network import BehaviorNetwork
@@ -112,7 +113,7 @@ def parse_network(data: Any, source: str = "<network>") -> Scenario:
     Raises:
         FileFormatError: the data does not follow the format.
     """
-    fail = _Failer(source)
+    fail = FieldChecks(source)
     top = fail.mapping(data, "the file", TOP_KEYS)
     _version(fail, top.get("version", FILE_VERSION))
     if "behaviors" not in top:
@@ -133,7 +134,7 @@ def parse_network(data: Any, source: str = "<network>") -> Scenario:
     )
 
 
-def _version(fail: _Failer, value: Any) -> None:
+def _version(fail: FieldChecks, value: Any) -> None:
     if not is_whole(value) or value < 1:
         raise fail.error("field 'version'", f"must be a whole number >= 1, got {value_kind(value)}")
     if value > FILE_VERSION:
@@ -144,7 +145,7 @@ def _version(fail: _Failer, value: Any) -> None:
         )
 
 
-def _mode(fail: _Failer, value: Any) -> NetworkMode:
+def _mode(fail: FieldChecks, value: Any) -> NetworkMode:
     known = modes()
     if not isinstance(value, str) or value not in known:
         raise fail.error(
@@ -153,22 +154,16 @@ def _mode(fail: _Failer, value: Any) -> NetworkMode:
     return network_mode(value)
 
 
-def _resources(fail: _Failer, value: Any) -> dict[str, int]:
+def _resources(fail: FieldChecks, value: Any) -> dict[str, int]:
     if value and not fail.mode.syntax.resources:
         raise fail.error("field 'resources'", f"is {fail.only('resources')}")
     try:
         return resource_amounts(value, "the file", "resources")
     except ValidationError as exc:
-        raise fail.error("field 'resources'", _after_field(exc)) from None
+        raise fail.error("field 'resources'", after_field(exc)) from None
 
 
-def _after_field(exc: ValidationError) -> str:
-    """A check's message without its owner and field (the file's message names them)."""
-    text = str(exc)
-    return text.split(": ", 2)[-1] if text.count(": ") >= 2 else text
-
-
-def _effects(fail: _Failer, entries: list[Any]) -> dict[str, Effect]:
+def _effects(fail: FieldChecks, entries: list[Any]) -> dict[str, Effect]:
     """What the world does when each behavior runs, for those whose entry says (``world``)."""
     effects = {}
     for i, entry in enumerate(entries):
@@ -194,64 +189,7 @@ SOFT_FALSE = (
 )
 
 
-class _Failer:
-    """Builds messages that name the file, the entry and the field."""
-
-    def __init__(self, source: str) -> None:
-        self.source = source
-        self.mode: NetworkMode = network_mode("spbn")
-
-    def only(self, feature: str) -> str:
-        """Which modes' files may say ``feature`` (a :class:`FileSyntax` field)."""
-        names = [name for name, mode in modes().items() if getattr(mode.syntax, feature)]
-        return f"for {' or '.join(names)} networks only (add 'mode: {names[0]}' to the file)"
-
-    def error(self, where: str, problem: str) -> FileFormatError:
-        return FileFormatError(f"{self.source}: {where}: {problem}")
-
-    def mapping(self, value: Any, where: str, allowed: Sequence[str]) -> dict[str, Any]:
-        if not isinstance(value, Mapping):
-            raise self.error(where, f"must be a mapping, got {value_kind(value)}")
-        for key in value:
-            if key not in allowed:
-                raise self.error(where, f"unknown key {brief(key)}; allowed: {', '.join(allowed)}")
-        return dict(value)
-
-    def names(self, value: Any, where: str) -> list[str]:
-        if not isinstance(value, list):
-            raise self.error(where, f"must be a list of proposition names, got {value_kind(value)}")
-        for item in value:
-            if not isinstance(item, str) or not item.strip():
-                raise self.error(where, f"must hold non-empty proposition names, got {brief(item)}")
-        return list(value)
-
-    def truth(self, value: Any, where: str) -> list[str] | dict[str, float]:
-        """A list of true propositions, or (where the mode reads them) truth values."""
-        return self.weighted(value, where, "truth_values", "the truth")
-
-    def weighted(
-        self, value: Any, where: str, feature: str, each: str
-    ) -> list[str] | dict[str, float]:
-        """Names, or (where the mode's ``feature`` allows) a mapping name → a number in [0, 1]."""
-        if not isinstance(value, Mapping):
-            return self.names(value, where)
-        if value and not getattr(self.mode.syntax, feature):
-            plural = feature.replace("_", " ")
-            raise self.error(where, f"{plural} are {self.only(feature)}")
-        self.names(list(value), where)
-        for key, item in value.items():
-            if not is_number(item) or not 0.0 <= item <= 1.0:
-                problem = f"{each} of {brief(key)} must be in [0, 1], got {value_kind(item)}"
-                raise self.error(where, problem)
-        return {key: float(item) for key, item in value.items()}
-
-    def optional_text(self, value: Any, where: str) -> str | None:
-        if value is not None and not isinstance(value, str):
-            raise self.error(where, f"must be text, got {value_kind(value)}")
-        return value
-
-
-def _parameters(fail: _Failer, value: Any) -> Parameters:
+def _parameters(fail: FieldChecks, value: Any) -> Parameters:
     raw = fail.mapping(value, "parameters", (*fail.mode.syntax.parameters, "soft"))
     for key, item in raw.items():
         if key == "soft":
@@ -277,7 +215,7 @@ def _parameters(fail: _Failer, value: Any) -> Parameters:
         raise fail.error("parameters", str(exc).removeprefix("parameters: ")) from None
 
 
-def _behaviors(fail: _Failer, value: Any, resources: Mapping[str, int]) -> list[Behavior]:
+def _behaviors(fail: FieldChecks, value: Any, resources: Mapping[str, int]) -> list[Behavior]:
     if not isinstance(value, list):
         raise fail.error("behaviors", f"must be a list, got {value_kind(value)}")
     out: list[Behavior] = []
@@ -319,7 +257,7 @@ def _behaviors(fail: _Failer, value: Any, resources: Mapping[str, int]) -> list[
 
 
 def _uses(
-    fail: _Failer, value: Any, where: str, resources: Mapping[str, int]
+    fail: FieldChecks, value: Any, where: str, resources: Mapping[str, int]
 ) -> dict[str, int] | None:
     if value is None:
         return None
@@ -328,7 +266,7 @@ def _uses(
     try:
         uses = resource_amounts(value, "behavior", "uses")
     except ValidationError as exc:
-        raise fail.error(where, _after_field(exc)) from None
+        raise fail.error(where, after_field(exc)) from None
     for resource, amount in uses.items():
         if resource not in resources:
             known = ", ".join(resources) or "none"
@@ -340,7 +278,7 @@ def _uses(
     return uses
 
 
-def _goals(fail: _Failer, value: Any, where: str, *, weighted: bool = True) -> Goals:
+def _goals(fail: FieldChecks, value: Any, where: str, *, weighted: bool = True) -> Goals:
     raw = fail.mapping(value, where, (*GOAL_KEYS, *GOAL_WEIGHTS) if weighted else GOAL_KEYS)
     lists: dict[str, Any] = {
         key: fail.names(raw.get(key, []), f"{where}: field {key!r}") for key in GOAL_KEYS
@@ -355,7 +293,7 @@ def _goals(fail: _Failer, value: Any, where: str, *, weighted: bool = True) -> G
             raise fail.error(field, f"is {fail.only('goal_strengths')}")
         entries = fail.mapping(raw[key], field, sorted(named))
         for goal, item in entries.items():
-            ok = is_number(item) and item >= 0 if key == "importance" else _is_name(item)
+            ok = is_number(item) and item >= 0 if key == "importance" else is_name(item)
             if not ok:
                 wanted = "a number >= 0" if key == "importance" else "a proposition name"
                 raise fail.error(field, f"{brief(goal)} must be {wanted}, got {value_kind(item)}")
@@ -366,11 +304,7 @@ def _goals(fail: _Failer, value: Any, where: str, *, weighted: bool = True) -> G
         raise fail.error(where, str(exc).removeprefix("goals: ")) from None
 
 
-def _is_name(value: Any) -> bool:
-    return isinstance(value, str) and bool(value.strip())
-
-
-def _timeline(fail: _Failer, value: Any) -> list[TimelineEvent]:
+def _timeline(fail: FieldChecks, value: Any) -> list[TimelineEvent]:
     if not isinstance(value, list):
         raise fail.error("timeline", f"must be a list of events, got {value_kind(value)}")
     events = []

@@ -31,6 +31,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from triune.envs._ids import ENV_ID
 from triune.envs._onetwoax_rules import (
     ACTIONS,
     RIGHT,
@@ -45,7 +46,6 @@ from triune.envs._onetwoax_rules import (
 from triune.errors import ValidationError
 
 GENERATORS = ("thesis", "standard")
-ENV_ID = "triune/OneTwoAX-v0"
 
 
 class OneTwoAXEnv(gym.Env[np.int64, np.int64]):

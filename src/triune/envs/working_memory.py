@@ -21,15 +21,10 @@ from typing import Any
 import gymnasium as gym
 from gymnasium import spaces
 
+from triune.envs._ids import ENV_IDS
 from triune.envs._onetwoax_rules import ACTIONS, STIMULI, Stream
 from triune.envs._variants import Task, TaskStream, ax_cpt, one_two_ax, one_two_three_ax
 from triune.envs.onetwoax import OneTwoAXEnv
-
-ENV_IDS = {
-    "triune/OneTwoAXLoops-v0": "triune.envs.working_memory:OneTwoAXLoopsEnv",
-    "triune/AXCPT-v0": "triune.envs.working_memory:AXCPTEnv",
-    "triune/OneTwoThreeAX-v0": "triune.envs.working_memory:OneTwoThreeAXEnv",
-}
 
 
 class TaskEnv(OneTwoAXEnv):

@@ -6,13 +6,9 @@ from triune.glas._exhaustive import ExhaustiveResult, exhaustive, tree_count
 from triune.glas._genetic import GeneticAlgorithm
 from triune.glas._incremental import IncrementalLearner, LearningStep, insert_above, splice
 from triune.glas._learn import (
-    Job,
     LearnResult,
     NodeResult,
     learn,
-    parse_nodes,
-    parse_seeds,
-    run_job,
     sweep,
 )
 from triune.glas._methods import METHODS, Method, method
@@ -60,7 +56,6 @@ __all__ = [
     "FitnessFormula",
     "GeneticAlgorithm",
     "IncrementalLearner",
-    "Job",
     "LearnResult",
     "LearningStep",
     "Method",
@@ -85,10 +80,7 @@ __all__ = [
     "load_events",
     "method",
     "parse_events",
-    "parse_nodes",
-    "parse_seeds",
     "polish",
-    "run_job",
     "splice",
     "sweep",
     "tree_count",
