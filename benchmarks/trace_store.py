@@ -26,7 +26,7 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from benchmarks.core_throughput import machine, printed_as_json, triune_pipeline
-from triune.core import TraceReader, TraceRecorder
+from triune.trace import TraceReader, TraceRecorder
 
 EVENTS_PER_STEP = 8  # step begun, 3 x (memory written, codelet ran), step ended
 

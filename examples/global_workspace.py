@@ -3,8 +3,8 @@
 Run it: ``python examples/global_workspace.py``.
 """
 
-from triune import Codelet, GlobalWorkspace, Mind, Tracer, codelet
-from triune.core import format_cycle
+from triune import Codelet, GlobalWorkspace, Mind, codelet
+from triune.trace import Tracer, format_cycle
 
 
 class Alarm(Codelet):

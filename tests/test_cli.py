@@ -11,7 +11,7 @@ import pytest
 
 from triune import __version__
 from triune.cli import build_parser, main
-from triune.core import TraceReader
+from triune.trace import TraceReader
 
 
 def run(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:

@@ -108,6 +108,7 @@ def test_only_blocks_that_cannot_run_are_skipped() -> None:
 PUBLIC_MODULES = [
     "triune",
     "triune.core",
+    "triune.trace",
     "triune.bn",
     "triune.glas",
     "triune.envs",

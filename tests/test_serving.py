@@ -14,7 +14,7 @@ import pytest
 
 from tests import web_client
 from tests.inspector.test_inspector import EXAMPLE, counting_mind
-from triune.core import TraceRecorder
+from triune.trace import TraceRecorder
 
 pytest.importorskip("starlette")
 

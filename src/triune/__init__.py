@@ -9,7 +9,6 @@ from triune.core import (
     Coalition,
     Codelet,
     CodeletFailure,
-    CycleRecord,
     FunctionCodelet,
     GlobalWorkspace,
     Group,
@@ -21,9 +20,9 @@ from triune.core import (
     Mind,
     Policy,
     Spotlight,
-    Tracer,
     codelet,
 )
+from triune.trace import CycleRecord, Tracer
 
 __version__ = "0.1.0"
 

@@ -28,8 +28,9 @@ from triune._cli_tools import (
 )
 from triune._files import check_output
 from triune._web import require_web
-from triune.core import Mind, Tracer, TraceRecorder, format_cycle
+from triune.core import Mind
 from triune.errors import TriuneError
+from triune.trace import Tracer, TraceRecorder, format_cycle
 
 EXIT_OK = 0
 

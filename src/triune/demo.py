@@ -25,7 +25,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from triune._seeding import derive_rng
-from triune.core import Codelet, CycleRecord, GlobalWorkspace, Group, Mind, Tracer, format_cycle
+from triune.core import Codelet, GlobalWorkspace, Group, Mind
+from triune.trace import CycleRecord, Tracer, format_cycle
 
 COMFORT = 21.0
 """The comfortable temperature (°C)."""

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from triune.cli import main
-from triune.core import TraceReader
+from triune.trace import TraceReader
 
 EXAMPLE = str(Path(__file__).resolve().parents[2] / "examples" / "networks" / "explorer.yaml")
 

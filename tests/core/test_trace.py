@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from triune import Codelet, GlobalWorkspace, Mind, Tracer, codelet
-from triune.core import format_cycle
+from triune import Codelet, GlobalWorkspace, Mind, codelet
 from triune.errors import ValidationError
+from triune.trace import Tracer, format_cycle
 
 
 class Boom(Codelet):
@@ -84,7 +84,8 @@ def test_records_are_json() -> None:
 
 def test_the_json_line_contract_of_docs_core_md() -> None:
     from triune import Codelet, Mind
-    from triune.core import GlobalWorkspace, Tracer
+    from triune.core import GlobalWorkspace
+    from triune.trace import Tracer
 
     class Boom(Codelet):
         def proc(self) -> None:

@@ -14,8 +14,8 @@ import pytest
 
 from triune import Mind, codelet
 from triune.assistive import EngineSuggestionAgent
-from triune.core import TraceReader, TraceRecorder
 from triune.errors import FileFormatError, ValidationError, WiringError
+from triune.trace import TraceReader, TraceRecorder
 
 EVENTS_PER_STEP = 4  # step begun, memory written, codelet ran, step ended
 
@@ -162,7 +162,7 @@ def test_recording_again_replaces_an_older_trace(tmp_path: Path) -> None:
 CHILD = """
 import sys
 from triune import Mind, codelet
-from triune.core import TraceRecorder
+from triune.trace import TraceRecorder
 
 mind = Mind()
 mind.create_memory_object("x", 0)

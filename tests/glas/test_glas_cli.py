@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 from triune.cli import main
-from triune.core import TraceReader
 from triune.glas import RESETTING
+from triune.trace import TraceReader
 
 TABLE_5_3 = str(
     Path(__file__).resolve().parents[2] / "src" / "triune" / "data" / "table-5.3-events.csv"

@@ -18,9 +18,9 @@ import pytest
 from tests import web_client
 from tests.web_client import bearer
 from triune import GlobalWorkspace, Mind, codelet
-from triune.core import TraceRecorder
 from triune.errors import FileFormatError
 from triune.inspector import InspectorServer, ReplayServer, mind_json
+from triune.trace import TraceRecorder
 
 pytest.importorskip("starlette")
 

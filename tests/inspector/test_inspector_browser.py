@@ -11,8 +11,8 @@ from playwright.sync_api import Page, expect, sync_playwright
 
 from tests.inspector.test_inspector import counting_mind
 from tests.web_client import CHROMIUM_FLAGS
-from triune.core import TraceRecorder
 from triune.inspector import InspectorServer, ReplayServer
+from triune.trace import TraceRecorder
 
 CHROMIUM = shutil.which("chromium")
 pytestmark = pytest.mark.skipif(

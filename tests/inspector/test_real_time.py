@@ -111,8 +111,8 @@ def test_the_command_inspects_in_real_time(tmp_path: Path) -> None:
 
 
 def test_a_recording_in_real_time_is_replayed_tick_by_tick(tmp_path: Path) -> None:
-    from triune.core import TraceRecorder
     from triune.inspector import ReplayServer
+    from triune.trace import TraceRecorder
 
     mind = ticking_mind()
     trace = tmp_path / "run.sqlite"

@@ -19,8 +19,8 @@ from triune.bn._recorder import PLOT_FORMATS, Recorder
 from triune.bn._render import FORMATS, render, to_dot
 from triune.bn._scenario import Scenario
 from triune.bn._simulation import Simulation
-from triune.core import TraceRecorder
 from triune.errors import TriuneError
+from triune.trace import TraceRecorder
 
 WIDE = 8
 """Networks with more behaviors than this get a compact table."""

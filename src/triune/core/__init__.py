@@ -4,6 +4,7 @@ This is the core of the architecture of the thesis' chapter 3 (Figures 3.4 and
 3.5). Everything else in triune is built from these pieces.
 """
 
+from triune._moved import moved_name
 from triune.core._binding import Binding
 from triune.core._coalition import Coalition, find_coalitions
 from triune.core._codelet import Codelet, MemorySpec
@@ -38,9 +39,6 @@ from triune.core._sqlite_store import SqliteStore
 from triune.core._state_values import state_type
 from triune.core._stepped import SteppedScheduler
 from triune.core._store import InProcessStore, MemoryStore
-from triune.core._trace import CycleRecord, Tracer, Write, format_cycle
-from triune.core._trace_reader import RecordedEvent, TraceReader
-from triune.core._trace_recorder import TraceRecorder
 from triune.core._workspace import GlobalWorkspace, Spotlight
 
 __all__ = [
@@ -54,7 +52,6 @@ __all__ = [
     "CodeletFailure",
     "CodeletRan",
     "CodeletSkipped",
-    "CycleRecord",
     "Event",
     "EventBus",
     "FunctionCodelet",
@@ -74,7 +71,6 @@ __all__ = [
     "Policy",
     "Reading",
     "RealTimeScheduler",
-    "RecordedEvent",
     "RedisStore",
     "SharedMemoryObject",
     "Spotlight",
@@ -82,17 +78,16 @@ __all__ = [
     "StepBegun",
     "StepEnded",
     "SteppedScheduler",
-    "TraceReader",
-    "TraceRecorder",
-    "Tracer",
     "Turn",
     "TurnsTaken",
     "WorkspaceBroadcast",
-    "Write",
     "choose",
     "codelet",
     "find_coalitions",
-    "format_cycle",
     "state_type",
     "written_value",
 ]
+
+
+def __getattr__(name: str) -> object:  # the names that moved to triune.trace, for a release
+    return moved_name(__name__, name)

@@ -13,9 +13,9 @@ from typing import Any
 
 import numpy as np
 
-from triune.core import CycleRecord
 from triune.demo import BEHAVIOR_URGE, COMFORT, Demo
 from triune.experiments._registry import Check, Context, Figure, Outcome, register
+from triune.trace import CycleRecord
 
 PERCEPTION_COALITION = ("sensor", "perception")
 

@@ -18,7 +18,7 @@ from triune._files import check_output, write_whole
 from triune._graphviz import FORMATS, render
 from triune._limits import clip
 from triune._parallel import spread
-from triune.core import Event, TraceRecorder
+from triune.core import Event
 from triune.errors import StateError, ValidationError
 from triune.glas._alphabets import ALPHABETS, alphabet_names, parse_stimuli
 from triune.glas._events import load_events
@@ -31,6 +31,7 @@ from triune.glas._profile import PROFILE_NAMES, PUBLISHED, WalkProfile, walk_pro
 from triune.glas._render import tree_dot, tree_text
 from triune.glas._tree import SolutionTree
 from triune.glas._walk import fitness, walk
+from triune.trace import TraceRecorder
 
 
 def add_parser(sub: Any) -> None:

@@ -17,8 +17,9 @@ from pathlib import Path
 from typing import Any
 
 from triune.bn import Recorder, Scenario, parse_network, read_network_data
-from triune.core import Event, Mind, StepEnded, TraceReader, TraceRecorder
+from triune.core import Event, Mind, StepEnded
 from triune.errors import FileFormatError, ValidationError
+from triune.trace import TraceReader, TraceRecorder
 
 NETWORK_FILE = "network_file"
 """The source under which a recording keeps the network file its mind runs."""

@@ -6,7 +6,7 @@ from bisect import bisect_right
 from collections.abc import Callable
 from typing import Any
 
-from triune.core import RecordedEvent, TraceReader
+from triune.trace import RecordedEvent, TraceReader
 
 
 def mind_from_snapshot(snapshot: dict[str, Any]) -> dict[str, Any]:

@@ -10,7 +10,6 @@ from typing import Any
 
 from triune._checks import finite
 from triune._web import ServesPages, Stream, WebServer, require_web
-from triune.core import TraceReader
 from triune.errors import FileFormatError, ValidationError
 from triune.inspector._explainer import KEEP, Explainer, NotExplainedError, recorded_network
 from triune.inspector._replay import (
@@ -22,6 +21,7 @@ from triune.inspector._replay import (
 )
 from triune.inspector._server import api_routes, page_routes
 from triune.inspector._tick_log import TICK
+from triune.trace import TraceReader
 
 EXPLAINED = 100_000
 """A replay explains at most the first this many steps of a recording."""

@@ -25,7 +25,7 @@ from typing import Any, Protocol
 
 from triune._web import ServesPages, Stream, WebServer, require_web
 from triune.bn import Scenario
-from triune.core import Mind, TraceReader
+from triune.core import Mind
 from triune.errors import StateError, ValidationError
 from triune.inspector._explainer import Explainer, NotExplainedError
 from triune.inspector._glas_view import GlasView
@@ -34,6 +34,7 @@ from triune.inspector._replay import step_from_trace
 from triune.inspector._runner import RealTimeRunner, Runner
 from triune.inspector._step_log import Shown, StepLog, write_json
 from triune.inspector._tick_log import TICK, TickLog
+from triune.trace import TraceReader
 
 _FILES = {
     "inspector.js": "text/javascript; charset=utf-8",

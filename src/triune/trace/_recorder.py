@@ -21,9 +21,9 @@ from typing import TYPE_CHECKING, Any
 from triune._checks import finite, whole
 from triune._closing import Closing
 from triune._files import check_output
-from triune.core._codelet import Codelet
-from triune.core._events import CodeletFailed, Event, EventBus, StepEnded
-from triune.core._trace_schema import (
+from triune.core import Codelet, CodeletFailed, Event, EventBus, StepEnded
+from triune.errors import StateError
+from triune.trace._schema import (
     FORMAT,
     INDEXES,
     LEVELS,
@@ -32,10 +32,9 @@ from triune.core._trace_schema import (
     TIME_INDEX,
     check_trace,
 )
-from triune.errors import StateError
 
 if TYPE_CHECKING:
-    from triune.core._mind import Mind
+    from triune.core import Mind
 
 Row = tuple[str, str, int | None, float, str | None, str]
 
@@ -66,7 +65,7 @@ class TraceRecorder(Closing):
         >>> with TraceRecorder(path) as recorder:
         ...     recorder.follow(mind.events)
         ...     mind.run(3)
-        >>> from triune.core import TraceReader
+        >>> from triune.trace import TraceReader
         >>> TraceReader(path).last_step
         3
     """

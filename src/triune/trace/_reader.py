@@ -9,8 +9,8 @@ from pathlib import Path
 from typing import Any
 
 from triune._closing import Closing
-from triune.core._trace_schema import LEVELS, check_trace
 from triune.errors import FileFormatError, WiringError
+from triune.trace._schema import LEVELS, check_trace
 
 
 @dataclass(frozen=True)

@@ -9,19 +9,19 @@ from typing import Any
 
 from triune._checks import whole
 from triune._jsonable import to_jsonable
-from triune.core._events import (
+from triune.core import (
     CodeletFailed,
+    CodeletFailure,
     CodeletRan,
     CodeletSkipped,
     Event,
+    Memory,
+    MemoryContainer,
     MemoryWritten,
+    Mind,
+    Spotlight,
     WorkspaceBroadcast,
 )
-from triune.core._failure import CodeletFailure
-from triune.core._memory import Memory
-from triune.core._memory_container import MemoryContainer
-from triune.core._mind import Mind
-from triune.core._workspace import Spotlight
 
 
 @dataclass(frozen=True)
