@@ -29,6 +29,7 @@ from triune.assistive._menu import (
     World,
 )
 from triune.assistive._mind_agent import ControllerInput, MindSuggestionAgent, SuggestionOutput
+from triune.assistive._moment import Moment
 from triune.assistive._profile import (
     SHIPPED_PROFILES,
     Phase,
@@ -59,7 +60,6 @@ from triune.assistive._study import (
 from triune.assistive._user_agents import (
     SIMULATED_AGENTS,
     Markov1Agent,
-    Moment,
     NoAgent,
     OracleAgent,
     ThesisAgent,

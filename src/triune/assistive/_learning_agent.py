@@ -25,7 +25,7 @@ at random.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING, ClassVar, Protocol
+from typing import ClassVar, Protocol
 
 from triune._limits import brief
 from triune.assistive._agenda import Agenda
@@ -33,12 +33,10 @@ from triune.assistive._agent import SuggestionAgent
 from triune.assistive._building import Building
 from triune.assistive._engine_agent import EngineSuggestionAgent
 from triune.assistive._mind_agent import MindSuggestionAgent
+from triune.assistive._moment import Moment
 from triune.assistive._routine import WINDOW, Prediction, RoutineLearner, prediction_advice
 from triune.assistive._routine_codelet import RoutineCodelet
 from triune.errors import ValidationError
-
-if TYPE_CHECKING:
-    from triune.assistive._user_agents import Moment
 
 DELIBERATION = 50
 """The most steps the agent deliberates before each want."""

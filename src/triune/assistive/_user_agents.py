@@ -15,40 +15,18 @@ Each is a class of the :class:`UserAgent` protocol, registered by its name
 
 from __future__ import annotations
 
-import datetime as dt
 from collections import Counter
-from dataclasses import dataclass
 from typing import ClassVar, Protocol, TypeVar
 
 from triune.assistive._agenda import Agenda
 from triune.assistive._building import Building
 from triune.assistive._engine_agent import EngineSuggestionAgent
 from triune.assistive._learning_agent import LearningAgent
+from triune.assistive._moment import Moment
 from triune.errors import ValidationError
 
 DELIBERATION = 50
 """The most steps the thesis' agent deliberates before each want."""
-
-
-@dataclass(frozen=True)
-class Moment:
-    """Where a simulated user is before a want.
-
-    Attributes:
-        day: The day, from 1.
-        index: The want's place in the day, from 0.
-        room: The user's room.
-        time: The time of day (08:00 for the first want, an hour later for each next).
-        history: The day's wants so far, most recent last.
-        want: What the user is about to want: only the oracle reads it.
-    """
-
-    day: int
-    index: int
-    room: str
-    time: dt.datetime
-    history: tuple[str, ...]
-    want: str
 
 
 class UserAgent(Protocol):

@@ -20,8 +20,9 @@ from triune._seeding import derive_rng
 from triune.assistive._bci import BciUser
 from triune.assistive._building import Building
 from triune.assistive._menu import MenuScreen
+from triune.assistive._moment import Moment
 from triune.assistive._profile import UserProfile
-from triune.assistive._user_agents import Moment, UserAgent
+from triune.assistive._user_agents import UserAgent
 
 DAY_START = dt.time(8, 0)
 """When a simulated day's first want comes."""

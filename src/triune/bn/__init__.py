@@ -13,6 +13,7 @@ from triune.bn._check import NetworkCheck, NetworkWarning, check_network, networ
 from triune.bn._codelets import BehaviorCodelet, NetworkBinding, SelectionCodelet
 from triune.bn._contribution import Contribution
 from triune.bn._dynamics import (
+    THETA_DECAY,
     TIE_TOLERANCE,
     Selection,
     Terms,
@@ -34,13 +35,14 @@ from triune.bn._modes import (
     register_mode,
     unregister_mode,
 )
-from triune.bn._network import BehaviorNetwork, NetworkStepped, StepResult, step_json
-from triune.bn._parameters import THETA_DECAY, Parameters
+from triune.bn._network import BehaviorNetwork
+from triune.bn._parameters import Parameters
 from triune.bn._recorder import Recorder
 from triune.bn._render import Link, Rendered, network_links, render, to_dot
 from triune.bn._scenario import Effect, Scenario, TimelineEvent
 from triune.bn._scenario_mind import scenario_mind
 from triune.bn._simulation import SimulatedStep, Simulation
+from triune.bn._step_result import NetworkStepped, StepResult, step_json
 from triune.bn._timeline_input import TimelineInput
 from triune.bn._world import ActionCodelet, GymWorld, World
 

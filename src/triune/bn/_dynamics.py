@@ -15,7 +15,9 @@ from typing import overload
 import numpy as np
 
 from triune.bn._links import Bools, Floats, Links, scatter
-from triune.bn._parameters import THETA_DECAY
+
+THETA_DECAY = 0.9
+"""θ_now is lowered by 10% in each step where no behavior is selected (thesis 4.3.1)."""
 
 TIE_TOLERANCE = 1e-12
 """Relative tolerance of the comparison α_x < α_y in the take rule (Expression 4.8)."""

@@ -6,7 +6,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from triune.bn._contribution import Contribution
-from triune.bn._network import BehaviorNetwork, StepResult
+from triune.bn._network import BehaviorNetwork
+from triune.bn._step_result import StepResult
 from triune.errors import WiringError
 
 

@@ -9,11 +9,12 @@ from triune.bn._dynamics import weaker
 
 if TYPE_CHECKING:
     from triune.bn._links import Floats, Links
-    from triune.bn._network import BehaviorNetwork, StepResult
+    from triune.bn._modes import ExplainedNetwork
+    from triune.bn._step_result import StepResult
 
 
 def extended_explanation(
-    network: BehaviorNetwork, result: StepResult, y: int
+    network: ExplainedNetwork, result: StepResult, y: int
 ) -> tuple[list[Contribution], list[str], str]:
     """Behavior ``y``'s contributions, missing preconditions and why it ran or did not."""
     truth = result.truth or {}
@@ -23,7 +24,7 @@ def extended_explanation(
 
 
 def extended_contributions(
-    network: BehaviorNetwork, result: StepResult, y: int
+    network: ExplainedNetwork, result: StepResult, y: int
 ) -> list[Contribution]:
     """Every link's share of behavior ``y``'s terms at the step of ``result``."""
     links = network.links
@@ -116,7 +117,7 @@ def _takes(
     return out
 
 
-def extended_reason(network: BehaviorNetwork, result: StepResult, y: int) -> str:
+def extended_reason(network: ExplainedNetwork, result: StepResult, y: int) -> str:
     """Why behavior ``y`` ran or did not, in the extended selection's terms."""
     name = result.names[y]
     t = result.terms
@@ -141,7 +142,7 @@ def extended_reason(network: BehaviorNetwork, result: StepResult, y: int) -> str
     return f"did not run: the resources it uses were taken ({busy})"
 
 
-def _taken_resources(network: BehaviorNetwork, result: StepResult, name: str) -> str:
+def _taken_resources(network: ExplainedNetwork, result: StepResult, name: str) -> str:
     used: dict[str, int] = {}
     for other in result.ran:
         for resource, amount in network.behavior(other).uses:

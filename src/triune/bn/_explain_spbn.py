@@ -10,11 +10,12 @@ from triune.bn._contribution import Contribution, goal_note
 from triune.bn._dynamics import weaker
 
 if TYPE_CHECKING:
-    from triune.bn._network import BehaviorNetwork, StepResult
+    from triune.bn._modes import ExplainedNetwork
+    from triune.bn._step_result import StepResult
 
 
 def spbn_explanation(
-    network: BehaviorNetwork, result: StepResult, y: int
+    network: ExplainedNetwork, result: StepResult, y: int
 ) -> tuple[list[Contribution], list[str], str]:
     """Behavior ``y``'s contributions, missing preconditions and why it was selected or not."""
     links = network.links

@@ -13,11 +13,10 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from triune.bn._dynamics import Selection, Terms, normalize, weaker
+from triune.bn._dynamics import THETA_DECAY, Selection, Terms, normalize, weaker
 from triune.bn._goals import Goals
 from triune.bn._links import Floats, Links, scatter
 from triune.bn._modes import Uses
-from triune.bn._parameters import THETA_DECAY
 
 
 def truth_vector(links: Links, truth: Mapping[str, float]) -> Floats:

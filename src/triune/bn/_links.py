@@ -15,12 +15,12 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
 from triune.bn._behavior import Behavior
-from triune.bn._parameters import Parameters
 
 Floats = NDArray[np.float64]
 Ints = NDArray[np.intp]
@@ -55,7 +55,7 @@ class Links:
     names: tuple[str, ...]
     propositions: tuple[str, ...]
     proposition_index: dict[str, int]
-    parameters: Parameters
+    parameters: LinkParameters
     # matching links x–j, j ∈ c_x ∪ s_x, with the weight φ / |M(j)| / (|c_x| + |s_x|)
     pre_b: Ints
     pre_p: Ints
@@ -151,7 +151,33 @@ class Links:
         return table[y]
 
 
-def compile_links(behaviors: Sequence[Behavior], parameters: Parameters) -> Links:
+class SoftSwitch(Protocol):
+    """What compiling reads of a network's mode: whether soft preconditions make links."""
+
+    @property
+    def soft_preconditions(self) -> bool: ...
+
+
+class LinkParameters(Protocol):
+    """What compiling the links reads of a network's parameters (:class:`~triune.bn.Parameters`)."""
+
+    @property
+    def phi(self) -> float: ...
+
+    @property
+    def gamma(self) -> float: ...
+
+    @property
+    def delta(self) -> float: ...
+
+    @property
+    def pi(self) -> float: ...
+
+    @property
+    def mode(self) -> SoftSwitch: ...
+
+
+def compile_links(behaviors: Sequence[Behavior], parameters: LinkParameters) -> Links:
     """Build the link arrays of ``behaviors`` under ``parameters``."""
     names = tuple(b.name for b in behaviors)
     index: dict[str, int] = {}

@@ -37,7 +37,8 @@ from triune.errors import ValidationError
 if TYPE_CHECKING:
     from triune.bn._behavior import Behavior
     from triune.bn._contribution import Contribution
-    from triune.bn._network import BehaviorNetwork, StepResult
+    from triune.bn._modes import ExplainedNetwork
+    from triune.bn._step_result import StepResult
 
 
 @dataclass(frozen=True, eq=False)
@@ -129,7 +130,7 @@ class ExtendedMode(NetworkMode):
         return list(value)
 
     def explain(
-        self, network: BehaviorNetwork, result: StepResult, y: int
+        self, network: ExplainedNetwork, result: StepResult, y: int
     ) -> tuple[list[Contribution], list[str], str]:
         return extended_explanation(network, result, y)
 

@@ -34,7 +34,8 @@ from triune.errors import ValidationError
 if TYPE_CHECKING:
     from triune.bn._behavior import Behavior
     from triune.bn._contribution import Contribution
-    from triune.bn._network import BehaviorNetwork, StepResult
+    from triune.bn._modes import ExplainedNetwork
+    from triune.bn._step_result import StepResult
 
 NEEDS_EXTENDED = "need an extended network (mode: extended)"
 
@@ -129,7 +130,7 @@ class SpbnMode(NetworkMode):
         return [] if value is None else [value]
 
     def explain(
-        self, network: BehaviorNetwork, result: StepResult, y: int
+        self, network: ExplainedNetwork, result: StepResult, y: int
     ) -> tuple[list[Contribution], list[str], str]:
         return spbn_explanation(network, result, y)
 

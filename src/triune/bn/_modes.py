@@ -16,7 +16,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar, Protocol
 
 from triune.errors import ValidationError
 
@@ -26,7 +26,7 @@ if TYPE_CHECKING:
     from triune.bn._dynamics import Selection, Terms
     from triune.bn._goals import Goals
     from triune.bn._links import Floats, Links
-    from triune.bn._network import BehaviorNetwork, StepResult
+    from triune.bn._step_result import StepResult
 
 StateValue = frozenset[str] | dict[str, float]
 """What a network's state memory holds: the true propositions, or truth values."""
@@ -55,6 +55,21 @@ class FileSyntax:
     resources: bool = False
     expectations: bool = False
     goal_strengths: bool = False
+
+
+class ExplainedNetwork(Protocol):
+    """What an explanation reads of the network that ran the step (a ``BehaviorNetwork``)."""
+
+    @property
+    def links(self) -> Links: ...
+
+    @property
+    def goals(self) -> Goals: ...
+
+    @property
+    def resources(self) -> dict[str, int]: ...
+
+    def behavior(self, name: str) -> Behavior: ...
 
 
 class NetworkMode(ABC):
@@ -154,7 +169,7 @@ class NetworkMode(ABC):
 
     @abstractmethod
     def explain(
-        self, network: BehaviorNetwork, result: StepResult, y: int
+        self, network: ExplainedNetwork, result: StepResult, y: int
     ) -> tuple[list[Contribution], list[str], str]:
         """Behavior ``y`` at ``result``: its links' contributions, missing preconditions, why.
 

@@ -12,8 +12,6 @@ from triune.errors import ValidationError
 PARAMETER_LIMIT = 1e6
 """The largest value φ, γ, δ, π and θ may take."""
 
-THETA_DECAY = 0.9
-"""θ_now is lowered by 10% in each step where no behavior is selected (thesis 4.3.1)."""
 
 SOFT_FALSE = (
     "soft: false is Maes' network, now a mode of its own: give mode 'maes' instead "

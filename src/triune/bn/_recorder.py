@@ -15,7 +15,8 @@ from triune._extras import require
 from triune._files import check_output
 from triune.bn._explain import Explanation, explain
 from triune.bn._links import Floats
-from triune.bn._network import BehaviorNetwork, NetworkStepped, StepResult
+from triune.bn._network import BehaviorNetwork
+from triune.bn._step_result import NetworkStepped, StepResult
 from triune.core import Event
 from triune.errors import ValidationError
 

@@ -8,7 +8,8 @@ from typing import Any
 
 from triune._checks import whole
 from triune.bn._behavior import Behavior
-from triune.bn._network import BehaviorNetwork, StepResult
+from triune.bn._network import BehaviorNetwork
+from triune.bn._step_result import StepResult
 
 GOAL_KEYS = ("permanent", "once_only", "protected")
 GOAL_WEIGHTS = ("importance", "relevance")

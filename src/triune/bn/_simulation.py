@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 from triune._checks import whole
 from triune._seeding import derive_rng
-from triune.bn._network import StepResult
 from triune.bn._scenario import Effect, Scenario
+from triune.bn._step_result import StepResult
 
 
 @dataclass(frozen=True)
