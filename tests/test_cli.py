@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 
 from triune import __version__
+from triune._cli_tools import _check_record, non_negative
 from triune.cli import build_parser, main
 from triune.trace import TraceReader
 
@@ -233,3 +236,34 @@ def test_a_reader_that_goes_away_leaves_no_traceback(tmp_path: Path) -> None:
     error = process.stderr.read().decode()
     assert process.wait(timeout=60) == 1
     assert "Traceback" not in error and error == ""
+
+
+def _commands(parser: argparse.ArgumentParser, name: str = "triune") -> list[tuple[str, Any]]:
+    """Every command of ``parser`` (and their subcommands), each with its parser."""
+    out = [(name, parser)]
+    for action in parser._actions:  # argparse keeps its subparsers there
+        if isinstance(action, argparse._SubParsersAction):
+            for sub_name, sub in action.choices.items():
+                out += _commands(sub, f"{name} {sub_name}")
+    return out
+
+
+def test_the_shared_options_mean_the_same_everywhere_and_record_is_checked_first(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    seen: dict[str, list[str]] = {"--record": [], "--seed": [], "--json": []}
+    for name, parser in _commands(build_parser()):
+        options = {o: a for a in parser._actions for o in a.option_strings}
+        for option, commands in seen.items():
+            if option in options:
+                commands.append(name)
+        if "--seed" in options:
+            seed = options["--seed"]
+            assert (seed.type, seed.default) == (non_negative, 0), name
+        if "--record" in options:
+            assert _check_record in parser.get_default("option_checks"), name
+    assert len(seen["--record"]) == 4 and len(seen["--seed"]) >= 8 and len(seen["--json"]) >= 10
+    missing = str(tmp_path / "no" / "trace.db")
+    for command in (["bn", "run", "examples/networks/explorer.yaml"], ["glas", "online"]):
+        code, out, err = run(capsys, *command, "--record", missing)
+        assert code == 2 and out == "" and f"there is no folder {tmp_path / 'no'}" in err

@@ -56,6 +56,47 @@ def dask_address(text: str) -> str:
     return text
 
 
+OptionCheck = Callable[[argparse.Namespace], None]
+"""A check of a parsed option, run by :func:`check_options` before the command's handler."""
+
+
+def _check_with_options(parser: argparse.ArgumentParser, check: OptionCheck) -> None:
+    """Have :func:`check_options` run ``check`` for the commands of ``parser``."""
+    checks: tuple[OptionCheck, ...] = parser.get_default("option_checks") or ()
+    parser.set_defaults(option_checks=(*checks, check))
+
+
+def check_options(args: argparse.Namespace) -> None:
+    """Check the options the shared declarations added, once, before any work.
+
+    Raises:
+        ValidationError: naming the option and its value.
+    """
+    for check in getattr(args, "option_checks", ()):
+        check(args)
+
+
+def record_option(parser: argparse.ArgumentParser, what: str) -> None:
+    """``--record FILE``: record ``what`` in a trace store (its folder checked before any work)."""
+    parser.add_argument("--record", metavar="FILE", help=f"record {what} in a trace store")
+    _check_with_options(parser, _check_record)
+
+
+def _check_record(args: argparse.Namespace) -> None:
+    if args.record:
+        check_output(args.record)
+
+
+def seed_option(parser: argparse.ArgumentParser, what: str) -> None:
+    """``--seed N``: a whole number >= 0, 0 by default, that seeds ``what``."""
+    parser.add_argument("--seed", type=non_negative, default=0, help=f"seeds {what} (default 0)")
+
+
+def json_option(parser: argparse.ArgumentParser, what: str) -> None:
+    """``--json``: print ``what`` as JSON instead of text."""
+    parser.add_argument("--json", action="store_true", help=f"print {what} as JSON")
+
+
 def spread_arguments(parser: argparse.ArgumentParser, runs: str) -> None:
     """Add ``--jobs N`` and ``--dask ADDRESS``: where ``runs`` are made."""
     parser.add_argument(

@@ -20,13 +20,16 @@ from triune import __version__
 from triune._cli_tools import (
     EXIT_FAILED,
     EXIT_USAGE,
+    check_options,
     check_serving,
+    json_option,
     non_negative,
+    record_option,
+    seed_option,
     serve,
     serving_arguments,
     spread_arguments,
 )
-from triune._files import check_output
 from triune._web import require_web
 from triune.core import Mind
 from triune.errors import TriuneError
@@ -142,8 +145,6 @@ def load_mind(target: str, seed: int) -> Mind:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    if args.record:
-        check_output(args.record)
     mind = load_mind(args.target, args.seed)
     tracer = Tracer(mind)
     with contextlib.ExitStack() as stack:
@@ -178,8 +179,6 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
         what = "a network file runs stepped" if network else "--steps counts steps"
         raise TriuneError(f"--real-time: {what}; inspect it without --real-time")
     _check_tick(args)
-    if args.record:
-        check_output(args.record)
     scenario = None
     if network:
         from triune.bn import load_network, scenario_mind
@@ -259,7 +258,7 @@ def _add_inspect(sub: Any) -> None:
     p.add_argument(
         "target", metavar="TARGET", help="module:function, file.py:function or a network file"
     )
-    p.add_argument("--seed", type=non_negative, default=0, help="seed passed to the function")
+    seed_option(p, "the function that builds the mind")
     serving_arguments(p, INSPECTOR_PORT)
     p.add_argument("--speed", type=float, default=10.0, help="steps a second when running")
     p.add_argument("--steps", type=non_negative, help="stop running after this many steps")
@@ -271,7 +270,7 @@ def _add_inspect(sub: Any) -> None:
         "stops it, and the page goes back by tick",
     )
     _tick_option(p, "in real time")
-    p.add_argument("--record", metavar="FILE", help="record every event in a trace store")
+    record_option(p, "every event")
     p.set_defaults(handler=_cmd_inspect)
 
     p = sub.add_parser(
@@ -309,9 +308,7 @@ def build_parser() -> argparse.ArgumentParser:
             "cycle. The same arguments always print the same text."
         ),
     )
-    p.add_argument(
-        "--seed", type=non_negative, default=0, help="seed of the mind and the room (default 0)"
-    )
+    seed_option(p, "the mind and the room")
     p.add_argument("--steps", type=non_negative, default=10, help="cycles to run (default 10)")
     p.add_argument(
         "--fail-at",
@@ -320,7 +317,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="STEP",
         help="make the perception codelet raise at STEP, to see a failure reported",
     )
-    p.add_argument("--json", action="store_true", help="print one JSON object per cycle")
+    json_option(p, "one object per cycle")
     p.set_defaults(handler=_cmd_demo)
 
     p = sub.add_parser(
@@ -333,7 +330,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("names", nargs="*", metavar="NAME", help="experiments to run (default: all)")
     p.add_argument("-o", "--output", default="report", help="report folder (default: report)")
-    p.add_argument("--seed", type=non_negative, default=0, help="base seed (default 0)")
+    seed_option(p, "every experiment (each derives its own from it)")
     p.add_argument("--quick", action="store_true", help="run reduced configurations (smoke test)")
     p.add_argument("--list", action="store_true", help="list the registered experiments and exit")
     p.add_argument("--quiet", action="store_true", help="no progress display")
@@ -351,12 +348,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("target", metavar="TARGET", help="module:function or file.py:function")
     p.add_argument("--steps", type=non_negative, default=10, help="cycles to run (default 10)")
-    p.add_argument("--seed", type=non_negative, default=0, help="seed passed to the function")
-    p.add_argument("--json", action="store_true", help="print one JSON object per cycle")
+    seed_option(p, "the function that builds the mind")
+    json_option(p, "one object per cycle")
     p.add_argument("--snapshot", action="store_true", help="print the final snapshot as JSON")
-    p.add_argument(
-        "--record", metavar="FILE", help="record every event of the run in a trace store (SQLite)"
-    )
+    record_option(p, "every event of the run")
     p.add_argument(
         "--fail-on-error", action="store_true", help="exit with status 1 if any codelet raised"
     )
@@ -385,6 +380,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return EXIT_USAGE
     try:
+        check_options(args)
         return handler(args)
     except TriuneError as exc:
         print(f"triune: error: {exc}", file=sys.stderr)

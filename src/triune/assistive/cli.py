@@ -15,7 +15,9 @@ from triune._cli_tools import (
     EXIT_FAILED,
     check_serving,
     help_handler,
+    json_option,
     non_negative,
+    seed_option,
     serve,
     serving_arguments,
 )
@@ -68,7 +70,7 @@ def add_parser(sub: Any) -> None:
     _add_user_arguments(p)
     p.add_argument("--steps", type=int, default=100, help="steps to run (default 100)")
     p.add_argument("--stream", help="also write each suggestion as a JSON line to this file")
-    p.add_argument("--json", action="store_true", help="print JSON")
+    json_option(p, "the result")
     p.set_defaults(handler=_suggest)
 
     p = commands.add_parser(
@@ -138,7 +140,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--building", help="building JSON file (default: Figure 4.4, reconstructed)")
     p.add_argument("--agent", required=True, choices=sorted(SIMULATED_AGENTS), help="who helps")
     p.add_argument("--days", type=int, required=True, help="days to simulate (at least 7)")
-    p.add_argument("--seed", type=non_negative, default=0, help="seeds wants and errors")
+    seed_option(p, "the wants and the interface's errors")
     p.add_argument(
         "--sweep",
         type=float,
@@ -147,7 +149,7 @@ def add_parser(sub: Any) -> None:
         "user waits for it and only selects; each day also counts the periods waited and "
         "their seconds",
     )
-    p.add_argument("--json", action="store_true", help="one JSON object per day, then a summary")
+    json_option(p, "one object per day, then a summary")
     p.set_defaults(handler=_simulate)
 
     p = commands.add_parser(

@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 
 from triune._checks import whole
-from triune._cli_tools import help_handler, non_negative
+from triune._cli_tools import help_handler, json_option, non_negative, record_option, seed_option
 from triune._files import check_output
 from triune.bn._check import check_network, network_warnings
 from triune.bn._files import load_network, parse_network, read_network_data
@@ -49,19 +49,15 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("file", metavar="FILE", help="network file (.yaml, .yml or .json)")
     p.add_argument("--steps", type=non_negative, default=20, help="steps to run (default 20)")
-    p.add_argument("--json", action="store_true", help="one JSON object per step")
-    p.add_argument(
-        "--record", metavar="FILE", help="record every step, with its terms, in a trace store"
-    )
+    json_option(p, "one object per step")
+    record_option(p, "every step, with its terms,")
     p.add_argument(
         "--simulate",
         action="store_true",
         help="close the loop: after each step the world applies the add and delete lists of "
         "each behavior that ran (with its 'world' entry's success and delay); prints state_after",
     )
-    p.add_argument(
-        "--seed", type=non_negative, default=0, help="with --simulate, seeds success (default 0)"
-    )
+    seed_option(p, "the behaviors' success, with --simulate")
     p.set_defaults(handler=_run)
 
     p = commands.add_parser(
@@ -75,7 +71,7 @@ def add_parser(sub: Any) -> None:
         "deletes; a resource no behavior uses. Exit status 0 with warnings only, 2 with errors.",
     )
     p.add_argument("file", metavar="FILE", help="network file (.yaml, .yml or .json)")
-    p.add_argument("--json", action="store_true", help="one JSON object: errors and warnings")
+    json_option(p, "one object: errors and warnings")
     p.set_defaults(handler=_check)
 
     p = commands.add_parser(
@@ -102,7 +98,7 @@ def add_parser(sub: Any) -> None:
         "--step", type=non_negative, required=True, metavar="T", help="step index (from 0)"
     )
     p.add_argument("--behavior", required=True, metavar="NAME", help="the behavior")
-    p.add_argument("--json", action="store_true", help="print the explanation as JSON")
+    json_option(p, "the explanation")
     p.set_defaults(handler=_explain)
 
     p = commands.add_parser(
@@ -141,8 +137,6 @@ def _check(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
-    if args.record:
-        check_output(args.record)
     data = read_network_data(args.file)
     scenario = parse_network(data, args.file)
     for warning in network_warnings(scenario, data):  # once, before the run

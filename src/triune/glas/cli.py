@@ -12,7 +12,13 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-from triune._cli_tools import help_handler, spread_arguments
+from triune._cli_tools import (
+    help_handler,
+    json_option,
+    record_option,
+    seed_option,
+    spread_arguments,
+)
 from triune._extras import require
 from triune._files import check_output, write_whole
 from triune._graphviz import FORMATS, render
@@ -71,7 +77,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--tree", required=True, help="tree JSON file")
     p.add_argument("--events", required=True, help="events CSV file")
     profile(p)
-    p.add_argument("--json", action="store_true", help="print JSON")
+    json_option(p, "the result")
     p.set_defaults(handler=_fitness)
 
     p = commands.add_parser(
@@ -92,14 +98,14 @@ def add_parser(sub: Any) -> None:
     )
     profile(p)
     alphabet(p)
-    p.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    seed_option(p, "the search, or the agent and its environment")
     p.add_argument(
         "--seeds",
         help="a sweep over seeds instead: 0-19, 3 or 0,5,7 (each optimizer × seed × N is one run)",
     )
     spread_arguments(p, "the searches")
     p.add_argument("-o", "--output", help="write the best tree's JSON there (one run only)")
-    p.add_argument("--json", action="store_true", help="print JSON")
+    json_option(p, "the result")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(handler=_learn)
 
@@ -112,7 +118,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("tree", metavar="TREE", help="tree JSON file")
     p.add_argument("--stimuli", required=True, help="comma-separated stimuli, e.g. 1,B,A,X")
     profile(p)
-    p.add_argument("--json", action="store_true", help="print JSON")
+    json_option(p, "the result")
     p.set_defaults(handler=_run)
 
     p = commands.add_parser(
@@ -144,7 +150,7 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("--events", type=int, default=1000, help="events to run (default 1000)")
     p.add_argument("--every", type=int, default=100, help="N_e, events per iteration (100)")
-    p.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    seed_option(p, "the search, or the agent and its environment")
     p.add_argument(
         "--seeds",
         help="a sweep: one agent per seed (0-19, 3 or 0,5,7), a summary line each; with --json "
@@ -157,8 +163,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--epsilon-floor", type=float, default=0.02, help="smallest ε")
     p.add_argument("--checkpoint", help="save the agent there at the end")
     p.add_argument("--resume", help="continue from a checkpoint (then --events counts in total)")
-    p.add_argument("--json", action="store_true", help="one JSON object per iteration")
-    p.add_argument("--record", metavar="FILE", help="record every event in a trace store")
+    json_option(p, "one object per iteration")
+    record_option(p, "every event")
     p.set_defaults(handler=_online)
 
     p = commands.add_parser(
@@ -171,7 +177,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--nodes", type=int, required=True, help="N")
     profile(p)
     alphabet(p)
-    p.add_argument("--json", action="store_true", help="print JSON")
+    json_option(p, "the result")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(handler=_exhaustive)
 
@@ -356,8 +362,6 @@ def _online(args: argparse.Namespace) -> int:
             if type(exc).__module__.startswith("gymnasium"):
                 raise ValidationError(f"--env {args.env}: {exc}") from exc
             raise
-    if args.record:
-        check_output(args.record)
     if not args.json:
         print(
             f"{'iteration':>9}  {'events':>6}  {'F_i':>6}  {'N':>3}  {'ε':>6}  "
