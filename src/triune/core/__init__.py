@@ -8,6 +8,7 @@ from triune._moved import moved_name
 from triune.core._binding import Binding
 from triune.core._coalition import Coalition, find_coalitions
 from triune.core._codelet import Codelet, MemorySpec
+from triune.core._event_bus import EventBus
 from triune.core._events import (
     EVENT_TYPES,
     CoalitionsFormed,
@@ -15,7 +16,6 @@ from triune.core._events import (
     CodeletRan,
     CodeletSkipped,
     Event,
-    EventBus,
     MemoryWritten,
     StepBegun,
     StepEnded,

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from triune.core._events import EventBus
+from triune.core._event_bus import EventBus
 from triune.core._memory import Memory
 
 if TYPE_CHECKING:

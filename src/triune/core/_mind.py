@@ -12,12 +12,12 @@ from triune.core._binding import Binding
 from triune.core._coalition import Coalition
 from triune.core._codelet import Codelet, MemorySpec
 from triune.core._coderack import Coderack
+from triune.core._event_bus import EventBus
 from triune.core._events import (
     CoalitionsFormed,
     CodeletFailed,
     CodeletRan,
     CodeletSkipped,
-    EventBus,
     MemoryWritten,
     TurnsTaken,
 )
