@@ -25,14 +25,7 @@ def test_every_module_of_the_package_has_a_layer() -> None:
     assert placed - modules == set(), "layers naming no module"
 
 
-def test_every_private_module_of_a_subpackage_is_kept_from_the_others() -> None:
-    forbidden = {
-        c["name"]: set(c["forbidden_modules"]) for c in contracts() if c["type"] == "forbidden"
-    }
-    for name in SUBPACKAGES:
-        private = {f"triune.{name}.{p.stem}" for p in (PACKAGE / name).glob("_*.py")}
-        private.discard(f"triune.{name}.__init__")
-        if not private:
-            continue
-        contract = forbidden.get(f"Only triune.{name} imports its private modules")
-        assert contract == private, name
+def test_every_private_module_is_kept_within_its_parent_package() -> None:
+    (private,) = [c for c in contracts() if c["type"] == "private_modules"]
+    assert private["packages_with_private_modules"] == ["triune"]  # every module of triune
+    assert not private.get("ignored_imports")  # moved names are found at run time instead
