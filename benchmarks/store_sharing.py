@@ -43,7 +43,8 @@ from tests.redis_server import find_redis_server, redis_server
 
 from benchmarks.core_throughput import NAMES, machine, triune_pipeline
 from triune import Mind
-from triune.core import InProcessStore, MemoryStore, RedisStore
+from triune.core import InProcessStore, MemoryStore
+from triune.stores import RedisStore
 
 
 def writes_per_second(store: MemoryStore, seconds: float) -> float:
@@ -77,7 +78,7 @@ def bare_pipeline(url: str, namespace: str, seconds: float) -> float:
     """
     import redis
 
-    from triune.core._redis_scripts import WRITE
+    from triune.stores._redis_scripts import WRITE
 
     client = redis.Redis.from_url(url)
     prefix = f"triune:{namespace}"
@@ -107,7 +108,7 @@ BEFORE = """
 import sys, time
 sys.modules["hiredis"] = None  # as installed then: redis-py without its C parser
 from benchmarks.core_throughput import triune_pipeline
-from triune.core import RedisStore
+from triune.stores import RedisStore
 url, namespace, seconds = sys.argv[1], sys.argv[2], float(sys.argv[3])
 with RedisStore(url, namespace=namespace) as store:
     mind = triune_pipeline(period=0.0, store=store)

@@ -1,4 +1,4 @@
-"""Two minds in two processes share memory objects through Redis (triune.core.RedisStore).
+"""Two minds in two processes share memory objects through Redis (triune.stores.RedisStore).
 
 The body (a second process) heats the room while ``heating`` is on; the mind here perceives
 the temperature the body wrote, then turns the heating off, and the body obeys.
@@ -14,7 +14,7 @@ import subprocess
 import sys
 
 from triune import Mind, codelet
-from triune.core import RedisStore
+from triune.stores import RedisStore
 
 NAMESPACE = "example-thermostat"
 

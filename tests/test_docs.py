@@ -109,6 +109,7 @@ PUBLIC_MODULES = [
     "triune",
     "triune.core",
     "triune.trace",
+    "triune.stores",
     "triune.bn",
     "triune.glas",
     "triune.envs",

@@ -22,6 +22,10 @@ MOVED: dict[str, dict[str, str]] = {
             "format_cycle",
         ),
         "triune.trace",
+    )
+    | dict.fromkeys(
+        ("PersistentMemoryObject", "RedisStore", "SharedMemoryObject", "SqliteStore"),
+        "triune.stores",
     ),
 }
 """Per old package, each moved name and the package that now holds it."""

@@ -25,7 +25,7 @@ def namespace() -> str:
 def node(redis_url: str, namespace: str) -> Iterator[StoreFactory]:
     """Make stores (nodes) on the test's own namespace; close them and drop it afterwards."""
     redis = pytest.importorskip("redis")
-    from triune.core import RedisStore
+    from triune.stores import RedisStore
 
     made: list[Any] = []
 

@@ -11,8 +11,8 @@ import pytest
 
 from tests.redis_server import RedisProcess
 from triune import Mind, codelet
-from triune.core import RedisStore
 from triune.errors import StoreError
+from triune.stores import RedisStore
 
 redis = pytest.importorskip("redis")
 

@@ -10,8 +10,9 @@ import pytest
 
 from tests.redis_server import RedisProcess
 from triune import Mind
-from triune.core import MemoryObject, RedisStore, SharedMemoryObject
+from triune.core import MemoryObject
 from triune.errors import StoreError, ValidationError
+from triune.stores import RedisStore, SharedMemoryObject
 
 redis = pytest.importorskip("redis")
 

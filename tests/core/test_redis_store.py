@@ -12,8 +12,9 @@ import numpy as np
 import pytest
 
 from triune import Mind, codelet
-from triune.core import Memory, MemoryObject, Reading, RedisStore, SharedMemoryObject
+from triune.core import Memory, MemoryObject, Reading
 from triune.errors import StoreError, ValidationError, WiringError
+from triune.stores import RedisStore, SharedMemoryObject
 
 redis = pytest.importorskip("redis")
 
@@ -125,7 +126,7 @@ def test_a_mind_in_another_process_shares_the_memory(node: StoreFactory, redis_u
     child = textwrap.dedent(
         f"""
         from triune import Mind
-        from triune.core import RedisStore
+        from triune.stores import RedisStore
 
         with RedisStore({redis_url!r}, namespace={store.namespace!r}) as store:
             x = Mind(store=store).create_memory_object("x")
@@ -278,7 +279,7 @@ def test_errors_name_the_server_the_memory_and_the_field(redis_url: str) -> None
 def test_a_node_listens_to_every_other_nodes_writes_and_not_its_own(
     redis_url: str, number: str
 ) -> None:
-    from triune.core._redis_store import glob_escaped, others
+    from triune.stores._redis_store import glob_escaped, others
 
     client = redis.Redis.from_url(redis_url)
     prefix = "triune:a*b[1]?:states:"  # a namespace with glob characters in it

@@ -11,8 +11,8 @@ import pytest
 
 from tests.redis_server import RedisProcess
 from triune import Mind, codelet
-from triune.core import RedisStore, SharedMemoryObject
 from triune.errors import StoreError
+from triune.stores import RedisStore, SharedMemoryObject
 
 redis = pytest.importorskip("redis")
 
@@ -186,7 +186,7 @@ def test_coalescing_keeps_to_each_batch_though_batches_go_together(node: StoreFa
 
 
 def test_a_batch_larger_than_a_call_is_sent_whole(node: StoreFactory, redis_url: str) -> None:
-    from triune.core._redis_outbox import CALL_LIMIT
+    from triune.stores._redis_outbox import CALL_LIMIT
 
     store = node(write_behind=True)
     mind = Mind(store=store)

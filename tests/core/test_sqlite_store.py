@@ -13,8 +13,9 @@ import numpy as np
 import pytest
 
 from triune import Mind, codelet
-from triune.core import MemoryObject, PersistentMemoryObject, SqliteStore
+from triune.core import MemoryObject
 from triune.errors import FileFormatError, ValidationError
+from triune.stores import PersistentMemoryObject, SqliteStore
 
 
 def test_a_mind_restarted_on_the_file_goes_on_with_the_same_values_and_versions(
@@ -103,7 +104,7 @@ def test_a_foreign_or_corrupt_file_is_refused_and_left_as_it_was(
 PROCESS = """
 import sys, time
 from triune import Mind
-from triune.core import SqliteStore
+from triune.stores import SqliteStore
 
 with SqliteStore(sys.argv[1], poll_interval=0.01) as store:
     mind = Mind(store=store)

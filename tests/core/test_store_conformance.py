@@ -10,8 +10,9 @@ from pathlib import Path
 import pytest
 
 from triune import Mind, codelet
-from triune.core import InProcessStore, MemoryStore, RedisStore, SqliteStore
+from triune.core import InProcessStore, MemoryStore
 from triune.errors import WiringError
+from triune.stores import RedisStore, SqliteStore
 
 _namespaces = itertools.count()
 Factory = Callable[[], MemoryStore]

@@ -251,7 +251,7 @@ def test_a_replay_gives_the_recorded_histories(recording: Path) -> None:
 
 
 def test_memories_kept_in_a_shared_store_say_which(tmp_path: Path) -> None:
-    from triune.core import SqliteStore
+    from triune.stores import SqliteStore
 
     with SqliteStore(tmp_path / "memories.sqlite") as store:
         mind = Mind(seed=0, store=store)

@@ -26,16 +26,12 @@ from triune.core._events import (
 from triune.core._failure import CodeletFailure
 from triune.core._function_codelet import FunctionCodelet, codelet
 from triune.core._groups import Group, GroupContents
-from triune.core._memory import Memory, Observer
+from triune.core._memory import Memory, Observer, check_evaluation
 from triune.core._memory_container import MemoryContainer, written_value
 from triune.core._memory_object import Clock, MemoryObject, Reading
 from triune.core._mind import Mind
-from triune.core._persistent_memory import PersistentMemoryObject
 from triune.core._policy import Policy, choose
 from triune.core._real_time import RealTimeScheduler
-from triune.core._redis_store import RedisStore
-from triune.core._shared_memory import SharedMemoryObject
-from triune.core._sqlite_store import SqliteStore
 from triune.core._state_values import state_type
 from triune.core._stepped import SteppedScheduler
 from triune.core._store import InProcessStore, MemoryStore
@@ -67,20 +63,17 @@ __all__ = [
     "MemoryWritten",
     "Mind",
     "Observer",
-    "PersistentMemoryObject",
     "Policy",
     "Reading",
     "RealTimeScheduler",
-    "RedisStore",
-    "SharedMemoryObject",
     "Spotlight",
-    "SqliteStore",
     "StepBegun",
     "StepEnded",
     "SteppedScheduler",
     "Turn",
     "TurnsTaken",
     "WorkspaceBroadcast",
+    "check_evaluation",
     "choose",
     "codelet",
     "find_coalitions",

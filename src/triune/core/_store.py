@@ -81,7 +81,7 @@ class MemoryStore(ABC):
         The stepped scheduler opens one batch for each cycle, with ``hold_remote``: what
         other processes write meanwhile is taken when the cycle ends. The real-time
         scheduler opens one for each codelet's turn. A store that sends writes elsewhere
-        (:class:`~triune.core.RedisStore`) sends a batch's writes together when it ends;
+        (:class:`~triune.stores.RedisStore`) sends a batch's writes together when it ends;
         in process there is nothing to group, and a batch changes nothing.
         """
         return _NO_BATCH

@@ -19,15 +19,8 @@ import time
 from typing import Any
 
 from triune._jsonable import to_jsonable
-from triune.core import (
-    Codelet,
-    Memory,
-    MemoryContainer,
-    MemoryObject,
-    Mind,
-    PersistentMemoryObject,
-    SharedMemoryObject,
-)
+from triune.core import Codelet, Memory, MemoryContainer, MemoryObject, Mind
+from triune.stores import PersistentMemoryObject, SharedMemoryObject
 
 
 def mind_json(mind: Mind) -> dict[str, Any]:

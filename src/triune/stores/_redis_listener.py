@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Any
 from triune.errors import StoreError
 
 if TYPE_CHECKING:
-    from triune.core._redis_store import RedisStore
+    from triune.stores._redis_store import RedisStore
 
 log = logging.getLogger("triune.redis")
 

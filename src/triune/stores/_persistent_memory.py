@@ -5,11 +5,10 @@ from __future__ import annotations
 import json
 from typing import TYPE_CHECKING, Any
 
-from triune.core._memory import check_evaluation
-from triune.core._memory_object import Clock, MemoryObject, Reading
+from triune.core import Clock, MemoryObject, Reading, check_evaluation
 
 if TYPE_CHECKING:
-    from triune.core._sqlite_store import SqliteStore
+    from triune.stores._sqlite_store import SqliteStore
 
 
 class PersistentMemoryObject(MemoryObject):

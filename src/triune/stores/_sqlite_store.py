@@ -13,12 +13,10 @@ from typing import Any
 from triune._checks import finite
 from triune._closing import Closing
 from triune._limits import brief
-from triune.core._memory import check_evaluation
-from triune.core._memory_object import Clock, MemoryObject
-from triune.core._persistent_memory import PersistentMemoryObject
-from triune.core._redis_encoding import encode
-from triune.core._store import InProcessStore
+from triune.core import Clock, InProcessStore, MemoryObject, check_evaluation
 from triune.errors import FileFormatError, StoreError
+from triune.stores._encoding import encode
+from triune.stores._persistent_memory import PersistentMemoryObject
 
 FORMAT = "triune-memory-store"
 SCHEMA_VERSION = 1

@@ -9,19 +9,17 @@ import threading
 from collections.abc import Callable, Collection
 from typing import TYPE_CHECKING, Any
 
+import triune.stores._redis_scripts as scripts
 from triune._checks import non_empty_text
 from triune._closing import Closing
 from triune._extras import require
-from triune.core import _redis_scripts as scripts
-from triune.core._memory import check_evaluation
-from triune.core._memory_object import Clock, MemoryObject
-from triune.core._redis_batch import Batching
-from triune.core._redis_encoding import encode
-from triune.core._redis_listener import RedisListener, text
-from triune.core._redis_recovery import Recovery
-from triune.core._shared_memory import SharedMemoryObject
-from triune.core._store import InProcessStore
+from triune.core import Clock, InProcessStore, MemoryObject, check_evaluation
 from triune.errors import StoreError, ValidationError, WiringError
+from triune.stores._encoding import encode
+from triune.stores._redis_batch import Batching
+from triune.stores._redis_listener import RedisListener, text
+from triune.stores._redis_recovery import Recovery
+from triune.stores._shared_memory import SharedMemoryObject
 
 if TYPE_CHECKING:
     import redis

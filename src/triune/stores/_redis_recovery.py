@@ -12,8 +12,8 @@ import threading
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
-from triune.core._shared_memory import SharedMemoryObject
 from triune.errors import StoreError
+from triune.stores._shared_memory import SharedMemoryObject
 
 log = logging.getLogger("triune.redis")
 

@@ -5,13 +5,12 @@ from __future__ import annotations
 import json
 from typing import TYPE_CHECKING, Any
 
-from triune.core._memory import check_evaluation
-from triune.core._memory_object import Clock, MemoryObject, Reading
-from triune.core._redis_batch import PendingWrite
+from triune.core import Clock, MemoryObject, Reading, check_evaluation
 from triune.errors import StoreError
+from triune.stores._redis_batch import PendingWrite
 
 if TYPE_CHECKING:
-    from triune.core._redis_store import RedisStore
+    from triune.stores._redis_store import RedisStore
 
 _State = tuple[int, bytes | str, bytes | str, float]
 """A shared state: version, info (JSON), evaluation, and when this node took it."""

@@ -23,11 +23,11 @@ from dataclasses import dataclass
 from types import TracebackType
 from typing import TYPE_CHECKING, Any
 
-from triune.core._redis_outbox import Outbox
 from triune.errors import StoreError
+from triune.stores._redis_outbox import Outbox
 
 if TYPE_CHECKING:
-    from triune.core._shared_memory import SharedMemoryObject
+    from triune.stores._shared_memory import SharedMemoryObject
 
 Published = tuple[str, int, str, str, int, int]
 """A state another node published: name, version, info, evaluation, writer, kind."""
