@@ -57,7 +57,13 @@ def add_parser(sub: Any) -> None:
     )
     assistive.set_defaults(handler=help_handler(assistive))
     commands = assistive.add_subparsers(dest="assistive_command", metavar="COMMAND")
+    _add_suggest(commands)
+    _add_screen(commands)
+    _add_simulate(commands)
+    _add_render(commands)
 
+
+def _add_suggest(commands: Any) -> None:
     p = commands.add_parser(
         "suggest",
         help="the suggestions the agent makes",
@@ -73,6 +79,8 @@ def add_parser(sub: Any) -> None:
     json_option(p, "the result")
     p.set_defaults(handler=_suggest)
 
+
+def _add_screen(commands: Any) -> None:
     p = commands.add_parser(
         "screen",
         help="the user's menu screen in a web browser",
@@ -119,6 +127,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--routine-seed", type=non_negative, default=0, help="seeds those days")
     p.set_defaults(handler=_screen)
 
+
+def _add_simulate(commands: Any) -> None:
     p = commands.add_parser(
         "simulate",
         help="days of a simulated user, helped by an agent",
@@ -152,6 +162,8 @@ def add_parser(sub: Any) -> None:
     json_option(p, "one object per day, then a summary")
     p.set_defaults(handler=_simulate)
 
+
+def _add_render(commands: Any) -> None:
     p = commands.add_parser(
         "render",
         help="draw the building or the assembled network",

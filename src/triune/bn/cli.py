@@ -36,7 +36,12 @@ def add_parser(sub: Any) -> None:
     )
     bn.set_defaults(handler=help_handler(bn))
     commands = bn.add_subparsers(dest="bn_command", metavar="COMMAND")
+    _add_run_and_check(commands)
+    _add_render_and_explain(commands)
+    _add_plot(commands)
 
+
+def _add_run_and_check(commands: Any) -> None:
     p = commands.add_parser(
         "run",
         help="run a network and print each step",
@@ -74,6 +79,8 @@ def add_parser(sub: Any) -> None:
     json_option(p, "one object: errors and warnings")
     p.set_defaults(handler=_check)
 
+
+def _add_render_and_explain(commands: Any) -> None:
     p = commands.add_parser(
         "render",
         help="draw the network (Graphviz)",
@@ -101,6 +108,8 @@ def add_parser(sub: Any) -> None:
     json_option(p, "the explanation")
     p.set_defaults(handler=_explain)
 
+
+def _add_plot(commands: Any) -> None:
     p = commands.add_parser(
         "plot",
         help="plot activations over time",

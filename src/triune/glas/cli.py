@@ -41,25 +41,13 @@ def add_parser(sub: Any) -> None:
     )
     glas.set_defaults(handler=help_handler(glas))
     commands = glas.add_subparsers(dest="glas_command", metavar="COMMAND")
+    _add_fitness_and_learn(commands)
+    _add_run_and_render(commands)
+    _add_online(commands)
+    _add_exhaustive(commands)
 
-    def profile(p: argparse.ArgumentParser) -> None:
-        p.add_argument(
-            "--profile",
-            type=_shipped_profile,
-            default=PUBLISHED,
-            metavar="{" + ",".join(PROFILE_NAMES) + "}",
-            help="walk and fitness semantics (default: published)",
-        )
 
-    def alphabet(p: argparse.ArgumentParser) -> None:
-        p.add_argument(
-            "--alphabet",
-            choices=list(ALPHABETS),
-            default="1-2-AX",
-            help="stimulus and action names: 1-2-AX (U 1 2 A B X Y; I L R, the "
-            "default), standard (adds C and Z) or codes",
-        )
-
+def _add_fitness_and_learn(commands: Any) -> None:
     p = commands.add_parser(
         "fitness",
         help="the fitness of a tree on events",
@@ -68,7 +56,7 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("--tree", required=True, help="tree JSON file")
     p.add_argument("--events", required=True, help="events CSV file")
-    profile(p)
+    _profile_option(p)
     json_option(p, "the result")
     p.set_defaults(handler=_fitness)
 
@@ -88,8 +76,8 @@ def add_parser(sub: Any) -> None:
         default="default",
         help="learning method, or several separated by commas for a sweep (default: default)",
     )
-    profile(p)
-    alphabet(p)
+    _profile_option(p)
+    _alphabet_option(p)
     seed_option(p, "the search, or the agent and its environment")
     p.add_argument(
         "--seeds",
@@ -101,6 +89,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(handler=_learn)
 
+
+def _add_run_and_render(commands: Any) -> None:
     p = commands.add_parser(
         "run",
         help="the action a tree chooses for each stimulus",
@@ -109,7 +99,7 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("tree", metavar="TREE", help="tree JSON file")
     p.add_argument("--stimuli", required=True, help="comma-separated stimuli, e.g. 1,B,A,X")
-    profile(p)
+    _profile_option(p)
     json_option(p, "the result")
     p.set_defaults(handler=_run)
 
@@ -124,6 +114,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--title", help="a title")
     p.set_defaults(handler=_render)
 
+
+def _add_online(commands: Any) -> None:
     p = commands.add_parser(
         "online",
         help="learn a task from scratch by acting in it (chapter 6)",
@@ -149,7 +141,7 @@ def add_parser(sub: Any) -> None:
         '{"seed", "events", "iterations": [...]} per line',
     )
     spread_arguments(p, "the sweep's agents")
-    profile(p)
+    _profile_option(p)
     p.add_argument("--epsilon-start", type=float, default=1.0, help="ε before the first tree")
     p.add_argument("--epsilon-decay", type=float, default=0.7, help="ε factor per iteration")
     p.add_argument("--epsilon-floor", type=float, default=0.02, help="smallest ε")
@@ -159,6 +151,8 @@ def add_parser(sub: Any) -> None:
     record_option(p, "every event")
     p.set_defaults(handler=run_online)
 
+
+def _add_exhaustive(commands: Any) -> None:
     p = commands.add_parser(
         "exhaustive",
         help="the optimum over every tree of N nodes (small N)",
@@ -167,11 +161,31 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("events", metavar="EVENTS", help="events CSV file")
     p.add_argument("--nodes", type=int, required=True, help="N")
-    profile(p)
-    alphabet(p)
+    _profile_option(p)
+    _alphabet_option(p)
     json_option(p, "the result")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(handler=_exhaustive)
+
+
+def _profile_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--profile",
+        type=_shipped_profile,
+        default=PUBLISHED,
+        metavar="{" + ",".join(PROFILE_NAMES) + "}",
+        help="walk and fitness semantics (default: published)",
+    )
+
+
+def _alphabet_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--alphabet",
+        choices=list(ALPHABETS),
+        default="1-2-AX",
+        help="stimulus and action names: 1-2-AX (U 1 2 A B X Y; I L R, the "
+        "default), standard (adds C and Z) or codes",
+    )
 
 
 def _shipped_profile(name: str) -> WalkProfile:
