@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import json
 import warnings
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -278,6 +278,13 @@ def _uses(
     return uses
 
 
+GOAL_WEIGHT_VALUES: dict[str, tuple[Callable[[Any], bool], str]] = {
+    "importance": (lambda item: is_number(item) and item >= 0, "a number >= 0"),
+    "relevance": (is_name, "a proposition name"),
+}
+"""What each of a goal's weights must be, and how a message says it."""
+
+
 def _goals(fail: FieldChecks, value: Any, where: str, *, weighted: bool = True) -> Goals:
     raw = fail.mapping(value, where, (*GOAL_KEYS, *GOAL_WEIGHTS) if weighted else GOAL_KEYS)
     lists: dict[str, Any] = {
@@ -285,7 +292,7 @@ def _goals(fail: FieldChecks, value: Any, where: str, *, weighted: bool = True) 
     }
     named = {p for names in lists.values() for p in names}
     weights: dict[str, Any] = {}
-    for key in GOAL_WEIGHTS:
+    for key, (fits, wanted) in GOAL_WEIGHT_VALUES.items():
         if key not in raw:
             continue
         field = f"{where}: field {key!r}"
@@ -293,9 +300,7 @@ def _goals(fail: FieldChecks, value: Any, where: str, *, weighted: bool = True) 
             raise fail.error(field, f"is {fail.only('goal_strengths')}")
         entries = fail.mapping(raw[key], field, sorted(named))
         for goal, item in entries.items():
-            ok = is_number(item) and item >= 0 if key == "importance" else is_name(item)
-            if not ok:
-                wanted = "a number >= 0" if key == "importance" else "a proposition name"
+            if not fits(item):
                 raise fail.error(field, f"{brief(goal)} must be {wanted}, got {value_kind(item)}")
         weights[key] = entries
     try:
