@@ -6,12 +6,15 @@ Counts, from the files themselves (``ast``, nothing imported):
   (under ``if TYPE_CHECKING:``) and those inside functions too: each strongly connected group
   of modules is one circle;
 - modules over 400 lines, and functions over 60 and over 80 lines (decorators and docstrings
-  included).
+  included);
+- reads of another object's private attribute: ``x._name`` where ``x`` is not ``self`` or
+  ``cls`` (a named tuple's own ``_make``, ``_replace``, ``_asdict`` and ``_fields`` aside).
 
-Usage: ``python .ci/shape.py [--summary] [--check]``. It prints the counts and each offender
-(``--summary``: the counts alone, as ``make lint`` prints them); with ``--check`` it exits 1
-when there is any circle, module over 400 lines or function over 80 lines that ``EXEMPT`` does
-not list with its reason.
+Usage: ``python .ci/shape.py [--summary] [--check [KINDS]]``. It prints the counts and each
+offender (``--summary``: the counts alone, as ``make lint`` prints them); with ``--check`` it
+exits 1 when there is an offender of the kinds named (comma-separated, of ``circles``,
+``private``, ``modules``, ``functions``; all four when none is named) that ``EXEMPT`` does not
+list with its reason.
 """
 
 from __future__ import annotations
@@ -25,10 +28,16 @@ ROOT = Path(__file__).resolve().parents[1] / "src"
 MODULE_LINES = 400
 FUNCTION_LINES = (60, 80)
 EXEMPT: dict[str, str] = {
+    "triune.core._turn:take_turns": "a cycle's turns: the turn-taker's own fields of each "
+    "taker, read without a call per taker",
+    "triune.baselines.lstm:._flat_weights": "torch's LSTM: its weights must be flattened "
+    "again after they are loaded, and torch offers no public call for it",
     "triune.glas._fast:_walk_population": "the compiled walk: one loop, which numba compiles "
     "whole; split, each part would pay a call per tree",
 }
-"""Offenders allowed, each with why: ``module`` or ``module:function``."""
+"""Offenders allowed, each with why: ``module``, ``module:function`` or ``module:._attribute``."""
+NAMED_TUPLE = {"_make", "_replace", "_asdict", "_fields"}
+KINDS = ("circles", "private", "modules", "functions")
 
 
 def module_name(path: Path) -> str:
@@ -55,6 +64,29 @@ def imports_of(tree: ast.AST, name: str, is_package: bool) -> set[str]:
             if module.startswith("triune"):
                 found.add(module)
                 found.update(f"{module}.{a.name}" for a in node.names)
+    return found
+
+
+def private_reads(tree: ast.AST, name: str) -> list[tuple[str, str]]:
+    """Each ``x._attribute`` where ``x`` is not ``self`` or ``cls``: where (for ``EXEMPT``:
+    ``module:function`` and ``module:._attribute``) and the line read."""
+    found = []
+    functions: dict[ast.AST, str] = {}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+            for inner in ast.walk(node):
+                functions.setdefault(inner, node.name) if inner is not node else None
+    for node in ast.walk(tree):
+        if not isinstance(node, ast.Attribute) or not node.attr.startswith("_"):
+            continue
+        if node.attr.startswith("__") or node.attr in NAMED_TUPLE:
+            continue
+        if isinstance(node.value, ast.Name) and node.value.id in ("self", "cls"):
+            continue
+        function = f"{name}:{functions.get(node, '')}"
+        where = {function, f"{name}:.{node.attr}"}
+        if not where & set(EXEMPT):
+            found.append((function, f"{name}:{node.lineno}: {ast.unparse(node)}"))
     return found
 
 
@@ -99,17 +131,28 @@ def circles(graph: dict[str, set[str]]) -> list[list[str]]:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
-    parser.add_argument("--check", action="store_true", help="exit 1 on an offender")
+    parser.add_argument(
+        "--check",
+        nargs="?",
+        const=",".join(KINDS),
+        default="",
+        help="exit 1 on an offender of these kinds (comma-separated; all when none is named)",
+    )
     parser.add_argument("--summary", action="store_true", help="the counts alone")
     args = parser.parse_args()
+    checked = {kind for kind in args.check.split(",") if kind}
+    if checked - set(KINDS):
+        parser.error(f"--check: unknown kind(s) {', '.join(sorted(checked - set(KINDS)))}")
     graph: dict[str, set[str]] = {}
     long_modules: list[tuple[int, str]] = []
     long_functions: list[tuple[int, str]] = []
+    private: list[str] = []
     for path in sorted(ROOT.rglob("*.py")):
         name = module_name(path)
         text = path.read_text(encoding="utf-8")
         tree = ast.parse(text)
         graph[name] = imports_of(tree, name, path.name == "__init__.py")
+        private += [read for _, read in private_reads(tree, name)]
         lines = len(text.splitlines())
         if lines > MODULE_LINES:
             long_modules.append((lines, name))
@@ -129,7 +172,8 @@ def main() -> int:
         print(
             f"shape: {len(found)} import circles, {len(long_modules)} modules over "
             f"{MODULE_LINES} lines, {len(long_functions)} functions over {FUNCTION_LINES[0]} "
-            f"lines ({over} over {FUNCTION_LINES[1]}); python .ci/shape.py lists them"
+            f"lines ({over} over {FUNCTION_LINES[1]}), {len(private)} reads of another "
+            "object's private attribute; python .ci/shape.py lists them"
         )
     else:
         print(f"import circles: {len(found)} ({sum(map(len, found))} modules)")
@@ -142,12 +186,21 @@ def main() -> int:
               f"{FUNCTION_LINES[1]}: {over}")  # fmt: skip
         for length, name in sorted(long_functions, reverse=True):
             print(f"  {length:5d}  {name}{'  (exempt)' if name in EXEMPT else ''}")
-    offenders = (
-        len(found)
-        + sum(1 for _, name in long_modules if name not in EXEMPT)
-        + sum(1 for n, name in long_functions if n > FUNCTION_LINES[1] and name not in EXEMPT)
-    )
-    return 1 if args.check and offenders else 0
+        print(f"reads of another object's private attribute: {len(private)}")
+        for read in private:
+            print(f"  {read}")
+    offenders = {
+        "circles": len(found),
+        "private": len(private),
+        "modules": sum(1 for _, name in long_modules if name not in EXEMPT),
+        "functions": sum(
+            1 for n, name in long_functions if n > FUNCTION_LINES[1] and name not in EXEMPT
+        ),
+    }
+    failed = [kind for kind in KINDS if kind in checked and offenders[kind]]
+    if failed:
+        print(f"shape: offenders of {', '.join(failed)}", file=sys.stderr)
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

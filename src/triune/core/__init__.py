@@ -8,6 +8,7 @@ from triune._moved import moved_name
 from triune.core._binding import Binding
 from triune.core._coalition import Coalition, find_coalitions
 from triune.core._codelet import Codelet, MemorySpec
+from triune.core._event import Event
 from triune.core._event_bus import EventBus
 from triune.core._events import (
     EVENT_TYPES,
@@ -15,7 +16,6 @@ from triune.core._events import (
     CodeletFailed,
     CodeletRan,
     CodeletSkipped,
-    Event,
     MemoryWritten,
     StepBegun,
     StepEnded,
@@ -26,16 +26,21 @@ from triune.core._events import (
 from triune.core._failure import CodeletFailure
 from triune.core._function_codelet import FunctionCodelet, codelet
 from triune.core._groups import Group, GroupContents
+from triune.core._host import MindHost
 from triune.core._memory import Memory, Observer, check_evaluation
 from triune.core._memory_container import MemoryContainer, written_value
 from triune.core._memory_object import Clock, MemoryObject, Reading
 from triune.core._mind import Mind
+from triune.core._observation import Observation
 from triune.core._policy import Policy, choose
 from triune.core._real_time import RealTimeScheduler
+from triune.core._runtime import MindRuntime
+from triune.core._spotlight import Spotlight
 from triune.core._state_values import state_type
 from triune.core._stepped import SteppedScheduler
 from triune.core._store import InProcessStore, MemoryStore
-from triune.core._workspace import GlobalWorkspace, Spotlight
+from triune.core._turn import TurnTaker
+from triune.core._workspace import GlobalWorkspace
 
 __all__ = [
     "EVENT_TYPES",
@@ -62,6 +67,9 @@ __all__ = [
     "MemoryStore",
     "MemoryWritten",
     "Mind",
+    "MindHost",
+    "MindRuntime",
+    "Observation",
     "Observer",
     "Policy",
     "Reading",
@@ -71,6 +79,7 @@ __all__ = [
     "StepEnded",
     "SteppedScheduler",
     "Turn",
+    "TurnTaker",
     "TurnsTaken",
     "WorkspaceBroadcast",
     "check_evaluation",

@@ -3,16 +3,12 @@
 from __future__ import annotations
 
 import threading
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from triune.core._event_bus import EventBus
-from triune.core._memory import Memory
-
-if TYPE_CHECKING:
-    from triune.core._codelet import MemorySpec
-    from triune.core._mind import Mind
+from triune.core._host import MindHost
+from triune.core._memory import Memory, MemorySpec
 
 
 class Binding:
@@ -49,7 +45,7 @@ class Binding:
 
     def __init__(
         self,
-        mind: Mind,
+        mind: MindHost,
         *,
         specs: tuple[tuple[MemorySpec, ...], tuple[MemorySpec, ...]],
         memories: tuple[tuple[Memory, ...], tuple[Memory, ...]],

@@ -4,23 +4,22 @@ from __future__ import annotations
 
 import math
 import numbers
-from abc import ABC, abstractmethod
-from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any
+from abc import abstractmethod
+from collections.abc import Callable, Sequence
+from operator import attrgetter
+from typing import Any
 
 import numpy as np
 
 from triune._seeding import derive_rng
+from triune.core._binding import Binding
 from triune.core._failure import CodeletFailure, Phase
-from triune.core._memory import Memory, check_name
+from triune.core._host import MindHost
+from triune.core._memory import Memory, MemorySpec, check_name
 from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import MemoryObject
-from triune.core._turn import Turns, check_unit_interval
+from triune.core._turn import TurnTaker, check_unit_interval
 from triune.errors import StateError, ValidationError, WiringError
-
-if TYPE_CHECKING:
-    from triune.core._binding import Binding
-    from triune.core._mind import Mind
 
 __all__ = [
     "Codelet",
@@ -30,9 +29,6 @@ __all__ = [
     "check_period",
     "check_unit_interval",
 ]
-
-MemorySpec = str | Memory
-"""A memory named by its name, or the memory itself."""
 
 
 def check_period(value: object, codelet: str) -> float:
@@ -49,7 +45,7 @@ def check_period(value: object, codelet: str) -> float:
     return float(value)
 
 
-class Codelet(Turns, ABC):
+class Codelet(TurnTaker):
     """Base class of every codelet: subclass it and implement :meth:`proc`.
 
     A codelet has lists of input, output and broadcast memories, an activation
@@ -99,27 +95,27 @@ class Codelet(Turns, ABC):
         on_change: bool = False,
         group: str | None = None,
     ) -> None:
-        self._name = check_name(type(self).__name__ if name is None else name, "codelet")
-        self._activation = check_unit_interval(activation, self._name, "activation")
-        self._threshold = check_unit_interval(threshold, self._name, "threshold")
+        name = check_name(type(self).__name__ if name is None else name, "codelet")
+        super().__init__(
+            name,
+            activation=activation,
+            threshold=threshold,
+            on_change=on_change,
+            computes_activation=(
+                type(self).calculate_activation is not Codelet.calculate_activation
+            ),
+        )
         self._period = check_period(period, self._name)
-        self._on_change = bool(on_change)
         self._input_specs: tuple[MemorySpec, ...] = tuple(inputs)
         self._output_specs: tuple[MemorySpec, ...] = tuple(outputs)
         self.group: str | None = group if group is not None else self.default_group
         self._mind_binding: Binding | None = None
-        self._mind: Mind | None = None
         self._input_map: dict[str, Memory] = {}
         self._output_map: dict[str, Memory] = {}
+        self._reads: dict[str, Memory] = {}
+        self._writes: dict[str, Callable[[Any, float | None], None]] = {}
         self._broadcast: tuple[Memory, ...] = ()
         self._rng: np.random.Generator | None = None
-        self._calc = type(self).calculate_activation is not Codelet.calculate_activation
-        self.proc_count = 0
-        """How many times :meth:`proc` was called (failed calls included)."""
-        self.error_count = 0
-        """How many times the codelet raised."""
-        self.last_error: CodeletFailure | None = None
-        """The latest failure, or ``None`` if it never raised."""
 
     # -- what the user implements -------------------------------------------------------
 
@@ -135,44 +131,18 @@ class Codelet(Turns, ABC):
         """
         return self._activation
 
-    # -- identity and parameters ----------------------------------------------------------
+    # -- parameters -------------------------------------------------------------------------
 
-    @property
-    def name(self) -> str:
-        """The codelet's name, unique within its mind."""
-        return self._name
-
-    @property
-    def activation(self) -> float:
-        """The activation level, in [0, 1]."""
-        return self._activation
-
-    @activation.setter
-    def activation(self, value: float) -> None:
-        self._activation = check_unit_interval(value, self._name, "activation")
-
-    @property
-    def threshold(self) -> float:
-        """:meth:`proc` runs only when activation >= threshold; in [0, 1]."""
-        return self._threshold
-
-    @threshold.setter
-    def threshold(self, value: float) -> None:
-        self._threshold = check_unit_interval(value, self._name, "threshold")
-
-    @property
-    def period(self) -> float:
-        """Seconds between runs in real-time mode; 0 runs continuously."""
-        return self._period
-
-    @period.setter
-    def period(self, value: float) -> None:
+    def _set_period(self, value: float) -> None:
         self._period = check_period(value, self._name)
 
-    @property
-    def on_change(self) -> bool:
-        """Whether the codelet runs only when an input changed since its last run."""
-        return self._on_change
+    # Read by a C getter: a real-time loop reads it after every turn.
+    period = property(
+        attrgetter("_period"),
+        _set_period,
+        doc="Seconds between runs in real-time mode; 0 runs continuously.",
+    )
+    """Seconds between runs in real-time mode; 0 runs continuously."""
 
     # -- memories ---------------------------------------------------------------------------
 
@@ -229,10 +199,10 @@ class Codelet(Turns, ABC):
         Raises:
             WiringError: the codelet has no such input or output.
         """
-        memory = self._input_map.get(name) or self._output_map.get(name)
-        if memory is None:
-            raise self._missing("input", name, self._input_map)
-        return memory.info
+        try:
+            return self._reads[name].info
+        except KeyError:
+            raise self._missing("input", name, self._input_map) from None
 
     def write(self, name: str, info: Any, evaluation: float | None = None) -> None:
         """Write ``info`` (and ``evaluation``) to the output called ``name``.
@@ -247,18 +217,10 @@ class Codelet(Turns, ABC):
             ValidationError: ``evaluation`` is not a finite number.
         """
         try:
-            memory = self._output_map[name]
+            writer = self._writes[name]
         except KeyError:
             raise self._missing("output", name, self._output_map) from None
-        if isinstance(memory, MemoryObject):
-            memory.set(info, evaluation)
-        elif isinstance(memory, MemoryContainer):
-            memory.set(self._name, info, evaluation)
-        else:
-            raise WiringError(
-                f"codelet {self._name!r}: output {name!r} is a {memory.kind}, which write() "
-                "does not know; use output(name) and its own methods"
-            )
+        writer(info, evaluation)
 
     def broadcast_memory(self, name: str) -> Memory | None:
         """Return the broadcast memory called ``name``; ``None`` if it is not in the spotlight."""
@@ -270,9 +232,9 @@ class Codelet(Turns, ABC):
     # -- runtime ------------------------------------------------------------------------------
 
     @property
-    def mind(self) -> Mind | None:
+    def mind(self) -> MindHost | None:
         """The mind the codelet is inserted in, or ``None``."""
-        return self._mind
+        return self._mind_binding.mind if self._mind_binding is not None else None
 
     @property
     def binding(self) -> Binding | None:
@@ -324,9 +286,11 @@ class Codelet(Turns, ABC):
         if self._mind_binding is not None and self._mind_binding is not binding:
             raise StateError(f"codelet {self._name!r} is already inserted in a mind")
         self._mind_binding = binding
-        self._mind = binding.mind
         self._input_map = {m.name: m for m in binding.inputs}
         self._output_map = {m.name: m for m in binding.outputs}
+        self._reads = {**self._output_map, **self._input_map}
+        self._writes = {m.name: self._writer(m) for m in binding.outputs}
+        self._enter(binding.mind, binding.changed)
 
     def detach(self) -> None:
         """Leave the mind: keep the wiring as given, forget the memories it resolved to."""
@@ -334,8 +298,10 @@ class Codelet(Turns, ABC):
         if binding is None:
             return
         self._input_specs, self._output_specs = binding.input_specs, binding.output_specs
-        self._mind_binding = self._mind = None
+        self._mind_binding = None
         self._input_map, self._output_map, self._broadcast = {}, {}, ()
+        self._reads, self._writes = {}, {}
+        self._enter(None, None)
 
     def receive_broadcast(self, contents: tuple[Memory, ...]) -> None:
         """Take the memories a global workspace broadcasts (see :attr:`broadcast`)."""
@@ -346,6 +312,26 @@ class Codelet(Turns, ABC):
             f"<{type(self).__name__} {self._name!r} activation={self._activation:g} "
             f"threshold={self._threshold:g}>"
         )
+
+    def _writer(self, memory: Memory) -> Callable[[Any, float | None], None]:
+        """What :meth:`write` calls to write ``memory``."""
+        if isinstance(memory, MemoryObject):
+            return memory.set
+        if isinstance(memory, MemoryContainer):
+            member, container = self._name, memory
+
+            def propose(info: Any, evaluation: float | None) -> None:
+                container.set(member, info, evaluation)
+
+            return propose
+
+        def refuse(_info: Any, _evaluation: float | None) -> None:
+            raise WiringError(
+                f"codelet {self._name!r}: output {memory.name!r} is a {memory.kind}, which "
+                "write() does not know; use output(name) and its own methods"
+            )
+
+        return refuse
 
     def _missing(self, kind: str, name: str, available: dict[str, Memory]) -> WiringError:
         if self._mind_binding is None:

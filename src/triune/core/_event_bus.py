@@ -9,7 +9,7 @@ import time
 from collections.abc import Callable, Iterable
 from typing import Any
 
-from triune.core._events import Event
+from triune.core._event import Event
 
 log = logging.getLogger("triune.mind")
 

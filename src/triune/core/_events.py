@@ -8,82 +8,16 @@ mind runs exactly as fast as without events.
 
 from __future__ import annotations
 
-import json
-import logging
-import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar, NamedTuple
 
 from triune._jsonable import to_jsonable
+from triune.core._event import PLAIN_TYPES, Event, scalar_json, text_json
 
 if TYPE_CHECKING:
     from triune.core._coalition import Coalition
     from triune.core._failure import CodeletFailure
-    from triune.core._workspace import Spotlight
-
-log = logging.getLogger("triune.mind")
-
-_OWN_FIELDS: dict[type, tuple[str, ...]] = {}
-_PLAIN = (int, str, bool, type(None))  # JSON as they are (a float may be NaN)
-_ENCODE = json.JSONEncoder(separators=(",", ":"), check_circular=False).encode
-_TEXT = json.encoder.encode_basestring  # the C function
-
-
-def _scalar(value: Any) -> str:
-    """A value as JSON text: spelled out for the common scalars, else through the encoder."""
-    kind = type(value)
-    if kind is int:
-        return str(value)
-    if kind is str:
-        return str(_TEXT(value))
-    if value is None:
-        return "null"
-    if kind is float and math.isfinite(value):
-        return repr(value)
-    return _ENCODE(value if kind in _PLAIN else to_jsonable(value))
-
-
-@dataclass(frozen=True)
-class Event:
-    """Something that happened in a mind.
-
-    Attributes:
-        sequence: Its place among the mind's events, from 1.
-        time: When, in epoch seconds.
-        step: The cycle it belongs to in stepped mode; ``None`` in real time.
-    """
-
-    kind: ClassVar[str] = "event"
-    subject_field: ClassVar[str | None] = None
-    """The field naming what the event is about (a codelet, a memory), which a trace indexes."""
-    digest: ClassVar[bool] = False
-    """Whether it sums up other events: then only subscribers that name its kind get it."""
-    sequence: int
-    time: float
-    step: int | None
-
-    @property
-    def subject(self) -> str | None:
-        """What the event is about: a codelet's or memory's name, or ``None``."""
-        return None if self.subject_field is None else str(getattr(self, self.subject_field))
-
-    def record(self) -> dict[str, Any]:
-        """The event's own fields (all but sequence, time and step) as JSON data."""
-        names = _OWN_FIELDS.get(type(self))
-        if names is None:
-            names = _OWN_FIELDS[type(self)] = tuple(
-                f.name for f in fields(self) if f.name not in ("sequence", "time", "step")
-            )
-        out = {}
-        for name in names:
-            value = getattr(self, name)
-            out[name] = value if type(value) in _PLAIN else to_jsonable(value)
-        return out
-
-    def record_json(self) -> str:
-        """:meth:`record` as JSON text (what a trace store writes)."""
-        record = self.record()
-        return _ENCODE(record) if record else "{}"
+    from triune.core._spotlight import Spotlight
 
 
 @dataclass(frozen=True)
@@ -120,7 +54,7 @@ class CodeletRan(Event):
 
     def record_json(self) -> str:
         """The run as JSON text (spelled out for speed)."""
-        return f'{{"codelet":{_TEXT(self.codelet)},"seconds":{_scalar(self.seconds)}}}'
+        return f'{{"codelet":{text_json(self.codelet)},"seconds":{scalar_json(self.seconds)}}}'
 
 
 @dataclass(frozen=True)
@@ -178,8 +112,8 @@ class MemoryWritten(Event):
     def record_json(self) -> str:
         """The write as JSON text (the most frequent event: spelled out for speed)."""
         return (
-            f'{{"memory":{_TEXT(self.memory)},"version":{self.version},'
-            f'"writer":{_scalar(self.writer)},"value":{_scalar(self.value)}}}'
+            f'{{"memory":{text_json(self.memory)},"version":{self.version},'
+            f'"writer":{scalar_json(self.writer)},"value":{scalar_json(self.value)}}}'
         )
 
     def record(self) -> dict[str, Any]:
@@ -189,7 +123,7 @@ class MemoryWritten(Event):
             "memory": self.memory,
             "version": self.version,
             "writer": self.writer,
-            "value": value if type(value) in _PLAIN else to_jsonable(value),
+            "value": value if type(value) in PLAIN_TYPES else to_jsonable(value),
         }
 
 

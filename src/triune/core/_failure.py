@@ -8,10 +8,7 @@ import time
 import traceback
 from collections import deque
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Literal
-
-if TYPE_CHECKING:
-    from triune.core._turn import Turns
+from typing import Literal
 
 log = logging.getLogger("triune.mind")
 
@@ -71,24 +68,28 @@ class FailureLog:
             self._entries.clear()
 
     def record(
-        self, codelet: Turns, phase: Phase, exc: BaseException, step: int | None
+        self, codelet: str, phase: Phase, exc: BaseException, step: int | None, *, first: bool
     ) -> CodeletFailure:
-        """Record what ``codelet`` raised, on the log and on the codelet; return the record."""
+        """Record what the codelet called ``codelet`` raised; return the record.
+
+        ``first`` says whether it is that codelet's first failure (logged as a warning). The
+        traceback starts below the runtime's frame that caught it, at the codelet's own code,
+        so that it reads the same whichever path of the runtime ran the turn.
+        """
+        caught = exc.__traceback__
+        below = caught.tb_next if caught is not None and caught.tb_next is not None else caught
         failure = CodeletFailure(
-            codelet=codelet.name,
+            codelet=codelet,
             phase=phase,
             type=type(exc).__name__,
             message=str(exc),
-            traceback="".join(traceback.format_exception(exc)),
+            traceback="".join(traceback.format_exception(type(exc), exc, below)),
             step=step,
             time=None if step is not None else time.time(),
         )
         with self._lock:
             self._entries.append(failure)
             self.count += 1
-            codelet.error_count += 1
-            codelet.last_error = failure
-            first = codelet.error_count == 1
         if first:
             log.warning("%s", failure)
         else:

@@ -51,6 +51,10 @@ class Memory(ABC):
     def evaluation(self) -> float:
         """A number codelets use as an appraisal or to discriminate between memories."""
 
+    @abstractmethod
+    def use_clock(self, clock: Callable[[], float]) -> None:
+        """Stamp the writes from now on with ``clock`` (a mind switches it with its mode)."""
+
     @property
     def version(self) -> int:
         """How many writes this memory has seen; 0 until the first write."""
@@ -96,3 +100,7 @@ def check_evaluation(value: object, owner: str) -> float:
     if type(value) is float and math.isfinite(value):  # every write: no message built for it
         return value
     return finite(value, f"memory {owner!r}", "evaluation")
+
+
+MemorySpec = str | Memory
+"""A memory named by its name, or the memory itself."""

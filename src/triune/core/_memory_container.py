@@ -110,6 +110,14 @@ class MemoryContainer(Memory):
             member = self._last if self._last in self._members else self.pick()
             return 0.0 if member is None else member.evaluation
 
+    def use_clock(self, clock: Clock) -> None:
+        """Stamp membership changes, and the writes of every member, with ``clock`` from now on."""
+        with self._lock:
+            self._clock = clock
+            members = tuple(self._members)
+        for member in members:
+            member.use_clock(clock)
+
     def pick(self) -> Memory | None:
         """Return the member the policy picks now, or ``None`` when the container is empty."""
         with self._lock:

@@ -69,14 +69,16 @@ class MemoryObject(Memory):
         self._lock = threading.Lock()
         self._observers: tuple[Observer, ...] = ()
 
-    @property
-    def info(self) -> Any:
-        """The information held; assigning to it is a write (see :meth:`set`)."""
-        return self._info
-
-    @info.setter
-    def info(self, value: Any) -> None:
+    def _write_info(self, value: Any) -> None:
         self.set(value)
+
+    # Read by a C getter, with no frame of the interpreter: codelets read it every turn.
+    info = property(
+        _INFO,
+        _write_info,
+        doc="The information held; assigning to it is a write (see :meth:`set`).",
+    )
+    """The information held; assigning to it is a write (see :meth:`set`)."""
 
     @property
     def evaluation(self) -> float:
@@ -92,6 +94,10 @@ class MemoryObject(Memory):
             self._version += 1
             self._timestamp = now
         self._notify()
+
+    def use_clock(self, clock: Clock) -> None:
+        """Stamp the writes from now on with ``clock`` (a mind switches it with its mode)."""
+        self._clock = clock
 
     def set(self, info: Any, evaluation: float | None = None) -> None:
         """Write ``info`` (and ``evaluation`` when given), then notify the observers.

@@ -2,43 +2,31 @@
 
 from __future__ import annotations
 
-import threading
+import json
 from collections.abc import Sequence
 from typing import Any, TypeVar
 
-from triune._checks import whole
 from triune._seeding import derive_rng
 from triune.core._binding import Binding
 from triune.core._coalition import Coalition
 from triune.core._codelet import Codelet, MemorySpec
-from triune.core._coderack import Coderack
-from triune.core._event_bus import EventBus
-from triune.core._events import (
-    CoalitionsFormed,
-    CodeletFailed,
-    CodeletRan,
-    CodeletSkipped,
-    MemoryWritten,
-    TurnsTaken,
-)
-from triune.core._failure import FailureLog
+from triune.core._events import CoalitionsFormed
 from triune.core._groups import GroupContents, Groups
-from triune.core._memory import Memory, Observer, check_name
-from triune.core._memory_container import MemoryContainer, written_value
+from triune.core._memory import check_name
+from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import MemoryObject
-from triune.core._mind_inspection import Inspection
-from triune.core._mind_modes import RunsInModes
+from triune.core._mind_state import restore_mind, save_mind
 from triune.core._policy import Policy
-from triune.core._real_time import RealTimeScheduler
-from triune.core._stepped import SteppedScheduler
-from triune.core._store import InProcessStore, MemoryStore
+from triune.core._runtime import MindRuntime
+from triune.core._snapshot import snapshot_mind
+from triune.core._store import MemoryStore
 from triune.core._wiring import resolve, unwire, wire
 from triune.errors import StateError, WiringError
 
 C = TypeVar("C", bound=Codelet)
 
 
-class Mind(RunsInModes, Inspection):
+class Mind(MindRuntime):
     """A cognitive agent's mind: its raw memory, its coderack and its groups.
 
     The mind is a description: memories, codelets, groups. Two schedulers run it:
@@ -86,42 +74,56 @@ class Mind(RunsInModes, Inspection):
         store: MemoryStore | None = None,
         error_log: int = 1000,
     ) -> None:
-        if seed is not None:
-            seed = whole(seed, "mind", "seed (or None)")
-        error_log = whole(error_log, "mind", "error_log", 1)
-        self._seed = seed
-        self._store = store if store is not None else InProcessStore()
-        self._rack = Coderack()
+        super().__init__(seed, store=store, error_log=error_log)
         self._groups = Groups()
-        self._real_time = RealTimeScheduler(self)
-        self._turn_writes: list[Memory] = []
-        self._stepper = SteppedScheduler(self, self._rack, self._real_time, self._turn_writes)
-        self._writer = threading.local()
-        self.events = EventBus(on_change=self._observe)
-        """What happens in the mind, as events: ``mind.events.subscribe(callback)``."""
-        self.observed_turns = False
-        """Whether some subscriber wants turn or write events: the schedulers then run the
-        observed turns (nothing else costs anything until someone wants it)."""
-        self.summarized_turns = False
-        """Whether some subscriber wants :class:`~triune.core.TurnsTaken`: the stepped
-        scheduler then times each turn and notes the memories it writes."""
-        self._memory_observers: tuple[Observer, ...] = ()
-        self._failures = FailureLog(error_log)
-        self._lock = threading.RLock()
 
-    # -- identity and time ------------------------------------------------------------------
+    # -- looking in and saving ----------------------------------------------------------------
 
-    @property
-    def seed(self) -> int | None:
-        """The seed every generator of the mind derives from."""
-        return self._seed
+    def snapshot(self) -> dict[str, Any]:
+        """Return the mind's state as JSON-compatible data; reading it changes nothing.
 
-    # -- memories -------------------------------------------------------------------------------
+        Memory infos that are not JSON data are given as their ``repr``. A
+        container shows its members, not a pick (a pick may draw at random).
+        """
+        with self._lock:
+            return snapshot_mind(self)
 
-    @property
-    def raw_memory(self) -> MemoryStore:
-        """The store holding every memory of the mind."""
-        return self._store
+    def snapshot_json(self, indent: int | None = None) -> str:
+        """:meth:`snapshot` as a JSON string (keys in a fixed order)."""
+        return json.dumps(self.snapshot(), indent=indent)
+
+    def state(self) -> dict[str, Any]:
+        """Return everything a stepped mind needs to go on exactly, as JSON data.
+
+        That is every memory (info, evaluation, version and timestamp; a container's members,
+        policy and generator), the step, every codelet's generator, activation, threshold and
+        counts, and what each codelet keeps of its own (:meth:`Codelet.state`). Infos may be
+        JSON data, tuples, or objects of a type registered with
+        :func:`~triune.core.state_type`; anything else is refused.
+
+        Raises:
+            StateError: the mind is running in real time.
+            ValidationError: a value cannot be saved; the message names the memory or
+                codelet and the value's type.
+        """
+        if self._real_time.running:
+            raise StateError("stop the mind before saving its state")
+        with self._lock:
+            return save_mind(self)
+
+    def restore(self, state: dict[str, Any]) -> None:
+        """Take back a :meth:`state` of a mind wired the same way; it goes on exactly from there.
+
+        Raises:
+            StateError: the mind is running in real time.
+            ValidationError: the state is of another format or version, or does not fit this
+                mind (a memory or codelet it names is missing, or a value is malformed); the
+                message names the field. Nothing is changed then.
+        """
+        if self._real_time.running:
+            raise StateError("stop the mind before restoring a state")
+        with self._lock:
+            restore_mind(self, state, self._stepper)
 
     def create_memory_object(
         self, name: str, info: Any = None, evaluation: float = 0.0, *, group: str | None = None
@@ -136,10 +138,9 @@ class Mind(RunsInModes, Inspection):
         check_name(name, "memory object")
         with self._lock:
             self._groups.check(group, f"memory object {name!r}")
-            memory = self._store.create_object(name, info, evaluation, self.now)
+            memory = self._store.create_object(name, info, evaluation, self._clock)
             self._groups.add_memory(memory, group)
-        for observer in self._memory_observers:
-            memory.add_observer(observer)
+        self._observation.watch(memory)
         return memory
 
     def create_memory_container(
@@ -158,24 +159,10 @@ class Mind(RunsInModes, Inspection):
         with self._lock:
             self._groups.check(group, f"memory container {name!r}")
             rng = derive_rng(self._seed, "container", name)
-            memory = self._store.create_container(name, parsed, rng, self.now)
+            memory = self._store.create_container(name, parsed, rng, self._clock)
             self._groups.add_memory(memory, group)
-        for observer in self._memory_observers:
-            memory.add_observer(observer)
+        self._observation.watch(memory)
         return memory
-
-    def memory(self, name: str) -> Memory:
-        """Return the memory called ``name``.
-
-        Raises:
-            WiringError: there is none; the message lists the memories.
-        """
-        return self._store.memory(name)
-
-    @property
-    def memories(self) -> tuple[Memory, ...]:
-        """Every memory, in creation order."""
-        return tuple(self._store.memory(n) for n in self._store.names())
 
     def remove_memory(self, name: str) -> None:
         """Remove a memory that no codelet uses.
@@ -197,26 +184,6 @@ class Mind(RunsInModes, Inspection):
                 )
             self._store.remove(name)
             self._groups.remove_memory(memory)
-
-    # -- codelets -------------------------------------------------------------------------------
-
-    @property
-    def coderack(self) -> tuple[Codelet, ...]:
-        """Every codelet, in the order stepped mode runs them (insertion order)."""
-        return self._rack.order
-
-    @property
-    def codelets(self) -> tuple[Codelet, ...]:
-        """Every codelet, in the order stepped mode runs them (insertion order)."""
-        return self._rack.order
-
-    def codelet(self, name: str) -> Codelet:
-        """Return the codelet called ``name``.
-
-        Raises:
-            WiringError: there is none; the message lists the codelets.
-        """
-        return self._rack.get(name)
 
     def insert_codelet(
         self, codelet: C, group: str | None = None, *, before: Codelet | str | None = None
@@ -364,42 +331,6 @@ class Mind(RunsInModes, Inspection):
             f"<Mind seed={self._seed} {self.mode} step={self.step_count} "
             f"codelets={len(self._rack.order)} memories={len(self._store.names())}>"
         )
-
-    # -- internals ------------------------------------------------------------------------------
-
-    def _observe(self) -> None:
-        events = self.events
-        writes = events.wants(MemoryWritten)
-        self.observed_turns = writes or events.wants(CodeletRan, CodeletSkipped, CodeletFailed)
-        self.summarized_turns = events.wants(TurnsTaken)
-        noting = self.summarized_turns and not self._real_time.running  # stepped cycles only
-        observers = ((self._written,) if writes else ()) + (
-            (self._turn_writes.append,) if noting else ()
-        )
-        if not noting:
-            self._turn_writes.clear()
-        if observers == self._memory_observers:
-            return
-        for memory in self.memories:
-            for observer in self._memory_observers:
-                memory.remove_observer(observer)
-            for observer in observers:
-                memory.add_observer(observer)
-        self._memory_observers = observers
-
-    def _written(self, memory: Memory) -> None:
-        info, version = written_value(memory)
-        self.events.publish(
-            MemoryWritten,
-            None if self._real_time.running else self._stepper.step_count,
-            memory=memory.name,
-            version=version,
-            writer=getattr(self._writer, "codelet", None),
-            value=info,
-        )
-
-    def _event_step(self) -> int | None:
-        return None if self._real_time.running else self._stepper.step_count
 
     def memory_group(self, name: str) -> str | None:
         """The group of the memory called ``name``, or ``None`` if it has none."""

@@ -10,21 +10,40 @@ encoded by :mod:`triune.core._state_values`.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 
 from triune._checks import is_number, is_whole
 from triune._limits import brief
+from triune.core._codelet import Codelet
+from triune.core._memory import Memory
 from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import MemoryObject, Reading
 from triune.core._state_values import decode, encode
+from triune.core._stepped import SteppedScheduler
 from triune.errors import ValidationError
 
-if TYPE_CHECKING:
-    from triune.core._codelet import Codelet
-    from triune.core._mind import Mind
-    from triune.core._stepped import SteppedScheduler
+
+class Mind(Protocol):
+    """What saving and restoring read of a mind."""
+
+    @property
+    def seed(self) -> int | None: ...
+
+    @property
+    def step_count(self) -> int: ...
+
+    @property
+    def memories(self) -> tuple[Memory, ...]: ...
+
+    @property
+    def codelets(self) -> tuple[Codelet, ...]: ...
+
+    def memory(self, name: str) -> Memory: ...
+
+    def codelet(self, name: str) -> Codelet: ...
+
 
 FORMAT = "triune-mind-state"
 VERSION = 1

@@ -5,16 +5,29 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Iterable
-from typing import TYPE_CHECKING
 
 from triune.core._codelet import Codelet
+from triune.core._host import MindHost
+from triune.core._observation import Observation
+from triune.core._observed_turn import take_observed_turn
 from triune.errors import StateError, StopTimeoutError, StoreError
-
-if TYPE_CHECKING:
-    from triune.core._mind import Mind
 
 _CHANGE_POLL = 0.25
 """Longest wait of an on-change codelet before it looks at its stop signal again (seconds)."""
+
+
+class _Stop:
+    """A thread's stop signal: a flag its loop reads each turn, and an event its waits end on."""
+
+    __slots__ = ("event", "requested")
+
+    def __init__(self) -> None:
+        self.requested = False
+        self.event = threading.Event()
+
+    def signal(self) -> None:
+        self.requested = True
+        self.event.set()
 
 
 class RealTimeScheduler:
@@ -28,11 +41,13 @@ class RealTimeScheduler:
 
     Args:
         mind: The mind it runs.
+        observation: What the mind's event subscribers want (which turns to run).
     """
 
-    def __init__(self, mind: Mind) -> None:
+    def __init__(self, mind: MindHost, observation: Observation) -> None:
         self._mind = mind
-        self._threads: dict[Codelet, tuple[threading.Thread, threading.Event]] = {}
+        self._observation = observation
+        self._threads: dict[Codelet, tuple[threading.Thread, _Stop]] = {}
         self._lock = threading.Lock()
         self.running = False
         """Whether it runs the mind now (a plain attribute: stepping reads it every cycle)."""
@@ -61,7 +76,7 @@ class RealTimeScheduler:
 
     def add(self, codelet: Codelet) -> None:
         """Start running ``codelet`` in a thread of its own."""
-        stop = threading.Event()
+        stop = _Stop()
         thread = threading.Thread(
             target=self._loop, args=(codelet, stop), name=f"triune:{codelet.name}", daemon=True
         )
@@ -76,7 +91,7 @@ class RealTimeScheduler:
         if entry is None:
             return
         thread, stop = entry
-        stop.set()
+        stop.signal()
         _wake(codelet)
         if thread is not threading.current_thread():
             thread.join(timeout)
@@ -94,7 +109,7 @@ class RealTimeScheduler:
             entries = list(self._threads.items())
             self._threads.clear()
         for c, (_, stop) in entries:
-            stop.set()
+            stop.signal()
             _wake(c)
         deadline = time.monotonic() + timeout
         current = threading.current_thread()
@@ -113,39 +128,44 @@ class RealTimeScheduler:
                 f"{', '.join(stuck)}; each stops when its current run returns"
             )
 
-    def _loop(self, codelet: Codelet, stop: threading.Event) -> None:
+    def _loop(self, codelet: Codelet, stop: _Stop) -> None:
         mind = self._mind
         binding = codelet.binding
         if binding is None:  # removed before its thread began
             return
         changed = binding.changed
+        on_change = codelet.on_change
         store = mind.raw_memory
+        take_turn = codelet.take_turn
+        observation = self._observation
         due = time.monotonic()
-        while not stop.is_set():
-            if codelet.on_change and not changed.is_set():
+        while not stop.requested:
+            if on_change and not changed.is_set():
                 changed.wait(_CHANGE_POLL)
                 continue
             if store.batches:
                 try:
                     with store.batch():  # the turn's writes go out together
-                        _turn(codelet, mind)
+                        _turn(codelet, mind, observation)
                 except StoreError as exc:
                     mind.record_failure(codelet, "proc", exc, None)
+            elif observation.observed_turns:
+                take_observed_turn(codelet, mind, None)
             else:
-                _turn(codelet, mind)
+                take_turn(mind, None)
             period = codelet.period
             if period > 0.0:
                 due += period
                 delay = due - time.monotonic()
                 if delay > 0.0:
-                    stop.wait(delay)
+                    stop.event.wait(delay)
                 else:
                     due = time.monotonic()
 
 
-def _turn(codelet: Codelet, mind: Mind) -> None:
-    if mind.observed_turns:
-        codelet.take_observed_turn(mind, None)
+def _turn(codelet: Codelet, mind: MindHost, observation: Observation) -> None:
+    if observation.observed_turns:
+        take_observed_turn(codelet, mind, None)
     else:
         codelet.take_turn(mind, None)
 

@@ -2,17 +2,51 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 from triune._jsonable import to_jsonable
+from triune.core._coalition import Coalition
 from triune.core._codelet import Codelet
+from triune.core._failure import CodeletFailure
+from triune.core._groups import GroupContents
 from triune.core._memory import Memory
 from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import MemoryObject
 from triune.core._workspace import GlobalWorkspace
 
-if TYPE_CHECKING:
-    from triune.core._mind import Mind
+
+class Mind(Protocol):
+    """What a snapshot reads of a mind."""
+
+    @property
+    def mode(self) -> str: ...
+
+    @property
+    def seed(self) -> int | None: ...
+
+    @property
+    def step_count(self) -> int: ...
+
+    @property
+    def memories(self) -> tuple[Memory, ...]: ...
+
+    @property
+    def codelets(self) -> tuple[Codelet, ...]: ...
+
+    @property
+    def group_names(self) -> tuple[str, ...]: ...
+
+    @property
+    def failure_count(self) -> int: ...
+
+    @property
+    def errors(self) -> tuple[CodeletFailure, ...]: ...
+
+    def group(self, name: str) -> GroupContents: ...
+
+    def memory_group(self, name: str) -> str | None: ...
+
+    def coalitions(self) -> tuple[Coalition, ...]: ...
 
 
 def snapshot_mind(mind: Mind) -> dict[str, Any]:

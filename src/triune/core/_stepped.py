@@ -4,21 +4,23 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from functools import partial
 from itertools import chain, repeat
-from operator import sub
-from typing import TYPE_CHECKING
+from operator import getitem, sub
+from typing import cast
 
 from triune._checks import whole
 from triune.core._codelet import Codelet
 from triune.core._coderack import Coderack
 from triune.core._events import StepBegun, StepEnded, TurnsTaken
+from triune.core._host import MindHost
 from triune.core._memory import Memory
+from triune.core._memory_object import Clock
+from triune.core._observation import Observation
+from triune.core._observed_turn import take_observed_turn
 from triune.core._real_time import RealTimeScheduler
 from triune.core._turn import NOT_HERE, Outcome
 from triune.errors import StateError
-
-if TYPE_CHECKING:
-    from triune.core._mind import Mind
 
 
 class SteppedScheduler:
@@ -32,23 +34,37 @@ class SteppedScheduler:
         mind: The mind it runs.
         coderack: The mind's codelets.
         real_time: The mind's other scheduler (stepping is refused while it runs).
-        turn_writes: The list each memory appends itself to when written, while someone
-            wants :class:`~triune.core.TurnsTaken` (the mind registers its ``append``).
+        observation: What the mind's event subscribers want (which turns to run, and the
+            memories written during a summarized cycle).
     """
 
     def __init__(
         self,
-        mind: Mind,
+        mind: MindHost,
         coderack: Coderack,
         real_time: RealTimeScheduler,
-        turn_writes: list[Memory],
+        observation: Observation,
     ) -> None:
         self.mind = mind
         self._rack = coderack
         self._real_time = real_time
-        self._turn_writes = turn_writes
-        self.step_count = 0
+        self._observation = observation
+        self._turn_writes = observation.turn_writes
+        self._store = mind.raw_memory
+        self._count = 0
+        self._now = [0.0]
+        self.clock = cast(Clock, partial(getitem, self._now, 0))
+        """The cycle number as a float: the clock of a stepped mind's memories (a C call)."""
+
+    @property
+    def step_count(self) -> int:
         """How many cycles have run (a restored mind takes up its saved count)."""
+        return self._count
+
+    @step_count.setter
+    def step_count(self, count: int) -> None:
+        self._count = count
+        self._now[0] = float(count)
 
     def step(self) -> int:
         """Run one cycle and return its number (1 for the first).
@@ -63,9 +79,12 @@ class SteppedScheduler:
         if self._real_time.running:
             raise StateError("the mind is running in real time; stop() it before stepping")
         mind = self.mind
-        self.step_count += 1
-        step = self.step_count
-        store = mind.raw_memory
+        self._count = step = self._count + 1
+        self._now[0] = float(step)
+        store = self._store
+        if not (store.batches or mind.events.active):  # the commonest cycle, as plain as it gets
+            Codelet.take_turns(self._rack.order, mind, step)
+            return step
         if store.batches:
             with store.batch(hold_remote=True):
                 observed = self._cycle(mind, step)
@@ -75,24 +94,22 @@ class SteppedScheduler:
             mind.events.publish(StepEnded, step)
         return step
 
-    def _cycle(self, mind: Mind, step: int) -> bool:
+    def _cycle(self, mind: MindHost, step: int) -> bool:
         """Every codelet's turn; whether the mind's events were published (StepBegun)."""
         events = mind.events
         if not events.active:
-            turn = Codelet.take_turn
-            for c in self._rack.order:
-                turn(c, mind, step)
+            Codelet.take_turns(self._rack.order, mind, step)
             return False
         events.publish(StepBegun, step)
-        turn = Codelet.take_observed_turn if mind.observed_turns else Codelet.take_turn
-        if mind.summarized_turns:
+        turn = take_observed_turn if self._observation.observed_turns else Codelet.take_turn
+        if self._observation.summarized_turns:
             self._summarized(turn, step)
         else:
             for c in self._rack.order:
                 turn(c, mind, step)
         return True
 
-    def _summarized(self, turn: Callable[[Codelet, Mind, int], Outcome], step: int) -> None:
+    def _summarized(self, turn: Callable[[Codelet, MindHost, int], Outcome], step: int) -> None:
         """Every codelet's turn, timed and with the memories it wrote, then one digest of them.
 
         What ``turn_writes`` gained during a turn, that turn wrote.
@@ -146,6 +163,13 @@ class SteppedScheduler:
             ValidationError: ``steps`` is not a non-negative integer.
             StateError: the mind is running in real time.
         """
-        step = self.step
-        for _ in range(whole(steps, "mind.run", "steps")):
-            step()
+        count = whole(steps, "mind.run", "steps")
+        mind, rack, now, store = self.mind, self._rack, self._now, self._store
+        events, real_time, take_turns = mind.events, self._real_time, Codelet.take_turns
+        for _ in range(count):
+            if real_time.running or store.batches or events.active:
+                self.step()
+            else:  # step()'s commonest cycle, without its call
+                self._count = step = self._count + 1
+                now[0] += 1.0  # exact: the count as a float, to 2**53
+                take_turns(rack.order, mind, step)

@@ -1,19 +1,15 @@
-"""A codelet's turn: activation, threshold, then proc; what schedulers call to run a codelet."""
+"""A codelet's turn: activation, threshold, then proc; what schedulers call to run codelets."""
 
 from __future__ import annotations
 
-import time
+import threading
+from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from operator import attrgetter
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 from triune._checks import unit_interval
-from triune.core._events import CodeletFailed, CodeletRan, CodeletSkipped
 from triune.core._failure import CodeletFailure, Phase
-
-if TYPE_CHECKING:
-    from triune.core._binding import Binding
-    from triune.core._mind import Mind
 
 
 def check_unit_interval(value: object, codelet: str, field: str) -> float:
@@ -34,35 +30,104 @@ Outcome = str | CodeletFailure | None
 """How a turn went: ``None`` (proc ran), a reason it was skipped, or the failure recorded."""
 
 
+class TurnHost(Protocol):
+    """What a turn needs of the mind it is taken in: somewhere to record a failure."""
+
+    def record_failure(
+        self, codelet: TurnTaker, phase: Phase, exc: BaseException, step: int | None
+    ) -> CodeletFailure:
+        """Record what ``codelet`` raised and return the record."""
+        ...
+
+
 _ACTIVATION = attrgetter("_activation")
 _THRESHOLD = attrgetter("_threshold")
 
 
-class Turns:
-    """The part of :class:`~triune.core.Codelet` that takes turns; a scheduler calls it."""
+class TurnTaker(ABC):
+    """Something that takes turns in a mind: a name, an activation, a threshold and counts.
 
-    _mind_binding: Binding | None
-    _mind: Mind | None
-    _name: str
-    _on_change: bool
-    _calc: bool
-    _activation: float
-    _threshold: float
-    proc_count: int
-    error_count: int
-    last_error: CodeletFailure | None
+    :class:`~triune.core.Codelet` is one; a scheduler calls :meth:`take_turn` (or
+    :meth:`take_turns` for many, in order) and nothing else.
 
-    if TYPE_CHECKING:  # the codelet's own, documented there
+    Args:
+        name: Its name, unique within a mind.
+        activation: Its activation level, in [0, 1].
+        threshold: :meth:`proc` runs only when the activation is at or above it; in [0, 1].
+        on_change: Whether it runs only when one of its inputs was written since its last turn.
+        computes_activation: Whether :meth:`calculate_activation` is to be called each turn
+            (else the activation stays what it was set to).
+    """
 
-        @property
-        def name(self) -> str: ...
+    def __init__(
+        self,
+        name: str,
+        *,
+        activation: float,
+        threshold: float,
+        on_change: bool,
+        computes_activation: bool,
+    ) -> None:
+        self._name = name
+        self._activation = check_unit_interval(activation, name, "activation")
+        self._threshold = check_unit_interval(threshold, name, "threshold")
+        self._on_change = bool(on_change)
+        self._calc = computes_activation
+        self._plain = not (computes_activation or self._on_change)
+        self._plain_host: TurnHost | None = None
+        """The host, when the turn is the commonest one (activation kept, not on change)."""
+        self._turn_host: TurnHost | None = None
+        self._inputs_written: threading.Event | None = None
+        self.proc_count = 0
+        """How many times :meth:`proc` was called (failed calls included)."""
+        self.error_count = 0
+        """How many times the codelet raised."""
+        self.last_error: CodeletFailure | None = None
+        """The latest failure, or ``None`` if it never raised."""
 
-        def calculate_activation(self) -> float: ...
+    @abstractmethod
+    def proc(self) -> None:
+        """The turn's work, when the activation reaches the threshold."""
 
-        def proc(self) -> None: ...
+    @abstractmethod
+    def calculate_activation(self) -> float:
+        """The turn's activation (called only when ``computes_activation`` was given)."""
 
-    def take_turn(self, mind: Mind, step: int | None) -> Outcome:
-        """Run one turn in ``mind``: activation, threshold, then :meth:`proc` (schedulers call it).
+    @property
+    def name(self) -> str:
+        """The codelet's name, unique within its mind."""
+        return self._name
+
+    @property
+    def activation(self) -> float:
+        """The activation level, in [0, 1]."""
+        return self._activation
+
+    @activation.setter
+    def activation(self, value: float) -> None:
+        self._activation = check_unit_interval(value, self._name, "activation")
+
+    @property
+    def threshold(self) -> float:
+        """:meth:`proc` runs only when activation >= threshold; in [0, 1]."""
+        return self._threshold
+
+    @threshold.setter
+    def threshold(self, value: float) -> None:
+        self._threshold = check_unit_interval(value, self._name, "threshold")
+
+    @property
+    def on_change(self) -> bool:
+        """Whether the codelet runs only when an input changed since its last run."""
+        return self._on_change
+
+    def note_failure(self, failure: CodeletFailure) -> None:
+        """Count a failure of this codelet and keep it as :attr:`last_error` (the mind calls it)."""
+        self.error_count += 1
+        self.last_error = failure
+
+    def take_turn(self, host: TurnHost, step: int | None) -> Outcome:
+        """Run one turn in ``host``: activation, threshold, then :meth:`proc` (schedulers call it).
 
         An on-change codelet whose inputs were not written since its last turn is skipped.
         What it raises is recorded in the mind; ``SystemExit`` and ``KeyboardInterrupt`` are
@@ -71,12 +136,12 @@ class Turns:
         Returns:
             ``None`` when :meth:`proc` ran and returned; the reason it was skipped
             (:data:`NO_NEW_INPUT`, :data:`BELOW_THRESHOLD`, :data:`NOT_HERE` when it is no
-            longer in ``mind``); or the failure recorded.
+            longer in ``host``); or the failure recorded.
         """
-        if self._mind is not mind:  # removed earlier in this cycle
+        if self._turn_host is not host:  # removed earlier in this cycle
             return NOT_HERE
-        if self._on_change:
-            changed = self._mind_bound().changed
+        changed = self._inputs_written
+        if self._on_change and changed is not None:
             if not changed.is_set():
                 return NO_NEW_INPUT
             changed.clear()
@@ -92,47 +157,41 @@ class Turns:
             self.proc_count += 1
             self.proc()
         except Exception as exc:
-            return mind.record_failure(self, phase, exc, step)
+            return host.record_failure(self, phase, exc, step)
         except (SystemExit, KeyboardInterrupt) as exc:
-            failure = mind.record_failure(self, phase, exc, step)
+            failure = host.record_failure(self, phase, exc, step)
             if step is not None:
                 raise
             return failure
         return None
 
-    def take_observed_turn(self, mind: Mind, step: int | None) -> Outcome:
-        """:meth:`take_turn`, publishing on the mind's events how it went.
+    @staticmethod
+    def take_turns(takers: Sequence[TurnTaker], host: TurnHost, step: int) -> None:
+        """Give each of ``takers`` its turn in order, as :meth:`take_turn` would, in a cycle.
 
-        Kept apart so that a mind nobody observes pays nothing for events. Memory writes
-        during the turn are published with this codelet as their writer.
+        The cycle nobody observes: no outcome is kept. The commonest turn (activation not
+        computed, not on change) is taken here, without a call to :meth:`take_turn`.
         """
-        writer = self._mind_bound().writer if self._mind is mind else None
-        publish = mind.events.publish
-        if writer is not None:
-            writer.codelet = self._name
-        start = time.perf_counter()
-        try:
-            outcome = self.take_turn(mind, step)
-        except (SystemExit, KeyboardInterrupt):
-            publish(CodeletFailed, step, codelet=self._name, failure=self.last_error)
-            raise
-        finally:
-            if writer is not None:
-                writer.codelet = None
-        if outcome is None:
-            publish(CodeletRan, step, codelet=self._name, seconds=time.perf_counter() - start)
-        elif isinstance(outcome, CodeletFailure):
-            publish(CodeletFailed, step, codelet=self._name, failure=outcome)
-        elif outcome is not NOT_HERE:
-            publish(CodeletSkipped, step, codelet=self._name, reason=outcome)
-        return outcome
+        for taker in takers:
+            if taker._plain_host is not host:
+                taker.take_turn(host, step)
+            elif taker._activation >= taker._threshold:
+                taker.proc_count += 1
+                try:
+                    taker.proc()
+                except Exception as exc:
+                    host.record_failure(taker, "proc", exc, step)
+                except (SystemExit, KeyboardInterrupt) as exc:
+                    host.record_failure(taker, "proc", exc, step)
+                    raise
+
+    def _enter(self, host: TurnHost | None, changed: threading.Event | None) -> None:
+        """Take turns in ``host`` from now on (``None``: in no mind), waking on ``changed``."""
+        self._turn_host = host
+        self._plain_host = host if self._plain else None
+        self._inputs_written = changed
 
     @staticmethod
-    def levels_of(codelets: Sequence[Turns]) -> tuple[tuple[float, ...], tuple[float, ...]]:
-        """The activations and the thresholds of ``codelets``, in their order (read at once)."""
-        return tuple(map(_ACTIVATION, codelets)), tuple(map(_THRESHOLD, codelets))
-
-    def _mind_bound(self) -> Binding:
-        binding = self._mind_binding
-        assert binding is not None  # a codelet in a mind is bound to it
-        return binding
+    def levels_of(takers: Sequence[TurnTaker]) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """The activations and the thresholds of ``takers``, in their order (read at once)."""
+        return tuple(map(_ACTIVATION, takers)), tuple(map(_THRESHOLD, takers))

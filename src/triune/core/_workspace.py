@@ -3,33 +3,30 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, Protocol, runtime_checkable
 
+from triune.core._coalition import Coalition
 from triune.core._codelet import Codelet
 from triune.core._events import WorkspaceBroadcast
 from triune.core._groups import Group
+from triune.core._host import MindHost
 from triune.core._policy import Policy, choose
+from triune.core._spotlight import Spotlight
 from triune.errors import StateError
 
 
-@dataclass(frozen=True)
-class Spotlight:
-    """One decision of the global workspace.
+@runtime_checkable
+class Coalesced(MindHost, Protocol):
+    """A mind as a global workspace sees it: its codelets, in coalitions."""
 
-    Attributes:
-        step: The cycle it was made in (stepped mode), else ``None``.
-        time: Seconds since the epoch (real-time mode), else ``None``.
-        coalition: Names of the winning coalition's codelets (empty if no coalition competed).
-        activation: The winning coalition's activation (its most activated codelet).
-        contents: Names of the memories broadcast: the winner's outputs.
-    """
+    @property
+    def codelets(self) -> tuple[Codelet, ...]:
+        """Every codelet, in order."""
+        ...
 
-    step: int | None
-    time: float | None
-    coalition: tuple[str, ...]
-    activation: float
-    contents: tuple[str, ...]
+    def coalitions(self) -> tuple[Coalition, ...]:
+        """The coalitions, now."""
+        ...
 
 
 class GlobalWorkspace(Codelet):
@@ -71,8 +68,11 @@ class GlobalWorkspace(Codelet):
     def proc(self) -> None:
         """Pick a coalition and broadcast its outputs."""
         mind = self.mind
-        if mind is None:
-            raise StateError(f"codelet {self.name!r} must be inserted in a mind to broadcast")
+        if not isinstance(mind, Coalesced):
+            raise StateError(
+                f"codelet {self.name!r} must be inserted in a mind (one that forms coalitions) "
+                "to broadcast"
+            )
         candidates = [
             co
             for co in mind.coalitions()

@@ -3,16 +3,31 @@
 from __future__ import annotations
 
 import json
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 from triune.core import Clock, MemoryObject, Reading, check_evaluation
 
-if TYPE_CHECKING:
-    from triune.stores._sqlite_store import SqliteStore
+
+class MemoryFile(Protocol):
+    """What a persistent memory asks of the file that keeps it (a :class:`SqliteStore`)."""
+
+    def encode(self, name: str, info: Any) -> str:
+        """``info`` as the JSON text the file keeps, or raise naming the memory."""
+        ...
+
+    def write(
+        self, name: str, info: str | None, evaluation: float | None
+    ) -> tuple[int, str, float]:
+        """Write the next version of ``name`` (``None`` keeps that part); return it."""
+        ...
+
+    def put(self, name: str, version: int, info: str, evaluation: float) -> None:
+        """Store ``name`` at exactly this version."""
+        ...
 
 
 class PersistentMemoryObject(MemoryObject):
-    """A memory object whose every write goes to its :class:`SqliteStore`'s file first.
+    """A memory object whose every write goes to its file (a :class:`SqliteStore`) first.
 
     Made by :meth:`SqliteStore.create_object` (that is, by ``mind.create_memory_object``);
     codelets use it as any memory object. Its info goes through JSON, the writer's copy
@@ -22,7 +37,7 @@ class PersistentMemoryObject(MemoryObject):
     __slots__ = ("_store",)
 
     def __init__(
-        self, store: SqliteStore, name: str, state: tuple[int, str, float], clock: Clock
+        self, store: MemoryFile, name: str, state: tuple[int, str, float], clock: Clock
     ) -> None:
         super().__init__(name, None, 0.0, clock=clock)
         self._store = store
