@@ -17,98 +17,108 @@ from __future__ import annotations
 
 import json
 import threading
-from collections.abc import Callable
 from contextlib import AbstractContextManager
-from dataclasses import dataclass
 from types import TracebackType
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 from triune.errors import StoreError
 from triune.stores._redis_outbox import Outbox
-
-if TYPE_CHECKING:
-    from triune.stores._shared_memory import SharedMemoryObject
-
-Published = tuple[str, int, str, str, int, int]
-"""A state another node published: name, version, info, evaluation, writer, kind."""
+from triune.stores._redis_pending import PendingWrite, Published
 
 
-@dataclass
-class PendingWrite:
-    """A write made in a batch, not yet sent."""
-
-    memory: SharedMemoryObject
-    info_given: bool
-    encoded: str
-    evaluation: str | None
-    timestamp: float
-    made: int = 1
-    """The writes of the memory it stands for (more than one once coalesced)."""
-
-
-class Batching:
-    """The part of :class:`~triune.core.RedisStore` that groups writes and holds remote ones."""
+class BatchTarget(Protocol):
+    """What a :class:`Batcher` asks of its store: where and how a batch's writes go."""
 
     node: int
     epoch: int
     url: str
     scripts: dict[str, Any]
-    coalesce: bool
-    batches: bool
-    _client: Any
-    _timeout: float
-    _redis_errors: tuple[type[Exception], ...]
-    _unsettled: set[str]
+    redis_errors: tuple[type[Exception], ...]
 
-    if TYPE_CHECKING:  # the store's own, documented there
+    @property
+    def states_channel(self) -> str:
+        """The channel this node's writes are published on."""
+        ...
 
-        def key(self, name: str) -> str: ...
+    def key(self, name: str) -> str:
+        """The Redis key of the memory ``name``."""
+        ...
 
-        @property
-        def states_channel(self) -> str: ...
+    def keys_of(self, what: str) -> str:
+        """The Redis key of the namespace's ``what``."""
+        ...
 
-        def _keys(self, what: str) -> str: ...
+    def new_token(self) -> str:
+        """A mark no other write carries."""
+        ...
 
-        def new_token(self) -> str: ...
+    def unsettle(self, names: list[str]) -> None:
+        """Note that writes of ``names`` got no answer (they may yet be applied)."""
+        ...
 
-        def call(self, name: str, command: Callable[[], Any]) -> Any: ...
+    def take(
+        self, name: str, version: int, info: str, evaluation: str, writer: int, kind: int
+    ) -> None:
+        """Take a published state of memory ``name`` now."""
+        ...
 
-        def take(
-            self, name: str, version: int, info: str, evaluation: str, writer: int, kind: int
-        ) -> None: ...
 
-    def _start_batching(self, batching: bool) -> None:
-        self.batches = batching
+class Batcher:
+    """Groups a store's writes into batches and holds other nodes' writes while a cycle runs.
+
+    Args:
+        target: The store the writes go through.
+        batching: Whether writes are grouped at all (else each is sent when made).
+        coalesce: Whether the writes of one memory in one batch become one.
+    """
+
+    def __init__(self, target: BatchTarget, *, batching: bool, coalesce: bool) -> None:
+        self._target = target
+        self.batching = batching
+        self.coalesce = coalesce
         self._local = threading.local()
         self._held: list[Published] | None = None
         self._held_lock = threading.Lock()
         self.outbox: Outbox | None = None
         """With write-behind, the writes not yet sent (see :mod:`._redis_outbox`)."""
 
-    def _write_behind(self) -> None:
+    def write_behind(self, timeout: float) -> None:
         """Send batches from a thread of their own, without waiting for Redis's answer."""
-        if self.batches:
-            name = f"RedisStore node {self.node} write-behind"
-            self.outbox = Outbox(self.send_in_order, name, self._timeout)
+        if self.batching:
+            name = f"RedisStore node {self._target.node} write-behind"
+            self.outbox = Outbox(self.send_in_order, name, timeout)
 
     def batch(self, hold_remote: bool = False) -> AbstractContextManager[None]:
-        """Group this thread's writes until the block ends; send them in one round trip then.
-
-        With ``hold_remote`` the writes of other nodes are also held until then. A batch
-        inside a batch of the same thread belongs to the outer one. Made with
-        ``batching=False``, a store sends each write when it is made, and a batch changes
-        nothing.
-
-        Raises:
-            StoreError: when the block ends, Redis failed: the writes may not have reached
-                it, and this node takes whatever Redis holds for those memories once it
-                answers again.
-        """
+        """Group this thread's writes until the block ends (see ``RedisStore.batch``)."""
         return _Batch(self, hold_remote)
 
     def pending(self) -> list[PendingWrite] | None:
         """This thread's open batch, or ``None`` outside one."""
-        return getattr(self._local, "pending", None) if self.batches else None
+        return getattr(self._local, "pending", None) if self.batching else None
+
+    def open(self, hold_remote: bool) -> bool:
+        """Open a batch for this thread; False when one is open already (or none groups)."""
+        if not self.batching or getattr(self._local, "pending", None) is not None:
+            return False
+        self._local.pending = []
+        if hold_remote:
+            with self._held_lock:
+                if self._held is None:
+                    self._held = []
+        return True
+
+    def close(self, hold_remote: bool) -> None:
+        """Close this thread's batch: send its writes (or queue them), then take what was held."""
+        writes: list[PendingWrite] = self._local.pending
+        self._local.pending = None
+        try:  # also when the block raised: its writes are made here
+            if self.outbox is None:
+                self.send(writes)
+            elif writes:  # coalesced batch by batch, though several may go in one call
+                self.outbox.put(_coalesced(writes) if self.coalesce else writes)
+        finally:
+            if hold_remote:
+                self._release()
 
     def publish_held(self, state: Published) -> bool:
         """Hold a state another node published, while a cycle runs; False if none runs."""
@@ -117,11 +127,6 @@ class Batching:
                 return False
             self._held.append(state)
             return True
-
-    def _hold(self) -> None:
-        with self._held_lock:
-            if self._held is None:
-                self._held = []
 
     def _release(self) -> None:
         while True:
@@ -132,7 +137,7 @@ class Batching:
                     return
                 self._held = []
             for state in held:
-                self.take(*state)
+                self._target.take(*state)
 
     def send(self, writes: list[PendingWrite]) -> None:
         """Send a batch's writes in one run of the write script (coalesced, if the store is)."""
@@ -142,14 +147,15 @@ class Batching:
         """Send ``writes`` in one run of the write script; take the versions Redis gives back."""
         if not writes:
             return
+        target = self._target
         names = [w.memory.name for w in writes]
         try:
-            reply = self.run_write(names, [self.write_args(w, self.new_token()) for w in writes])
-        except self._redis_errors as exc:
-            self._unsettled.update(names)
+            reply = self.run_write(names, [self.write_args(w, target.new_token()) for w in writes])
+        except target.redis_errors as exc:
+            target.unsettle(names)
             shown = ", ".join(map(repr, sorted(set(names))))
             raise StoreError(
-                f"RedisStore node {self.node}: Redis at {self.url} failed while taking "
+                f"RedisStore node {target.node}: Redis at {target.url} failed while taking "
                 f"{len(writes)} writes of {shown}: they may not have "
                 f"reached it, and this node takes whatever Redis holds for them once it "
                 f"answers again ({exc})"
@@ -164,10 +170,14 @@ class Batching:
 
     def run_write(self, names: list[str], each: list[list[str | int | bool]]) -> Any:
         """Run the write script on the writes ``each`` (of the memories ``names``), in order."""
-        keys = [self._keys("epoch"), self.states_channel, *map(self.key, names)]
-        return self.scripts["write"](keys=keys, args=[self.node, self.epoch, json.dumps(each)])
+        target = self._target
+        keys = [target.keys_of("epoch"), target.states_channel, *map(target.key, names)]
+        return target.scripts["write"](
+            keys=keys, args=[target.node, target.epoch, json.dumps(each)]
+        )
 
-    def write_args(self, write: PendingWrite, token: str) -> list[str | int | bool]:
+    @staticmethod
+    def write_args(write: PendingWrite, token: str) -> list[str | int | bool]:
         """What the write script takes of ``write``, from its memory's version now."""
         return [
             write.memory.name,
@@ -197,21 +207,15 @@ def _coalesced(writes: list[PendingWrite]) -> list[PendingWrite]:
 
 
 class _Batch(AbstractContextManager[None]):
-    __slots__ = ("_hold_remote", "_outer", "_store")
+    __slots__ = ("_batcher", "_hold_remote", "_outer")
 
-    def __init__(self, store: Batching, hold_remote: bool) -> None:
-        self._store = store
+    def __init__(self, batcher: Batcher, hold_remote: bool) -> None:
+        self._batcher = batcher
         self._hold_remote = hold_remote
         self._outer = False
 
     def __enter__(self) -> None:
-        store = self._store
-        if not store.batches or getattr(store._local, "pending", None) is not None:
-            return
-        self._outer = True
-        store._local.pending = []
-        if self._hold_remote:
-            store._hold()
+        self._outer = self._batcher.open(self._hold_remote)
 
     def __exit__(
         self,
@@ -219,16 +223,5 @@ class _Batch(AbstractContextManager[None]):
         error: BaseException | None,
         trace: TracebackType | None,
     ) -> None:
-        if not self._outer:
-            return
-        store = self._store
-        writes: list[PendingWrite] = store._local.pending
-        store._local.pending = None
-        try:  # also when the block raised: its writes are made here
-            if store.outbox is None:
-                store.send(writes)
-            elif writes:  # coalesced batch by batch, though several may go in one call
-                store.outbox.put(_coalesced(writes) if store.coalesce else writes)
-        finally:
-            if self._hold_remote:
-                store._release()
+        if self._outer:
+            self._batcher.close(self._hold_remote)

@@ -6,12 +6,9 @@ import json
 import logging
 import threading
 import time
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 from triune.errors import StoreError
-
-if TYPE_CHECKING:
-    from triune.stores._redis_store import RedisStore
 
 log = logging.getLogger("triune.redis")
 
@@ -19,6 +16,56 @@ log = logging.getLogger("triune.redis")
 def text(value: bytes | str) -> str:
     """Redis's bytes as text."""
     return value.decode("utf-8") if isinstance(value, bytes) else value
+
+
+class ListenedStore(Protocol):
+    """What a :class:`RedisListener` asks of its store: its channels, and where states go."""
+
+    node: int
+    url: str
+    namespace: str
+
+    @property
+    def states_prefix(self) -> str:
+        """What every node's states channel starts with."""
+        ...
+
+    @property
+    def sync_channel(self) -> str:
+        """The channel this node's sync markers come back on."""
+        ...
+
+    @property
+    def control_channel(self) -> str:
+        """The channel drops are announced on."""
+        ...
+
+    @property
+    def closed(self) -> bool:
+        """Whether the store was closed."""
+        ...
+
+    def others_states(self) -> list[str]:
+        """Glob patterns matching every other node's states channel."""
+        ...
+
+    def apply(
+        self, name: str, version: int, info: str, evaluation: str, writer: int, kind: int
+    ) -> None:
+        """Take a published state of memory ``name`` (or hold it while a cycle runs)."""
+        ...
+
+    def restart(self, epoch: int) -> None:
+        """The namespace was dropped: every memory starts again from version 0."""
+        ...
+
+    def resynchronize(self) -> None:
+        """Put every shared memory back in step with Redis."""
+        ...
+
+    def check_namespace(self) -> None:
+        """Check that Redis still holds the namespace."""
+        ...
 
 
 class RedisListener:
@@ -32,7 +79,7 @@ class RedisListener:
 
     def __init__(
         self,
-        store: RedisStore,
+        store: ListenedStore,
         client: Any,
         *,
         timeout: float,

@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING
 from triune.errors import StoreError
 
 if TYPE_CHECKING:
-    from triune.stores._redis_batch import PendingWrite
+    from triune.stores._redis_pending import PendingWrite
 
 CALL_LIMIT = 512
 """The most writes one call of the write script takes, unless a single batch has more."""

@@ -10,7 +10,7 @@ from __future__ import annotations
 import logging
 import threading
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 from triune.errors import StoreError
 from triune.stores._shared_memory import SharedMemoryObject
@@ -18,38 +18,62 @@ from triune.stores._shared_memory import SharedMemoryObject
 log = logging.getLogger("triune.redis")
 
 
-class Recovery:
-    """The part of :class:`~triune.core.RedisStore` that puts it back in step with Redis."""
+class RecoveringStore(Protocol):
+    """What :class:`Recovery` asks of its store: its Redis, its shared memories, its keys."""
 
     node: int
     epoch: int
     url: str
     namespace: str
     scripts: dict[str, Any]
-    _client: Any
-    _objects: dict[str, SharedMemoryObject]
-    _unsettled: set[str]
-    _recovering: threading.RLock
+    client: Any
+    shared: dict[str, SharedMemoryObject]
+    unsettled: set[str]
 
-    if TYPE_CHECKING:  # the store's own, documented there
+    @property
+    def states_channel(self) -> str:
+        """The channel this node's writes are published on."""
+        ...
 
-        def _keys(self, what: str) -> str: ...
+    def keys_of(self, what: str) -> str:
+        """The Redis key of the namespace's ``what``."""
+        ...
 
-        def key(self, name: str) -> str: ...
+    def key(self, name: str) -> str:
+        """The Redis key of the memory ``name``."""
+        ...
 
-        @property
-        def states_channel(self) -> str: ...
+    def names(self) -> list[str]:
+        """Every memory of this node."""
+        ...
 
-        def names(self) -> list[str]: ...
+    def call(self, name: str, command: Callable[[], Any]) -> Any:
+        """Run a Redis command; a failure becomes a StoreError naming the memory."""
+        ...
 
-        def call(self, name: str, command: Callable[[], Any]) -> Any: ...
+    def claim_local(self, name: str) -> bool:
+        """Mark ``name`` as kept in process; False when another node shares it."""
+        ...
 
-        def _claim_local(self, name: str) -> bool: ...
+    def create_shared(self, name: str, encoded: str, evaluation: str) -> list[Any]:
+        """Create ``name`` in Redis (or find it there); its state."""
+        ...
 
-        def _create(self, name: str, encoded: str, evaluation: str) -> list[Any]: ...
+
+class Recovery:
+    """Puts a :class:`~triune.stores.RedisStore` back in step with Redis (see the module).
+
+    Args:
+        store: The store it recovers.
+    """
+
+    def __init__(self, store: RecoveringStore) -> None:
+        self._store = store
+        self._recovering = threading.RLock()
 
     def recover(self, name: str, reply: list[Any]) -> None:
         """Act on a write that Redis sent back: a drop happened, or Redis lost data."""
+        store = self._store
         kind = reply[0]
         if kind == b"dropped":
             self.restart(int(reply[1]))
@@ -57,7 +81,7 @@ class Recovery:
             log.warning(
                 "RedisStore node %s: Redis holds less than this node of %r (its data was lost "
                 "or flushed): putting this node's memories back",
-                self.node,
+                store.node,
                 name,
             )
             self.resynchronize()
@@ -70,30 +94,32 @@ class Recovery:
         A memory Redis lost (or holds at a lower version) is put back from this node; one
         Redis holds at a higher version is taken from Redis.
         """
+        store = self._store
         with self._recovering:
-            self.call(
+            store.call(
                 "(resync)",
-                lambda: self.scripts["floor"](keys=[self._keys("nodes")], args=[self.node]),
+                lambda: store.scripts["floor"](keys=[store.keys_of("nodes")], args=[store.node]),
             )
-            for name in self.names():
-                if name not in self._objects:
-                    self._claim_local(name)
-            for name, memory in list(self._objects.items()):
+            for name in store.names():
+                if name not in store.shared:
+                    store.claim_local(name)
+            for name, memory in list(store.shared.items()):
                 self._republish(name, memory)
-                self._unsettled.discard(name)
+                store.unsettled.discard(name)
 
     def _republish(self, name: str, memory: SharedMemoryObject) -> None:
+        store = self._store
         keys = [
-            self.key(name),
-            self.states_channel,
-            self._keys("epoch"),
-            self._keys("names:shared"),
+            store.key(name),
+            store.states_channel,
+            store.keys_of("epoch"),
+            store.keys_of("names:shared"),
         ]
         version, info, evaluation = memory.state()
-        reply = self.call(
+        reply = store.call(
             name,
-            lambda: self.scripts["republish"](
-                keys=keys, args=[version, info, evaluation, self.node, self.epoch, name]
+            lambda: store.scripts["republish"](
+                keys=keys, args=[version, info, evaluation, store.node, store.epoch, name]
             ),
         )
         if reply[0] == b"dropped":
@@ -102,21 +128,22 @@ class Recovery:
         held = int(reply[1])
         if int(reply[4]):
             log.warning(
-                "RedisStore node %s: put memory %r back at version %s", self.node, name, held
+                "RedisStore node %s: put memory %r back at version %s", store.node, name, held
             )
         memory.adopt(held, reply[2], reply[3], notify=held > version, force=held >= version)
 
     def restart(self, epoch: int) -> None:
         """The namespace was dropped: every memory starts again from version 0."""
+        store = self._store
         with self._recovering:
-            if epoch <= self.epoch:
+            if epoch <= store.epoch:
                 return
-            log.info("RedisStore node %s: the namespace was dropped; starting again", self.node)
-            self.epoch = epoch
-            for name, memory in list(self._objects.items()):
+            log.info("RedisStore node %s: the namespace was dropped; starting again", store.node)
+            store.epoch = epoch
+            for name, memory in list(store.shared.items()):
                 memory.forget_version()
                 _, info, evaluation = memory.state()
-                state = self._create(name, info, evaluation)
+                state = store.create_shared(name, info, evaluation)
                 memory.adopt(int(state[1]), state[2], state[3], notify=True)
 
     def check_namespace(self) -> None:
@@ -125,21 +152,22 @@ class Recovery:
         A memory with a write whose answer never came takes what Redis holds now (the
         write applied after all, or not).
         """
+        store = self._store
         with self._recovering:
-            for name in sorted(self._unsettled):
-                memory = self._objects.get(name)
+            for name in sorted(store.unsettled):
+                memory = store.shared.get(name)
                 if memory is not None:
                     self._republish(name, memory)
-                self._unsettled.discard(name)
-        epoch, nodes = self._client.mget(self._keys("epoch"), self._keys("nodes"))
-        if nodes is None or int(nodes) < self.node:  # lost: a new node could take this number
-            self.scripts["floor"](keys=[self._keys("nodes")], args=[self.node])
-        if self._objects and epoch is None:
+                store.unsettled.discard(name)
+        epoch, nodes = store.client.mget(store.keys_of("epoch"), store.keys_of("nodes"))
+        if nodes is None or int(nodes) < store.node:  # lost: a new node could take this number
+            store.scripts["floor"](keys=[store.keys_of("nodes")], args=[store.node])
+        if store.shared and epoch is None:
             log.warning(
                 "RedisStore node %s: Redis at %s lost the namespace %r (flushed, or restarted "
                 "without persistence): putting this node's memories back",
-                self.node,
-                self.url,
-                self.namespace,
+                store.node,
+                store.url,
+                store.namespace,
             )
             self.resynchronize()

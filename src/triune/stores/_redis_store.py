@@ -7,6 +7,7 @@ import logging
 import math
 import threading
 from collections.abc import Callable, Collection
+from contextlib import AbstractContextManager
 from typing import TYPE_CHECKING, Any
 
 import triune.stores._redis_scripts as scripts
@@ -16,8 +17,10 @@ from triune._extras import require
 from triune.core import Clock, InProcessStore, MemoryObject, check_evaluation
 from triune.errors import StoreError, ValidationError, WiringError
 from triune.stores._encoding import encode
-from triune.stores._redis_batch import Batching
+from triune.stores._redis_batch import Batcher
 from triune.stores._redis_listener import RedisListener, text
+from triune.stores._redis_outbox import Outbox
+from triune.stores._redis_pending import PendingWrite
 from triune.stores._redis_recovery import Recovery
 from triune.stores._shared_memory import SharedMemoryObject
 
@@ -43,7 +46,7 @@ def others(prefix: str, number: str) -> list[str]:
     return [*patterns, f"{prefix}{number}?*"]
 
 
-class RedisStore(Batching, Recovery, InProcessStore, Closing):
+class RedisStore(InProcessStore, Closing):
     """Memory objects shared by every mind that uses the same Redis server and namespace.
 
     Each mind (a *node*) keeps a local copy of every memory object it created; a write goes
@@ -135,8 +138,10 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         write_behind: bool = False,
     ) -> None:
         super().__init__()
-        self._start_batching(batching)
+        self.batches = batching
         self.coalesce = coalesce
+        self.batcher = Batcher(self, batching=batching, coalesce=coalesce)
+        """Groups this store's writes into batches (see :meth:`batch`)."""
         require(("redis",), "RedisStore")
         import redis
 
@@ -149,12 +154,12 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         ):
             if not math.isfinite(value) or value <= 0:
                 raise ValidationError(f"RedisStore: {label} must be > 0 seconds, got {value!r}")
-        self._redis_errors: tuple[type[Exception], ...] = (redis.RedisError,)
+        self.redis_errors: tuple[type[Exception], ...] = (redis.RedisError,)
         self._timeout_errors: tuple[type[Exception], ...] = (redis.TimeoutError,)
         self._prefix = f"triune:{namespace}"
         self.namespace = namespace
         self.url = url if client is None else repr(client)
-        self._client = client or redis.Redis.from_url(
+        self.client = client or redis.Redis.from_url(
             url, socket_timeout=timeout, socket_connect_timeout=timeout
         )
         self._timeout = timeout
@@ -163,16 +168,17 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         else:
             names = frozenset(share)
             self._shares = names.__contains__
-        self._objects: dict[str, SharedMemoryObject] = {}
-        self._unsettled: set[str] = set()
+        self.shared: dict[str, SharedMemoryObject] = {}
+        self.unsettled: set[str] = set()
         """Memories with a write whose answer never came (it may yet be applied)."""
         self._tokens = itertools.count(1)
         self._sync_tokens = itertools.count(1)
-        self._recovering = threading.RLock()
+        self.recovery = Recovery(self)
+        """Puts this store back in step with Redis (see :mod:`._redis_recovery`)."""
         self._stop = threading.Event()
         try:
             self.scripts = {
-                name: self._client.register_script(getattr(scripts, name.upper()))
+                name: self.client.register_script(getattr(scripts, name.upper()))
                 for name in (
                     "join",
                     "floor",
@@ -184,27 +190,28 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
                     "drop",
                 )
             }
-            node, epoch = self.scripts["join"](keys=[self._keys("nodes"), self._keys("epoch")])
+            node, epoch = self.scripts["join"](keys=[self.keys_of("nodes"), self.keys_of("epoch")])
             self.node, self.epoch = int(node), int(epoch)
             if write_behind:
-                self._write_behind()
+                self.batcher.write_behind(timeout)
             self._listener = RedisListener(
                 self,
-                self._client,
+                self.client,
                 timeout=timeout,
                 delay=reconnect_delay,
                 most=reconnect_max,
                 check_interval=check_interval,
-                errors=self._redis_errors,
+                errors=self.redis_errors,
             )
         except (redis.RedisError, StoreError) as exc:
-            self._client.close()
+            self.client.close()
             raise StoreError(f"RedisStore: cannot reach Redis at {self.url}: {exc}") from exc
         self._listener.start()
 
     # -- names -----------------------------------------------------------------------------
 
-    def _keys(self, what: str) -> str:
+    def keys_of(self, what: str) -> str:
+        """The Redis key of the namespace's ``what`` (its nodes, epoch, names)."""
         return f"{self._prefix}:{what}"
 
     def key(self, name: str) -> str:
@@ -268,7 +275,7 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         """
         self._check_free(name)
         if not self._shares(name):
-            if not self._claim_local(name):
+            if not self.claim_local(name):
                 raise WiringError(
                     f"memory {name!r}: another node of namespace {self.namespace!r} shares it "
                     "through Redis; share it here too, or pick another name"
@@ -278,29 +285,30 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         checked = repr(check_evaluation(evaluation, name))
         memory = SharedMemoryObject(self, name, clock)
         # Followed before it is read, so that no write between the two is missed.
-        self._objects[name] = memory
+        self.shared[name] = memory
         try:
-            state = self._create(name, encoded, checked)
+            state = self.create_shared(name, encoded, checked)
         except (StoreError, WiringError):
-            del self._objects[name]
+            del self.shared[name]
             raise
         memory.adopt(int(state[1]), state[2], state[3])
         self._keep(memory)
         return memory
 
-    def _claim_local(self, name: str) -> bool:
+    def claim_local(self, name: str) -> bool:
         """Mark ``name`` as kept in process; False when another node shares it."""
-        keys = [self._keys("names:shared"), self._keys("names:local")]
+        keys = [self.keys_of("names:shared"), self.keys_of("names:local")]
         return bool(
             int(self.call(name, lambda: self.scripts["claim_local"](keys=keys, args=[name])))
         )
 
-    def _create(self, name: str, encoded: str, evaluation: str) -> list[Any]:
+    def create_shared(self, name: str, encoded: str, evaluation: str) -> list[Any]:
+        """Create ``name`` in Redis (or find it there); its state, as the create script gives it."""
         keys = [
             self.key(name),
-            self._keys("names:shared"),
-            self._keys("names:local"),
-            self._keys("epoch"),
+            self.keys_of("names:shared"),
+            self.keys_of("names:local"),
+            self.keys_of("epoch"),
         ]
         for _ in range(3):
             state = self.call(
@@ -322,7 +330,7 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
     def remove(self, name: str) -> None:
         """Forget ``name`` in this mind; it stays in Redis for the other nodes."""
         super().remove(name)
-        self._objects.pop(name, None)
+        self.shared.pop(name, None)
 
     def encode(self, name: str, info: Any) -> str:
         """Return ``info`` as the JSON text Redis keeps, or raise naming the memory.
@@ -339,14 +347,14 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
     def write(self, name: str, args: list[str | int | bool], token: str) -> list[Any]:
         """Run the write script for one write; after a timeout, read back whether it was applied."""
         try:
-            return list(self.call(name, lambda: self.run_write([name], [args])))
+            return list(self.call(name, lambda: self.batcher.run_write([name], [args])))
         except StoreError as exc:
             if not isinstance(exc.__cause__, self._timeout_errors):
                 raise
         try:
-            held = self._client.hmget(self.key(name), "version", "info", "evaluation", "token")
-        except self._redis_errors as exc:
-            self._unsettled.add(name)
+            held = self.client.hmget(self.key(name), "version", "info", "evaluation", "token")
+        except self.redis_errors as exc:
+            self.unsettled.add(name)
             raise StoreError(
                 f"memory {name!r}: Redis at {self.url} did not answer within {self._timeout} s; "
                 "the write may still be applied: this node takes whatever Redis holds once "
@@ -379,7 +387,7 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
                 f"RedisStore node {self.node} is not connected to Redis at {self.url}: {self.error}"
             )
         token = next(self._sync_tokens)
-        self.call("(sync)", lambda: self._client.publish(self.sync_channel, token))
+        self.call("(sync)", lambda: self.client.publish(self.sync_channel, token))
         arrived = self._listener.wait_synced(token, limit)
         if not self._listener.connected.is_set():
             raise StoreError(f"RedisStore node {self.node} lost Redis at {self.url}: {self.error}")
@@ -389,7 +397,7 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
     def shared_names(self) -> list[str]:
         """The names of every memory object shared in this namespace, by any node, sorted."""
         start = len(self.key(""))
-        keys = self.call("(names)", lambda: self._client.keys(self.key("*")))
+        keys = self.call("(names)", lambda: self.client.keys(self.key("*")))
         return sorted(text(key)[start:] for key in keys)
 
     def drop(self) -> None:
@@ -401,8 +409,8 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         """
         if self.outbox is not None:
             self.outbox.flush()
-        keys = self.call("(drop)", lambda: self._client.keys(self.key("*")))
-        names = [self._keys("epoch"), self._keys("names:shared"), self._keys("names:local")]
+        keys = self.call("(drop)", lambda: self.client.keys(self.key("*")))
+        names = [self.keys_of("epoch"), self.keys_of("names:shared"), self.keys_of("names:local")]
         epoch = self.call(
             "(drop)",
             lambda: self.scripts["drop"](keys=[*names, *keys], args=[self.control_channel]),
@@ -419,7 +427,7 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         finally:
             self._stop.set()
             self._listener.close()
-            self._client.close()
+            self.client.close()
 
     def call(self, name: str, command: Callable[[], Any]) -> Any:
         """Run a Redis command; a failure becomes a :class:`StoreError` naming the memory."""
@@ -427,8 +435,58 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
             raise StoreError(f"memory {name!r}: the RedisStore is closed")
         try:
             return command()
-        except self._redis_errors as exc:
+        except self.redis_errors as exc:
             raise StoreError(f"memory {name!r}: Redis at {self.url} failed: {exc}") from exc
+
+    # -- its parts: batches (Batcher) and recovery (Recovery) -------------------------------
+
+    def batch(self, hold_remote: bool = False) -> AbstractContextManager[None]:
+        """Group this thread's writes until the block ends; send them in one round trip then.
+
+        With ``hold_remote`` the writes of other nodes are also held until then. A batch
+        inside a batch of the same thread belongs to the outer one. Made with
+        ``batching=False``, a store sends each write when it is made, and a batch changes
+        nothing.
+
+        Raises:
+            StoreError: when the block ends, Redis failed: the writes may not have reached
+                it, and this node takes whatever Redis holds for those memories once it
+                answers again.
+        """
+        return self.batcher.batch(hold_remote)
+
+    def pending(self) -> list[PendingWrite] | None:
+        """This thread's open batch, or ``None`` outside one."""
+        return self.batcher.pending()
+
+    @property
+    def outbox(self) -> Outbox | None:
+        """With write-behind, the writes not yet sent."""
+        return self.batcher.outbox
+
+    def write_args(self, write: PendingWrite, token: str) -> list[str | int | bool]:
+        """What the write script takes of ``write``, from its memory's version now."""
+        return self.batcher.write_args(write, token)
+
+    def unsettle(self, names: list[str]) -> None:
+        """Note that writes of ``names`` got no answer (they may yet be applied)."""
+        self.unsettled.update(names)
+
+    def recover(self, name: str, reply: list[Any]) -> None:
+        """Act on a write that Redis sent back: a drop happened, or Redis lost data."""
+        self.recovery.recover(name, reply)
+
+    def resynchronize(self) -> None:
+        """Put every shared memory back in step with Redis: the highest version wins."""
+        self.recovery.resynchronize()
+
+    def restart(self, epoch: int) -> None:
+        """The namespace was dropped: every memory starts again from version 0."""
+        self.recovery.restart(epoch)
+
+    def check_namespace(self) -> None:
+        """Check that Redis still holds the namespace; put this node's memories back if not."""
+        self.recovery.check_namespace()
 
     # -- what the listener hands over -------------------------------------------------------
 
@@ -436,7 +494,7 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         self, name: str, version: int, info: str, evaluation: str, writer: int, kind: int
     ) -> None:
         """Take a published state of memory ``name``, or hold it while a stepped cycle runs."""
-        if not self.publish_held((name, version, info, evaluation, writer, kind)):
+        if not self.batcher.publish_held((name, version, info, evaluation, writer, kind)):
             self.take(name, version, info, evaluation, writer, kind)
 
     def take(
@@ -447,7 +505,7 @@ class RedisStore(Batching, Recovery, InProcessStore, Closing):
         A write (kind 0), a checkpoint put back (1, taken as it is) or a state a node put back (2,
         which wins a tie when its node number is lower).
         """
-        memory = self._objects.get(name)
+        memory = self.shared.get(name)
         if memory is None:
             return
         try:

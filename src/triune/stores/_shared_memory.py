@@ -3,14 +3,64 @@
 from __future__ import annotations
 
 import json
-from typing import TYPE_CHECKING, Any
+from collections.abc import Callable
+from typing import Any, Protocol
 
 from triune.core import Clock, MemoryObject, Reading, check_evaluation
 from triune.errors import StoreError
-from triune.stores._redis_batch import PendingWrite
+from triune.stores._redis_outbox import Outbox
+from triune.stores._redis_pending import PendingWrite
 
-if TYPE_CHECKING:
-    from triune.stores._redis_store import RedisStore
+
+class SharingStore(Protocol):
+    """What a shared memory asks of the store it is shared through (a :class:`RedisStore`)."""
+
+    node: int
+    url: str
+    scripts: dict[str, Any]
+
+    @property
+    def states_channel(self) -> str:
+        """The channel this node's writes are published on."""
+        ...
+
+    @property
+    def outbox(self) -> Outbox | None:
+        """With write-behind, the writes not yet sent."""
+        ...
+
+    def pending(self) -> list[PendingWrite] | None:
+        """This thread's open batch, or ``None`` outside one."""
+        ...
+
+    def key(self, name: str) -> str:
+        """The Redis key of the memory ``name``."""
+        ...
+
+    def encode(self, name: str, info: Any) -> str:
+        """``info`` as the JSON text Redis keeps, or raise naming the memory."""
+        ...
+
+    def new_token(self) -> str:
+        """A mark no other write carries."""
+        ...
+
+    def write(self, name: str, args: list[str | int | bool], token: str) -> list[Any]:
+        """Run the write script for one write."""
+        ...
+
+    def write_args(self, write: PendingWrite, token: str) -> list[str | int | bool]:
+        """What the write script takes of ``write``."""
+        ...
+
+    def recover(self, name: str, reply: list[Any]) -> None:
+        """Act on a write that Redis sent back: a drop happened, or Redis lost data."""
+        ...
+
+    def call(self, name: str, command: Callable[[], Any]) -> Any:
+        """Run a Redis command; a failure becomes a StoreError naming the memory."""
+        ...
+
 
 _State = tuple[int, bytes | str, bytes | str, float]
 """A shared state: version, info (JSON), evaluation, and when this node took it."""
@@ -27,7 +77,7 @@ class SharedMemoryObject(MemoryObject):
 
     __slots__ = ("_in_flight", "_landed", "_stashed", "_store")
 
-    def __init__(self, store: RedisStore, name: str, clock: Clock) -> None:
+    def __init__(self, store: SharingStore, name: str, clock: Clock) -> None:
         super().__init__(name, None, 0.0, clock=clock)
         self._store = store
         self._version = -1  # below any shared version, until the store adopts the first
