@@ -12,26 +12,15 @@ from triune.core._groups import GroupContents
 from triune.core._memory import Memory
 from triune.core._memory_container import MemoryContainer
 from triune.core._memory_object import MemoryObject
+from triune.core._mind_state import Mind as SavedMind
 from triune.core._workspace import GlobalWorkspace
 
 
-class Mind(Protocol):
-    """What a snapshot reads of a mind."""
+class Mind(SavedMind, Protocol):
+    """What a snapshot reads of a mind: what saving it reads, and its groups and failures."""
 
     @property
     def mode(self) -> str: ...
-
-    @property
-    def seed(self) -> int | None: ...
-
-    @property
-    def step_count(self) -> int: ...
-
-    @property
-    def memories(self) -> tuple[Memory, ...]: ...
-
-    @property
-    def codelets(self) -> tuple[Codelet, ...]: ...
 
     @property
     def group_names(self) -> tuple[str, ...]: ...
