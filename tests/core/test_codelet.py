@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from triune import Codelet, Mind, codelet
-from triune.core import Binding
+from triune.core import Binding, MindHost
 from triune.errors import StateError, ValidationError, WiringError
 
 
@@ -155,7 +155,7 @@ def test_the_generator_is_seeded_by_the_mind_seed_and_the_name() -> None:
     assert list(Counter("a").rng.random(2)) == list(Counter("a").rng.random(2))
 
 
-def bound(c: Codelet) -> tuple[Binding | None, Mind | None]:
+def bound(c: Codelet) -> tuple[Binding | None, MindHost | None]:
     return c.binding, c.mind  # read afresh: the type checker keeps no narrowing across calls
 
 

@@ -216,8 +216,9 @@ def test_a_codelet_inserted_during_a_cycle_runs_from_the_next_one() -> None:
 
     class Spawner(Codelet):
         def proc(self) -> None:
-            if self.mind is not None and self.mind.step_count == 1:
-                self.mind.insert_codelet(Append("child", outputs=["log"]))
+            mind = self.mind
+            if isinstance(mind, Mind) and mind.step_count == 1:  # a codelet that builds
+                mind.insert_codelet(Append("child", outputs=["log"]))
 
     mind.insert_codelet(Spawner())
     mind.run(3)
