@@ -24,7 +24,7 @@ from triune.assistive._assembly import suggestion_of
 from triune.assistive._building import Building
 from triune.assistive._controller import Controller, ObjectiveFeed
 from triune.bn import NetworkBinding, Parameters, step_json
-from triune.core import Codelet, Event, Group, MemoryWritten, Mind
+from triune.core import Codelet, Group, Memory, Mind
 
 
 class ControllerInput(Codelet):
@@ -110,14 +110,14 @@ class MindSuggestionAgent(SuggestionAgent):
     ) -> None:
         super().__init__(building, agenda=agenda, parameters=parameters, stream=stream, keep=keep)
         mind = self.mind = Mind(seed=seed)
-        mind.create_memory_object("suggestion", None, group=Group.BODY_INTERFACE)
+        suggestion = mind.create_memory_object("suggestion", None, group=Group.BODY_INTERFACE)
         binding = self.binding = NetworkBinding(
             mind, self.network, group=Group.CENTRAL_EXECUTIVE, keep=keep
         )
         """The network's codelets in the mind."""
         mind.insert_codelet(ControllerInput(self.controller), before=binding.codelets[0])
         self.output = mind.insert_codelet(SuggestionOutput())
-        mind.events.subscribe(self._suggestion_written, kinds=[MemoryWritten])
+        suggestion.add_observer(self._suggestion_written)  # this memory only: no event bus
 
     def advise(self, weights: Mapping[str, float]) -> None:
         self.binding.advise(weights)
@@ -132,7 +132,5 @@ class MindSuggestionAgent(SuggestionAgent):
             )
         )
 
-    def _suggestion_written(self, event: Event) -> None:
-        assert isinstance(event, MemoryWritten)
-        if event.memory == "suggestion":
-            self._suggested(event.value, self.binding.selected.info)
+    def _suggestion_written(self, suggestion: Memory) -> None:
+        self._suggested(suggestion.info, self.binding.selected.info)
