@@ -71,11 +71,12 @@ def private_reads(tree: ast.AST, name: str) -> list[tuple[str, str]]:
     """Each ``x._attribute`` where ``x`` is not ``self`` or ``cls``: where (for ``EXEMPT``:
     ``module:function`` and ``module:._attribute``) and the line read."""
     found = []
-    functions: dict[ast.AST, str] = {}
+    functions: dict[ast.AST, str] = {}  # each node's innermost function (walks go outside in)
     for node in ast.walk(tree):
         if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
             for inner in ast.walk(node):
-                functions.setdefault(inner, node.name) if inner is not node else None
+                if inner is not node:
+                    functions[inner] = node.name
     for node in ast.walk(tree):
         if not isinstance(node, ast.Attribute) or not node.attr.startswith("_"):
             continue
@@ -129,20 +130,11 @@ def circles(graph: dict[str, set[str]]) -> list[list[str]]:
     return sorted(out)
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
-    parser.add_argument(
-        "--check",
-        nargs="?",
-        const=",".join(KINDS),
-        default="",
-        help="exit 1 on an offender of these kinds (comma-separated; all when none is named)",
-    )
-    parser.add_argument("--summary", action="store_true", help="the counts alone")
-    args = parser.parse_args()
-    checked = {kind for kind in args.check.split(",") if kind}
-    if checked - set(KINDS):
-        parser.error(f"--check: unknown kind(s) {', '.join(sorted(checked - set(KINDS)))}")
+def read_source() -> tuple[
+    dict[str, set[str]], list[tuple[int, str]], list[tuple[int, str]], list[str]
+]:
+    """Every module's imports of other modules of ``src/`` (type-only ones included), the long
+    modules and functions, and the private reads not exempt, from the files as they are."""
     graph: dict[str, set[str]] = {}
     long_modules: list[tuple[int, str]] = []
     long_functions: list[tuple[int, str]] = []
@@ -166,6 +158,24 @@ def main() -> int:
     # a package depends on the modules it imports; ``from pkg import name`` names a module
     # only when ``pkg.name`` is one
     graph = {m: {t for t in targets if t in modules and t != m} for m, targets in graph.items()}
+    return graph, long_modules, long_functions, private
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
+    parser.add_argument(
+        "--check",
+        nargs="?",
+        const=",".join(KINDS),
+        default="",
+        help="exit 1 on an offender of these kinds (comma-separated; all when none is named)",
+    )
+    parser.add_argument("--summary", action="store_true", help="the counts alone")
+    args = parser.parse_args()
+    checked = {kind for kind in args.check.split(",") if kind}
+    if checked - set(KINDS):
+        parser.error(f"--check: unknown kind(s) {', '.join(sorted(checked - set(KINDS)))}")
+    graph, long_modules, long_functions, private = read_source()
     found = circles(graph)
     over = sum(1 for length, _ in long_functions if length > FUNCTION_LINES[1])
     if args.summary:

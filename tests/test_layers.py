@@ -42,16 +42,8 @@ def _shape() -> Any:
 
 
 def test_no_module_of_src_is_in_an_import_circle_counting_type_only_imports() -> None:
-    import ast
-
     shape = _shape()
-    graph = {}
-    for path in sorted((ROOT / "src").rglob("*.py")):
-        name = shape.module_name(path)
-        tree = ast.parse(path.read_text(encoding="utf-8"))
-        graph[name] = shape.imports_of(tree, name, path.name == "__init__.py")
-    modules = set(graph)
-    graph = {m: {t for t in ts if t in modules and t != m} for m, ts in graph.items()}
+    graph, _, _, _ = shape.read_source()
     assert shape.circles(graph) == []
     assert (ROOT / "pyproject.toml").read_text().count('type = "acyclic_siblings"') == 1
 
@@ -75,13 +67,7 @@ def test_no_module_reads_another_objects_private_attribute() -> None:
     import ast
 
     shape = _shape()
-    reads = [
-        read
-        for path in sorted((ROOT / "src").rglob("*.py"))
-        for _, read in shape.private_reads(
-            ast.parse(path.read_text(encoding="utf-8")), shape.module_name(path)
-        )
-    ]
+    _, _, _, reads = shape.read_source()
     assert reads == []
     sample = ast.parse("def f(store):\n    return store._local, self._own, row._asdict()\n")
     assert [r for _, r in shape.private_reads(sample, "m")] == ["m:2: store._local"]

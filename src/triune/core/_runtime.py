@@ -100,7 +100,7 @@ class MindRuntime:
 
     def now(self) -> float:
         """The mind's clock: the cycle number in stepped mode, epoch seconds in real time."""
-        return time.time() if self._real_time.running else float(self._stepper.step_count)
+        return self._clock()
 
     def step(self) -> int:
         """Run one cognitive cycle and return its number (1 for the first).

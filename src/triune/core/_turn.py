@@ -73,7 +73,6 @@ class TurnTaker(ABC):
         self._threshold = check_unit_interval(threshold, name, "threshold")
         self._on_change = bool(on_change)
         self._calc = computes_activation
-        self._plain = not (computes_activation or self._on_change)
         self._plain_host: TurnHost | None = None
         """The host, when the turn is the commonest one (activation kept, not on change)."""
         self._turn_host: TurnHost | None = None
@@ -188,7 +187,7 @@ class TurnTaker(ABC):
     def _enter(self, host: TurnHost | None, changed: threading.Event | None) -> None:
         """Take turns in ``host`` from now on (``None``: in no mind), waking on ``changed``."""
         self._turn_host = host
-        self._plain_host = host if self._plain else None
+        self._plain_host = None if self._calc or self._on_change else host
         self._inputs_written = changed
 
     @staticmethod

@@ -64,15 +64,23 @@ class GlobalWorkspace(Codelet):
         self.history: list[Spotlight] = []
         """The latest decisions, oldest first."""
         self._cursor = 0
+        self._checked: Coalesced | None = None
+
+    def _coalesced(self) -> Coalesced:
+        """The mind, once checked to form coalitions (the check costs tens of microseconds)."""
+        mind = self.mind
+        if self._checked is None or mind is not self._checked:
+            if not isinstance(mind, Coalesced):
+                raise StateError(
+                    f"codelet {self.name!r} must be inserted in a mind (one that forms "
+                    "coalitions) to broadcast"
+                )
+            self._checked = mind
+        return self._checked
 
     def proc(self) -> None:
         """Pick a coalition and broadcast its outputs."""
-        mind = self.mind
-        if not isinstance(mind, Coalesced):
-            raise StateError(
-                f"codelet {self.name!r} must be inserted in a mind (one that forms coalitions) "
-                "to broadcast"
-            )
+        mind = self._coalesced()
         candidates = [
             co
             for co in mind.coalitions()

@@ -138,10 +138,9 @@ class RedisStore(InProcessStore, Closing):
         write_behind: bool = False,
     ) -> None:
         super().__init__()
-        self.batches = batching
-        self.coalesce = coalesce
         self.batcher = Batcher(self, batching=batching, coalesce=coalesce)
         """Groups this store's writes into batches (see :meth:`batch`)."""
+        self.batches = batching  # a plain attribute: the schedulers read it every cycle
         require(("redis",), "RedisStore")
         import redis
 
@@ -458,6 +457,11 @@ class RedisStore(InProcessStore, Closing):
     def pending(self) -> list[PendingWrite] | None:
         """This thread's open batch, or ``None`` outside one."""
         return self.batcher.pending()
+
+    @property
+    def coalesce(self) -> bool:
+        """Whether the writes of one memory in one batch become one shared version."""
+        return self.batcher.coalesce
 
     @property
     def outbox(self) -> Outbox | None:
