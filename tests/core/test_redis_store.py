@@ -279,7 +279,7 @@ def test_errors_name_the_server_the_memory_and_the_field(redis_url: str) -> None
 def test_a_node_listens_to_every_other_nodes_writes_and_not_its_own(
     redis_url: str, number: str
 ) -> None:
-    from triune.stores._redis_store import glob_escaped, others
+    from triune.stores._redis_keys import glob_escaped, others
 
     client = redis.Redis.from_url(redis_url)
     prefix = "triune:a*b[1]?:states:"  # a namespace with glob characters in it

@@ -22,6 +22,7 @@ from types import TracebackType
 from typing import Any, Protocol
 
 from triune.errors import StoreError
+from triune.stores._redis_keys import RedisKeys
 from triune.stores._redis_outbox import Outbox
 from triune.stores._redis_pending import PendingWrite, Published
 
@@ -34,6 +35,7 @@ class BatchTarget(Protocol):
     url: str
     scripts: dict[str, Any]
     redis_errors: tuple[type[Exception], ...]
+    keys: RedisKeys
 
     @property
     def states_channel(self) -> str:
@@ -42,10 +44,6 @@ class BatchTarget(Protocol):
 
     def key(self, name: str) -> str:
         """The Redis key of the memory ``name``."""
-        ...
-
-    def keys_of(self, what: str) -> str:
-        """The Redis key of the namespace's ``what``."""
         ...
 
     def new_token(self) -> str:
@@ -171,7 +169,7 @@ class Batcher:
     def run_write(self, names: list[str], each: list[list[str | int | bool]]) -> Any:
         """Run the write script on the writes ``each`` (of the memories ``names``), in order."""
         target = self._target
-        keys = [target.keys_of("epoch"), target.states_channel, *map(target.key, names)]
+        keys = [target.keys.of("epoch"), target.states_channel, *map(target.key, names)]
         return target.scripts["write"](
             keys=keys, args=[target.node, target.epoch, json.dumps(each)]
         )

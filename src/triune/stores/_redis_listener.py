@@ -9,6 +9,7 @@ import time
 from typing import Any, Protocol
 
 from triune.errors import StoreError
+from triune.stores._redis_keys import RedisKeys
 
 log = logging.getLogger("triune.redis")
 
@@ -24,29 +25,11 @@ class ListenedStore(Protocol):
     node: int
     url: str
     namespace: str
-
-    @property
-    def states_prefix(self) -> str:
-        """What every node's states channel starts with."""
-        ...
-
-    @property
-    def sync_channel(self) -> str:
-        """The channel this node's sync markers come back on."""
-        ...
-
-    @property
-    def control_channel(self) -> str:
-        """The channel drops are announced on."""
-        ...
+    keys: RedisKeys
 
     @property
     def closed(self) -> bool:
         """Whether the store was closed."""
-        ...
-
-    def others_states(self) -> list[str]:
-        """Glob patterns matching every other node's states channel."""
         ...
 
     def apply(
@@ -99,7 +82,7 @@ class RedisListener:
         self._synced = 0
         self._synced_changed = threading.Condition()
         self._stop = threading.Event()
-        self._states = store.states_prefix
+        self._states = store.keys.states_prefix
         self._pubsub = self._subscribe()
         self.connected.set()
         self._thread = threading.Thread(
@@ -130,9 +113,9 @@ class RedisListener:
         store = self.store
         pubsub = self.client.pubsub()
         try:
-            patterns = store.others_states()
+            patterns = store.keys.others_states()
             pubsub.psubscribe(*patterns)
-            pubsub.subscribe(store.sync_channel, store.control_channel)
+            pubsub.subscribe(store.keys.sync_channel, store.keys.control_channel)
             # Until Redis confirms them, a write published meanwhile could pass this node by.
             deadline = time.monotonic() + self.timeout
             count = len(patterns) + 2
@@ -173,11 +156,11 @@ class RedisListener:
             for at in range(0, len(states), 4):
                 name, version, info, evaluation = states[at : at + 4]
                 store.apply(name, int(version), info, evaluation, int(writer), int(kind))
-        elif channel == store.sync_channel:
+        elif channel == store.keys.sync_channel:
             with self._synced_changed:
                 self._synced = max(self._synced, int(data))
                 self._synced_changed.notify_all()
-        elif channel == store.control_channel:
+        elif channel == store.keys.control_channel:
             store.restart(int(data))
 
     def _lost(self, exc: BaseException) -> None:

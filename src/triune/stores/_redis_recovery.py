@@ -13,6 +13,7 @@ from collections.abc import Callable
 from typing import Any, Protocol
 
 from triune.errors import StoreError
+from triune.stores._redis_keys import RedisKeys
 from triune.stores._shared_memory import SharedMemoryObject
 
 log = logging.getLogger("triune.redis")
@@ -29,14 +30,11 @@ class RecoveringStore(Protocol):
     client: Any
     shared: dict[str, SharedMemoryObject]
     unsettled: set[str]
+    keys: RedisKeys
 
     @property
     def states_channel(self) -> str:
         """The channel this node's writes are published on."""
-        ...
-
-    def keys_of(self, what: str) -> str:
-        """The Redis key of the namespace's ``what``."""
         ...
 
     def key(self, name: str) -> str:
@@ -98,7 +96,7 @@ class Recovery:
         with self._recovering:
             store.call(
                 "(resync)",
-                lambda: store.scripts["floor"](keys=[store.keys_of("nodes")], args=[store.node]),
+                lambda: store.scripts["floor"](keys=[store.keys.of("nodes")], args=[store.node]),
             )
             for name in store.names():
                 if name not in store.shared:
@@ -112,8 +110,8 @@ class Recovery:
         keys = [
             store.key(name),
             store.states_channel,
-            store.keys_of("epoch"),
-            store.keys_of("names:shared"),
+            store.keys.of("epoch"),
+            store.keys.of("names:shared"),
         ]
         version, info, evaluation = memory.state()
         reply = store.call(
@@ -159,9 +157,9 @@ class Recovery:
                 if memory is not None:
                     self._republish(name, memory)
                 store.unsettled.discard(name)
-        epoch, nodes = store.client.mget(store.keys_of("epoch"), store.keys_of("nodes"))
+        epoch, nodes = store.client.mget(store.keys.of("epoch"), store.keys.of("nodes"))
         if nodes is None or int(nodes) < store.node:  # lost: a new node could take this number
-            store.scripts["floor"](keys=[store.keys_of("nodes")], args=[store.node])
+            store.scripts["floor"](keys=[store.keys.of("nodes")], args=[store.node])
         if store.shared and epoch is None:
             log.warning(
                 "RedisStore node %s: Redis at %s lost the namespace %r (flushed, or restarted "

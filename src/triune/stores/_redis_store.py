@@ -18,6 +18,7 @@ from triune.core import Clock, InProcessStore, MemoryObject, check_evaluation
 from triune.errors import StoreError, ValidationError, WiringError
 from triune.stores._encoding import encode
 from triune.stores._redis_batch import Batcher
+from triune.stores._redis_keys import RedisKeys
 from triune.stores._redis_listener import RedisListener, text
 from triune.stores._redis_outbox import Outbox
 from triune.stores._redis_pending import PendingWrite
@@ -28,22 +29,6 @@ if TYPE_CHECKING:
     import redis
 
 log = logging.getLogger("triune.redis")
-
-
-def glob_escaped(text: str) -> str:
-    """``text`` matched literally by a Redis glob pattern."""
-    return "".join(f"\\{c}" if c in "\\*?[]^" else c for c in text)
-
-
-def others(prefix: str, number: str) -> list[str]:
-    """Glob patterns that together match ``prefix`` followed by any number but ``number``.
-
-    A number that differs first at some digit, one that is a part of ``number`` from its
-    start, and one that begins with ``number`` and goes on: each matches exactly one.
-    """
-    patterns = [f"{prefix}{number[:i]}[^{number[i]}]*" for i in range(len(number))]
-    patterns += [f"{prefix}{number[:i]}" for i in range(1, len(number))]
-    return [*patterns, f"{prefix}{number}?*"]
 
 
 class RedisStore(InProcessStore, Closing):
@@ -63,25 +48,13 @@ class RedisStore(InProcessStore, Closing):
     back the same (NaN and infinities, mappings with keys other than text, other objects)
     is refused with a :class:`ValidationError` and nothing is written.
 
-    Batches: the writes codelets make during a stepped cycle (or one real-time turn) change
-    this node's copies at once, and go to Redis together when the cycle (the turn) ends, in
-    one round trip (one call of the write script, one message to the other nodes); each still
-    takes its own shared version, in the order it was made, unless the store coalesces, and
-    no other node's write comes between them. What other nodes write during a stepped cycle
-    is taken when it ends, after its own writes are sent, so every codelet of a cycle sees
-    the same state of the others. A shared version is known once its batch is sent: until then
-    :attr:`~triune.core.MemoryObject.version` stays the last one Redis gave. Writes made
-    outside a batch (by code outside a mind's schedulers) are sent at once. :meth:`sync`
-    returns once every write published before it has reached this mind, as without batches.
-
-    Faults: when the connection to Redis breaks, the node reconnects with backoff, listens
-    again, and puts each shared memory back in step with Redis (the highest version wins).
-    When Redis lost its data (a restart without persistence) the nodes put their own states
-    back, the highest version winning and a tie going to the lower node number, and log a
-    warning. A write is never skipped: it is applied, or :meth:`SharedMemoryObject.set`
-    raises :class:`StoreError` (for a write in a batch, the end of the batch raises it:
-    ``mind.step()``, or the real-time codelet's turn records it as its failure).
-    :meth:`drop` starts the namespace clean.
+    Batches: the writes of a stepped cycle (or of one real-time turn) change this node's copies
+    at once and go to Redis together when it ends, in one round trip, each still its own shared
+    version in order (unless ``coalesce``); other nodes' writes during a stepped cycle are taken
+    when it ends. Faults: the node reconnects with backoff and puts each shared memory back in
+    step with Redis, the highest version winning; a write is applied, or raises
+    :class:`StoreError` (for a write in a batch, the end of the batch does). The manual's
+    chapter on the core (docs/core.md) gives both in full.
 
     Args:
         url: Where the Redis server is, for example ``redis://127.0.0.1:6379/0``.
@@ -155,7 +128,8 @@ class RedisStore(InProcessStore, Closing):
                 raise ValidationError(f"RedisStore: {label} must be > 0 seconds, got {value!r}")
         self.redis_errors: tuple[type[Exception], ...] = (redis.RedisError,)
         self._timeout_errors: tuple[type[Exception], ...] = (redis.TimeoutError,)
-        self._prefix = f"triune:{namespace}"
+        self.keys = RedisKeys(f"triune:{namespace}")
+        """This node's keys and channels in Redis (its number known once it joined)."""
         self.namespace = namespace
         self.url = url if client is None else repr(client)
         self.client = client or redis.Redis.from_url(
@@ -189,8 +163,9 @@ class RedisStore(InProcessStore, Closing):
                     "drop",
                 )
             }
-            node, epoch = self.scripts["join"](keys=[self.keys_of("nodes"), self.keys_of("epoch")])
+            node, epoch = self.scripts["join"](keys=[self.keys.of("nodes"), self.keys.of("epoch")])
             self.node, self.epoch = int(node), int(epoch)
+            self.keys = RedisKeys(self.keys.prefix, self.node)
             if write_behind:
                 self.batcher.write_behind(timeout)
             self._listener = RedisListener(
@@ -209,41 +184,14 @@ class RedisStore(InProcessStore, Closing):
 
     # -- names -----------------------------------------------------------------------------
 
-    def keys_of(self, what: str) -> str:
-        """The Redis key of the namespace's ``what`` (its nodes, epoch, names)."""
-        return f"{self._prefix}:{what}"
-
     def key(self, name: str) -> str:
         """The Redis key of the memory ``name``."""
-        return f"{self._prefix}:memory:{name}"
-
-    @property
-    def states_prefix(self) -> str:
-        """What every node's states channel starts with; the node's number follows."""
-        return f"{self._prefix}:states:"
+        return self.keys.memory(name)
 
     @property
     def states_channel(self) -> str:
         """The channel this node's writes are published on, a message a batch."""
-        return f"{self.states_prefix}{self.node}"
-
-    def others_states(self) -> list[str]:
-        """Glob patterns matching every other node's states channel, and not this node's.
-
-        A node does not need its own writes back (it took them from Redis's answer), and
-        waking its listener for each costs more than the rest of a write.
-        """
-        return others(glob_escaped(self.states_prefix), str(self.node))
-
-    @property
-    def sync_channel(self) -> str:
-        """The channel this node's sync markers come back on."""
-        return f"{self._prefix}:sync:{self.node}"
-
-    @property
-    def control_channel(self) -> str:
-        """The channel drops are announced on."""
-        return f"{self._prefix}:control"
+        return self.keys.states_channel
 
     @property
     def error(self) -> BaseException | None:
@@ -296,7 +244,7 @@ class RedisStore(InProcessStore, Closing):
 
     def claim_local(self, name: str) -> bool:
         """Mark ``name`` as kept in process; False when another node shares it."""
-        keys = [self.keys_of("names:shared"), self.keys_of("names:local")]
+        keys = [self.keys.of("names:shared"), self.keys.of("names:local")]
         return bool(
             int(self.call(name, lambda: self.scripts["claim_local"](keys=keys, args=[name])))
         )
@@ -305,9 +253,9 @@ class RedisStore(InProcessStore, Closing):
         """Create ``name`` in Redis (or find it there); its state, as the create script gives it."""
         keys = [
             self.key(name),
-            self.keys_of("names:shared"),
-            self.keys_of("names:local"),
-            self.keys_of("epoch"),
+            self.keys.of("names:shared"),
+            self.keys.of("names:local"),
+            self.keys.of("epoch"),
         ]
         for _ in range(3):
             state = self.call(
@@ -386,7 +334,7 @@ class RedisStore(InProcessStore, Closing):
                 f"RedisStore node {self.node} is not connected to Redis at {self.url}: {self.error}"
             )
         token = next(self._sync_tokens)
-        self.call("(sync)", lambda: self.client.publish(self.sync_channel, token))
+        self.call("(sync)", lambda: self.client.publish(self.keys.sync_channel, token))
         arrived = self._listener.wait_synced(token, limit)
         if not self._listener.connected.is_set():
             raise StoreError(f"RedisStore node {self.node} lost Redis at {self.url}: {self.error}")
@@ -409,10 +357,10 @@ class RedisStore(InProcessStore, Closing):
         if self.outbox is not None:
             self.outbox.flush()
         keys = self.call("(drop)", lambda: self.client.keys(self.key("*")))
-        names = [self.keys_of("epoch"), self.keys_of("names:shared"), self.keys_of("names:local")]
+        names = [self.keys.of("epoch"), self.keys.of("names:shared"), self.keys.of("names:local")]
         epoch = self.call(
             "(drop)",
-            lambda: self.scripts["drop"](keys=[*names, *keys], args=[self.control_channel]),
+            lambda: self.scripts["drop"](keys=[*names, *keys], args=[self.keys.control_channel]),
         )
         self.restart(int(epoch))
 
