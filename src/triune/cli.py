@@ -171,7 +171,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
 def _cmd_inspect(args: argparse.Namespace) -> int:
     require_web()  # before the user's function runs
-    from triune.inspector import InspectorServer, keep_network_file
+    from triune.inspector import Endpoint, InspectorServer, Running, keep_network_file
 
     check_serving(args)
     network = args.target.endswith((".yaml", ".yml", ".json"))
@@ -189,15 +189,12 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
         mind = load_mind(args.target, args.seed)
     server = InspectorServer(
         mind,
-        host=args.host,
-        port=args.port,
-        speed=args.speed,
-        limit=args.steps,
+        endpoint=Endpoint.of(args),
+        running=Running(
+            speed=args.speed, limit=args.steps, real_time=args.real_time, tick=args.tick
+        ),
         trace=args.record,
-        allow_remote=args.allow_remote,
         scenario=scenario,
-        real_time=args.real_time,
-        tick=args.tick,
     )
     with contextlib.ExitStack() as stack:
         if args.record:

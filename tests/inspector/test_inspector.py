@@ -19,7 +19,7 @@ from tests import web_client
 from tests.web_client import bearer
 from triune import GlobalWorkspace, Mind, codelet
 from triune.errors import FileFormatError
-from triune.inspector import InspectorServer, ReplayServer, mind_json
+from triune.inspector import InspectorServer, ReplayServer, Running, mind_json
 from triune.trace import TraceRecorder
 
 pytest.importorskip("starlette")
@@ -449,3 +449,19 @@ def test_without_signing_in_every_route_is_refused_and_never_shows_the_token(
         code, body = web_client.get(server.url + path, None, **headers)
         assert code == 401 and b"sign" in body.lower()
         assert server.token.encode() not in body
+
+
+def test_the_servers_options_come_in_groups_and_the_old_keywords_warn() -> None:
+    from triune.inspector import Endpoint, Runner
+
+    with InspectorServer(
+        counting_mind(), endpoint=Endpoint(token="t0k"), running=Running(speed=3.0, limit=5)
+    ) as grouped:
+        assert grouped.token == "t0k" and isinstance(grouped.runner, Runner)
+        assert (grouped.runner.speed, grouped.runner.limit) == (3.0, 5)
+    with pytest.warns(DeprecationWarning, match=r"InspectorServer\(token=\.\.\., speed=\.\.\.\)"):
+        old = InspectorServer(counting_mind(), token="t0k", speed=3.0)
+    with old:
+        assert old.token == "t0k" and old.runner.speed == 3.0
+    with pytest.raises(TypeError, match="unexpected keyword argument 'sped'"):
+        InspectorServer(counting_mind(), sped=3.0)

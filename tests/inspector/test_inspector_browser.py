@@ -11,7 +11,7 @@ from playwright.sync_api import Page, expect, sync_playwright
 
 from tests.inspector.test_inspector import counting_mind
 from tests.web_client import CHROMIUM_FLAGS
-from triune.inspector import InspectorServer, ReplayServer
+from triune.inspector import InspectorServer, ReplayServer, Running
 from triune.trace import TraceRecorder
 
 CHROMIUM = shutil.which("chromium")
@@ -181,7 +181,7 @@ def test_a_real_time_mind_is_run_paused_and_scrubbed_by_tick() -> None:
 
     mind = ticking_mind()
     with (
-        InspectorServer(mind, real_time=True, tick=NEVER) as server,
+        InspectorServer(mind, running=Running(real_time=True, tick=NEVER)) as server,
         sync_playwright() as playwright,
     ):
         browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)

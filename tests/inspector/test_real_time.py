@@ -11,7 +11,7 @@ import pytest
 
 from tests.inspector.test_inspector import MIND_FILE, get, post, triune
 from triune import Mind, codelet
-from triune.inspector import InspectorServer, TickLog
+from triune.inspector import InspectorServer, Running, TickLog
 
 pytest.importorskip("starlette")
 
@@ -75,7 +75,7 @@ def test_ticks_end_by_themselves_while_the_mind_runs() -> None:
 
 def test_the_server_runs_and_pauses_a_real_time_mind_and_refuses_steps() -> None:
     mind = ticking_mind()
-    with InspectorServer(mind, real_time=True, tick=NEVER) as server:
+    with InspectorServer(mind, running=Running(real_time=True, tick=NEVER)) as server:
         code, status = get(server.url + "status", server.token)
         assert code == 200 and status["mode"] == "real_time" and not status["running"]
         code, status = post(server.url + "control/run", server.token)

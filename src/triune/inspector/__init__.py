@@ -5,20 +5,24 @@ mind in the shape of CST's ``MindJson`` (``mind_json``), so that CST's tools can
 Needs the extra ``web``.
 """
 
+from triune._web import Endpoint
 from triune.inspector._explainer import Explainer, keep_network_file
 from triune.inspector._mind_json import codelet_json, memory_json, mind_json
 from triune.inspector._replay_server import ReplayServer
 from triune.inspector._runner import RealTimeRunner, Runner
+from triune.inspector._running import Running
 from triune.inspector._server import InspectorServer
 from triune.inspector._step_log import StepLog
 from triune.inspector._tick_log import TickLog
 
 __all__ = [
+    "Endpoint",
     "Explainer",
     "InspectorServer",
     "RealTimeRunner",
     "ReplayServer",
     "Runner",
+    "Running",
     "StepLog",
     "TickLog",
     "codelet_json",

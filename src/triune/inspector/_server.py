@@ -17,13 +17,15 @@ current one, or one neither kept nor recorded, is answered 404 at once. Loopback
 from __future__ import annotations
 
 import asyncio
+import dataclasses
 import json
+import warnings
 from collections.abc import AsyncGenerator, Callable
 from importlib import resources
 from pathlib import Path
 from typing import Any, Protocol
 
-from triune._web import ServesPages, Stream, WebServer, require_web
+from triune._web import Endpoint, ServesPages, Stream, WebServer, require_web
 from triune.bn import Scenario
 from triune.core import Mind
 from triune.errors import StateError, ValidationError
@@ -32,8 +34,9 @@ from triune.inspector._glas_view import GlasView
 from triune.inspector._mind_json import mind_json
 from triune.inspector._replay import step_from_trace
 from triune.inspector._runner import RealTimeRunner, Runner
+from triune.inspector._running import Running
 from triune.inspector._step_log import Shown, StepLog, write_json
-from triune.inspector._tick_log import TICK, TickLog
+from triune.inspector._tick_log import TickLog
 from triune.trace import TraceReader
 
 _FILES = {
@@ -44,27 +47,42 @@ UPDATES_PER_SECOND = 11
 """How often the event stream sends the latest step while the mind runs (at most)."""
 
 
+def _grouped(endpoint: Endpoint, running: Running, old: dict[str, Any]) -> tuple[Endpoint, Running]:
+    """``endpoint`` and ``running`` with what the deprecated keywords ``old`` give."""
+    if not old:
+        return endpoint, running
+    serving = {k: old.pop(k) for k in ("host", "port", "allow_remote", "token") if k in old}
+    runs = {k: old.pop(k) for k in ("speed", "limit", "real_time", "tick") if k in old}
+    if old:
+        raise TypeError(f"InspectorServer() got an unexpected keyword argument {min(old)!r}")
+    warnings.warn(
+        f"InspectorServer({', '.join(f'{k}=...' for k in [*serving, *runs])}) is deprecated "
+        "and goes in the next release: pass endpoint=Endpoint(...) and running=Running(...)",
+        DeprecationWarning,
+        stacklevel=3,
+    )
+    return dataclasses.replace(endpoint, **serving), dataclasses.replace(running, **runs)
+
+
 class InspectorServer(ServesPages):
     """Serve a live view of a mind, stepped or in real time, and let the page drive it.
 
     Args:
         mind: The mind to inspect.
-        host: The address to listen on (loopback unless ``allow_remote``).
-        port: The port (0: any free one; :attr:`url` says which).
-        speed: Steps a second when the page says run (0: as fast as it goes).
-        limit: Stop running after this many steps in all.
+        endpoint: Where the page is served and the token that signs in (loopback, any free
+            port and a new random token by default; :attr:`url` and :attr:`token` say which).
+        running: How the mind runs when the page says run: stepped at a speed, up to a
+            limit, or in real time by ticks (:class:`Running`).
         trace: A trace store file of this run, for steps older than the page keeps.
-        allow_remote: Allow listening on an address other than loopback.
-        token: The token that signs in (default: a new random one, :attr:`token`).
         keep: How many recent steps the server keeps in memory (the explainer too).
         scenario: For a network file run in the mind (``triune.bn.scenario_mind``), what makes
             a fresh copy of its scenario: ``GET /explain/{behavior}/{t}`` then explains a
             behavior at the mind's step t as ``triune bn explain`` does, from a copy that
             takes a step each time the mind does.
-        real_time: Run the mind in real time (run starts it, pause stops it; no single steps
-            and no speed): what happens is grouped into ticks of ``tick`` seconds, and the
-            page goes back by tick and time.
-        tick: The length of a tick in real time, in seconds (default 0.1).
+
+    The keywords ``host``, ``port``, ``allow_remote`` and ``token`` (now ``endpoint``) and
+    ``speed``, ``limit``, ``real_time`` and ``tick`` (now ``running``) still work for this
+    release, with a :class:`DeprecationWarning`.
 
     A mind running on-line GLAS (an action selection codelet among its codelets) also gets
     ``GET /glas``: each learning iteration, and the tree in use with the node the walk is at.
@@ -76,25 +94,25 @@ class InspectorServer(ServesPages):
         self,
         mind: Mind,
         *,
-        host: str = "127.0.0.1",
-        port: int = 0,
-        speed: float = 10.0,
-        limit: int | None = None,
+        endpoint: Endpoint | None = None,
+        running: Running | None = None,
         trace: str | Path | None = None,
-        allow_remote: bool = False,
-        token: str | None = None,
         keep: int = 10_000,
         scenario: Callable[[], Scenario] | None = None,
-        real_time: bool = False,
-        tick: float = TICK,
+        **old: Any,
     ) -> None:
         require_web()
+        endpoint, running = _grouped(endpoint or Endpoint(), running or Running(), old)
         self.mind = mind
         self.trace = None if trace is None else Path(trace)
-        self.real_time = real_time
-        self.log: StepLog = TickLog(mind, keep, tick) if real_time else StepLog(mind, keep)
+        self.real_time = running.real_time
+        self.log: StepLog = (
+            TickLog(mind, keep, running.tick) if running.real_time else StepLog(mind, keep)
+        )
         self.runner: Runner | RealTimeRunner = (
-            RealTimeRunner(mind) if real_time else Runner(mind, speed, limit)
+            RealTimeRunner(mind)
+            if running.real_time
+            else Runner(mind, running.speed, running.limit)
         )
         self.explainer = None if scenario is None else Explainer(scenario, keep)
         if self.explainer is not None:
@@ -102,10 +120,10 @@ class InspectorServer(ServesPages):
         self.glas = GlasView(mind) if GlasView.applies(mind) else None
         self._web = WebServer(
             self._routes(),
-            host=host,
-            port=port,
-            allow_remote=allow_remote,
-            token=token,
+            host=endpoint.host,
+            port=endpoint.port,
+            allow_remote=endpoint.allow_remote,
+            token=endpoint.token,
             name="inspector",
         )
         self.log.on_keep = self._web.broadcast.notify
