@@ -7,7 +7,8 @@ from pathlib import Path
 import pytest
 
 from triune.experiments import REGISTRY, Context, Progress
-from triune.experiments.glas_online import CHAPTER_5_TREE, holds_rare_contexts, positive_share
+from triune.experiments._glas_online_report import CHAPTER_5_TREE, holds_rare_contexts
+from triune.experiments.glas_online import positive_share
 from triune.glas import SolutionTree
 
 
