@@ -101,8 +101,6 @@ def run(context: Context) -> Outcome:
         for agent, agent_runs in runs.items()
     }
     summary = {agent: _summary(agent_runs) for agent, agent_runs in runs.items()}
-    maes_early = [r["meals_before_hungry"] for r in runs["maes"]]
-    spbn_early = [r["meals_before_hungry"] for r in runs["spbn"]]
     numbers = {
         "theta": THETA,
         "seeds": seeds,
@@ -111,9 +109,27 @@ def run(context: Context) -> Outcome:
         "per_seed": per_seed,
         "theta_sweep": sweep,
     }
+    checks = _checks(summary, runs, sweep, thetas)
+    figures = _plot(
+        context, runs, sweep, seeds, described=bool(checks[0].agrees and checks[1].agrees)
+    )
+    text = _text(summary, runs, sweep, ticks)
+    return Outcome(summary=text, numbers=numbers, figures=figures, checks=checks)
+
+
+def _checks(
+    summary: dict[str, Any],
+    runs: dict[str, list[dict[str, Any]]],
+    sweep: list[dict[str, Any]],
+    thetas: list[float],
+) -> list[Check]:
+    """Section 4.2 and 4.3's claims about the two explorers, against the runs."""
+    seeds = [r["seed"] for r in runs["maes"]]
+    maes_early = [r["meals_before_hungry"] for r in runs["maes"]]
+    spbn_early = [r["meals_before_hungry"] for r in runs["spbn"]]
     s, m = summary["spbn"], summary["maes"]
     eats_early = _thetas_eating_early(sweep)
-    checks = [
+    return [
         Check(
             "meals the Maes agent eats before it is hungry",
             "none: hungry is a precondition of EAT (section 4.2)",
@@ -144,15 +160,25 @@ def run(context: Context) -> Outcome:
             not_comparable="the thesis gives no θ; this says where the claim above holds",
         ),
     ]
-    figures = _plot(
-        context, runs, sweep, seeds, described=bool(checks[0].agrees and checks[1].agrees)
-    )
+
+
+def _text(
+    summary: dict[str, Any],
+    runs: dict[str, list[dict[str, Any]]],
+    sweep: list[dict[str, Any]],
+    ticks: int,
+) -> str:
+    """The explorers' runs in words and a table, from their numbers."""
+    seeds = [r["seed"] for r in runs["maes"]]
+    maes_early = [r["meals_before_hungry"] for r in runs["maes"]]
+    s, m = summary["spbn"], summary["maes"]
+    eats_early = _thetas_eating_early(sweep)
     maes_early_text = (
         "none before it was hungry"
         if sum(maes_early) == 0
         else f"{m['meals_before_hungry_mean']:.1f} of them before it was hungry"
     )
-    text = (
+    return (
         f"Both explorers ran {ticks} ticks in the same seeded worlds ({len(seeds)} seeds, "
         f"θ = {THETA:g}, the thesis' φ, γ, δ, π = 0.5). Hunger grows by 0.05 a tick (hungry from "
         "0.5); exploring finds food with probability 0.15, foraging with 0.5. "
@@ -171,7 +197,6 @@ def run(context: Context) -> Outcome:
         + "\n\n"
         + _theta_note(sweep, eats_early)
     )
-    return Outcome(summary=text, numbers=numbers, figures=figures, checks=checks)
 
 
 def _thetas_eating_early(sweep: list[dict[str, Any]]) -> list[float]:
@@ -221,68 +246,9 @@ def _plot(
     path, relative = context.figure_path("explorer")
     fig = plt.figure(figsize=(10, 7.5))
     grid = fig.add_gridspec(2, 3, width_ratios=[3, 3, 2])
-    shown = 150
-    marks = {
-        "EXPLORE": ("tab:blue", 1.08),
-        "FORAGE": ("tab:orange", 1.14),
-        "EAT": ("tab:green", 1.2),
-    }
     for panel, agent in enumerate(AGENTS):
-        ax = fig.add_subplot(grid[panel, :2])
-        series = runs[agent][0]
-        ticks = np.arange(min(shown, series["ticks"]))
-        ax.plot(ticks, series["hunger"][: ticks.size], color="black", linewidth=1.2, label="hunger")
-        ax.axhline(0.5, color="grey", linestyle="--", linewidth=0.8, label="hungry from here")
-        food = np.asarray(series["food"][: ticks.size], dtype=bool)
-        ax.fill_between(
-            ticks,
-            0,
-            1,
-            where=food,
-            step="mid",
-            transform=ax.get_xaxis_transform(),
-            color="tab:green",
-            alpha=0.12,
-            label="food in hand",
-        )
-        for action, (color, height) in marks.items():
-            at = [t for t in ticks if series["actions"][t] == action]
-            ax.scatter(at, [height] * len(at), color=color, marker="|", s=60, label=action)
-        early = [t for t in series["early_meal_ticks"] if t < shown]
-        ax.scatter(
-            early,
-            [1.28] * len(early),
-            color="tab:green",
-            marker="*",
-            s=80,
-            label="ate before hungry",
-        )
-        ax.set_ylim(-0.02, 1.35)
-        ax.set_title(f"{AGENTS[agent][0]}, seed {series['seed']}", fontsize=10)
-        ax.set_ylabel("hunger")
-        if panel == 1:
-            ax.set_xlabel("tick")
-            ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=4)
-    bars = fig.add_subplot(grid[:, 2])
-    at_theta = {row["agent"]: row for row in sweep if row["theta"] == THETA}
-    labels = ["meals before\nhungry", "meals", "% time\nhungry"]
-    x = np.arange(len(labels))
-    for offset, agent in ((-0.2, "maes"), (0.2, "spbn")):
-        means = at_theta[agent]
-        values = [
-            means["meals_before_hungry_mean"],
-            means["meals_mean"],
-            100 * means["share_hungry_mean"],
-        ]
-        errors = [
-            means["meals_before_hungry_std"],
-            means["meals_std"],
-            100 * means["share_hungry_std"],
-        ]
-        bars.bar(x + offset, values, width=0.4, yerr=errors, capsize=3, label=AGENTS[agent][0])
-    bars.set_xticks(x, labels, fontsize=8)
-    bars.set_title(f"mean over {len(seeds)} seeds (θ = {THETA:g})", fontsize=10)
-    bars.legend(fontsize=8)
+        _draw_run(fig.add_subplot(grid[panel, :2]), runs[agent][0], agent, legend=panel == 1)
+    at_theta = _draw_means(fig.add_subplot(grid[:, 2]), sweep, seeds)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -302,3 +268,70 @@ def _plot(
             f"(θ = {THETA:g}).",
         )
     ]
+
+
+def _draw_run(ax: Any, series: dict[str, Any], agent: str, *, legend: bool) -> None:
+    """One run's hunger, food, actions and early meals, over its first 150 ticks."""
+    shown = 150
+    marks = {
+        "EXPLORE": ("tab:blue", 1.08),
+        "FORAGE": ("tab:orange", 1.14),
+        "EAT": ("tab:green", 1.2),
+    }
+    ticks = np.arange(min(shown, series["ticks"]))
+    ax.plot(ticks, series["hunger"][: ticks.size], color="black", linewidth=1.2, label="hunger")
+    ax.axhline(0.5, color="grey", linestyle="--", linewidth=0.8, label="hungry from here")
+    food = np.asarray(series["food"][: ticks.size], dtype=bool)
+    ax.fill_between(
+        ticks,
+        0,
+        1,
+        where=food,
+        step="mid",
+        transform=ax.get_xaxis_transform(),
+        color="tab:green",
+        alpha=0.12,
+        label="food in hand",
+    )
+    for action, (color, height) in marks.items():
+        at = [t for t in ticks if series["actions"][t] == action]
+        ax.scatter(at, [height] * len(at), color=color, marker="|", s=60, label=action)
+    early = [t for t in series["early_meal_ticks"] if t < shown]
+    ax.scatter(
+        early,
+        [1.28] * len(early),
+        color="tab:green",
+        marker="*",
+        s=80,
+        label="ate before hungry",
+    )
+    ax.set_ylim(-0.02, 1.35)
+    ax.set_title(f"{AGENTS[agent][0]}, seed {series['seed']}", fontsize=10)
+    ax.set_ylabel("hunger")
+    if legend:
+        ax.set_xlabel("tick")
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=4)
+
+
+def _draw_means(bars: Any, sweep: list[dict[str, Any]], seeds: list[int]) -> dict[str, Any]:
+    """Both agents' means over the seeds at the thesis' θ, as bars; those means, by agent."""
+    at_theta = {row["agent"]: row for row in sweep if row["theta"] == THETA}
+    labels = ["meals before\nhungry", "meals", "% time\nhungry"]
+    x = np.arange(len(labels))
+    for offset, agent in ((-0.2, "maes"), (0.2, "spbn")):
+        means = at_theta[agent]
+        values = [
+            means["meals_before_hungry_mean"],
+            means["meals_mean"],
+            100 * means["share_hungry_mean"],
+        ]
+        errors = [
+            means["meals_before_hungry_std"],
+            means["meals_std"],
+            100 * means["share_hungry_std"],
+        ]
+        bars.bar(x + offset, values, width=0.4, yerr=errors, capsize=3, label=AGENTS[agent][0])
+    bars.set_xticks(x, labels, fontsize=8)
+    bars.set_title(f"mean over {len(seeds)} seeds (θ = {THETA:g})", fontsize=10)
+    bars.legend(fontsize=8)
+    return at_theta
