@@ -70,7 +70,7 @@ def _run(item: tuple[str, str, int, int]) -> Any:
 )
 def run(context: Context) -> Outcome:
     """Every task, both learners, the same seeds."""
-    from triune.baselines import EPISODIC_LEARNERS, SCORED
+    from triune.baselines import EPISODIC_LEARNERS
 
     seeds = [context.seed + i for i in range(1 if context.quick else 10)]
     budget = 300 if context.quick else 2000
@@ -91,9 +91,31 @@ def run(context: Context) -> Outcome:
         popgym_results = context.map(_run_popgym, pop_items, task_bar)
         results = context.map(_run, items, task_bar)
     popgym = _popgym_table(popgym_results)
+    table = _task_table(items, results, len(seeds))
+    failed = [t for t in TASKS if table[t]["GLAS"]["reached"] == 0]
+    checks = _checks(table, popgym, len(seeds), budget, episodes)
+    return Outcome(
+        _summary(table, seeds, budget, failed, context.quick)
+        + "\n\n"
+        + _popgym_summary(popgym, pop_seeds, episodes),
+        {
+            "seeds": seeds,
+            "budget_outer_loops": budget,
+            "tasks": table,
+            "popgym": {"seeds": pop_seeds, "episodes": episodes, "tasks": popgym},
+        },
+        [],
+        checks,
+    )
+
+
+def _task_table(
+    items: list[tuple[str, str, int, int]], results: list[Any], per: int
+) -> dict[str, dict[str, dict[str, Any]]]:
+    """Each task's row for each learner, from the runs of ``per`` seeds each, in order."""
     table: dict[str, dict[str, dict[str, Any]]] = {task: {} for task in TASKS}
-    firsts = items[:: len(seeds)]  # one (learner, task) a chunk of seeds
-    for (learner, task, _, _), result in zip(firsts, _chunks(results, len(seeds)), strict=True):
+    firsts = items[::per]  # one (learner, task) a chunk of seeds
+    for (learner, task, _, _), result in zip(firsts, _chunks(results, per), strict=True):
         loops = [r.loops_to_criterion for r in result if r.reached]
         nodes = [r.nodes for r in result if r.nodes is not None]
         table[task][learner] = {
@@ -105,10 +127,22 @@ def run(context: Context) -> Outcome:
             "median_nodes": median_or_none(nodes),
             "nodes": [r.nodes for r in result],
         }
-    solved = [t for t in TASKS if table[t]["GLAS"]["reached"] == len(seeds)]
-    solved_resetting = [t for t in TASKS if table[t][RESETTING]["reached"] == len(seeds)]
+    return table
+
+
+def _checks(
+    table: dict[str, dict[str, dict[str, Any]]],
+    popgym: dict[str, dict[str, dict[str, Any]]],
+    seed_count: int,
+    budget: int,
+    episodes: int,
+) -> list[Check]:
+    """Every task learned from every seed, the standard task as in glas-online, popgym."""
+    from triune.baselines import SCORED
+
+    solved = [t for t in TASKS if table[t]["GLAS"]["reached"] == seed_count]
+    solved_resetting = [t for t in TASKS if table[t][RESETTING]["reached"] == seed_count]
     unsolved = [t for t in TASKS if t not in solved]
-    failed = [t for t in TASKS if table[t]["GLAS"]["reached"] == 0]
     standard = table["1-2-AX, 1-4 inner loops (standard)"]["GLAS"]
     checks = [
         Check(
@@ -159,19 +193,7 @@ def run(context: Context) -> Outcome:
             reference_source="ours",
         )
     )
-    return Outcome(
-        _summary(table, seeds, budget, failed, context.quick)
-        + "\n\n"
-        + _popgym_summary(popgym, pop_seeds, episodes),
-        {
-            "seeds": seeds,
-            "budget_outer_loops": budget,
-            "tasks": table,
-            "popgym": {"seeds": pop_seeds, "episodes": episodes, "tasks": popgym},
-        },
-        [],
-        checks,
-    )
+    return checks
 
 
 def _run_popgym(item: tuple[EpisodicLearner, str, int, int]) -> Any:
