@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import statistics
+from typing import Any
 
 from triune._graphviz import render
 from triune.assistive import (
@@ -52,10 +53,24 @@ def plots(
     names: list[str],
     verdicts: dict[str, bool | None],
 ) -> list[Figure]:
+    """Figure 4.7's boxes, then the activations of Figures 4.8–4.10 and of ELV2."""
     plt = context.pyplot()
     if plt is None:
         return []
-    out = []
+    return [
+        _cost_boxes(context, plt, totals, names, verdicts),
+        *_activations(context, plt, hall1, room3, elv2, verdicts),
+    ]
+
+
+def _cost_boxes(
+    context: Context,
+    plt: Any,
+    totals: dict[str, dict[str, list[int]]],
+    names: list[str],
+    verdicts: dict[str, bool | None],
+) -> Figure:
+    """Figure 4.7: interactions per run in each scenario, by both costings."""
     path, relative = context.figure_path("assistive-figure-4.7")
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), sharey=True)
     for ax, (model, label) in zip(axes, COST_MODELS.items(), strict=True):
@@ -80,19 +95,29 @@ def plots(
         )
     )
     boxes = verdicts[BOXES]
-    out.append(
-        Figure(
-            relative,
-            "Interactions per run in each scenario, costed by the menu screen and by the thesis' "
-            "middle-of-the-menu rule.",
-            "Figure 4.7",
-            ("The same ordering as" if ordered else "Not the ordering of")
-            + " the thesis' first three boxes on the screen's costs ("
-            + ", ".join(f"{n} {m:.1f}" for n, m in zip(names, means, strict=True))
-            + "), "
-            + ("with boxes of some width, as the thesis' have." if boxes else "but no boxes."),
-        )
+    return Figure(
+        relative,
+        "Interactions per run in each scenario, costed by the menu screen and by the thesis' "
+        "middle-of-the-menu rule.",
+        "Figure 4.7",
+        ("The same ordering as" if ordered else "Not the ordering of")
+        + " the thesis' first three boxes on the screen's costs ("
+        + ", ".join(f"{n} {m:.1f}" for n, m in zip(names, means, strict=True))
+        + "), "
+        + ("with boxes of some width, as the thesis' have." if boxes else "but no boxes."),
     )
+
+
+def _activations(
+    context: Context,
+    plt: Any,
+    hall1: Recorder,
+    room3: Recorder,
+    elv2: Recorder,
+    verdicts: dict[str, bool | None],
+) -> list[Figure]:
+    """Figures 4.8–4.10 and ELV2: the DO behaviors' activations, step by step."""
+    out = []
     first_after = verdicts[FIRST_AFTER]
     coffee = verdicts[COFFEE_LEADS]
     water = verdicts[WATER_LEADS]
