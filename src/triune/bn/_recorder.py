@@ -184,6 +184,28 @@ class Recorder:
         import matplotlib.pyplot as plt
 
         values = self.activations()
+        chosen = self._chosen(behaviors, values)
+        steps = np.asarray([r.step for r in self.results])
+        if ax is None:
+            fig, ax = plt.subplots(figsize=(9, 4.5))
+        else:
+            fig = ax.figure
+        cmap = plt.get_cmap("tab10" if len(chosen) <= 10 else "tab20")
+        colors = {name: cmap(i % cmap.N) for i, name in enumerate(chosen)}
+        self._draw_activations(ax, chosen, colors, values, steps)
+        if theta:
+            ax.plot(steps, self.thetas(), color="grey", linestyle=":", linewidth=1.2, label="θ_now")
+        ax.set_xlabel("step")
+        ax.set_ylabel("activation")
+        ax.set_title(title or "Behavior activations (▼ marks a selection)")
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        fig.tight_layout()
+        if path is not None:
+            _save(fig, path)
+        return fig
+
+    def _chosen(self, behaviors: Sequence[str] | None, values: np.ndarray) -> list[str]:
+        """The behaviors to draw: those given (each checked), or every one ever above zero."""
         names = self.names
         chosen = (
             list(behaviors)
@@ -195,16 +217,20 @@ class Recorder:
             raise ValidationError(
                 f"recorder: unknown behaviors {unknown}; behaviors: {', '.join(names)}"
             )
-        steps = np.asarray([r.step for r in self.results])
-        if ax is None:
-            fig, ax = plt.subplots(figsize=(9, 4.5))
-        else:
-            fig = ax.figure
-        cmap = plt.get_cmap("tab10" if len(chosen) <= 10 else "tab20")
-        colors = {name: cmap(i % cmap.N) for i, name in enumerate(chosen)}
+        return chosen
+
+    def _draw_activations(
+        self,
+        ax: Any,
+        chosen: list[str],
+        colors: dict[str, Any],
+        values: np.ndarray,
+        steps: np.ndarray,
+    ) -> None:
+        """Each chosen behavior's activation, falling to 0 where it won, and its selections."""
         won_at = {(step, name): won for step, name, won in self.selections()}
         for name in chosen:
-            column = names.index(name)
+            column = self.names.index(name)
             xs: list[float] = []
             ys: list[float] = []
             for row, step in enumerate(steps.tolist()):
@@ -226,22 +252,6 @@ class Recorder:
                     markeredgecolor="black",
                     linestyle="none",
                 )
-        if theta:
-            ax.plot(steps, self.thetas(), color="grey", linestyle=":", linewidth=1.2, label="θ_now")
-        ax.set_xlabel("step")
-        ax.set_ylabel("activation")
-        ax.set_title(title or "Behavior activations (▼ marks a selection)")
-        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-        fig.tight_layout()
-        if path is not None:
-            target = check_output(path, PLOT_FORMATS)
-            partial = target.with_name(f".{target.name}.partial")
-            try:
-                fig.savefig(partial, dpi=120, format=target.suffix[1:].lower())
-                os.replace(partial, target)
-            finally:
-                partial.unlink(missing_ok=True)
-        return fig
 
     def _require_same_behaviors(self) -> None:
         if self.results and any(r.names != self.results[0].names for r in self.results):
@@ -249,3 +259,14 @@ class Recorder:
                 "recorder: the network's behaviors changed during the recording; "
                 "split the recording where they changed"
             )
+
+
+def _save(fig: Any, path: str | Path) -> None:
+    """Write ``fig`` to ``path`` whole or not at all (through a partial file)."""
+    target = check_output(path, PLOT_FORMATS)
+    partial = target.with_name(f".{target.name}.partial")
+    try:
+        fig.savefig(partial, dpi=120, format=target.suffix[1:].lower())
+        os.replace(partial, target)
+    finally:
+        partial.unlink(missing_ok=True)
