@@ -25,7 +25,7 @@ from triune.assistive._study import (
 )
 from triune.errors import ValidationError
 from triune.experiments import REGISTRY, Context, Progress
-from triune.experiments.assistive import _anova
+from triune.experiments._assistive_costs import anova as _anova
 
 
 def test_reaching_the_middle_of_a_menu() -> None:

@@ -5,8 +5,7 @@ Every term of a step (thesis Expressions 4.3-4.8, as corrected in
 between two distinct behaviors through a proposition: a behavior never spreads
 energy to itself, nor takes it from itself. The links are compiled once per
 network change into flat arrays (one entry per link, in declaration order), so
-that a step is a few
-``numpy.bincount`` scatters: time proportional to the number of links.
+that a step is a few ``numpy.bincount`` scatters: time proportional to the number of links.
 
 The step's dynamics over these links are in ``_dynamics``.
 """
@@ -15,7 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Protocol, TypedDict
 
 import numpy as np
 from numpy.typing import NDArray
@@ -177,21 +176,73 @@ class LinkParameters(Protocol):
     def mode(self) -> SoftSwitch: ...
 
 
-def compile_links(behaviors: Sequence[Behavior], parameters: LinkParameters) -> Links:
-    """Build the link arrays of ``behaviors`` under ``parameters``."""
-    names = tuple(b.name for b in behaviors)
-    index: dict[str, int] = {}
+class _OwnLinks(TypedDict):
+    """The arrays of each behavior's links to its own propositions (fields of :class:`Links`)."""
+
+    pre_b: Ints
+    pre_p: Ints
+    pre_hard: Bools
+    w_state: Floats
+    hard_b: Ints
+    hard_p: Ints
+    add_b: Ints
+    add_p: Ints
+    w_goal: Floats
+    del_b: Ints
+    del_p: Ints
+    w_protect: Floats
+    add_ex: Floats
+    del_ex: Floats
+
+
+class _SpreadLinks(TypedDict):
+    """The arrays of the links between behaviors (fields of :class:`Links`)."""
+
+    bw_x: Ints
+    bw_y: Ints
+    bw_j: Ints
+    bw_w: Floats
+    fw_x: Ints
+    fw_y: Ints
+    fw_j: Ints
+    fw_w: Floats
+    tk_pair: Ints
+    tk_j: Ints
+    tk_w: Floats
+    pair_x: Ints
+    pair_y: Ints
+    pair_rev: Ints
+    bw_ex: Floats
+    fw_ex: Floats
+    tk_ex: Floats
+
+
+@dataclass(frozen=True)
+class _Census:
+    """Who mentions each proposition, and how many each behavior lists: what weights divide by."""
+
+    index: dict[str, int]
+    matching: list[tuple[str, ...]]
+    m_count: np.ndarray
+    a_count: np.ndarray
+    u_count: np.ndarray
+    by_pre: list[list[int]]
+    by_add: list[list[int]]
+    by_del: list[list[int]]
+    n_pre: list[int]
+    n_add: list[int]
+    n_del: list[int]
+    expected: list[dict[str, float]]
+
+
+def _census(behaviors: Sequence[Behavior], soft: bool) -> _Census:
+    index: dict[str, int] = {}  # every proposition, in order of first mention
     for b in behaviors:
         for p in (*b.preconditions, *b.soft_preconditions, *b.add, *b.delete):
             index.setdefault(p, len(index))
-
-    def matching(b: Behavior) -> tuple[str, ...]:
-        return (
-            (*b.preconditions, *b.soft_preconditions)
-            if parameters.mode.soft_preconditions
-            else b.preconditions
-        )
-
+    matching = [
+        (*b.preconditions, *b.soft_preconditions) if soft else b.preconditions for b in behaviors
+    ]
     size = len(index)
     m_count = np.zeros(size)
     a_count = np.zeros(size)
@@ -200,7 +251,7 @@ def compile_links(behaviors: Sequence[Behavior], parameters: LinkParameters) -> 
     by_add: list[list[int]] = [[] for _ in range(size)]
     by_del: list[list[int]] = [[] for _ in range(size)]
     for x, b in enumerate(behaviors):
-        for p in matching(b):
+        for p in matching[x]:
             m_count[index[p]] += 1
             by_pre[index[p]].append(x)
         for p in b.add:
@@ -209,25 +260,38 @@ def compile_links(behaviors: Sequence[Behavior], parameters: LinkParameters) -> 
         for p in b.delete:
             u_count[index[p]] += 1
             by_del[index[p]].append(x)
+    return _Census(
+        index,
+        matching,
+        m_count,
+        a_count,
+        u_count,
+        by_pre,
+        by_add,
+        by_del,
+        [len(m) for m in matching],
+        [len(b.add) for b in behaviors],
+        [len(b.delete) for b in behaviors],
+        [dict(b.expectations) for b in behaviors],
+    )
 
+
+def _own_links(behaviors: Sequence[Behavior], c: _Census, parameters: LinkParameters) -> _OwnLinks:
+    """Each behavior's links to its own propositions: state, goal and protected-goal."""
     phi, gamma, delta = parameters.phi, parameters.gamma, parameters.delta
-    n_pre = [len(matching(b)) for b in behaviors]
-    n_add = [len(b.add) for b in behaviors]
-    n_del = [len(b.delete) for b in behaviors]
-
-    expected = [dict(b.expectations) for b in behaviors]
+    index, expected = c.index, c.expected
     pre_b, pre_p, pre_hard, w_state = [], [], [], []
     hard_b, hard_p = [], []
     add_b, add_p, w_goal, add_ex = [], [], [], []
     del_b, del_p, w_protect, del_ex = [], [], [], []
     for x, b in enumerate(behaviors):
         hard = set(b.preconditions)
-        for p in matching(b):
+        for p in c.matching[x]:
             j = index[p]
             pre_b.append(x)
             pre_p.append(j)
             pre_hard.append(p in hard)
-            w_state.append(phi / m_count[j] / n_pre[x])
+            w_state.append(phi / c.m_count[j] / c.n_pre[x])
         for p in b.preconditions:
             hard_b.append(x)
             hard_p.append(index[p])
@@ -235,15 +299,38 @@ def compile_links(behaviors: Sequence[Behavior], parameters: LinkParameters) -> 
             j = index[p]
             add_b.append(x)
             add_p.append(j)
-            w_goal.append(gamma / a_count[j] / n_add[x])
+            w_goal.append(gamma / c.a_count[j] / c.n_add[x])
             add_ex.append(expected[x].get(p, 1.0))
         for p in b.delete:
             j = index[p]
             del_b.append(x)
             del_p.append(j)
-            w_protect.append(delta / u_count[j] / n_del[x])
+            w_protect.append(delta / c.u_count[j] / c.n_del[x])
             del_ex.append(expected[x].get(p, 1.0))
+    return {
+        "pre_b": _ints(pre_b),
+        "pre_p": _ints(pre_p),
+        "pre_hard": np.asarray(pre_hard, dtype=bool),
+        "w_state": _floats(w_state),
+        "hard_b": _ints(hard_b),
+        "hard_p": _ints(hard_p),
+        "add_b": _ints(add_b),
+        "add_p": _ints(add_p),
+        "w_goal": _floats(w_goal),
+        "del_b": _ints(del_b),
+        "del_p": _ints(del_p),
+        "w_protect": _floats(w_protect),
+        "add_ex": _floats(add_ex),
+        "del_ex": _floats(del_ex),
+    }
 
+
+def _spread_links(
+    behaviors: Sequence[Behavior], c: _Census, parameters: LinkParameters
+) -> _SpreadLinks:
+    """The links between behaviors: backward (successor), forward (predecessor), take-away."""
+    phi, gamma, delta = parameters.phi, parameters.gamma, parameters.delta
+    index, expected = c.index, c.expected
     bw_x, bw_y, bw_j, bw_w, bw_ex = [], [], [], [], []
     fw_x, fw_y, fw_j, fw_w, fw_ex = [], [], [], [], []
     tk_pair, tk_j, tk_w, tk_ex = [], [], [], []
@@ -251,73 +338,63 @@ def compile_links(behaviors: Sequence[Behavior], parameters: LinkParameters) -> 
     for x, b in enumerate(behaviors):
         for p in b.preconditions:
             j = index[p]
-            for y in by_add[j]:
+            for y in c.by_add[j]:
                 if y == x:
                     continue
                 bw_x.append(x)
                 bw_y.append(y)
                 bw_j.append(j)
-                bw_w.append(1.0 / a_count[j] / n_add[y])
+                bw_w.append(1.0 / c.a_count[j] / c.n_add[y])
                 bw_ex.append(expected[y].get(p, 1.0))
         for p in b.add:
             j = index[p]
-            for y in by_pre[j]:
+            for y in c.by_pre[j]:
                 if y == x:
                     continue
                 fw_x.append(x)
                 fw_y.append(y)
                 fw_j.append(j)
-                fw_w.append((phi / gamma) / m_count[j] / n_pre[y])
+                fw_w.append((phi / gamma) / c.m_count[j] / c.n_pre[y])
                 fw_ex.append(expected[x].get(p, 1.0))
-        for p in matching(b):
+        for p in c.matching[x]:
             j = index[p]
-            for y in by_del[j]:
+            for y in c.by_del[j]:
                 if y == x:
                     continue
                 tk_pair.append(pairs.setdefault((x, y), len(pairs)))
                 tk_j.append(j)
-                tk_w.append((delta / gamma) / u_count[j] / n_del[y])
+                tk_w.append((delta / gamma) / c.u_count[j] / c.n_del[y])
                 tk_ex.append(expected[y].get(p, 1.0))
-    pair_x = [x for x, _ in pairs]
-    pair_y = [y for _, y in pairs]
-    pair_rev = [pairs.get((y, x), -1) for x, y in pairs]
+    return {
+        "bw_x": _ints(bw_x),
+        "bw_y": _ints(bw_y),
+        "bw_j": _ints(bw_j),
+        "bw_w": _floats(bw_w),
+        "fw_x": _ints(fw_x),
+        "fw_y": _ints(fw_y),
+        "fw_j": _ints(fw_j),
+        "fw_w": _floats(fw_w),
+        "tk_pair": _ints(tk_pair),
+        "tk_j": _ints(tk_j),
+        "tk_w": _floats(tk_w),
+        "pair_x": _ints([x for x, _ in pairs]),
+        "pair_y": _ints([y for _, y in pairs]),
+        "pair_rev": _ints([pairs.get((y, x), -1) for x, y in pairs]),
+        "bw_ex": _floats(bw_ex),
+        "fw_ex": _floats(fw_ex),
+        "tk_ex": _floats(tk_ex),
+    }
 
-    n_hard = np.asarray([len(b.preconditions) for b in behaviors], dtype=np.float64)
+
+def compile_links(behaviors: Sequence[Behavior], parameters: LinkParameters) -> Links:
+    """Build the link arrays of ``behaviors`` under ``parameters``."""
+    census = _census(behaviors, parameters.mode.soft_preconditions)
     return Links(
-        names=names,
-        propositions=tuple(index),
-        proposition_index=index,
+        names=tuple(b.name for b in behaviors),
+        propositions=tuple(census.index),
+        proposition_index=census.index,
         parameters=parameters,
-        pre_b=_ints(pre_b),
-        pre_p=_ints(pre_p),
-        pre_hard=np.asarray(pre_hard, dtype=bool),
-        w_state=_floats(w_state),
-        hard_b=_ints(hard_b),
-        hard_p=_ints(hard_p),
-        n_hard=n_hard,
-        add_b=_ints(add_b),
-        add_p=_ints(add_p),
-        w_goal=_floats(w_goal),
-        del_b=_ints(del_b),
-        del_p=_ints(del_p),
-        w_protect=_floats(w_protect),
-        bw_x=_ints(bw_x),
-        bw_y=_ints(bw_y),
-        bw_j=_ints(bw_j),
-        bw_w=_floats(bw_w),
-        fw_x=_ints(fw_x),
-        fw_y=_ints(fw_y),
-        fw_j=_ints(fw_j),
-        fw_w=_floats(fw_w),
-        tk_pair=_ints(tk_pair),
-        tk_j=_ints(tk_j),
-        tk_w=_floats(tk_w),
-        pair_x=_ints(pair_x),
-        pair_y=_ints(pair_y),
-        pair_rev=_ints(pair_rev),
-        add_ex=_floats(add_ex),
-        del_ex=_floats(del_ex),
-        bw_ex=_floats(bw_ex),
-        fw_ex=_floats(fw_ex),
-        tk_ex=_floats(tk_ex),
+        n_hard=np.asarray([len(b.preconditions) for b in behaviors], dtype=np.float64),
+        **_own_links(behaviors, census, parameters),
+        **_spread_links(behaviors, census, parameters),
     )
