@@ -193,74 +193,13 @@ def parse_building(data: Any, source: str = "<building>") -> Building:
     rooms_data = top.get("rooms")
     if not isinstance(rooms_data, list) or not rooms_data:
         raise FileFormatError(f"{source}: rooms: must be a non-empty list of rooms")
-    rooms: list[Room] = []
     first: dict[str, int] = {}
-    for i, entry in enumerate(rooms_data):
-        where = f"rooms[{i}]"
-        fields = _keys(entry, where, ROOM_KEYS, source)
-        room = _name(fields.get("name"), f"{where}: field 'name'", source)
-        where = f"rooms[{i}] ({clip(room)})"
-        if "_AT_" in room:  # DO_<action>_AT_<room> is read back at its last _AT_
-            raise FileFormatError(
-                f"{source}: {where}: field 'name': a room's name may not hold '_AT_' (the "
-                "agent names its behaviors DO_<action>_AT_<room>, and two could be the same)"
-            )
-        if room in first:
-            raise FileFormatError(
-                f"{source}: {where}: duplicate room (first at rooms[{first[room]}])"
-            )
-        first[room] = i
-        floor = fields.get("floor")
-        if floor is not None and (not is_whole(floor)):
-            raise FileFormatError(
-                f"{source}: {where}: field 'floor' must be an integer, got {brief(floor)}"
-            )
-        pois = fields.get("pois", [])
-        if not isinstance(pois, list):
-            raise FileFormatError(
-                f"{source}: {where}: field 'pois' must be a list of actions, got {brief(pois)}"
-            )
-        seen = set()
-        for poi in pois:
-            _name(poi, f"{where}: field 'pois'", source)
-            if poi in seen:
-                raise FileFormatError(f"{source}: {where}: field 'pois' lists {brief(poi)} twice")
-            seen.add(poi)
-        rooms.append(Room(room, floor, tuple(pois)))
+    rooms = [_room(entry, i, first, source) for i, entry in enumerate(rooms_data)]
     links_data = top.get("links", [])
     if not isinstance(links_data, list):
         raise FileFormatError(f"{source}: links: must be a list of links")
-    links: list[tuple[str, str, float]] = []
     pairs: dict[frozenset[str], int] = {}
-    for i, entry in enumerate(links_data):
-        where = f"links[{i}]"
-        fields = _keys(entry, where, LINK_KEYS, source)
-        between = fields.get("between")
-        if not isinstance(between, list) or len(between) != 2:
-            raise FileFormatError(
-                f"{source}: {where}: field 'between' must list two rooms, got {brief(between)}"
-            )
-        a = _name(between[0], f"{where}: field 'between'", source)
-        b = _name(between[1], f"{where}: field 'between'", source)
-        where = f"links[{i}] ({clip(a)}–{clip(b)})"
-        for room in (a, b):
-            if room not in first:
-                raise FileFormatError(f"{source}: {where}: there is no room {brief(room)}")
-        if a == b:
-            raise FileFormatError(f"{source}: {where}: a link joins two different rooms")
-        key = frozenset((a, b))
-        if key in pairs:
-            raise FileFormatError(
-                f"{source}: {where}: duplicate link (first at links[{pairs[key]}])"
-            )
-        pairs[key] = i
-        cost = fields.get("cost", 1)
-        if not is_number(cost) or not 0 <= cost <= MAX_COST:
-            raise FileFormatError(
-                f"{source}: {where}: field 'cost' must be a number from 0 to {MAX_COST:g}, "
-                f"got {brief(cost)}"
-            )
-        links.append((a, b, float(cost)))
+    links = [_link(entry, i, first, pairs, source) for i, entry in enumerate(links_data)]
     building = Building(name, tuple(rooms), tuple(links))
     reached, _ = building.distances(rooms[0].name)
     cut_off = [r.name for r in rooms if r.name not in reached]
@@ -270,3 +209,68 @@ def parse_building(data: Any, source: str = "<building>") -> Building:
             f"{', '.join(cut_off)}"
         )
     return building
+
+
+def _room(entry: Any, i: int, first: dict[str, int], source: str) -> Room:
+    """``rooms[i]``, checked; ``first`` gains its name (the first index of each room)."""
+    where = f"rooms[{i}]"
+    fields = _keys(entry, where, ROOM_KEYS, source)
+    room = _name(fields.get("name"), f"{where}: field 'name'", source)
+    where = f"rooms[{i}] ({clip(room)})"
+    if "_AT_" in room:  # DO_<action>_AT_<room> is read back at its last _AT_
+        raise FileFormatError(
+            f"{source}: {where}: field 'name': a room's name may not hold '_AT_' (the "
+            "agent names its behaviors DO_<action>_AT_<room>, and two could be the same)"
+        )
+    if room in first:
+        raise FileFormatError(f"{source}: {where}: duplicate room (first at rooms[{first[room]}])")
+    first[room] = i
+    floor = fields.get("floor")
+    if floor is not None and (not is_whole(floor)):
+        raise FileFormatError(
+            f"{source}: {where}: field 'floor' must be an integer, got {brief(floor)}"
+        )
+    pois = fields.get("pois", [])
+    if not isinstance(pois, list):
+        raise FileFormatError(
+            f"{source}: {where}: field 'pois' must be a list of actions, got {brief(pois)}"
+        )
+    seen = set()
+    for poi in pois:
+        _name(poi, f"{where}: field 'pois'", source)
+        if poi in seen:
+            raise FileFormatError(f"{source}: {where}: field 'pois' lists {brief(poi)} twice")
+        seen.add(poi)
+    return Room(room, floor, tuple(pois))
+
+
+def _link(
+    entry: Any, i: int, rooms: dict[str, int], pairs: dict[frozenset[str], int], source: str
+) -> tuple[str, str, float]:
+    """``links[i]``, checked against the ``rooms``; ``pairs`` gains it (each link's index)."""
+    where = f"links[{i}]"
+    fields = _keys(entry, where, LINK_KEYS, source)
+    between = fields.get("between")
+    if not isinstance(between, list) or len(between) != 2:
+        raise FileFormatError(
+            f"{source}: {where}: field 'between' must list two rooms, got {brief(between)}"
+        )
+    a = _name(between[0], f"{where}: field 'between'", source)
+    b = _name(between[1], f"{where}: field 'between'", source)
+    where = f"links[{i}] ({clip(a)}–{clip(b)})"
+    for room in (a, b):
+        if room not in rooms:
+            raise FileFormatError(f"{source}: {where}: there is no room {brief(room)}")
+    if a == b:
+        raise FileFormatError(f"{source}: {where}: a link joins two different rooms")
+    key = frozenset((a, b))
+    if key in pairs:
+        raise FileFormatError(f"{source}: {where}: duplicate link (first at links[{pairs[key]}])")
+    pairs[key] = i
+    cost = fields.get("cost", 1)
+    if not is_number(cost) or not 0 <= cost <= MAX_COST:
+        raise FileFormatError(
+            f"{source}: {where}: field 'cost' must be a number from 0 to {MAX_COST:g}, "
+            f"got {brief(cost)}"
+        )
+    return a, b, float(cost)
