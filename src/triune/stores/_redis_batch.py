@@ -16,15 +16,20 @@ after its own writes are sent: every codelet of a cycle sees the same state of t
 from __future__ import annotations
 
 import json
+import logging
 import threading
+from collections.abc import Callable
 from contextlib import AbstractContextManager
 from types import TracebackType
 from typing import Any, Protocol
 
 from triune.errors import StoreError
 from triune.stores._redis_keys import RedisKeys
+from triune.stores._redis_listener import text
 from triune.stores._redis_outbox import Outbox
 from triune.stores._redis_pending import PendingWrite, Published
+
+log = logging.getLogger("triune.redis")
 
 
 class BatchTarget(Protocol):
@@ -35,6 +40,9 @@ class BatchTarget(Protocol):
     url: str
     scripts: dict[str, Any]
     redis_errors: tuple[type[Exception], ...]
+    timeout_errors: tuple[type[Exception], ...]
+    timeout: float
+    client: Any
     keys: RedisKeys
 
     @property
@@ -52,6 +60,10 @@ class BatchTarget(Protocol):
 
     def unsettle(self, names: list[str]) -> None:
         """Note that writes of ``names`` got no answer (they may yet be applied)."""
+        ...
+
+    def call(self, name: str, command: Callable[[], Any]) -> Any:
+        """Run a Redis command; a failure becomes a StoreError naming the memory."""
         ...
 
     def take(
@@ -165,6 +177,30 @@ class Batcher:
             w.memory.settle(int(states[at]), states[at + 1], states[at + 2], w.timestamp)
         for w in writes[made:]:  # a drop, lost data: each recovers first, in order
             w.memory.send_alone(w)
+
+    def write_one(self, name: str, args: list[str | int | bool], token: str) -> list[Any]:
+        """Run the write script for one write; after a timeout, read back whether it was applied."""
+        target = self._target
+        try:
+            return list(target.call(name, lambda: self.run_write([name], [args])))
+        except StoreError as exc:
+            if not isinstance(exc.__cause__, target.timeout_errors):
+                raise
+        try:
+            held = target.client.hmget(target.key(name), "version", "info", "evaluation", "token")
+        except target.redis_errors as exc:
+            target.unsettle([name])
+            raise StoreError(
+                f"memory {name!r}: Redis at {target.url} did not answer within {target.timeout} s; "
+                "the write may still be applied: this node takes whatever Redis holds once "
+                f"it answers again ({exc})"
+            ) from exc
+        if held[3] is not None and text(held[3]) == token:
+            log.warning("memory %r: the write was applied though Redis answered late", name)
+            return [b"ok", held[0], held[1], held[2]]
+        raise StoreError(
+            f"memory {name!r}: Redis at {target.url} timed out and the write was not applied"
+        )
 
     def run_write(self, names: list[str], each: list[list[str | int | bool]]) -> Any:
         """Run the write script on the writes ``each`` (of the memories ``names``), in order."""

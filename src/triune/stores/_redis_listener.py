@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import logging
 import threading
 import time
+from collections.abc import Callable
 from typing import Any, Protocol
 
 from triune.errors import StoreError
@@ -40,6 +42,10 @@ class ListenedStore(Protocol):
 
     def restart(self, epoch: int) -> None:
         """The namespace was dropped: every memory starts again from version 0."""
+        ...
+
+    def call(self, name: str, command: Callable[[], Any]) -> Any:
+        """Run a Redis command; a failure becomes a StoreError naming the memory."""
         ...
 
     def resynchronize(self) -> None:
@@ -80,6 +86,7 @@ class RedisListener:
         self.connected = threading.Event()
         self.error: BaseException | None = None
         self._synced = 0
+        self._sync_tokens = itertools.count(1)
         self._synced_changed = threading.Condition()
         self._stop = threading.Event()
         self._states = store.keys.states_prefix
@@ -95,12 +102,30 @@ class RedisListener:
         """Start following in a thread of its own."""
         self._thread.start()
 
-    def wait_synced(self, token: int, timeout: float) -> bool:
-        """Wait until the sync marker ``token`` came back; False on timeout or a lost link."""
-        with self._synced_changed:
-            return self._synced_changed.wait_for(
-                lambda: self._synced >= token or not self.connected.is_set(), timeout=timeout
+    def sync(self, limit: float) -> None:
+        """Send this node a marker and wait for it: every write published before has arrived.
+
+        Raises:
+            StoreError: not connected, the link was lost, or no marker within ``limit`` s.
+        """
+        store = self.store
+        if not self.connected.wait(limit):
+            raise StoreError(
+                f"RedisStore node {store.node} is not connected to Redis at {store.url}: "
+                f"{self.error}"
             )
+        token = next(self._sync_tokens)
+        store.call("(sync)", lambda: self.client.publish(store.keys.sync_channel, token))
+        with self._synced_changed:
+            arrived = self._synced_changed.wait_for(
+                lambda: self._synced >= token or not self.connected.is_set(), timeout=limit
+            )
+        if not self.connected.is_set():
+            raise StoreError(
+                f"RedisStore node {store.node} lost Redis at {store.url}: {self.error}"
+            )
+        if not arrived:
+            raise StoreError(f"RedisStore node {store.node}: sync did not complete in {limit} s")
 
     def close(self) -> None:
         """Stop following and close the subscription."""

@@ -12,7 +12,7 @@ import threading
 from collections.abc import Callable
 from typing import Any, Protocol
 
-from triune.errors import StoreError
+from triune.errors import StoreError, WiringError
 from triune.stores._redis_keys import RedisKeys
 from triune.stores._shared_memory import SharedMemoryObject
 
@@ -47,14 +47,6 @@ class RecoveringStore(Protocol):
 
     def call(self, name: str, command: Callable[[], Any]) -> Any:
         """Run a Redis command; a failure becomes a StoreError naming the memory."""
-        ...
-
-    def claim_local(self, name: str) -> bool:
-        """Mark ``name`` as kept in process; False when another node shares it."""
-        ...
-
-    def create_shared(self, name: str, encoded: str, evaluation: str) -> list[Any]:
-        """Create ``name`` in Redis (or find it there); its state."""
         ...
 
 
@@ -100,7 +92,7 @@ class Recovery:
             )
             for name in store.names():
                 if name not in store.shared:
-                    store.claim_local(name)
+                    self.claim_local(name)
             for name, memory in list(store.shared.items()):
                 self._republish(name, memory)
                 store.unsettled.discard(name)
@@ -141,7 +133,7 @@ class Recovery:
             for name, memory in list(store.shared.items()):
                 memory.forget_version()
                 _, info, evaluation = memory.state()
-                state = store.create_shared(name, info, evaluation)
+                state = self.create_shared(name, info, evaluation)
                 memory.adopt(int(state[1]), state[2], state[3], notify=True)
 
     def check_namespace(self) -> None:
@@ -169,3 +161,59 @@ class Recovery:
                 store.namespace,
             )
             self.resynchronize()
+
+    def claim_local(self, name: str) -> bool:
+        """Mark ``name`` as kept in process; False when another node shares it."""
+        store = self._store
+        keys = [store.keys.of("names:shared"), store.keys.of("names:local")]
+        return bool(
+            int(store.call(name, lambda: store.scripts["claim_local"](keys=keys, args=[name])))
+        )
+
+    def create_shared(self, name: str, encoded: str, evaluation: str) -> list[Any]:
+        """Create ``name`` in Redis (or find it there); its state, as the create script gives it."""
+        store = self._store
+        keys = [
+            store.key(name),
+            store.keys.of("names:shared"),
+            store.keys.of("names:local"),
+            store.keys.of("epoch"),
+        ]
+        for _ in range(3):
+            state = store.call(
+                name,
+                lambda: store.scripts["create"](
+                    keys=keys, args=[encoded, evaluation, name, store.epoch]
+                ),
+            )
+            if state[0] == b"local":
+                raise WiringError(
+                    f"memory {name!r}: another node of namespace {store.namespace!r} keeps it "
+                    "in its own process; share it there too, or pick another name"
+                )
+            if state[0] == b"ok":
+                return list(state)
+            self.restart(int(state[1]))
+        raise StoreError(f"memory {name!r}: the namespace kept being dropped while creating it")
+
+    def take(
+        self, name: str, version: int, info: str, evaluation: str, writer: int, kind: int
+    ) -> None:
+        """Take a published state of memory ``name`` now.
+
+        A write (kind 0), a checkpoint put back (1, taken as it is) or a state a node put back (2,
+        which wins a tie when its node number is lower).
+        """
+        store = self._store
+        memory = store.shared.get(name)
+        if memory is None:
+            return
+        try:
+            put_back = kind == 1 and writer != store.node  # a checkpoint, taken as it is
+            won_tie = kind == 2 and writer < store.node and version == memory.version
+            if put_back or won_tie:
+                memory.adopt(version, info, evaluation, notify=True, force=True)
+            elif writer != store.node:
+                memory.adopt(version, info, evaluation, notify=True)
+        except Exception:  # an observer that raises must not stop this node following
+            log.exception("RedisStore node %s: an observer of %r raised", store.node, name)

@@ -13,6 +13,8 @@ was lost and puts its own state back. Every script that writes checks it first.
 
 from __future__ import annotations
 
+from typing import Any
+
 # A node joins: its number, and the epoch (set to 1 in a namespace that has none).
 JOIN = """
 local node = redis.call('INCR', KEYS[1])
@@ -135,3 +137,11 @@ local epoch = redis.call('INCR', KEYS[1])
 redis.call('PUBLISH', ARGV[1], epoch)
 return epoch
 """
+
+NAMES = ("join", "floor", "create", "claim_local", "write", "republish", "restore", "drop")
+"""Every script a store runs, by the name it calls it."""
+
+
+def register(client: Any) -> dict[str, Any]:
+    """Each script registered with ``client`` (a ``redis.Redis``), by name."""
+    return {name: client.register_script(globals()[name.upper()]) for name in NAMES}

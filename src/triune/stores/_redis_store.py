@@ -118,16 +118,14 @@ class RedisStore(InProcessStore, Closing):
         import redis
 
         non_empty_text(namespace, "RedisStore", "namespace")
-        for label, value in (
-            ("timeout", timeout),
-            ("reconnect_delay", reconnect_delay),
-            ("reconnect_max", reconnect_max),
-            ("check_interval", check_interval),
-        ):
-            if not math.isfinite(value) or value <= 0:
-                raise ValidationError(f"RedisStore: {label} must be > 0 seconds, got {value!r}")
+        _positive_seconds(
+            timeout=timeout,
+            reconnect_delay=reconnect_delay,
+            reconnect_max=reconnect_max,
+            check_interval=check_interval,
+        )
         self.redis_errors: tuple[type[Exception], ...] = (redis.RedisError,)
-        self._timeout_errors: tuple[type[Exception], ...] = (redis.TimeoutError,)
+        self.timeout_errors: tuple[type[Exception], ...] = (redis.TimeoutError,)
         self.keys = RedisKeys(f"triune:{namespace}")
         """This node's keys and channels in Redis (its number known once it joined)."""
         self.namespace = namespace
@@ -135,34 +133,18 @@ class RedisStore(InProcessStore, Closing):
         self.client = client or redis.Redis.from_url(
             url, socket_timeout=timeout, socket_connect_timeout=timeout
         )
-        self._timeout = timeout
-        if share is None or callable(share):
-            self._shares = share or (lambda _name: True)
-        else:
-            names = frozenset(share)
-            self._shares = names.__contains__
+        self.timeout = timeout
+        """Seconds to wait for Redis before a call fails."""
+        self._shares = _sharing(share)
         self.shared: dict[str, SharedMemoryObject] = {}
         self.unsettled: set[str] = set()
         """Memories with a write whose answer never came (it may yet be applied)."""
         self._tokens = itertools.count(1)
-        self._sync_tokens = itertools.count(1)
         self.recovery = Recovery(self)
         """Puts this store back in step with Redis (see :mod:`._redis_recovery`)."""
         self._stop = threading.Event()
         try:
-            self.scripts = {
-                name: self.client.register_script(getattr(scripts, name.upper()))
-                for name in (
-                    "join",
-                    "floor",
-                    "create",
-                    "claim_local",
-                    "write",
-                    "republish",
-                    "restore",
-                    "drop",
-                )
-            }
+            self.scripts = scripts.register(self.client)
             node, epoch = self.scripts["join"](keys=[self.keys.of("nodes"), self.keys.of("epoch")])
             self.node, self.epoch = int(node), int(epoch)
             self.keys = RedisKeys(self.keys.prefix, self.node)
@@ -222,7 +204,7 @@ class RedisStore(InProcessStore, Closing):
         """
         self._check_free(name)
         if not self._shares(name):
-            if not self.claim_local(name):
+            if not self.recovery.claim_local(name):
                 raise WiringError(
                     f"memory {name!r}: another node of namespace {self.namespace!r} shares it "
                     "through Redis; share it here too, or pick another name"
@@ -234,45 +216,13 @@ class RedisStore(InProcessStore, Closing):
         # Followed before it is read, so that no write between the two is missed.
         self.shared[name] = memory
         try:
-            state = self.create_shared(name, encoded, checked)
+            state = self.recovery.create_shared(name, encoded, checked)
         except (StoreError, WiringError):
             del self.shared[name]
             raise
         memory.adopt(int(state[1]), state[2], state[3])
         self._keep(memory)
         return memory
-
-    def claim_local(self, name: str) -> bool:
-        """Mark ``name`` as kept in process; False when another node shares it."""
-        keys = [self.keys.of("names:shared"), self.keys.of("names:local")]
-        return bool(
-            int(self.call(name, lambda: self.scripts["claim_local"](keys=keys, args=[name])))
-        )
-
-    def create_shared(self, name: str, encoded: str, evaluation: str) -> list[Any]:
-        """Create ``name`` in Redis (or find it there); its state, as the create script gives it."""
-        keys = [
-            self.key(name),
-            self.keys.of("names:shared"),
-            self.keys.of("names:local"),
-            self.keys.of("epoch"),
-        ]
-        for _ in range(3):
-            state = self.call(
-                name,
-                lambda: self.scripts["create"](
-                    keys=keys, args=[encoded, evaluation, name, self.epoch]
-                ),
-            )
-            if state[0] == b"local":
-                raise WiringError(
-                    f"memory {name!r}: another node of namespace {self.namespace!r} keeps it in "
-                    "its own process; share it there too, or pick another name"
-                )
-            if state[0] == b"ok":
-                return list(state)
-            self.restart(int(state[1]))
-        raise StoreError(f"memory {name!r}: the namespace kept being dropped while creating it")
 
     def remove(self, name: str) -> None:
         """Forget ``name`` in this mind; it stays in Redis for the other nodes."""
@@ -293,26 +243,7 @@ class RedisStore(InProcessStore, Closing):
 
     def write(self, name: str, args: list[str | int | bool], token: str) -> list[Any]:
         """Run the write script for one write; after a timeout, read back whether it was applied."""
-        try:
-            return list(self.call(name, lambda: self.batcher.run_write([name], [args])))
-        except StoreError as exc:
-            if not isinstance(exc.__cause__, self._timeout_errors):
-                raise
-        try:
-            held = self.client.hmget(self.key(name), "version", "info", "evaluation", "token")
-        except self.redis_errors as exc:
-            self.unsettled.add(name)
-            raise StoreError(
-                f"memory {name!r}: Redis at {self.url} did not answer within {self._timeout} s; "
-                "the write may still be applied: this node takes whatever Redis holds once "
-                f"it answers again ({exc})"
-            ) from exc
-        if held[3] is not None and text(held[3]) == token:
-            log.warning("memory %r: the write was applied though Redis answered late", name)
-            return [b"ok", held[0], held[1], held[2]]
-        raise StoreError(
-            f"memory {name!r}: Redis at {self.url} timed out and the write was not applied"
-        )
+        return self.batcher.write_one(name, args, token)
 
     # -- keeping in step -------------------------------------------------------------------
 
@@ -326,20 +257,10 @@ class RedisStore(InProcessStore, Closing):
             StoreError: the marker did not come back within ``timeout`` seconds (default:
                 the store's timeout), or this node is not connected to Redis.
         """
-        limit = self._timeout if timeout is None else timeout
+        limit = self.timeout if timeout is None else timeout
         if self.outbox is not None:
             self.outbox.flush(limit)
-        if not self._listener.connected.wait(limit):
-            raise StoreError(
-                f"RedisStore node {self.node} is not connected to Redis at {self.url}: {self.error}"
-            )
-        token = next(self._sync_tokens)
-        self.call("(sync)", lambda: self.client.publish(self.keys.sync_channel, token))
-        arrived = self._listener.wait_synced(token, limit)
-        if not self._listener.connected.is_set():
-            raise StoreError(f"RedisStore node {self.node} lost Redis at {self.url}: {self.error}")
-        if not arrived:
-            raise StoreError(f"RedisStore node {self.node}: sync did not complete in {limit} s")
+        self._listener.sync(limit)
 
     def shared_names(self) -> list[str]:
         """The names of every memory object shared in this namespace, by any node, sorted."""
@@ -452,20 +373,21 @@ class RedisStore(InProcessStore, Closing):
     def take(
         self, name: str, version: int, info: str, evaluation: str, writer: int, kind: int
     ) -> None:
-        """Take a published state of memory ``name`` now.
+        """Take a published state of memory ``name`` now (see :meth:`Recovery.take`)."""
+        self.recovery.take(name, version, info, evaluation, writer, kind)
 
-        A write (kind 0), a checkpoint put back (1, taken as it is) or a state a node put back (2,
-        which wins a tie when its node number is lower).
-        """
-        memory = self.shared.get(name)
-        if memory is None:
-            return
-        try:
-            put_back = kind == 1 and writer != self.node  # a checkpoint, taken as it is
-            won_tie = kind == 2 and writer < self.node and version == memory.version
-            if put_back or won_tie:
-                memory.adopt(version, info, evaluation, notify=True, force=True)
-            elif writer != self.node:
-                memory.adopt(version, info, evaluation, notify=True)
-        except Exception:  # an observer that raises must not stop this node following
-            log.exception("RedisStore node %s: an observer of %r raised", self.node, name)
+
+def _positive_seconds(**durations: float) -> None:
+    """Refuse a duration that is not a finite number of seconds above 0, naming it."""
+    for label, value in durations.items():
+        if not math.isfinite(value) or value <= 0:
+            raise ValidationError(f"RedisStore: {label} must be > 0 seconds, got {value!r}")
+
+
+def _sharing(share: Collection[str] | Callable[[str], bool] | None) -> Callable[[str], bool]:
+    """Which names a store shares: every one, the names given, or those a test passes."""
+    if share is None:
+        return lambda _name: True
+    if callable(share):
+        return share
+    return frozenset(share).__contains__
