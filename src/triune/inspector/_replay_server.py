@@ -19,7 +19,7 @@ from triune.inspector._replay import (
     step_from_trace,
     tick_from_trace,
 )
-from triune.inspector._server import api_routes, page_routes
+from triune.inspector._routes import api_routes, page_routes
 from triune.inspector._tick_log import TICK
 from triune.trace import TraceReader
 

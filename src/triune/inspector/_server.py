@@ -21,9 +21,8 @@ import dataclasses
 import json
 import warnings
 from collections.abc import AsyncGenerator, Callable
-from importlib import resources
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
 from triune._web import Endpoint, ServesPages, Stream, WebServer, require_web
 from triune.bn import Scenario
@@ -33,16 +32,13 @@ from triune.inspector._explainer import Explainer, NotExplainedError
 from triune.inspector._glas_view import GlasView
 from triune.inspector._mind_json import mind_json
 from triune.inspector._replay import step_from_trace
+from triune.inspector._routes import api_routes, page_routes
 from triune.inspector._runner import RealTimeRunner, Runner
 from triune.inspector._running import Running
 from triune.inspector._step_log import Shown, StepLog, write_json
 from triune.inspector._tick_log import TickLog
 from triune.trace import TraceReader
 
-_FILES = {
-    "inspector.js": "text/javascript; charset=utf-8",
-    "inspector.css": "text/css; charset=utf-8",
-}
 UPDATES_PER_SECOND = 11
 """How often the event stream sends the latest step while the mind runs (at most)."""
 
@@ -302,134 +298,3 @@ class InspectorServer(ServesPages):
                 await asyncio.sleep(max(0.0, due - clock()))
             elif not await stream.wait(generation, 1.0) and stream.open:
                 yield b": keep-alive\n\n"
-
-
-def page_routes() -> list[Any]:
-    """The routes of the page itself: ``/`` and its script and style."""
-    from starlette.requests import Request
-    from starlette.responses import HTMLResponse, Response
-    from starlette.routing import Route
-
-    files = resources.files("triune.inspector").joinpath("page")
-    html = files.joinpath("inspector.html").read_text("utf-8")
-    contents = {name: files.joinpath(name).read_bytes() for name in _FILES}
-
-    async def page(request: Request) -> Response:
-        return HTMLResponse(html)
-
-    def static(name: str) -> Any:
-        async def serve(request: Request) -> Response:
-            return Response(contents[name], media_type=_FILES[name])
-
-        return serve
-
-    return [Route("/", page), *(Route(f"/{name}", static(name)) for name in _FILES)]
-
-
-MAX_STEP_DIGITS = 15
-"""A step in a path has at most this many digits (more is no step of any run)."""
-
-
-def step_number(text: str) -> int | None:
-    """The step a path names, or ``None`` when it names none (not digits, or too many)."""
-    if not (text.isascii() and text.isdigit() and len(text) <= MAX_STEP_DIGITS):
-        return None
-    return int(text)
-
-
-class Inspected(Protocol):
-    """What the read-only routes ask of a live inspector or a replay."""
-
-    @property
-    def web(self) -> WebServer:
-        """The web server, for the event stream."""
-        ...
-
-    def mind_view(self) -> dict[str, Any]:
-        """The mind as CST's ``MindJson``."""
-        ...
-
-    def status(self) -> dict[str, Any]:
-        """The step, whether it runs, and the steps that can be shown."""
-        ...
-
-    def step_view(self, step: int) -> dict[str, Any] | None:
-        """A step with every memory's value at its end; ``None``: unknown."""
-        ...
-
-    def history(self, what: str, name: str) -> dict[str, list[Any]] | None:
-        """A codelet's (``"codelet"``) or memory's history by name; ``None``: unknown."""
-        ...
-
-    def explain(self, behavior: str, step: int) -> dict[str, Any]:
-        """A behavior at a step, as ``bn explain --json`` (``ValidationError``: none)."""
-        ...
-
-    def messages(self, stream: Stream) -> AsyncGenerator[bytes, None]:
-        """The event stream's messages."""
-        ...
-
-
-def api_routes(target: Inspected) -> list[Any]:
-    """The read-only API, live or replayed.
-
-    ``/mind``, ``/status``, ``/steps/{t}``, ``/history/{codelet|memory}/{name}``,
-    ``/explain/{behavior}/{t}`` and ``/events``.
-    """
-    from starlette.requests import Request
-    from starlette.responses import JSONResponse, Response
-    from starlette.routing import Route
-
-    async def get_mind(request: Request) -> Response:
-        return JSONResponse(await asyncio.to_thread(target.mind_view))
-
-    async def get_status(request: Request) -> Response:
-        return JSONResponse(target.status())
-
-    async def get_step(request: Request) -> Response:
-        text = request.path_params["step"]
-        step = step_number(text)
-        view = None if step is None else await asyncio.to_thread(target.step_view, step)
-        if view is None:
-            return JSONResponse(
-                {"error": f"step {text[:20]!r} is not kept or recorded (see /status)"},
-                status_code=404,
-            )
-        return JSONResponse(view)
-
-    async def get_history(request: Request) -> Response:
-        what, name = request.path_params["what"], request.path_params["name"]
-        answer = None
-        if what in ("codelet", "memory"):
-            answer = await asyncio.to_thread(target.history, what, name)
-        if answer is None:
-            return JSONResponse(
-                {"error": f"no {what[:20]} {name[:60]!r} in this mind"}, status_code=404
-            )
-        return JSONResponse(answer)
-
-    async def get_explanation(request: Request) -> Response:
-        behavior, text = request.path_params["behavior"], request.path_params["step"]
-        step = step_number(text)
-        if step is None or step < 1:
-            return JSONResponse({"error": f"step {text[:20]!r}: give a step >= 1"}, 404)
-        try:
-            answer = await asyncio.to_thread(target.explain, behavior, step)
-        except NotExplainedError as exc:
-            headers = {} if exc.gone else {"Retry-After": "1"}
-            return JSONResponse({"error": str(exc)}, status_code=404, headers=headers)
-        except ValidationError as exc:
-            return JSONResponse({"error": str(exc)}, status_code=404)
-        return JSONResponse(answer)
-
-    async def get_events(request: Request) -> Response:
-        return target.web.event_stream(target.messages)  # type: ignore[no-any-return]
-
-    return [
-        Route("/mind", get_mind),
-        Route("/status", get_status),
-        Route("/steps/{step}", get_step),
-        Route("/history/{what}/{name}", get_history),
-        Route("/explain/{behavior}/{step}", get_explanation),
-        Route("/events", get_events),
-    ]
