@@ -56,7 +56,7 @@ lint: $(STAMP)
 	$(BIN)/ruff format --check .
 	$(BIN)/mypy
 	$(BIN)/lint-imports
-	$(BIN)/python .ci/shape.py --summary --check circles,private
+	$(BIN)/python .ci/shape.py --summary --check
 
 ## The documentation site builds with no warning.
 docs-check: $(STAMP)

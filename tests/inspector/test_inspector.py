@@ -389,7 +389,7 @@ def test_a_glas_agent_shows_its_iterations_and_the_tree_in_use() -> None:
 
 def test_the_stream_says_only_what_changed_since_its_last_message() -> None:
     from triune.inspector import StepLog
-    from triune.inspector._step_log import Shown
+    from triune.inspector._kept import Shown
 
     mind = counting_mind()
     log = StepLog(mind)

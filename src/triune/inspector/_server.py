@@ -30,12 +30,13 @@ from triune.core import Mind
 from triune.errors import StateError, ValidationError
 from triune.inspector._explainer import Explainer, NotExplainedError
 from triune.inspector._glas_view import GlasView
+from triune.inspector._kept import Shown, write_json
 from triune.inspector._mind_json import mind_json
 from triune.inspector._replay import step_from_trace
 from triune.inspector._routes import api_routes, page_routes
 from triune.inspector._runner import RealTimeRunner, Runner
 from triune.inspector._running import Running
-from triune.inspector._step_log import Shown, StepLog, write_json
+from triune.inspector._step_log import StepLog
 from triune.inspector._tick_log import TickLog
 from triune.trace import TraceReader
 

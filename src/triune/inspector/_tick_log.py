@@ -18,7 +18,8 @@ from triune.core import (
     Mind,
     WorkspaceBroadcast,
 )
-from triune.inspector._step_log import _PLAIN, KEEP, Kept, StepLog, Written
+from triune.inspector._kept import PLAIN, Kept, Written
+from triune.inspector._step_log import KEEP, StepLog
 
 TICK = 0.1
 """The default length of a tick, in seconds."""
@@ -65,7 +66,7 @@ class TickLog(StepLog):
         with self._lock:
             if type(event) is MemoryWritten:
                 value = event.value
-                plain = value if type(value) in _PLAIN else to_jsonable(value)
+                plain = value if type(value) in PLAIN else to_jsonable(value)
                 self._writes[event.memory] = (plain, event.version, event.writer)
             elif isinstance(event, CodeletRan):
                 self._turns[event.codelet] = (None, event.seconds)
