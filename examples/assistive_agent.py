@@ -11,7 +11,8 @@ import datetime as dt
 import sys
 from pathlib import Path
 
-from triune.assistive import MindSuggestionAgent, load_agenda
+from triune.assistive.agent import MindSuggestionAgent
+from triune.assistive.world import load_agenda
 
 HERE = Path(__file__).resolve().parent
 

@@ -7,7 +7,8 @@ same screen runs in a browser with ``triune assistive screen --at ROOM3 --goal C
 
 from __future__ import annotations
 
-from triune.assistive import MindSuggestionAgent, ScreenSession
+from triune.assistive.agent import MindSuggestionAgent
+from triune.assistive.screen import ScreenSession
 
 
 def press(session: ScreenSession, channels: list[str]) -> None:

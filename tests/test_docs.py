@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import ast
 import importlib
+import inspect
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -114,6 +115,10 @@ PUBLIC_MODULES = [
     "triune.glas",
     "triune.envs",
     "triune.assistive",
+    "triune.assistive.world",
+    "triune.assistive.agent",
+    "triune.assistive.screen",
+    "triune.assistive.users",
     "triune.baselines",
     "triune.inspector",
     "triune.experiments",
@@ -126,7 +131,9 @@ NAME = re.compile(r"`([A-Za-z_][A-Za-z0-9_]*)(\(|`|\.|\[| )")
 
 def _modules_named(text: str) -> list[str]:
     named = set(re.findall(r"`(triune(?:\.[a-z_]+)*)`", text))
-    named |= set(re.findall(r"\b(triune\.[a-z_]+)\.[A-Za-z_]", text))
+    for dotted in re.findall(r"\b(triune(?:\.[a-z_]+)+)\.?[A-Za-z_]?", text):
+        parts = dotted.split(".")
+        named |= {".".join(parts[:i]) for i in range(2, len(parts) + 1)}
     return [m for m in PUBLIC_MODULES if m in named or m == "triune"]
 
 
@@ -150,7 +157,8 @@ def test_every_name_a_page_uses_comes_from_a_module_it_names() -> None:
     public: dict[str, set[str]] = {}
     for name in PUBLIC_MODULES:
         module = importlib.import_module(name)
-        public[name] = set(getattr(module, "__all__", dir(module)))
+        names = getattr(module, "__all__", dir(module))
+        public[name] = {n for n in names if not inspect.ismodule(getattr(module, n, None))}
     exported = set().union(*public.values()) | _defined_anywhere()
     unplaced = []
     for page in PAGES:

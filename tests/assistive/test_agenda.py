@@ -9,7 +9,7 @@ from zoneinfo import ZoneInfo
 
 import pytest
 
-from triune.assistive import load_agenda, parse_agenda
+from triune.assistive.world import load_agenda, parse_agenda
 from triune.errors import FileFormatError, ValidationError
 
 

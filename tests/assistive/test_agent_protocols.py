@@ -13,21 +13,21 @@ from typing import ClassVar
 
 import pytest
 
-from triune.assistive import (
+from triune.assistive.agent import (
     BACKENDS,
-    SIMULATED_AGENTS,
-    Agenda,
-    Building,
     EngineSuggestionAgent,
     MindSuggestionAgent,
     Moment,
     SuggestionAgent,
+)
+from triune.assistive.users import (
+    SIMULATED_AGENTS,
     UserAgent,
-    load_building,
     register_user_agent,
     shipped_profile,
     simulate_days,
 )
+from triune.assistive.world import Agenda, Building, load_building
 from triune.cli import main
 from triune.errors import ValidationError
 

@@ -2,8 +2,14 @@
 
 from __future__ import annotations
 
-from triune.assistive import PERFORM_GOTO, assemble, load_building, suggestion_of
-from triune.assistive._render import building_dot, network_dot
+from triune.assistive.world import (
+    PERFORM_GOTO,
+    assemble,
+    building_dot,
+    load_building,
+    network_dot,
+    suggestion_of,
+)
 
 
 def test_the_default_network_has_a_go_per_room_and_a_do_per_point_of_interest() -> None:

@@ -8,7 +8,7 @@ from typing import Any
 
 import pytest
 
-from triune.assistive import load_building, parse_building
+from triune.assistive.world import load_building, parse_building
 from triune.errors import FileFormatError, ValidationError
 
 

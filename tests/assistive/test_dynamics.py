@@ -12,16 +12,14 @@ from collections import Counter
 
 import pytest
 
-from triune.assistive import (
-    Controller,
+from triune.assistive.agent import (
     EngineSuggestionAgent,
     MindSuggestionAgent,
     Suggester,
     SuggestionAgent,
-    load_building,
-    parse_agenda,
     suggestion_agent,
 )
+from triune.assistive.world import Controller, load_building, parse_agenda
 from triune.errors import ValidationError
 from triune.experiments._assistive_scenarios import COFFEE_AGENDA, elv2_run, hall1_run, room3_run
 

@@ -7,23 +7,26 @@ from collections import Counter
 
 import pytest
 
-from triune.assistive import (
-    SHIPPED_PROFILES,
-    Day,
+from triune.assistive.agent import (
+    CodeletAdviser,
+    DirectAdviser,
     EngineSuggestionAgent,
     LearningAgent,
-    Markov1Agent,
     MindSuggestionAgent,
     Prediction,
     RoutineLearner,
+    prediction_advice,
+)
+from triune.assistive.users import (
+    SHIPPED_PROFILES,
+    Day,
+    Markov1Agent,
     ThesisAgent,
-    load_building,
     parse_profile,
     shipped_profile,
     simulate_days,
 )
-from triune.assistive._learning_agent import CodeletAdviser, DirectAdviser
-from triune.assistive._routine import prediction_advice
+from triune.assistive.world import load_building
 from triune.bn import Parameters
 from triune.errors import ValidationError
 
@@ -166,7 +169,7 @@ def test_the_command_runs_the_learning_agent_on_a_shipped_profile(
 
 
 def test_with_the_go_behaviors_on_the_network_wanders_among_them() -> None:
-    from triune.assistive import EngineSuggestionAgent
+    from triune.assistive.agent import EngineSuggestionAgent
 
     reached = []
     for room in ("ROOM3", "ROOM1", "HALL1", "ROOM2", "ELV2"):
@@ -194,7 +197,8 @@ def test_the_network_sees_the_agenda_at_the_time_of_each_want() -> None:
     import datetime as dt
     from pathlib import Path
 
-    from triune.assistive import Moment, load_agenda
+    from triune.assistive.agent import Moment
+    from triune.assistive.world import load_agenda
 
     example = Path(__file__).resolve().parents[2] / "examples" / "assistive" / "agenda.ics"
     agent = LearningAgent(BUILDING, load_agenda(example))  # coffee every day 10:00-10:30

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from triune.assistive import MAIN_OPTIONS, MenuScreen, Selection
+from triune.assistive.screen import MAIN_OPTIONS, MenuScreen, Selection
 from triune.errors import ValidationError
 
 

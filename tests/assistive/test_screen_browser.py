@@ -16,7 +16,8 @@ import pytest
 from playwright.sync_api import Page, expect, sync_playwright
 
 from tests.web_client import CHROMIUM_FLAGS, open_stream
-from triune.assistive import EngineSuggestionAgent, MindSuggestionAgent, ScreenServer, ScreenSession
+from triune.assistive.agent import EngineSuggestionAgent, MindSuggestionAgent
+from triune.assistive.screen import ScreenServer, ScreenSession
 
 CHROMIUM = shutil.which("chromium")
 pytestmark = pytest.mark.skipif(

@@ -19,7 +19,8 @@ from typing import Any
 import pytest
 
 from tests.web_client import get, get_json, next_data, open_stream, post, raw
-from triune.assistive import MindSuggestionAgent, ScreenServer, ScreenSession
+from triune.assistive.agent import MindSuggestionAgent
+from triune.assistive.screen import ScreenServer, ScreenSession
 from triune.errors import StateError, ValidationError
 
 

@@ -10,7 +10,8 @@ from typing import Any
 import numpy as np
 import pytest
 
-from triune.assistive import EngineSuggestionAgent, MindSuggestionAgent, ScreenSession
+from triune.assistive.agent import EngineSuggestionAgent, MindSuggestionAgent
+from triune.assistive.screen import ScreenSession
 from triune.errors import StaleViewError, ValidationError
 
 ACCEPT = ["move"] * 5 + ["select"]
@@ -102,8 +103,8 @@ def test_a_session_needs_a_room_and_a_positive_travel_time() -> None:
 def test_the_reason_of_a_suggestion_is_one_short_line() -> None:
     import datetime as dt
 
-    from triune.assistive import Agenda, Controller, load_agenda, load_building
-    from triune.assistive._session import suggestion_reason
+    from triune.assistive.screen import suggestion_reason
+    from triune.assistive.world import Agenda, Controller, load_agenda, load_building
 
     controller = Controller(load_building())
     controller.at("HALL1")
@@ -121,7 +122,7 @@ def test_the_reason_of_a_suggestion_is_one_short_line() -> None:
 
 
 def test_a_learner_steers_the_suggestion_and_gives_its_reason() -> None:
-    from triune.assistive import RoutineLearner
+    from triune.assistive.agent import RoutineLearner
 
     learner = RoutineLearner(MindSuggestionAgent().building.actions())
     for _ in range(3):

@@ -9,11 +9,19 @@ from typing import Any
 import numpy as np
 import pytest
 
-from triune.assistive import MenuScreen, load_building
-from triune.assistive._bci import BciUser
-from triune.assistive._profile import load_profile, parse_profile
-from triune.assistive._user_agents import Markov1Agent, NoAgent, OracleAgent, ThesisAgent
-from triune.assistive._user_simulation import simulate_days, summary
+from triune.assistive.screen import MenuScreen
+from triune.assistive.users import (
+    BciUser,
+    Markov1Agent,
+    NoAgent,
+    OracleAgent,
+    ThesisAgent,
+    load_profile,
+    parse_profile,
+    simulate_days,
+    summary,
+)
+from triune.assistive.world import load_building
 from triune.errors import FileFormatError
 
 BUILDING = load_building()
@@ -253,7 +261,7 @@ def test_with_the_sweep_the_user_only_selects_and_waits() -> None:
 
 
 def test_wolpaws_bits_per_selection() -> None:
-    from triune.assistive._bci import wolpaw_bits
+    from triune.assistive.users import wolpaw_bits
 
     # log2 9 + 0.9 log2 0.9 + 0.1 log2(0.1 / 8) = 3.169925 − 0.136803 − 0.632193
     assert wolpaw_bits(0.9) == pytest.approx(2.400929, abs=1e-6)

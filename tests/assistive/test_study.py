@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from triune.assistive import MenuScreen, load_building
-from triune.assistive._study import (
+from triune.assistive.screen import MenuScreen
+from triune.assistive.users import (
     SCENARIOS,
     Cost,
     MiddleOfMenu,
@@ -23,6 +23,7 @@ from triune.assistive._study import (
     simulate,
     study,
 )
+from triune.assistive.world import load_building
 from triune.errors import ValidationError
 from triune.experiments import REGISTRY, Context, Progress
 from triune.experiments._assistive_costs import anova as _anova

@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from triune import Mind, codelet
-from triune.assistive import EngineSuggestionAgent
+from triune.assistive.agent import EngineSuggestionAgent
 from triune.errors import FileFormatError, ValidationError, WiringError
 from triune.trace import TraceReader, TraceRecorder
 

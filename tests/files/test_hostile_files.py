@@ -24,7 +24,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from tests.files.strategies import json_text, mutated_bytes, mutated_data
-from triune.assistive import load_agenda, load_building
+from triune.assistive.world import load_agenda, load_building
 from triune.bn import check_network, load_network
 from triune.errors import FileFormatError, ValidationError
 from triune.glas import SolutionTree, load_events
@@ -97,7 +97,7 @@ def _resume(path: Path) -> object:
 
 
 def _profile(path: Path) -> object:
-    from triune.assistive import load_profile
+    from triune.assistive.users import load_profile
 
     return load_profile(path, load_building())
 

@@ -17,7 +17,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tests.files.test_hostile_files import _checkpoint
-from triune.assistive import load_building
+from triune.assistive.world import load_building
 from triune.bn import Behavior
 from triune.bn._render import network_links
 from triune.errors import FileFormatError, ValidationError

@@ -24,23 +24,20 @@ from triune._cli_tools import (
 from triune._files import check_output
 from triune._graphviz import FORMATS, render
 from triune._seeding import derive_rng
-from triune.assistive._agenda import load_agenda
-from triune.assistive._bci import wolpaw_bits
-from triune.assistive._building import Building, load_building
-from triune.assistive._learning_agent import LearningAgent
-from triune.assistive._mind_agent import MindSuggestionAgent
-from triune.assistive._profile import (
+from triune.assistive.agent import LearningAgent, MindSuggestionAgent, RoutineLearner
+from triune.assistive.screen import HOLD, MAX_HOLD, ScreenServer, ScreenSession
+from triune.assistive.users import (
+    LAST_DAYS,
     SHIPPED_PROFILES,
+    SIMULATED_AGENTS,
     UserProfile,
     load_profile,
     shipped_profile,
+    simulate_days,
+    summary,
+    wolpaw_bits,
 )
-from triune.assistive._render import building_dot, network_dot
-from triune.assistive._routine import RoutineLearner
-from triune.assistive._screen_server import ScreenServer
-from triune.assistive._session import HOLD, MAX_HOLD, ScreenSession
-from triune.assistive._user_agents import SIMULATED_AGENTS
-from triune.assistive._user_simulation import LAST_DAYS, simulate_days, summary
+from triune.assistive.world import Building, building_dot, load_agenda, load_building, network_dot
 from triune.errors import ValidationError
 from triune.glas import tree_text
 

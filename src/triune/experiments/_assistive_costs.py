@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from triune.assistive import COST_MODELS, Cost, Trip, reach
+from triune.assistive.users import COST_MODELS, Cost, Trip, reach
 from triune.experiments._assistive_scenarios import BOXES, FEWER, FEWER_36, THESIS_P
 from triune.experiments._registry import Check
 

@@ -6,13 +6,8 @@ import statistics
 from typing import Any
 
 from triune._graphviz import render
-from triune.assistive import (
-    COST_MODELS,
-    Building,
-    assemble,
-    building_dot,
-    network_dot,
-)
+from triune.assistive.users import COST_MODELS
+from triune.assistive.world import Building, assemble, building_dot, network_dot
 from triune.bn import Recorder
 from triune.experiments._assistive_scenarios import (
     BOXES,

@@ -5,12 +5,8 @@ from __future__ import annotations
 import datetime as dt
 from collections.abc import Callable
 
-from triune.assistive import (
-    EngineSuggestionAgent,
-    SuggestionAgent,
-    load_building,
-    parse_agenda,
-)
+from triune.assistive.agent import EngineSuggestionAgent, SuggestionAgent
+from triune.assistive.world import load_building, parse_agenda
 from triune.bn import Recorder
 
 COFFEE_AGENDA = """BEGIN:VCALENDAR

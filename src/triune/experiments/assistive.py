@@ -12,14 +12,8 @@ from typing import Any
 
 import numpy as np
 
-from triune.assistive import (
-    COST_MODELS,
-    SCENARIOS,
-    costs,
-    load_building,
-    reach,
-    study,
-)
+from triune.assistive.users import COST_MODELS, SCENARIOS, costs, reach, study
+from triune.assistive.world import load_building
 from triune.bn import Recorder
 from triune.experiments._assistive_costs import anova as anova_of
 from triune.experiments._assistive_costs import cost_checks, cost_summary, cost_text

@@ -18,14 +18,14 @@ from typing import Any
 
 import numpy as np
 
-from triune.assistive import (
+from triune.assistive.users import (
     SHIPPED_PROFILES,
     SIMULATED_AGENTS,
-    load_building,
     shipped_profile,
     simulate_days,
     wolpaw_bits,
 )
+from triune.assistive.world import load_building
 from triune.experiments._assistive_learning_figures import curves_figure
 from triune.experiments._registry import Check, Context, Outcome, register
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from triune.assistive._routine import RoutineLearner, prediction_advice
+from triune.assistive.agent._routine import RoutineLearner, prediction_advice
 from triune.bn import Parameters
 from triune.core import Codelet, Group, MemoryObject, Mind
 

@@ -32,7 +32,8 @@ import numpy as np
 from triune._checks import is_number, is_whole
 from triune._files import parse_json, read_text
 from triune._limits import brief, clip, value_kind
-from triune.assistive._building import Building
+from triune.assistive.agent import START
+from triune.assistive.world import Building
 from triune.errors import FileFormatError, ValidationError
 
 PROFILE_VERSION = 1
@@ -48,7 +49,6 @@ TOP_KEYS = (
     "agenda",
 )
 PHASE_KEYS = ("from_day", "transitions")
-START = "START"
 """The key of the row that gives a day's first want."""
 MAX_WANTS = 1_000
 """The most wants a day may have."""

@@ -1,12 +1,12 @@
 """The agents a simulated user is helped by: what each suggests before a want.
 
 - ``none`` suggests nothing;
-- ``thesis`` is the thesis' agent (:class:`~triune.assistive.EngineSuggestionAgent`):
+- ``thesis`` is the thesis' agent (:class:`~triune.assistive.agent.EngineSuggestionAgent`):
   it knows the user's room, the time and the agenda, and deliberates until it suggests;
 - ``markov1`` suggests the want that has most often followed the last one (the first want
   of a day: the most frequent first want), counted over every day so far;
 - ``learning`` is GLAS and the thesis' network together
-  (:class:`~triune.assistive.LearningAgent`);
+  (:class:`~triune.assistive.agent.LearningAgent`);
 - ``oracle`` suggests the true next want: an upper bound.
 
 Each is a class of the :class:`UserAgent` protocol, registered by its name
@@ -18,11 +18,8 @@ from __future__ import annotations
 from collections import Counter
 from typing import ClassVar, Protocol, TypeVar
 
-from triune.assistive._agenda import Agenda
-from triune.assistive._building import Building
-from triune.assistive._engine_agent import EngineSuggestionAgent
-from triune.assistive._learning_agent import LearningAgent
-from triune.assistive._moment import Moment
+from triune.assistive.agent import EngineSuggestionAgent, LearningAgent, Moment
+from triune.assistive.world import Agenda, Building
 from triune.errors import ValidationError
 
 DELIBERATION = 50

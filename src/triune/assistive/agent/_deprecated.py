@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import warnings
 
-from triune.assistive._agenda import Agenda
-from triune.assistive._building import Building
-from triune.assistive._engine_agent import EngineSuggestionAgent
+from triune.assistive.agent._engine_agent import EngineSuggestionAgent
+from triune.assistive.world import Agenda, Building
 from triune.bn import Parameters, StepResult
 
 

@@ -5,9 +5,9 @@ from __future__ import annotations
 import datetime as dt
 from collections.abc import Iterable
 
-from triune.assistive._agenda import Agenda
-from triune.assistive._assembly import PERFORM_GOTO, at, done, on_path
-from triune.assistive._building import Building
+from triune.assistive.world._agenda import Agenda
+from triune.assistive.world._assembly import PERFORM_GOTO, at, done, on_path
+from triune.assistive.world._building import Building
 from triune.bn import Goals
 from triune.errors import ValidationError
 

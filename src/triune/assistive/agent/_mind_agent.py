@@ -8,7 +8,7 @@
   the write and appends it, as a JSON line, to a stream a user interface can follow.
 
 :class:`MindSuggestionAgent` is the agent so made; the same agent also runs on the network's
-own engine, without a mind (:class:`~triune.assistive.EngineSuggestionAgent`).
+own engine, without a mind (:class:`~triune.assistive.agent.EngineSuggestionAgent`).
 """
 
 from __future__ import annotations
@@ -18,11 +18,8 @@ import warnings
 from collections.abc import Mapping
 from typing import ClassVar, TextIO
 
-from triune.assistive._agenda import Agenda
-from triune.assistive._agent import TRACE_KEEP, SuggestionAgent
-from triune.assistive._assembly import suggestion_of
-from triune.assistive._building import Building
-from triune.assistive._controller import Controller, ObjectiveFeed
+from triune.assistive.agent._agent import TRACE_KEEP, SuggestionAgent
+from triune.assistive.world import Agenda, Building, Controller, ObjectiveFeed, suggestion_of
 from triune.bn import NetworkBinding, Parameters, step_json
 from triune.core import Codelet, Group, Memory, Mind
 
@@ -93,7 +90,7 @@ class MindSuggestionAgent(SuggestionAgent):
     Its body interface is the controller (:class:`ControllerInput`) and the suggestions
     (:class:`SuggestionOutput`, writing the ``suggestion`` memory); its central executive is
     the behaviors as codelets (:class:`~triune.bn.NetworkBinding`). Arguments as
-    :class:`~triune.assistive.SuggestionAgent`'s, and ``seed``, the mind's seed.
+    :class:`~triune.assistive.agent.SuggestionAgent`'s, and ``seed``, the mind's seed.
     """
 
     backend: ClassVar[str] = "mind"

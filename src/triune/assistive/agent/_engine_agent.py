@@ -5,11 +5,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any, ClassVar, TextIO
 
-from triune.assistive._agenda import Agenda
-from triune.assistive._agent import TRACE_KEEP, SuggestionAgent
-from triune.assistive._assembly import suggestion_of
-from triune.assistive._building import Building
-from triune.assistive._controller import ObjectiveFeed
+from triune.assistive.agent._agent import TRACE_KEEP, SuggestionAgent
+from triune.assistive.world import Agenda, Building, ObjectiveFeed, suggestion_of
 from triune.bn import NetworkStepped, Parameters, StepResult
 from triune.core import Event
 
@@ -17,9 +14,9 @@ from triune.core import Event
 class EngineSuggestionAgent(SuggestionAgent):
     """The agent on the network's own :meth:`~triune.bn.BehaviorNetwork.step`.
 
-    The same network and the same steps as :class:`~triune.assistive.MindSuggestionAgent`,
+    The same network and the same steps as :class:`~triune.assistive.agent.MindSuggestionAgent`,
     without a mind: the fastest, for studies of thousands of runs. Arguments as
-    :class:`~triune.assistive.SuggestionAgent`'s.
+    :class:`~triune.assistive.agent.SuggestionAgent`'s.
     """
 
     backend: ClassVar[str] = "engine"

@@ -10,7 +10,7 @@ objectives available here, the bot accepts it; otherwise it goes through the Do 
 What the bot does is recorded as :class:`Move` s; what they cost is a separate question,
 answered by two cost models, so that both cost the very same runs:
 
-- :class:`ScreenCosts`, the real menu screen (:class:`~triune.assistive.MenuScreen`): the
+- :class:`ScreenCosts`, the real menu screen (:class:`~triune.assistive.screen.MenuScreen`): the
   selection box starts at the top left and moves one option at a time, so reaching the k-th
   option (from 0) costs k moves and one selection. Accepting a suggestion costs 6 ("Accept
   Suggestion" is the sixth option), doing an action through the menus 5 ("Do") plus its
@@ -35,9 +35,9 @@ from typing import Literal
 import numpy as np
 
 from triune._seeding import derive_rng
-from triune.assistive._building import Building
-from triune.assistive._engine_agent import EngineSuggestionAgent
-from triune.assistive._menu import MAIN_OPTIONS, MenuScreen
+from triune.assistive.agent import EngineSuggestionAgent
+from triune.assistive.screen import MAIN_OPTIONS, MenuScreen
+from triune.assistive.world import Building
 from triune.errors import ValidationError
 
 MAIN_MENU = len(MAIN_OPTIONS)

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from triune.assistive._assembly import assemble
-from triune.assistive._building import Building
+from triune.assistive.world._assembly import assemble
+from triune.assistive.world._building import Building
 from triune.bn import network_links
 
 

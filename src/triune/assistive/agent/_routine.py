@@ -21,14 +21,17 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from triune._checks import whole
-from triune.assistive._assembly import done
-from triune.assistive._profile import START
+from triune.assistive.world import done
 from triune.bn import Parameters
 from triune.errors import ValidationError
 from triune.glas import Events, IncrementalLearner, SolutionTree, walk
 
 WINDOW = 14
 """The days a :class:`RoutineLearner` learns from, the most recent."""
+
+
+START = "START"
+"""The stimulus of a day's first want: the day's start (no want before it)."""
 
 
 @dataclass(frozen=True)

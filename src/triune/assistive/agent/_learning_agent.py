@@ -1,6 +1,6 @@
 """The triune agent: GLAS learns the user's routine, the behavior network deliberates with it.
 
-Before each want, the :class:`~triune.assistive.RoutineLearner`'s tree answers the day's
+Before each want, the :class:`~triune.assistive.agent.RoutineLearner`'s tree answers the day's
 history so far. Its answer enters the thesis' network as a learner's advice: goal energy for
 ``DO_<want>`` of the predicted want, so for every DO_<want>_AT_<room> behavior of the
 building, weighted by how often that want came where the tree answered, times φ / γ (so that
@@ -28,14 +28,13 @@ from collections.abc import Callable, Sequence
 from typing import ClassVar, Protocol
 
 from triune._limits import brief
-from triune.assistive._agenda import Agenda
-from triune.assistive._agent import SuggestionAgent
-from triune.assistive._building import Building
-from triune.assistive._engine_agent import EngineSuggestionAgent
-from triune.assistive._mind_agent import MindSuggestionAgent
-from triune.assistive._moment import Moment
-from triune.assistive._routine import WINDOW, Prediction, RoutineLearner, prediction_advice
-from triune.assistive._routine_codelet import RoutineCodelet
+from triune.assistive.agent._agent import SuggestionAgent
+from triune.assistive.agent._engine_agent import EngineSuggestionAgent
+from triune.assistive.agent._mind_agent import MindSuggestionAgent
+from triune.assistive.agent._moment import Moment
+from triune.assistive.agent._routine import WINDOW, Prediction, RoutineLearner, prediction_advice
+from triune.assistive.agent._routine_codelet import RoutineCodelet
+from triune.assistive.world import Agenda, Building
 from triune.errors import ValidationError
 
 DELIBERATION = 50
@@ -124,8 +123,8 @@ class LearningAgent:
         deliberation: The most steps it deliberates before each want.
         window: The days the learner learns from, the most recent.
         backend: The network's backend: ``"engine"`` (an
-            :class:`~triune.assistive.EngineSuggestionAgent`, the learner called beside it) or
-            ``"mind"`` (a :class:`~triune.assistive.MindSuggestionAgent`, the learner a
+            :class:`~triune.assistive.agent.EngineSuggestionAgent`, the learner called beside it) or
+            ``"mind"`` (a :class:`~triune.assistive.agent.MindSuggestionAgent`, the learner a
             codelet of its mind).
     """
 

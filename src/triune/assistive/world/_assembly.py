@@ -7,7 +7,7 @@ TIME_<action> (the thesis prints TIME_<room>).
 
 from __future__ import annotations
 
-from triune.assistive._building import Building
+from triune.assistive.world._building import Building
 from triune.bn import Behavior, BehaviorNetwork, Parameters
 
 PERFORM_GOTO = "PERFORM_GOTO_SUGGESTION"

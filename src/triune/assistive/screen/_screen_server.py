@@ -25,8 +25,8 @@ from importlib import resources
 from typing import Any, Self
 
 from triune._web import ServesPages, Stream, WebServer, require_web
-from triune.assistive._menu import CHANNELS
-from triune.assistive._session import ScreenSession
+from triune.assistive.screen._menu import CHANNELS
+from triune.assistive.screen._session import ScreenSession
 from triune.errors import StaleViewError, ValidationError
 
 _FILES = {
@@ -89,7 +89,7 @@ class ScreenServer(ServesPages):
         self.keep_alive = keep_alive
         self.lock = threading.Lock()
         self._published = session.version
-        files = resources.files("triune.assistive").joinpath("screen")
+        files = resources.files("triune.assistive.screen")
         self._page = files.joinpath("screen.html").read_bytes()
         self._files = {name: files.joinpath(name).read_bytes() for name in _FILES}
         self._web = WebServer(

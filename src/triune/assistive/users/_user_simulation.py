@@ -5,7 +5,7 @@ want the agent suggests (or not). A suggestion that is the want is accepted (one
 Suggestion") and the wheelchair takes the user to the nearest room where it can be done; a
 wrong one costs nothing but is not taken: the user goes through "Go to" (the nearest room
 that offers the want, if this one does not) and "Do". Every selection is a brain–computer
-interface's (:class:`~triune.assistive.BciUser`): right with the profile's accuracy.
+interface's (:class:`~triune.assistive.users.BciUser`): right with the profile's accuracy.
 """
 
 from __future__ import annotations
@@ -17,12 +17,12 @@ from typing import Any
 
 from triune._checks import whole
 from triune._seeding import derive_rng
-from triune.assistive._bci import BciUser
-from triune.assistive._building import Building
-from triune.assistive._menu import MenuScreen
-from triune.assistive._moment import Moment
-from triune.assistive._profile import UserProfile
-from triune.assistive._user_agents import UserAgent
+from triune.assistive.agent import Moment
+from triune.assistive.screen import MenuScreen
+from triune.assistive.users._bci import BciUser
+from triune.assistive.users._profile import UserProfile
+from triune.assistive.users._user_agents import UserAgent
+from triune.assistive.world import Building
 
 DAY_START = dt.time(8, 0)
 """When a simulated day's first want comes."""

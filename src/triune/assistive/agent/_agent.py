@@ -1,8 +1,8 @@
 """The suggestion agent: the controller feeding the behavior network, suggestions out.
 
 :class:`SuggestionAgent` is what every agent does and holds; two classes run its network, step
-for step the same: :class:`~triune.assistive.MindSuggestionAgent` (a mind, as the thesis
-describes it) and :class:`~triune.assistive.EngineSuggestionAgent` (the network's own engine).
+for step the same: :class:`~triune.assistive.agent.MindSuggestionAgent` (a mind, as the thesis
+describes it) and :class:`~triune.assistive.agent.EngineSuggestionAgent` (the network's own engine).
 """
 
 from __future__ import annotations
@@ -15,10 +15,7 @@ from collections.abc import Mapping
 from typing import Any, ClassVar, TextIO
 
 from triune._limits import brief
-from triune.assistive._agenda import Agenda
-from triune.assistive._assembly import assemble
-from triune.assistive._building import Building, load_building
-from triune.assistive._controller import Controller
+from triune.assistive.world import Agenda, Building, Controller, assemble, load_building
 from triune.bn import Parameters
 from triune.errors import ValidationError
 
@@ -66,11 +63,11 @@ class SuggestionAgent(metaclass=_ByBackend):
     as a once-only goal) and runs it; a selected DO_<action>_AT_<room> is the suggestion
     SU_<action>. Two classes run it, step for step the same:
 
-    - :class:`~triune.assistive.MindSuggestionAgent`: a mind, as the thesis describes it;
-    - :class:`~triune.assistive.EngineSuggestionAgent`: the network's own engine, the fastest,
+    - :class:`~triune.assistive.agent.MindSuggestionAgent`: a mind, as the thesis describes it;
+    - :class:`~triune.assistive.agent.EngineSuggestionAgent`: the network's own engine, the fastest,
       for studies of thousands of runs.
 
-    :func:`~triune.assistive.suggestion_agent` makes either by its backend's name.
+    :func:`~triune.assistive.agent.suggestion_agent` makes either by its backend's name.
 
     Args:
         building: The building (the default one of Figure 4.4 if omitted).
@@ -81,7 +78,7 @@ class SuggestionAgent(metaclass=_ByBackend):
             days in bounded memory).
 
     Examples:
-        >>> from triune.assistive import MindSuggestionAgent
+        >>> from triune.assistive.agent import MindSuggestionAgent
         >>> agent = MindSuggestionAgent()
         >>> agent.controller.at("HALL1")
         >>> agent.run(30)

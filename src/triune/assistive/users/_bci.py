@@ -1,6 +1,6 @@
 """A brain–computer interface user at the menu screen: moves are sure, selections are not.
 
-The user drives a :class:`~triune.assistive.MenuScreen` to a chain of options (``["DO",
+The user drives a :class:`~triune.assistive.screen.MenuScreen` to a chain of options (``["DO",
 "WATER"]``): moves the selection box to each and selects it. Each selection, and each cancel,
 is what the user meant with probability ``accuracy``; otherwise another option of the same
 menu, drawn uniformly, is selected (for a cancel: any option of the menu). After such a wrong
@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from triune.assistive._menu import MenuScreen, Selection
+from triune.assistive.screen import MenuScreen, Selection
 from triune.errors import ValidationError
 
 MAIN_MENU_OPTIONS = 9

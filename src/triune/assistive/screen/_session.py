@@ -31,10 +31,9 @@ from collections import deque
 from collections.abc import Callable
 from typing import Any, NamedTuple, TextIO
 
-from triune.assistive._agent import SuggestionAgent
-from triune.assistive._controller import Controller
-from triune.assistive._menu import MenuScreen, Selection, action_label
-from triune.assistive._routine import Prediction, RoutineLearner, prediction_advice
+from triune.assistive.agent import Prediction, RoutineLearner, SuggestionAgent, prediction_advice
+from triune.assistive.screen._menu import MenuScreen, Selection, action_label
+from triune.assistive.world import Controller
 from triune.errors import StaleViewError, ValidationError
 
 EVENTS_KEEP = 1_000
@@ -73,7 +72,7 @@ class ScreenSession:
             drive their own).
 
     Examples:
-        >>> from triune.assistive import MindSuggestionAgent
+        >>> from triune.assistive.agent import MindSuggestionAgent
         >>> agent = MindSuggestionAgent()
         >>> agent.controller.at("HALL1")
         >>> session = ScreenSession(agent)
