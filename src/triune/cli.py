@@ -214,13 +214,11 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
 
 def _cmd_replay(args: argparse.Namespace) -> int:
     require_web()
-    from triune.inspector import ReplayServer
+    from triune.inspector import Endpoint, ReplayServer
 
     check_serving(args)
     _check_tick(args)
-    server = ReplayServer(
-        args.file, host=args.host, port=args.port, allow_remote=args.allow_remote, tick=args.tick
-    )
+    server = ReplayServer(args.file, endpoint=Endpoint.of(args), tick=args.tick)
     with server:
         unit = "steps" if server.ticks_from is None else f"ticks of {args.tick:g} s"
         serve(server, args, f"replay of {args.file} ({server.last_step} {unit}) at {server.url}")

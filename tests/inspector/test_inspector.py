@@ -465,3 +465,21 @@ def test_the_servers_options_come_in_groups_and_the_old_keywords_warn() -> None:
         assert old.token == "t0k" and old.runner.speed == 3.0
     with pytest.raises(TypeError, match="unexpected keyword argument 'sped'"):
         InspectorServer(counting_mind(), sped=3.0)
+
+
+def test_a_replay_takes_an_endpoint_and_its_old_keywords_warn(tmp_path: Path) -> None:
+    from triune.inspector import Endpoint
+    from triune.trace import TraceRecorder
+
+    trace = tmp_path / "run.db"
+    mind = counting_mind()
+    with TraceRecorder.of_mind(trace, mind):
+        mind.run(2)
+    with ReplayServer(trace, endpoint=Endpoint(token="t0k")) as replay:
+        assert replay.token == "t0k"
+    with pytest.warns(DeprecationWarning, match=r"ReplayServer\(token=\.\.\.\) is deprecated"):
+        old = ReplayServer(trace, token="t0k")
+    with old:
+        assert old.token == "t0k"
+    with pytest.raises(TypeError, match="unexpected keyword argument 'hots'"):
+        ReplayServer(trace, hots="127.0.0.1")

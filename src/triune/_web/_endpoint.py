@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import warnings
 from dataclasses import dataclass
+from typing import Any
 
 
 @dataclass(frozen=True)
@@ -26,3 +29,23 @@ class Endpoint:
     def of(cls, args: argparse.Namespace) -> Endpoint:
         """The endpoint of a command's ``--host``, ``--port`` and ``--allow-remote``."""
         return cls(host=args.host, port=args.port, allow_remote=args.allow_remote)
+
+    @classmethod
+    def given(cls, endpoint: Endpoint | None, old: dict[str, Any], who: str) -> Endpoint:
+        """``endpoint``, with what the deprecated keywords ``old`` (``host=`` and so on) give.
+
+        Raises:
+            TypeError: ``old`` holds a keyword that is not one of the endpoint's fields.
+        """
+        fields = [f.name for f in dataclasses.fields(cls)]
+        unknown = sorted(set(old) - set(fields))
+        if unknown:
+            raise TypeError(f"{who}() got an unexpected keyword argument {unknown[0]!r}")
+        if old:
+            warnings.warn(
+                f"{who}({', '.join(f'{k}=...' for k in old)}) is deprecated and goes in the "
+                "next release: pass endpoint=Endpoint(...)",
+                DeprecationWarning,
+                stacklevel=3,
+            )
+        return dataclasses.replace(endpoint or cls(), **old)

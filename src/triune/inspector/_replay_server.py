@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from triune._checks import finite
-from triune._web import ServesPages, Stream, WebServer, require_web
+from triune._web import Endpoint, ServesPages, Stream, WebServer, require_web
 from triune.errors import FileFormatError, ValidationError
 from triune.inspector._explainer import KEEP, Explainer, NotExplainedError, recorded_network
 from triune.inspector._replay import (
@@ -43,10 +43,9 @@ class ReplayServer(ServesPages):
 
     Args:
         path: The trace store file (recorded with the mind's snapshot, as ``--record`` does).
-        host: The address to listen on (loopback unless ``allow_remote``).
-        port: The port (0: any free one).
-        allow_remote: Allow listening on an address other than loopback.
-        token: The token that signs in (default: a new random one, :attr:`token`).
+        endpoint: Where the page is served and the token that signs in (loopback, any free
+            port and a new random token by default). The keywords ``host``, ``port``,
+            ``allow_remote`` and ``token`` still work for this release, with a warning.
         tick: For a recording of a mind in real time, the length of a tick, in seconds.
 
     Raises:
@@ -57,13 +56,12 @@ class ReplayServer(ServesPages):
         self,
         path: str | Path,
         *,
-        host: str = "127.0.0.1",
-        port: int = 0,
-        allow_remote: bool = False,
-        token: str | None = None,
+        endpoint: Endpoint | None = None,
         tick: float = TICK,
+        **old: Any,
     ) -> None:
         require_web()
+        endpoint = Endpoint.given(endpoint, old, "ReplayServer")
         self.path = Path(path)
         self.tick = finite(tick, "replay", "tick", 0.001, 3600.0)
         with TraceReader(self.path) as reader:
@@ -90,10 +88,10 @@ class ReplayServer(ServesPages):
         self._codelets = [c["name"] for c in self.mind["codelets"]]
         self._web = WebServer(
             self._routes(),
-            host=host,
-            port=port,
-            allow_remote=allow_remote,
-            token=token,
+            host=endpoint.host,
+            port=endpoint.port,
+            allow_remote=endpoint.allow_remote,
+            token=endpoint.token,
             name="replay",
         )
 
