@@ -25,6 +25,7 @@ import threading
 from typing import Any, Self
 
 from triune._extras import require
+from triune._web._endpoint import Endpoint
 from triune._web._guard import SIGN_IN_PATH, Guard, cookie_name
 from triune._web._streams import Broadcast, Messages, Stream, event_stream_response
 from triune.errors import StateError, ValidationError
@@ -105,10 +106,9 @@ class WebServer:
 
     Args:
         routes: Starlette routes.
-        host: The address to listen on (loopback unless ``allow_remote``).
-        port: The port (0: any free one; :attr:`port` says which).
-        allow_remote: Allow binding an address other than loopback (logs a warning).
-        token: The token that signs in (default: a new random one).
+        endpoint: Where to listen and the token that signs in (:class:`Endpoint`: loopback,
+            any free port (:attr:`port` says which) and a new random token by default; an
+            address other than loopback needs ``allow_remote``, and logs a warning).
         idle_timeout: Seconds an idle connection is kept open.
         max_connections: Connections served at once; more are answered 503.
         max_streams: Event streams served at once (fewer than ``max_connections``, so that
@@ -124,11 +124,8 @@ class WebServer:
     def __init__(
         self,
         routes: list[Any],
+        endpoint: Endpoint | None = None,
         *,
-        host: str = "127.0.0.1",
-        port: int = 0,
-        allow_remote: bool = False,
-        token: str | None = None,
         idle_timeout: float = 5.0,
         max_connections: int = 32,
         max_streams: int = 8,
@@ -137,7 +134,9 @@ class WebServer:
         require_web()
         from starlette.applications import Starlette
 
-        if not is_loopback(host) and not allow_remote:
+        endpoint = endpoint or Endpoint()
+        host, port, token = endpoint.host, endpoint.port, endpoint.token
+        if not is_loopback(host) and not endpoint.allow_remote:
             raise ValidationError(
                 f"{name}: {host} is not this machine's loopback; anyone who can reach it could "
                 "drive the page: pass allow_remote (--allow-remote) to serve it anyway"

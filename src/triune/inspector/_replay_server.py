@@ -86,14 +86,7 @@ class ReplayServer(ServesPages):
         self.mind = mind_from_snapshot(snapshots[0][1])
         self._names = [m["name"] for m in self.mind["memories"]]
         self._codelets = [c["name"] for c in self.mind["codelets"]]
-        self._web = WebServer(
-            self._routes(),
-            host=endpoint.host,
-            port=endpoint.port,
-            allow_remote=endpoint.allow_remote,
-            token=endpoint.token,
-            name="replay",
-        )
+        self._web = WebServer(self._routes(), endpoint, name="replay")
 
     def start(self) -> ReplayServer:
         """Start serving (and the explainer's copy of the network running ahead); return self."""

@@ -115,14 +115,7 @@ class InspectorServer(ServesPages):
         if self.explainer is not None:
             self.explainer.follow(mind)
         self.glas = GlasView(mind) if GlasView.applies(mind) else None
-        self._web = WebServer(
-            self._routes(),
-            host=endpoint.host,
-            port=endpoint.port,
-            allow_remote=endpoint.allow_remote,
-            token=endpoint.token,
-            name="inspector",
-        )
+        self._web = WebServer(self._routes(), endpoint, name="inspector")
         self.log.on_keep = self._web.broadcast.notify
 
     def stop(self) -> None:

@@ -24,7 +24,7 @@ from collections.abc import AsyncGenerator
 from importlib import resources
 from typing import Any, Self
 
-from triune._web import ServesPages, Stream, WebServer, require_web
+from triune._web import Endpoint, ServesPages, Stream, WebServer, require_web
 from triune.assistive.screen._menu import CHANNELS
 from triune.assistive.screen._session import ScreenSession
 from triune.errors import StaleViewError, ValidationError
@@ -94,10 +94,7 @@ class ScreenServer(ServesPages):
         self._files = {name: files.joinpath(name).read_bytes() for name in _FILES}
         self._web = WebServer(
             self._routes(),
-            host=host,
-            port=port,
-            allow_remote=allow_remote,
-            token=token,
+            Endpoint(host, port, allow_remote, token),
             idle_timeout=idle_timeout,
             max_connections=max_connections,
             max_streams=max_streams,
