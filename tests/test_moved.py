@@ -6,12 +6,19 @@ import importlib
 
 import pytest
 
-from triune._moved import MOVED
+from triune._moved import MOVED, SPLIT
+
+SPLIT_NAMES = [
+    (old, name, sub)
+    for old, subs in SPLIT.items()
+    for sub in subs
+    for name in importlib.import_module(sub).__all__
+]
 
 
 @pytest.mark.parametrize(
     ("old", "name", "new"),
-    [(old, name, new) for old, names in MOVED.items() for name, new in names.items()],
+    [(old, name, new) for old, names in MOVED.items() for name, new in names.items()] + SPLIT_NAMES,
 )
 def test_an_old_path_warns_and_gives_the_same_object(old: str, name: str, new: str) -> None:
     with pytest.warns(DeprecationWarning, match=rf"{old}\.{name} moved to {new}\.{name}"):

@@ -2,7 +2,9 @@
 
 Each package that lost names ends with ``def __getattr__(name): return moved_name(__name__,
 name)``; the old path then imports the name from its new package and warns with a
-:class:`DeprecationWarning` naming it. This table is the one place the moves are listed.
+:class:`DeprecationWarning` naming it. Two tables are the one place the moves are listed:
+``MOVED``, name by name, and ``SPLIT``, the packages split into subpackages (every name a
+subpackage exports is found at the old path).
 """
 
 from __future__ import annotations
@@ -27,100 +29,29 @@ MOVED: dict[str, dict[str, str]] = {
         ("PersistentMemoryObject", "RedisStore", "SharedMemoryObject", "SqliteStore"),
         "triune.stores",
     ),
-    "triune.assistive": dict.fromkeys(
-        (
-            "BACKENDS",
-            "ControllerInput",
-            "EngineSuggestionAgent",
-            "LearningAgent",
-            "MindSuggestionAgent",
-            "Moment",
-            "Prediction",
-            "RoutineCodelet",
-            "RoutineLearner",
-            "Suggester",
-            "SuggestionAgent",
-            "SuggestionOutput",
-            "suggestion_agent",
-        ),
-        "triune.assistive.agent",
-    )
-    | dict.fromkeys(
-        (
-            "CHANNELS",
-            "MAIN_OPTIONS",
-            "Menu",
-            "MenuScreen",
-            "Option",
-            "ScreenServer",
-            "ScreenSession",
-            "Selection",
-            "World",
-        ),
-        "triune.assistive.screen",
-    )
-    | dict.fromkeys(
-        (
-            "BciUser",
-            "COST_MODELS",
-            "Cost",
-            "Day",
-            "Markov1Agent",
-            "MiddleOfMenu",
-            "Move",
-            "NoAgent",
-            "OracleAgent",
-            "Phase",
-            "SCENARIOS",
-            "SHIPPED_PROFILES",
-            "SIMULATED_AGENTS",
-            "Scenario",
-            "ScreenCosts",
-            "ThesisAgent",
-            "Trip",
-            "UserAgent",
-            "UserProfile",
-            "cost",
-            "costs",
-            "load_profile",
-            "parse_profile",
-            "reach",
-            "register_user_agent",
-            "shipped_profile",
-            "simulate_days",
-            "study",
-            "summary",
-            "wolpaw_bits",
-        ),
-        "triune.assistive.users",
-    )
-    | dict.fromkeys(
-        (
-            "Agenda",
-            "Building",
-            "Controller",
-            "Event",
-            "PERFORM_GOTO",
-            "Room",
-            "assemble",
-            "at",
-            "building_dot",
-            "do_behavior",
-            "done",
-            "go_behavior",
-            "load_agenda",
-            "load_building",
-            "network_dot",
-            "on_path",
-            "parse_agenda",
-            "parse_building",
-            "suggestion_of",
-            "time_for",
-        ),
-        "triune.assistive.world",
-    ),
 }
 """Per old package, each moved name and the package that now holds it."""
+
+
+SPLIT: dict[str, tuple[str, ...]] = {
+    "triune.assistive": (
+        "triune.assistive.world",
+        "triune.assistive.agent",
+        "triune.assistive.screen",
+        "triune.assistive.users",
+    ),
+}
+"""Packages split into subpackages: the old path finds every name they export."""
+
+
+def _new_home(package: str, name: str) -> str | None:
+    new = MOVED.get(package, {}).get(name)
+    if new is not None:
+        return new
+    for sub in SPLIT.get(package, ()):
+        if name in getattr(importlib.import_module(sub), "__all__", ()):
+            return sub
+    return None
 
 
 def moved_name(package: str, name: str) -> object:
@@ -129,7 +60,7 @@ def moved_name(package: str, name: str) -> object:
     Raises:
         AttributeError: ``package`` never had ``name``.
     """
-    new = MOVED.get(package, {}).get(name)
+    new = _new_home(package, name)
     if new is None:
         raise AttributeError(f"module {package!r} has no attribute {name!r}")
     warnings.warn(
