@@ -20,7 +20,7 @@ import pytest
 
 from tests.web_client import get, get_json, next_data, open_stream, post, raw
 from triune.assistive.agent import MindSuggestionAgent
-from triune.assistive.screen import ScreenServer, ScreenSession
+from triune.assistive.screen import Endpoint, ScreenServer, ScreenSession
 from triune.errors import StateError, ValidationError
 
 
@@ -141,7 +141,7 @@ def test_a_taken_port_is_named_and_a_bad_command_writes_no_log(tmp_path: Path) -
     with ScreenServer(hall_session(), rate=0) as running:
         port = running.url.rsplit(":", 1)[1].rstrip("/")
         with pytest.raises(StateError, match=f"cannot listen on 127.0.0.1:{port}"):
-            ScreenServer(hall_session(), port=int(port))
+            ScreenServer(hall_session(), endpoint=Endpoint(port=int(port)))
     log = tmp_path / "events.jsonl"
     result = subprocess.run(
         [sys.executable, "-m", "triune.cli", "assistive", "screen", "--at", "HALL1",
@@ -258,7 +258,7 @@ def test_every_loopback_name_with_the_port_is_accepted(server: ScreenServer) -> 
 
 def test_listening_beyond_loopback_needs_allow_remote() -> None:
     with pytest.raises(ValidationError, match=r"0\.0\.0\.0 is not this machine's loopback"):
-        ScreenServer(hall_session(), host="0.0.0.0", rate=0)
+        ScreenServer(hall_session(), endpoint=Endpoint(host="0.0.0.0"), rate=0)
 
 
 def in_time(action: Any, bound: float) -> bool:
@@ -356,7 +356,9 @@ def test_allow_remote_warns_and_answers_only_for_the_given_host(
     caplog: pytest.LogCaptureFixture,
 ) -> None:
     with caplog.at_level(logging.WARNING, logger="triune.web"):
-        running = ScreenServer(hall_session(), host="0.0.0.0", rate=0, allow_remote=True)
+        running = ScreenServer(
+            hall_session(), endpoint=Endpoint(host="0.0.0.0", allow_remote=True), rate=0
+        )
     assert "serving on 0.0.0.0, reachable from other machines" in caplog.text
     with running:
         port = running.url.rstrip("/").rsplit(":", 1)[1].encode()
@@ -398,3 +400,10 @@ def test_the_cli_learns_a_routine_first_and_refuses_a_bad_one(tmp_path: Path) ->
         )  # fmt: skip
         assert refused.returncode == 2 and said in refused.stderr, refused.stderr
         assert not log.exists()
+
+
+def test_the_old_serving_keywords_warn_and_still_serve() -> None:
+    with pytest.warns(DeprecationWarning, match=r"ScreenServer\(token=\.\.\.\) is deprecated"):
+        old = ScreenServer(hall_session(), rate=0, token="t0k")
+    with old:
+        assert old.token == "t0k"

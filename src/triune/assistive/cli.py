@@ -25,7 +25,7 @@ from triune._files import check_output
 from triune._graphviz import FORMATS, render
 from triune._seeding import derive_rng
 from triune.assistive.agent import LearningAgent, MindSuggestionAgent, RoutineLearner
-from triune.assistive.screen import HOLD, MAX_HOLD, ScreenServer, ScreenSession
+from triune.assistive.screen import HOLD, MAX_HOLD, Endpoint, ScreenServer, ScreenSession
 from triune.assistive.users import (
     LAST_DAYS,
     SHIPPED_PROFILES,
@@ -259,10 +259,8 @@ def _screen(args: argparse.Namespace) -> int:
     )
     server = ScreenServer(
         session,
-        host=args.host,
-        port=args.port,
+        endpoint=Endpoint.of(args),
         rate=args.rate,
-        allow_remote=args.allow_remote,
         sweep_period=args.sweep if sweeping else 0.0,
     )
     with contextlib.ExitStack() as stack:

@@ -4,6 +4,7 @@ Its menus, a session of the screen with the agent, and the server that shows it 
 (its page's files are here beside it).
 """
 
+from triune._web import Endpoint
 from triune.assistive.screen._menu import (
     CHANNELS,
     MAIN_OPTIONS,
@@ -22,6 +23,7 @@ __all__ = [
     "HOLD",
     "MAIN_OPTIONS",
     "MAX_HOLD",
+    "Endpoint",
     "Menu",
     "MenuScreen",
     "Option",

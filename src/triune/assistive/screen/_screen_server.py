@@ -42,11 +42,11 @@ class ScreenServer(ServesPages):
 
     Args:
         session: The screen session to show and drive.
-        host: The address to listen on (loopback unless ``allow_remote``).
-        port: The port (0: any free one; :attr:`url` says which).
+        endpoint: Where the screen is served and the token that signs in (loopback, any free
+            port, :attr:`url`, and a new random token, :attr:`token`, by default). The
+            keywords ``host``, ``port``, ``allow_remote`` and ``token`` still work for this
+            release, with a warning.
         rate: Session steps a second; 0 steps only through :meth:`advance`.
-        allow_remote: Allow listening on an address other than loopback.
-        token: The token that signs in (default: a new random one, :attr:`token`).
         idle_timeout: Seconds an idle connection stays open.
         max_connections: Connections served at once.
         max_streams: Event streams (pages) served at once, fewer than ``max_connections``;
@@ -63,17 +63,16 @@ class ScreenServer(ServesPages):
         self,
         session: ScreenSession,
         *,
-        host: str = "127.0.0.1",
-        port: int = 0,
+        endpoint: Endpoint | None = None,
         rate: float = 10.0,
-        allow_remote: bool = False,
-        token: str | None = None,
         idle_timeout: float = 5.0,
         max_connections: int = 32,
         max_streams: int = 8,
         keep_alive: float = 15.0,
         sweep_period: float = 1.5,
+        **old: Any,
     ) -> None:
+        endpoint = Endpoint.given(endpoint, old, "ScreenServer")
         if rate < 0:
             raise ValidationError(f"screen server: rate must be >= 0 steps a second, got {rate}")
         if sweep_period < 0:
@@ -94,7 +93,7 @@ class ScreenServer(ServesPages):
         self._files = {name: files.joinpath(name).read_bytes() for name in _FILES}
         self._web = WebServer(
             self._routes(),
-            Endpoint(host, port, allow_remote, token),
+            endpoint,
             idle_timeout=idle_timeout,
             max_connections=max_connections,
             max_streams=max_streams,
