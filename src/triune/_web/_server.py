@@ -250,7 +250,7 @@ class WebServer:
             access_log=False,
             timeout_keep_alive=self.idle_timeout,  # type: ignore[arg-type]  # a float works
             limit_concurrency=self.max_connections,
-            timeout_graceful_shutdown=1,
+            timeout_graceful_shutdown=0.5,  # type: ignore[arg-type]  # a float works; Ctrl-C: 2 s
             lifespan="off",
             ws="none",
             http=_idle_timeout_protocol(),
