@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import threading
+import time
 from pathlib import Path
 from typing import Any
 
@@ -92,3 +93,25 @@ def test_a_stream_waiting_on_an_idle_server_leaves_no_waiter_behind() -> None:
         return await broadcast.wait(0, 1.0)
 
     assert asyncio.run(woken()) and broadcast.waiting == 0
+
+
+def test_waiting_to_serve_ends_when_a_signal_handler_raises_and_after_its_duration() -> None:
+    from triune._cli_tools import wait_interruptibly
+
+    class Stop(Exception):
+        pass
+
+    def stop(signum: int, frame: object) -> None:
+        raise Stop
+
+    previous = signal.signal(signal.SIGALRM, stop)
+    try:
+        signal.setitimer(signal.ITIMER_REAL, 0.05)
+        with pytest.raises(Stop):
+            wait_interruptibly(None)
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+    started = time.monotonic()
+    wait_interruptibly(0.25, slice_seconds=0.1)
+    assert 0.25 <= time.monotonic() - started < 5

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
-import threading
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Protocol
@@ -179,4 +179,19 @@ def serve(server: Serving, args: argparse.Namespace, what: str) -> None:
     print(f"{what}; Ctrl-C stops", flush=True)
     print(f"sign in at {server.sign_in_url}", flush=True)
     with contextlib.suppress(KeyboardInterrupt):
-        threading.Event().wait(args.duration)
+        wait_interruptibly(args.duration)
+
+
+def wait_interruptibly(seconds: float | None, slice_seconds: float = 0.1) -> None:
+    """Wait ``seconds`` (forever if None) in slices, so that Ctrl-C always ends the wait.
+
+    A signal that arrives just before the main thread blocks on a lock is recorded but does
+    not wake it: one untimed wait then never returns (seen under load). Waking every slice
+    lets the interpreter run the pending handler, so Ctrl-C is late by at most a slice.
+    """
+    deadline = None if seconds is None else time.monotonic() + seconds
+    while True:
+        left = slice_seconds if deadline is None else deadline - time.monotonic()
+        if left <= 0:
+            return
+        time.sleep(min(left, slice_seconds))
