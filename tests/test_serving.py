@@ -98,16 +98,16 @@ def test_a_stream_waiting_on_an_idle_server_leaves_no_waiter_behind() -> None:
 def test_waiting_to_serve_ends_when_a_signal_handler_raises_and_after_its_duration() -> None:
     from triune._cli_tools import wait_interruptibly
 
-    class Stop(Exception):
+    class StopWaitingError(Exception):
         pass
 
     def stop(signum: int, frame: object) -> None:
-        raise Stop
+        raise StopWaitingError
 
     previous = signal.signal(signal.SIGALRM, stop)
     try:
         signal.setitimer(signal.ITIMER_REAL, 0.05)
-        with pytest.raises(Stop):
+        with pytest.raises(StopWaitingError):
             wait_interruptibly(None)
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
