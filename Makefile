@@ -10,7 +10,7 @@ EXTRAS ?= dev,baselines
 JOBS ?= 2
 TEST_JOBS ?= auto
 
-.PHONY: demo reproduce test pytest kernels lint docs docs-check package bench clean
+.PHONY: demo reproduce test pytest kernels lint docs docs-check package compiled pytest-compiled bench clean
 
 $(STAMP): pyproject.toml
 	@echo "Installing triune with the extras $(EXTRAS) into $(VENV) (a few minutes the first time):"
@@ -28,12 +28,13 @@ reproduce: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/triune demo
 
-## The whole test suite: lint, formatting, types, import contracts, the docs build and the
-## package side by side (while GLAS's compiled kernels fill their cache), then the tests over
-## $(TEST_JOBS) processes, with the machine to themselves; any failure fails it.
+## The whole test suite: lint, formatting, types, import contracts, the docs build, the
+## package and the compiled runtime's wheel side by side (while GLAS's compiled kernels fill
+## their cache), then the tests over $(TEST_JOBS) processes, with the machine to themselves,
+## and the runtime's tests again against the compiled wheel; any failure fails it.
 test: $(STAMP)
-	$(MAKE) --no-print-directory --output-sync=line -j4 lint docs-check package kernels
-	$(MAKE) --no-print-directory pytest
+	$(MAKE) --no-print-directory --output-sync=line -j4 lint docs-check package kernels compiled
+	$(MAKE) --no-print-directory pytest pytest-compiled
 
 pytest: $(STAMP)
 	$(BIN)/python -m pytest -n $(TEST_JOBS) --durations=15
@@ -50,6 +51,24 @@ package: $(STAMP)
 	$(PYTHON) -m venv .venv-numpy-only
 	.venv-numpy-only/bin/python -m pip install --quiet --disable-pip-version-check dist-check/*.whl
 	.venv-numpy-only/bin/python .ci/numpy_only.py .venv-numpy-only/bin/triune
+
+## The optional compiled runtime (mypyc), built as a wheel from a copy of the tree (mypyc
+## compiles in place) and unpacked into .build-compiled/site.
+COMPILED := .build-compiled
+compiled: $(COMPILED)/.built
+
+$(COMPILED)/.built: $(STAMP) pyproject.toml $(shell find src -name '*.py')
+	rm -rf $(COMPILED) && mkdir -p $(COMPILED)/tree
+	cp -r pyproject.toml README.md src $(COMPILED)/tree/
+	cd $(COMPILED)/tree && HATCH_BUILD_HOOK_ENABLE_MYPYC=1 ../../$(BIN)/python -m build --wheel \
+		--no-isolation --outdir .. . >/dev/null
+	$(BIN)/python -m zipfile -e $(COMPILED)/triune-*.whl $(COMPILED)/site
+	touch $@
+
+## The runtime's tests against the compiled wheel: both builds keep one behavior.
+pytest-compiled: $(COMPILED)/.built
+	PYTHONPATH=$(COMPILED)/site $(BIN)/python .ci/compiled.py
+	PYTHONPATH=$(COMPILED)/site $(BIN)/python -m pytest -n $(TEST_JOBS) -p no:cacheprovider -q tests/core
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

@@ -53,7 +53,7 @@ def test_a_bad_evaluation_is_rejected_naming_the_memory_and_nothing_is_written(b
 @pytest.mark.parametrize("bad", ["", "   ", None, 3])
 def test_a_name_must_be_a_non_empty_string(bad: object) -> None:
     with pytest.raises(ValidationError, match="non-empty string"):
-        MemoryObject(bad)  # type: ignore[arg-type]
+        MemoryObject(bad)
 
 
 def test_observers_are_called_once_per_write_with_the_memory() -> None:

@@ -10,6 +10,7 @@ from operator import attrgetter
 from typing import Any
 
 from triune._checks import finite
+from triune.core._native import mypyc_attr
 from triune.errors import ValidationError
 
 Observer = Callable[["Memory"], None]
@@ -18,6 +19,7 @@ Observer = Callable[["Memory"], None]
 _NAME = attrgetter("_name")
 
 
+@mypyc_attr(allow_interpreted_subclasses=True)
 class Memory(ABC):
     """What codelets read and write: a memory object or a memory container.
 

@@ -6,9 +6,10 @@ import threading
 import time
 from collections.abc import Callable, Sequence
 from operator import attrgetter
-from typing import Any, NamedTuple
+from typing import Any, NamedTuple, SupportsFloat
 
 from triune.core._memory import Memory, Observer, check_evaluation, check_name
+from triune.core._native import mypyc_attr, read_in_c
 
 _INFO = attrgetter("_info")
 _VERSION = attrgetter("_version")
@@ -26,6 +27,7 @@ class Reading(NamedTuple):
     timestamp: float
 
 
+@mypyc_attr(allow_interpreted_subclasses=True)
 class MemoryObject(Memory):
     """A named unit of data: info, evaluation, timestamp and a version.
 
@@ -54,9 +56,9 @@ class MemoryObject(Memory):
 
     def __init__(
         self,
-        name: str,
+        name: object,
         info: Any = None,
-        evaluation: float = 0.0,
+        evaluation: SupportsFloat = 0.0,
         *,
         clock: Clock = time.time,
     ) -> None:
@@ -69,16 +71,14 @@ class MemoryObject(Memory):
         self._lock = threading.Lock()
         self._observers: tuple[Observer, ...] = ()
 
-    def _write_info(self, value: Any) -> None:
-        self.set(value)
+    @property
+    def info(self) -> Any:
+        """The information held; assigning to it is a write (see :meth:`set`)."""
+        return self._info
 
-    # Read by a C getter, with no frame of the interpreter: codelets read it every turn.
-    info = property(
-        _INFO,
-        _write_info,
-        doc="The information held; assigning to it is a write (see :meth:`set`).",
-    )
-    """The information held; assigning to it is a write (see :meth:`set`)."""
+    @info.setter
+    def info(self, value: Any) -> None:
+        self.set(value)
 
     @property
     def evaluation(self) -> float:
@@ -86,7 +86,7 @@ class MemoryObject(Memory):
         return self._evaluation
 
     @evaluation.setter
-    def evaluation(self, value: float) -> None:
+    def evaluation(self, value: SupportsFloat) -> None:
         checked = check_evaluation(value, self._name)
         now = self._clock()
         with self._lock:
@@ -99,7 +99,7 @@ class MemoryObject(Memory):
         """Stamp the writes from now on with ``clock`` (a mind switches it with its mode)."""
         self._clock = clock
 
-    def set(self, info: Any, evaluation: float | None = None) -> None:
+    def set(self, info: Any, evaluation: SupportsFloat | None = None) -> None:
         """Write ``info`` (and ``evaluation`` when given), then notify the observers.
 
         Raises:
@@ -144,3 +144,7 @@ class MemoryObject(Memory):
         """Return info, evaluation, version and timestamp from one and the same write."""
         with self._lock:
             return Reading(self._info, self._evaluation, self._version, self._timestamp)
+
+
+# Interpreted, codelets read info through a C getter, with no frame of the interpreter.
+read_in_c(MemoryObject, "info", "_info", __file__)

@@ -6,10 +6,11 @@ import threading
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from operator import attrgetter
-from typing import Protocol
+from typing import Protocol, SupportsFloat
 
 from triune._checks import unit_interval
 from triune.core._failure import CodeletFailure, Phase
+from triune.core._native import mypyc_attr
 
 
 def check_unit_interval(value: object, codelet: str, field: str) -> float:
@@ -44,6 +45,7 @@ _ACTIVATION = attrgetter("_activation")
 _THRESHOLD = attrgetter("_threshold")
 
 
+@mypyc_attr(allow_interpreted_subclasses=True)
 class TurnTaker(ABC):
     """Something that takes turns in a mind: a name, an activation, a threshold and counts.
 
@@ -63,8 +65,8 @@ class TurnTaker(ABC):
         self,
         name: str,
         *,
-        activation: float,
-        threshold: float,
+        activation: SupportsFloat,
+        threshold: SupportsFloat,
         on_change: bool,
         computes_activation: bool,
     ) -> None:
@@ -103,7 +105,7 @@ class TurnTaker(ABC):
         return self._activation
 
     @activation.setter
-    def activation(self, value: float) -> None:
+    def activation(self, value: SupportsFloat) -> None:
         self._activation = check_unit_interval(value, self._name, "activation")
 
     @property
@@ -112,7 +114,7 @@ class TurnTaker(ABC):
         return self._threshold
 
     @threshold.setter
-    def threshold(self, value: float) -> None:
+    def threshold(self, value: SupportsFloat) -> None:
         self._threshold = check_unit_interval(value, self._name, "threshold")
 
     @property

@@ -7,21 +7,37 @@ from typing import Any, Protocol, runtime_checkable
 
 from triune.core._coalition import Coalition
 from triune.core._codelet import Codelet
+from triune.core._event_bus import EventBus
 from triune.core._events import WorkspaceBroadcast
 from triune.core._groups import Group
-from triune.core._host import MindHost
 from triune.core._policy import Policy, choose
 from triune.core._spotlight import Spotlight
 from triune.errors import StateError
 
 
 @runtime_checkable
-class Coalesced(MindHost, Protocol):
-    """A mind as a global workspace sees it: its codelets, in coalitions."""
+class Coalesced(Protocol):
+    """A mind as a global workspace sees it: its codelets, in coalitions, and its events.
+
+    It stands alone rather than extending :class:`~triune.core.MindHost`: a protocol that
+    derives from one in a compiled module no longer matches at run time.
+    """
+
+    events: EventBus
 
     @property
     def codelets(self) -> tuple[Codelet, ...]:
         """Every codelet, in order."""
+        ...
+
+    @property
+    def is_running(self) -> bool:
+        """Whether the mind is in real-time mode."""
+        ...
+
+    @property
+    def step_count(self) -> int:
+        """How many cognitive cycles have run in stepped mode."""
         ...
 
     def coalitions(self) -> tuple[Coalition, ...]:
@@ -68,7 +84,7 @@ class GlobalWorkspace(Codelet):
 
     def _coalesced(self) -> Coalesced:
         """The mind, once checked to form coalitions (the check costs tens of microseconds)."""
-        mind = self.mind
+        mind: object = self.mind
         if self._checked is None or mind is not self._checked:
             if not isinstance(mind, Coalesced):
                 raise StateError(

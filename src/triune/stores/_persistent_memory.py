@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-from typing import Any, Protocol
+from typing import Any, Protocol, SupportsFloat
 
 from triune.core import Clock, MemoryObject, Reading, check_evaluation
 
@@ -50,10 +50,10 @@ class PersistentMemoryObject(MemoryObject):
         return self._evaluation
 
     @evaluation.setter
-    def evaluation(self, value: float) -> None:
+    def evaluation(self, value: SupportsFloat) -> None:
         self._write(None, check_evaluation(value, self._name))
 
-    def set(self, info: Any, evaluation: float | None = None) -> None:
+    def set(self, info: Any, evaluation: SupportsFloat | None = None) -> None:
         """Write ``info`` (and ``evaluation``) to the file, then here, then notify the observers.
 
         Raises:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
-from typing import Any, Protocol
+from typing import Any, Protocol, SupportsFloat
 
 from triune.core import Clock, MemoryObject, Reading, check_evaluation
 from triune.errors import StoreError
@@ -94,10 +94,10 @@ class SharedMemoryObject(MemoryObject):
         return self._evaluation
 
     @evaluation.setter
-    def evaluation(self, value: float) -> None:
+    def evaluation(self, value: SupportsFloat) -> None:
         self._publish(None, value, info_given=False)
 
-    def set(self, info: Any, evaluation: float | None = None) -> None:
+    def set(self, info: Any, evaluation: SupportsFloat | None = None) -> None:
         """Write ``info`` (and ``evaluation``) to every node, then notify the observers.
 
         Raises:
@@ -127,7 +127,7 @@ class SharedMemoryObject(MemoryObject):
         with self._lock:
             return self._version, json.dumps(self._info), repr(self._evaluation)
 
-    def _publish(self, info: Any, evaluation: float | None, *, info_given: bool) -> None:
+    def _publish(self, info: Any, evaluation: SupportsFloat | None, *, info_given: bool) -> None:
         checked = None if evaluation is None else repr(check_evaluation(evaluation, self._name))
         store = self._store
         encoded = store.encode(self._name, info) if info_given else ""
