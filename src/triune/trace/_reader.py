@@ -54,6 +54,7 @@ class TraceReader(Closing):
         if not self.path.is_file():
             raise FileFormatError(f"{self.path}: no such trace store")
         self._db = sqlite3.connect(f"file:{self.path}?mode=ro", uri=True)
+        self._levels: dict[str, tuple[float, float]] | None = None
         try:
             check_trace(self._db, self.path)
         except FileFormatError:
@@ -135,7 +136,7 @@ class TraceReader(Closing):
         row = self._db.execute(
             "SELECT id, source, kind, step, time, subject, data FROM events "
             "WHERE kind = 'memory_written' AND subject = ? AND step <= ? "
-            "ORDER BY id DESC LIMIT 1",
+            "ORDER BY step DESC, id DESC LIMIT 1",  # the index's own order: no sort
             (memory, step),
         ).fetchone()
         return None if row is None else _event(row)
@@ -148,16 +149,23 @@ class TraceReader(Closing):
         """
         row = self._db.execute(
             "SELECT data FROM events WHERE kind = ? AND subject = ? AND step <= ? "
-            "ORDER BY id DESC LIMIT 1",
+            "ORDER BY step DESC, id DESC LIMIT 1",  # the index's own order: no sort
             (LEVELS, codelet, step),
         ).fetchone()
         if row is not None:
             data = json.loads(row[0])
             return float(data["activation"]), float(data["threshold"])
-        for entry in next(iter(self.snapshots()), (None, {}))[1].get("codelets", []):
-            if entry.get("name") == codelet and "activation" in entry and "threshold" in entry:
-                return float(entry["activation"]), float(entry["threshold"])
-        return None
+        return self._first_levels().get(codelet)
+
+    def _first_levels(self) -> dict[str, tuple[float, float]]:
+        """Each codelet's levels in the first snapshot (read once: it can be large)."""
+        if self._levels is None:
+            self._levels = {}
+            for entry in next(iter(self.snapshots()), (None, {}))[1].get("codelets", []):
+                if "name" in entry and "activation" in entry and "threshold" in entry:
+                    levels = float(entry["activation"]), float(entry["threshold"])
+                    self._levels.setdefault(entry["name"], levels)
+        return self._levels
 
     def value_at(self, memory: str, step: int) -> Any:
         """The value ``memory`` held at the end of ``step`` (as JSON data).
