@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 import numbers
 from typing import Any, TypeGuard
+from urllib.parse import urlsplit
 
 from triune._limits import brief
 from triune.errors import ValidationError
@@ -81,3 +82,32 @@ def non_empty_text(value: Any, owner: str, field: str) -> str:
     if not isinstance(value, str) or not value.strip():
         raise ValidationError(f"{owner}: {field} must be a non-empty text, got {brief(value)}")
     return value
+
+
+def check_origin(text: str) -> str:
+    """``text`` as a web origin (``http://localhost:3000``): scheme, host and port, no path.
+
+    Raises:
+        ValidationError: not an http or https origin, or ``*`` (never allowed: name each one).
+    """
+    try:
+        parts = urlsplit(text)
+        port = parts.port
+    except ValueError:
+        parts, port = None, None
+    if (
+        parts is None
+        or parts.scheme not in ("http", "https")
+        or not parts.hostname
+        or parts.path not in ("", "/")
+        or parts.query
+        or parts.fragment
+        or parts.username is not None
+    ):
+        raise ValidationError(
+            f"--allow-origin: {text[:80]!r} is not an origin: give scheme, host and port, "
+            "for example http://localhost:3000 (never *)"
+        )
+    host = parts.hostname.lower()
+    shown = f"[{host}]" if ":" in host else host
+    return f"{parts.scheme}://{shown}" + ("" if port is None else f":{port}")

@@ -10,6 +10,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Protocol
 
+from triune._checks import check_origin
 from triune._files import check_output
 from triune._parallel import check_dask
 from triune.errors import ValidationError
@@ -85,6 +86,23 @@ def record_option(parser: argparse.ArgumentParser, what: str) -> None:
 def _check_record(args: argparse.Namespace) -> None:
     if args.record:
         check_output(args.record)
+
+
+def origin_option(parser: argparse.ArgumentParser) -> None:
+    """``--allow-origin ORIGIN`` (repeatable): a viewer at ORIGIN may read the JSON routes."""
+    parser.add_argument(
+        "--allow-origin",
+        action="append",
+        metavar="ORIGIN",
+        help="let pages at ORIGIN (for example http://localhost:3000, a MindViewer) read the "
+        "JSON routes, signed in by the bearer token or ?token=; repeatable, none by default",
+    )
+    _check_with_options(parser, _check_origins)
+
+
+def _check_origins(args: argparse.Namespace) -> None:
+    for origin in args.allow_origin or ():
+        check_origin(origin)
 
 
 def seed_option(parser: argparse.ArgumentParser, what: str) -> None:

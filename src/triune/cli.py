@@ -24,6 +24,7 @@ from triune._cli_tools import (
     check_serving,
     json_option,
     non_negative,
+    origin_option,
     record_option,
     seed_option,
     serve,
@@ -255,6 +256,7 @@ def _add_inspect(sub: Any) -> None:
     )
     seed_option(p, "the function that builds the mind")
     serving_arguments(p, INSPECTOR_PORT)
+    origin_option(p)
     p.add_argument("--speed", type=float, default=10.0, help="steps a second when running")
     p.add_argument("--steps", type=non_negative, help="stop running after this many steps")
     p.add_argument("--run", action="store_true", help="start running at once")
@@ -278,6 +280,7 @@ def _add_inspect(sub: Any) -> None:
     )
     p.add_argument("file", metavar="FILE", help="a trace store (.sqlite)")
     serving_arguments(p, INSPECTOR_PORT)
+    origin_option(p)
     _tick_option(p, "for a recording of a mind in real time")
     p.set_defaults(handler=_cmd_replay)
 

@@ -69,12 +69,16 @@ def server() -> Iterator[InspectorServer]:
 def test_the_mind_is_given_in_the_shape_of_csts_mind_json() -> None:
     mind = counting_mind()
     mind.run(2)
+    before = int(time.time() * 1000)
     view = mind_json(mind)
+    after = int(time.time() * 1000)
     assert set(view) == {"memories", "codelets", "coalitions"}  # CST's two, and ours
     x, pool = view["memories"]
     assert {"name", "I", "evaluation", "timestamp", "group", "memories", "id"} <= set(x)
     assert (x["name"], x["I"], x["group"], x["id"], x["version"]) == ("x", 2, "perception", 0, 2)
-    assert x["timestamp"] == 2 and pool["memories"] == [] and pool["id"] == 1
+    # a stepped write has no time of its own: the answer's, in milliseconds, and its cycle
+    assert before <= x["timestamp"] <= after and x["step"] == 2
+    assert pool["memories"] == [] and pool["id"] == 1 and pool["I"] is None
     inc = view["codelets"][0]
     assert {"name", "activation", "timestamp", "group", "broadcast", "inputs", "outputs"} <= set(
         inc

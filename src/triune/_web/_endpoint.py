@@ -18,17 +18,23 @@ class Endpoint:
         port: The port (0: any free one; the server's ``url`` says which).
         allow_remote: Allow listening on an address other than loopback.
         token: The token that signs in (``None``: a new random one, the server's ``token``).
+        allow_origins: Origins of other pages that may read the server's read-only JSON
+            routes (CORS; none by default). Only servers that have such routes take them.
     """
 
     host: str = "127.0.0.1"
     port: int = 0
     allow_remote: bool = False
     token: str | None = None
+    allow_origins: tuple[str, ...] = ()
 
     @classmethod
     def of(cls, args: argparse.Namespace) -> Endpoint:
-        """The endpoint of a command's ``--host``, ``--port`` and ``--allow-remote``."""
-        return cls(host=args.host, port=args.port, allow_remote=args.allow_remote)
+        """The endpoint of ``--host``, ``--port``, ``--allow-remote`` and ``--allow-origin``."""
+        origins = tuple(getattr(args, "allow_origin", None) or ())
+        return cls(
+            host=args.host, port=args.port, allow_remote=args.allow_remote, allow_origins=origins
+        )
 
     @classmethod
     def given(cls, endpoint: Endpoint | None, old: dict[str, Any], who: str) -> Endpoint:

@@ -14,6 +14,15 @@ A request goes through these checks, in order:
    or ``Sec-Fetch-Site`` must come from the page's own origin; otherwise 403.
 4. **Headers.** Every answer gets a strict Content-Security-Policy, ``nosniff``, no framing,
    no referrer and no caching.
+
+**Other origins** (off unless the server names them): a page at an origin in ``origins`` may
+read the routes ``readable`` accepts (read-only JSON) with GET, as CORS lets it: a preflight
+(``OPTIONS`` with ``Access-Control-Request-Method: GET``) from such an origin is answered 204
+before any sign-in, since browsers send it without credentials, and the answers to that
+origin carry ``Access-Control-Allow-Origin`` naming it (never ``*``). Such a request may also
+sign in with ``?token=TOKEN`` in its address, for viewers that send no header of their own
+(the token then shows in that viewer's address bar, history and logs: give it only to a
+viewer on this machine). A preflight from any other origin gets 403.
 """
 
 from __future__ import annotations
@@ -21,7 +30,7 @@ from __future__ import annotations
 import hmac
 import json
 import logging
-from collections.abc import Awaitable, Callable, Iterable, MutableMapping
+from collections.abc import Awaitable, Callable, Collection, Iterable, MutableMapping
 from typing import Any
 from urllib.parse import parse_qs
 
@@ -74,16 +83,28 @@ class Guard:
         token: The server's token.
         cookie: The name of the sign-in cookie.
         name: The server's name, for the log.
+        origins: Other origins that may read the ``readable`` routes (none by default).
+        readable: Which paths other origins may read (GET only).
     """
 
     def __init__(
-        self, app: ASGIApp, hosts: Iterable[str], token: str, cookie: str, name: str
+        self,
+        app: ASGIApp,
+        hosts: Iterable[str],
+        token: str,
+        cookie: str,
+        name: str,
+        *,
+        origins: Collection[str] = (),
+        readable: Callable[[str], bool] = lambda path: False,
     ) -> None:
         self.app = app
         self.hosts = frozenset(hosts)
         self._token = token.encode("utf-8")
         self.cookie = cookie
         self.name = name
+        self.origins = frozenset(origins)
+        self.readable = readable
         self._warned = False
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
@@ -98,7 +119,11 @@ class Guard:
         if scope["path"] == SIGN_IN_PATH:
             await self._sign_in(scope, send)
             return
-        if not self._signed_in(headers):
+        foreign = self._foreign_reader(scope, headers)
+        if scope["method"] == "OPTIONS" and "access-control-request-method" in headers:
+            await self._preflight(send, headers, foreign)
+            return
+        if not (self._signed_in(headers) or (foreign and self._token_in_query(scope))):
             await self._ask_to_sign_in(send, headers)
             return
         if scope["method"] not in SAFE_METHODS:
@@ -107,12 +132,43 @@ class Guard:
                 await refuse(send, 403, problem)
                 return
 
+        extra = _security_headers() + (_cors_headers(headers["origin"]) if foreign else [])
+
         async def send_with_headers(message: Message) -> None:
             if message["type"] == "http.response.start":
-                message["headers"] = [*message.get("headers", []), *_security_headers()]
+                message["headers"] = [*message.get("headers", []), *extra]
             await send(message)
 
         await self.app(scope, receive, send_with_headers)
+
+    def _foreign_reader(self, scope: Scope, headers: dict[str, str]) -> bool:
+        """Whether the request is a read of a readable route from an allowed other origin."""
+        method = headers.get("access-control-request-method", scope["method"])
+        return (
+            headers.get("origin") in self.origins
+            and method in ("GET", "HEAD")
+            and self.readable(scope["path"])
+        )
+
+    async def _preflight(self, send: Send, headers: dict[str, str], allowed: bool) -> None:
+        if not allowed:
+            await refuse(send, 403, "this server lets no page of that origin read that route")
+            return
+        cors = [
+            *_cors_headers(headers["origin"]),
+            (b"access-control-allow-methods", b"GET, HEAD"),
+            (b"access-control-allow-headers", b"Authorization"),
+            (b"access-control-max-age", b"600"),
+        ]
+        await send(
+            {"type": "http.response.start", "status": 204, "headers": cors + _security_headers()}
+        )
+        await send({"type": "http.response.body", "body": b""})
+
+    def _token_in_query(self, scope: Scope) -> bool:
+        query = parse_qs(scope.get("query_string", b"").decode("latin-1"), max_num_fields=4)
+        given = query.get("token", [""])[0]
+        return bool(given) and self._matches(given)
 
     def _matches(self, given: str) -> bool:
         return hmac.compare_digest(given.encode("utf-8", "replace"), self._token)
@@ -194,6 +250,10 @@ def _foreign_problem(headers: dict[str, str], host: str) -> str | None:
     if site is not None and site not in ("same-origin", "none"):
         return f"a state change from a {site[:40]} page is refused"
     return None
+
+
+def _cors_headers(origin: str) -> list[tuple[bytes, bytes]]:
+    return [(b"access-control-allow-origin", origin.encode("latin-1")), (b"vary", b"Origin")]
 
 
 def _security_headers() -> list[tuple[bytes, bytes]]:

@@ -22,8 +22,10 @@ import logging
 import secrets
 import socket
 import threading
+from collections.abc import Callable
 from typing import Any, Self
 
+from triune._checks import check_origin
 from triune._extras import require
 from triune._web._endpoint import Endpoint
 from triune._web._guard import SIGN_IN_PATH, Guard, cookie_name
@@ -114,6 +116,8 @@ class WebServer:
         max_streams: Event streams served at once (fewer than ``max_connections``, so that
             a control request always gets through); more are answered 503.
         name: Names the server in messages.
+        readable: The paths that pages at the endpoint's ``allow_origins`` may read (GET);
+            a server without any refuses ``allow_origins``.
 
     Raises:
         MissingExtraError: the extra ``web`` is not installed.
@@ -130,6 +134,7 @@ class WebServer:
         max_connections: int = 32,
         max_streams: int = 8,
         name: str = "web server",
+        readable: Callable[[str], bool] | None = None,
     ) -> None:
         require_web()
         from starlette.applications import Starlette
@@ -147,6 +152,9 @@ class WebServer:
                 f"1 to max_connections - 1, got {idle_timeout}, {max_connections} and "
                 f"{max_streams}"
             )
+        origins = tuple(check_origin(origin) for origin in endpoint.allow_origins)
+        if origins and readable is None:
+            raise ValidationError(f"{name}: no route of it is for other origins to read")
         if not is_loopback(host):
             log.warning("%s: serving on %s, reachable from other machines", name, host)
         self.name = name
@@ -177,6 +185,8 @@ class WebServer:
             self.token,
             self.cookie,
             name,
+            origins=origins,
+            readable=readable or (lambda path: False),
         )
         self._server: Any = None
         self._thread: threading.Thread | None = None

@@ -110,6 +110,12 @@ class MemoryContainer(Memory):
             member = self._last if self._last in self._members else self.pick()
             return 0.0 if member is None else member.evaluation
 
+    @property
+    def last_picked(self) -> Memory | None:
+        """The member the latest pick returned, if it is still a member (reading it draws none)."""
+        with self._lock:
+            return self._last if self._last in self._members else None
+
     def use_clock(self, clock: Clock) -> None:
         """Stamp membership changes, and the writes of every member, with ``clock`` from now on."""
         with self._lock:

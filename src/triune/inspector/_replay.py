@@ -2,21 +2,35 @@
 
 from __future__ import annotations
 
+import time
 from bisect import bisect_right
 from collections.abc import Callable
 from typing import Any
 
+from triune.inspector._mind_json import STAMPED_BY_CYCLE
 from triune.trace import RecordedEvent, TraceReader
 
 
-def mind_from_snapshot(snapshot: dict[str, Any]) -> dict[str, Any]:
-    """The first snapshot of a recording in the shape of CST's ``MindJson`` (as ``/mind``)."""
+def mind_from_snapshot(snapshot: dict[str, Any], started: float | None = None) -> dict[str, Any]:
+    """The first snapshot of a recording in the shape of CST's ``MindJson`` (as ``/mind``).
+
+    Timestamps are milliseconds since the epoch; a write stamped with a cycle number has the
+    time the recording ``started`` (seconds since the epoch; now if not given) and its cycle
+    as ``step``.
+    """
+    start = int((time.time() if started is None else started) * 1000)
+
+    def stamps(stamp: float) -> tuple[int, int | None]:
+        stepped = stamp < STAMPED_BY_CYCLE
+        return (start, int(stamp)) if stepped else (int(stamp * 1000), None)
+
     memories = [
         {
             "name": m["name"],
             "I": m.get("info"),
             "evaluation": m.get("evaluation", 0.0),
-            "timestamp": int(m.get("timestamp", 0)),
+            "timestamp": stamps(float(m.get("timestamp", 0)))[0],
+            "step": stamps(float(m.get("timestamp", 0)))[1],
             "group": m.get("group"),
             "memories": [],
             "id": i,
@@ -36,7 +50,7 @@ def mind_from_snapshot(snapshot: dict[str, Any]) -> dict[str, Any]:
             "activation": c.get("activation", 0.0),
             "threshold": c.get("threshold", 0.0),
             "proc_count": c.get("proc_count"),
-            "timestamp": 0,
+            "timestamp": start,
             "group": c.get("group"),
             "broadcast": listed(c.get("broadcast", [])),
             "inputs": listed(c.get("inputs", [])),

@@ -19,7 +19,7 @@ from triune.inspector._replay import (
     step_from_trace,
     tick_from_trace,
 )
-from triune.inspector._routes import api_routes, page_routes
+from triune.inspector._routes import api_routes, page_routes, readable_route
 from triune.inspector._tick_log import TICK
 from triune.trace import TraceReader
 
@@ -83,10 +83,10 @@ class ReplayServer(ServesPages):
                 f"{self.path}: the recording has no snapshot of a mind to show (record with "
                 "--record, or TraceRecorder.of_mind)"
             )
-        self.mind = mind_from_snapshot(snapshots[0][1])
+        self.mind = mind_from_snapshot(snapshots[0][1], None if span is None else span[0])
         self._names = [m["name"] for m in self.mind["memories"]]
         self._codelets = [c["name"] for c in self.mind["codelets"]]
-        self._web = WebServer(self._routes(), endpoint, name="replay")
+        self._web = WebServer(self._routes(), endpoint, name="replay", readable=readable_route)
 
     def start(self) -> ReplayServer:
         """Start serving (and the explainer's copy of the network running ahead); return self."""
@@ -155,7 +155,7 @@ class ReplayServer(ServesPages):
         return self.explainer.explain(behavior, step - 1)  # the engine counts from 0
 
     def _routes(self) -> list[Any]:
-        return [*page_routes(), *api_routes(self)]
+        return [*page_routes(self.mind_view), *api_routes(self)]
 
     async def messages(self, stream: Stream) -> AsyncGenerator[bytes, None]:
         """The last recorded step once, then keep-alives (a recording does not change)."""

@@ -7,7 +7,7 @@ these routes; each is an :class:`Inspected`: what the routes ask of it.
 from __future__ import annotations
 
 import asyncio
-from collections.abc import AsyncGenerator
+from collections.abc import AsyncGenerator, Callable, Mapping
 from importlib import resources
 from typing import Any, Protocol
 
@@ -21,18 +21,77 @@ _FILES = {
 }
 
 
-def page_routes() -> list[Any]:
-    """The routes of the page itself: ``/`` and its script and style."""
+READABLE = frozenset({"/", "/mind", "/status"})
+READABLE_UNDER = ("/steps/", "/history/", "/explain/")
+
+
+def readable_route(path: str) -> bool:
+    """Whether ``path`` is a read-only JSON route (one other origins may be let read)."""
+    return path in READABLE or path.startswith(READABLE_UNDER)
+
+
+def wants_page(headers: Mapping[str, str]) -> bool:
+    """Whether a request for ``/`` is a browser's navigation (the page) rather than a read.
+
+    ``Sec-Fetch-Dest: document`` says so. Without it (a browser too old to send it), an
+    ``Accept`` that names ``application/xhtml+xml`` and ranks ``text/html`` above
+    ``application/json`` does, as every browser's navigation does. Anything else reads the
+    mind: a bare request (``*/*``), a script's ``fetch``, and Java's ``HttpURLConnection``,
+    whose default ``Accept`` ranks ``text/html`` first but names no XHTML (CST's tools are Java).
+    """
+    destination = headers.get("sec-fetch-dest")
+    if destination is not None:
+        return destination in ("document", "iframe")
+    ranks = _accepted(headers.get("accept", "*/*"))
+    browser = "application/xhtml+xml" in ranks
+    return browser and _rank(ranks, "text/html") > _rank(ranks, "application/json")
+
+
+def _accepted(header: str) -> dict[str, float]:
+    """The media ranges of an ``Accept`` header and their weights (a bad weight counts 0)."""
+    ranks: dict[str, float] = {}
+    for part in header.split(",")[:32]:
+        media, *parameters = (p.strip() for p in part.split(";"))
+        weight = 1.0
+        for parameter in parameters:
+            key, _, value = parameter.partition("=")
+            if key.strip().lower() == "q":
+                try:
+                    weight = min(max(float(value), 0.0), 1.0)
+                except ValueError:
+                    weight = 0.0
+        if media:
+            ranks[media.lower()] = max(weight, ranks.get(media.lower(), 0.0))
+    return ranks
+
+
+def _rank(ranks: dict[str, float], media: str) -> float:
+    """The weight ``ranks`` give ``media``: its own range, else its type's, else ``*/*``."""
+    for key in (media, media.split("/")[0] + "/*", "*/*"):
+        if key in ranks:
+            return ranks[key]
+    return 0.0
+
+
+def page_routes(mind_view: Callable[[], dict[str, Any]]) -> list[Any]:
+    """The routes of the page itself: ``/`` (the page, or the mind for a program) and its files.
+
+    ``/`` answers a browser's navigation with the page and any other request with
+    ``mind_view()`` (CST's ``MindJson``, as CST's REST server answers at ``/``).
+    """
     from starlette.requests import Request
-    from starlette.responses import HTMLResponse, Response
+    from starlette.responses import HTMLResponse, JSONResponse, Response
     from starlette.routing import Route
 
     files = resources.files("triune.inspector").joinpath("page")
     html = files.joinpath("inspector.html").read_text("utf-8")
     contents = {name: files.joinpath(name).read_bytes() for name in _FILES}
+    varies = {"vary": "Accept, Sec-Fetch-Dest"}
 
     async def page(request: Request) -> Response:
-        return HTMLResponse(html)
+        if wants_page(request.headers):
+            return HTMLResponse(html, headers=varies)
+        return JSONResponse(await asyncio.to_thread(mind_view), headers=varies)
 
     def static(name: str) -> Any:
         async def serve(request: Request) -> Response:

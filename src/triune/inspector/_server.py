@@ -33,7 +33,7 @@ from triune.inspector._glas_view import GlasView
 from triune.inspector._kept import Shown, write_json
 from triune.inspector._mind_json import mind_json
 from triune.inspector._replay import step_from_trace
-from triune.inspector._routes import api_routes, page_routes
+from triune.inspector._routes import api_routes, page_routes, readable_route
 from triune.inspector._runner import RealTimeRunner, Runner
 from triune.inspector._running import Running
 from triune.inspector._step_log import StepLog
@@ -115,7 +115,7 @@ class InspectorServer(ServesPages):
         if self.explainer is not None:
             self.explainer.follow(mind)
         self.glas = GlasView(mind) if GlasView.applies(mind) else None
-        self._web = WebServer(self._routes(), endpoint, name="inspector")
+        self._web = WebServer(self._routes(), endpoint, name="inspector", readable=readable_route)
         self.log.on_keep = self._web.broadcast.notify
 
     def stop(self) -> None:
@@ -245,7 +245,7 @@ class InspectorServer(ServesPages):
             return JSONResponse(await asyncio.to_thread(read))
 
         return [
-            *page_routes(),
+            *page_routes(self.mind_view),
             *api_routes(self),
             Route("/glas", glas),
             Route("/control/{action}", control, methods=["POST"]),
