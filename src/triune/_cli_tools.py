@@ -105,6 +105,19 @@ def _check_origins(args: argparse.Namespace) -> None:
         check_origin(origin)
 
 
+def tick_option(parser: argparse.ArgumentParser, when: str) -> None:
+    """``--tick``: how long a tick of a mind in real time lasts, from 1 ms to an hour."""
+    parser.add_argument(
+        "--tick", type=float, default=0.1, help=f"{when}, seconds a tick lasts (default 0.1)"
+    )
+    _check_with_options(parser, _check_tick)
+
+
+def _check_tick(args: argparse.Namespace) -> None:
+    if not 0.001 <= args.tick <= 3600:  # the tick log's own bounds, said before any work
+        raise ValidationError(f"--tick must be from 0.001 to 3600 seconds, got {args.tick}")
+
+
 def seed_option(parser: argparse.ArgumentParser, what: str) -> None:
     """``--seed N``: a whole number >= 0, 0 by default, that seeds ``what``."""
     parser.add_argument("--seed", type=non_negative, default=0, help=f"seeds {what} (default 0)")

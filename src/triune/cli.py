@@ -30,6 +30,7 @@ from triune._cli_tools import (
     serve,
     serving_arguments,
     spread_arguments,
+    tick_option,
 )
 from triune._web import require_web
 from triune.core import Mind
@@ -179,13 +180,17 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
     if args.real_time and (network or args.steps is not None):
         what = "a network file runs stepped" if network else "--steps counts steps"
         raise TriuneError(f"--real-time: {what}; inspect it without --real-time")
-    _check_tick(args)
-    scenario = None
+    if args.simulate and not network:
+        raise TriuneError("--simulate closes a network file's loop: give a network file")
+    scenario: Callable[[], Any] | None = None
     if network:
-        from triune.bn import load_network, scenario_mind
+        from triune.bn import Simulation, load_network, scenario_mind
 
-        mind, _ = scenario_mind(load_network(args.target), args.seed)
+        mind, _ = scenario_mind(load_network(args.target), args.seed, simulate=args.simulate)
         scenario = functools.partial(load_network, args.target)
+        if args.simulate:
+            path, seed = args.target, args.seed
+            scenario = lambda: Simulation(load_network(path), seed)  # noqa: E731
     else:
         mind = load_mind(args.target, args.seed)
     server = InspectorServer(
@@ -201,7 +206,7 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
         if args.record:
             recorder = stack.enter_context(TraceRecorder.of_mind(args.record, mind))
             if network:
-                keep_network_file(recorder, args.target)
+                keep_network_file(recorder, args.target, args.seed if args.simulate else None)
         stack.enter_context(server)
         if args.run:
             server.runner.run()
@@ -218,24 +223,11 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     from triune.inspector import Endpoint, ReplayServer
 
     check_serving(args)
-    _check_tick(args)
     server = ReplayServer(args.file, endpoint=Endpoint.of(args), tick=args.tick)
     with server:
         unit = "steps" if server.ticks_from is None else f"ticks of {args.tick:g} s"
         serve(server, args, f"replay of {args.file} ({server.last_step} {unit}) at {server.url}")
     return EXIT_OK
-
-
-def _tick_option(p: argparse.ArgumentParser, when: str) -> None:
-    """``--tick``: how long a tick of a mind in real time lasts (checked by :func:`_check_tick`)."""
-    p.add_argument(
-        "--tick", type=float, default=0.1, help=f"{when}, seconds a tick lasts (default 0.1)"
-    )
-
-
-def _check_tick(args: argparse.Namespace) -> None:
-    if not 0.001 <= args.tick <= 3600:  # the tick log's own bounds, said before any work
-        raise TriuneError(f"--tick must be from 0.001 to 3600 seconds, got {args.tick}")
 
 
 def _add_inspect(sub: Any) -> None:
@@ -261,12 +253,18 @@ def _add_inspect(sub: Any) -> None:
     p.add_argument("--steps", type=non_negative, help="stop running after this many steps")
     p.add_argument("--run", action="store_true", help="start running at once")
     p.add_argument(
+        "--simulate",
+        action="store_true",
+        help="for a network file: close the loop as bn run --simulate does (the behaviors "
+        "that ran have their 'world' entry's effects, drawn from --seed)",
+    )
+    p.add_argument(
         "--real-time",
         action="store_true",
         help="run the mind in real time (each codelet in its thread): run starts it, pause "
         "stops it, and the page goes back by tick",
     )
-    _tick_option(p, "in real time")
+    tick_option(p, "in real time")
     record_option(p, "every event")
     p.set_defaults(handler=_cmd_inspect)
 
@@ -281,7 +279,7 @@ def _add_inspect(sub: Any) -> None:
     p.add_argument("file", metavar="FILE", help="a trace store (.sqlite)")
     serving_arguments(p, INSPECTOR_PORT)
     origin_option(p)
-    _tick_option(p, "for a recording of a mind in real time")
+    tick_option(p, "for a recording of a mind in real time")
     p.set_defaults(handler=_cmd_replay)
 
 

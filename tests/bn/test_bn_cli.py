@@ -122,3 +122,22 @@ def test_run_can_record_every_step_with_its_terms(
     text.write_text("keep me\n")
     code, _, err = run(capsys, "bn", "run", EXAMPLE, "--record", str(text))
     assert code == 2 and "not a triune trace store" in err and text.read_text() == "keep me\n"
+
+
+KITCHEN = str(Path(EXAMPLE).with_name("kitchen.yaml"))
+
+
+def test_explain_with_simulate_explains_the_step_bn_run_simulate_printed(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    _, out, _ = run(capsys, "bn", "run", KITCHEN, "--simulate", "--seed", "3", "--json")
+    simulated = [json.loads(line) for line in out.splitlines()]
+    _, out, _ = run(capsys, "bn", "run", KITCHEN, "--json")
+    open_loop = [json.loads(line) for line in out.splitlines()]
+    explain = ["bn", "explain", KITCHEN, "--step", "5", "--behavior", "SERVE", "--json"]
+    code, out, _ = run(capsys, *explain, "--simulate", "--seed", "3")
+    explained = json.loads(out)
+    assert code == 0 and explained["final"] == simulated[5]["activation"]["SERVE"]
+    assert simulated[5]["activation"]["SERVE"] != open_loop[5]["activation"]["SERVE"]
+    _, out, _ = run(capsys, *explain)  # without --simulate: the open loop's step
+    assert json.loads(out)["final"] == open_loop[5]["activation"]["SERVE"]

@@ -70,3 +70,25 @@ def test_a_binding_given_a_file_runs_its_timeline_first_in_each_cycle() -> None:
         assert dict(binding.activation.info) == engine[t]["activation"], t
     given_a_network = NetworkBinding(Mind(seed=0), load_network(EXAMPLE).network)
     assert given_a_network.timeline is None  # a network alone has no timeline to run
+
+
+NETWORKS = EXAMPLE.parent
+
+
+def test_a_simulated_mind_is_the_engines_simulation_step_for_step() -> None:
+    from triune.bn import Simulation
+
+    for name, seed in (("kitchen.yaml", 3), ("kitchen.yaml", 11), ("dock.yaml", 0)):
+        simulation = Simulation(load_network(NETWORKS / name), seed)
+        engine = [simulation.step() for _ in range(40)]
+        mind, binding = scenario_mind(load_network(NETWORKS / name), seed, simulate=True)
+        for t, step in enumerate(engine):
+            mind.step()
+            assert dict(binding.activation.info) == step.result.to_json()["activation"], (name, t)
+            assert binding.mode.truth_of(binding.state.info) == binding.mode.truth_of(
+                step.state_after if step.truth_after is None else dict(step.truth_after)
+            ), (name, t)
+    changed = [s for s in engine if s.effects]
+    assert changed  # the world did answer: the loop was closed
+    plain, _ = scenario_mind(load_network(NETWORKS / "kitchen.yaml"), 3)
+    assert "bn:world" not in [c.name for c in plain.codelets]

@@ -355,6 +355,32 @@ def test_a_replay_of_a_network_file_explains_with_the_numbers_of_bn_explain(
         assert get(replay.url + "explain/FLY/3", replay.token)[0] == 404
 
 
+def test_a_simulated_network_is_inspected_explained_and_replayed_as_bn_explain_simulate(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from triune.cli import main
+
+    kitchen = str(EXAMPLE.with_name("kitchen.yaml"))
+    trace = tmp_path / "run.sqlite"
+    command = ["inspect", kitchen, "--simulate", "--seed", "3", "--port", "0", "--run"]
+    command += ["--steps", "8", "--speed", "0", "--duration", "1", "--record", str(trace)]
+    assert main(command) == 0
+    capsys.readouterr()
+    explain = ["bn", "explain", kitchen, "--step", "5", "--behavior", "SERVE", "--json"]
+    assert main([*explain, "--simulate", "--seed", "3"]) == 0
+    expected = json.loads(capsys.readouterr().out)
+    assert main(explain) == 0
+    open_loop = json.loads(capsys.readouterr().out)
+    assert expected["final"] != open_loop["final"]  # the world's answer changed step 5
+    with ReplayServer(trace) as replay:
+        code, shown = get(replay.url + "explain/SERVE/6", replay.token)
+        assert code == 200 and shown == expected
+        code, step = get(replay.url + "steps/6", replay.token)
+        assert step["values"]["bn.activation"]["value"]["SERVE"] == expected["final"]
+    assert main(["inspect", "tests.inspector.test_inspector:counting_mind", "--simulate"]) == 2
+    assert "--simulate closes a network file's loop" in capsys.readouterr().err
+
+
 def test_a_recording_whose_kept_network_is_broken_is_refused(tmp_path: Path) -> None:
     from triune.inspector._explainer import NETWORK_FILE
 

@@ -41,6 +41,7 @@ from triune.bn._recorder import Recorder
 from triune.bn._render import Link, Rendered, network_links, render, to_dot
 from triune.bn._scenario import Effect, Scenario, TimelineEvent
 from triune.bn._scenario_mind import scenario_mind
+from triune.bn._simulated_world import SimulatedWorld
 from triune.bn._simulation import SimulatedStep, Simulation
 from triune.bn._step_result import NetworkStepped, StepResult, step_json
 from triune.bn._timeline_input import TimelineInput
@@ -78,6 +79,7 @@ __all__ = [
     "Selection",
     "SelectionCodelet",
     "SimulatedStep",
+    "SimulatedWorld",
     "Simulation",
     "SpbnMode",
     "StepResult",

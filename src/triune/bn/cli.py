@@ -56,13 +56,7 @@ def _add_run_and_check(commands: Any) -> None:
     p.add_argument("--steps", type=non_negative, default=20, help="steps to run (default 20)")
     json_option(p, "one object per step")
     record_option(p, "every step, with its terms,")
-    p.add_argument(
-        "--simulate",
-        action="store_true",
-        help="close the loop: after each step the world applies the add and delete lists of "
-        "each behavior that ran (with its 'world' entry's success and delay); prints state_after",
-    )
-    seed_option(p, "the behaviors' success, with --simulate")
+    _simulate_option(p, "; prints state_after")
     p.set_defaults(handler=_run)
 
     p = commands.add_parser(
@@ -106,6 +100,7 @@ def _add_render_and_explain(commands: Any) -> None:
     )
     p.add_argument("--behavior", required=True, metavar="NAME", help="the behavior")
     json_option(p, "the explanation")
+    _simulate_option(p, "before the step explained (as bn run --simulate)")
     p.set_defaults(handler=_explain)
 
 
@@ -123,9 +118,20 @@ def _add_plot(commands: Any) -> None:
     p.set_defaults(handler=_plot)
 
 
-def _record(scenario: Scenario, steps: int) -> Recorder:
+def _simulate_option(p: argparse.ArgumentParser, what: str) -> None:
+    """``--simulate`` and ``--seed``: close the loop through the file's world entries."""
+    p.add_argument(
+        "--simulate",
+        action="store_true",
+        help="close the loop: after each step the world applies the add and delete lists of "
+        f"each behavior that ran (with its 'world' entry's success and delay){what}",
+    )
+    seed_option(p, "the behaviors' success, with --simulate")
+
+
+def _record(scenario: Scenario, steps: int, simulation: Simulation | None = None) -> Recorder:
     recorder = Recorder(scenario.network, follow=True)
-    for _ in scenario.run(steps):
+    for _ in scenario.run(steps) if simulation is None else simulation.run(steps):
         pass
     recorder.close()
     return recorder
@@ -239,7 +245,8 @@ def _render(args: argparse.Namespace) -> int:
 def _explain(args: argparse.Namespace) -> int:
     scenario = load_network(args.file)
     scenario.network.behavior(args.behavior)
-    recorder = _record(scenario, args.step + 1)
+    simulation = Simulation(scenario, args.seed) if args.simulate else None
+    recorder = _record(scenario, args.step + 1, simulation)
     explanation = recorder.explain(args.step, args.behavior)
     if args.json:
         print(json.dumps(explanation.to_json(), indent=2))

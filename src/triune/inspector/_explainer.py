@@ -16,7 +16,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from triune.bn import Recorder, Scenario, parse_network, read_network_data
+from triune.bn import Recorder, Scenario, Simulation, parse_network, read_network_data
 from triune.core import Event, Mind, StepEnded
 from triune.errors import FileFormatError, ValidationError
 from triune.trace import TraceReader, TraceRecorder
@@ -36,18 +36,28 @@ class NotExplainedError(ValidationError):
         """Whether the step will never be explained (``True``) or is only not reached yet."""
 
 
-def keep_network_file(recorder: TraceRecorder, path: str | Path) -> None:
+Stepped = Scenario | Simulation
+"""What an explainer steps: a network file's scenario, or its simulation (``--simulate``)."""
+
+
+def keep_network_file(
+    recorder: TraceRecorder, path: str | Path, simulate: int | None = None
+) -> None:
     """Keep a network file's contents in a recording: a replay then explains its behaviors.
+
+    ``simulate``: the seed of the simulation the run closed its loop with, if it did.
 
     Raises:
         FileFormatError: the file cannot be read or parsed.
     """
-    data = {"source": str(path), "network": read_network_data(path)}
+    data = {"source": str(path), "network": read_network_data(path), "simulate": simulate}
     recorder.snapshot(data, None, source=NETWORK_FILE)
 
 
-def recorded_network(reader: TraceReader) -> Callable[[], Scenario] | None:
+def recorded_network(reader: TraceReader) -> Callable[[], Stepped] | None:
     """What makes a fresh copy of the network a recording kept (``None``: it kept none).
+
+    A run that closed its loop (``--simulate``) is copied as that simulation, with its seed.
 
     Raises:
         FileFormatError: the kept network is not a valid network file; nothing is made.
@@ -60,7 +70,14 @@ def recorded_network(reader: TraceReader) -> Callable[[], Scenario] | None:
         raise FileFormatError(f"{reader.path}: the network kept in the recording is malformed")
     source = f"{reader.path}: the recorded network {data['source']}"
     parse_network(data.get("network"), source)  # refused now, not at the first question
-    return lambda: parse_network(data["network"], source)
+    seed = data.get("simulate")
+    if seed is not None and not (
+        isinstance(seed, int) and not isinstance(seed, bool) and seed >= 0
+    ):
+        raise FileFormatError(f"{source}: simulate must be a seed (a whole number >= 0) or null")
+    if seed is None:
+        return lambda: parse_network(data["network"], source)
+    return lambda: Simulation(parse_network(data["network"], source), seed)
 
 
 class Explainer:
@@ -69,13 +86,16 @@ class Explainer:
     Steps are the engine's, from 0 (a mind's step t is the engine's step t − 1).
 
     Args:
-        scenario: Makes a fresh scenario from the file (the same one the mind runs).
+        scenario: Makes a fresh scenario from the file (the same one the mind runs), or its
+            :class:`~triune.bn.Simulation` when the mind's loop is closed by the file's world.
         keep: How many recent steps to keep.
     """
 
-    def __init__(self, scenario: Callable[[], Scenario], keep: int = KEEP) -> None:
+    def __init__(self, scenario: Callable[[], Stepped], keep: int = KEEP) -> None:
         self._lock = threading.Lock()
-        self._scenario = scenario()
+        self._stepped = scenario()
+        made = self._stepped
+        self._scenario = made if isinstance(made, Scenario) else made.scenario
         self._recorder = Recorder(self._scenario.network, follow=True, keep=keep)
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
@@ -102,7 +122,7 @@ class Explainer:
         """Run the copy ``steps`` steps further."""
         for _ in range(steps):
             with self._lock:
-                self._scenario.step()
+                self._stepped.step()
 
     def follow(self, mind: Mind) -> None:
         """Keep pace with ``mind``: one step each time it ends one (caught up with it first)."""

@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from triune._web import Endpoint, ServesPages, Stream, WebServer, require_web
-from triune.bn import Scenario
+from triune.bn import Scenario, Simulation
 from triune.core import Mind
 from triune.errors import StateError, ValidationError
 from triune.inspector._explainer import Explainer, NotExplainedError
@@ -75,7 +75,8 @@ class InspectorServer(ServesPages):
         scenario: For a network file run in the mind (``triune.bn.scenario_mind``), what makes
             a fresh copy of its scenario: ``GET /explain/{behavior}/{t}`` then explains a
             behavior at the mind's step t as ``triune bn explain`` does, from a copy that
-            takes a step each time the mind does.
+            takes a step each time the mind does (a :class:`~triune.bn.Simulation` of it for a
+            mind whose loop the file's world closes).
 
     The keywords ``host``, ``port``, ``allow_remote`` and ``token`` (now ``endpoint``) and
     ``speed``, ``limit``, ``real_time`` and ``tick`` (now ``running``) still work for this
@@ -95,7 +96,7 @@ class InspectorServer(ServesPages):
         running: Running | None = None,
         trace: str | Path | None = None,
         keep: int = 10_000,
-        scenario: Callable[[], Scenario] | None = None,
+        scenario: Callable[[], Scenario | Simulation] | None = None,
         **old: Any,
     ) -> None:
         require_web()
