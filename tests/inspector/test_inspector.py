@@ -381,8 +381,50 @@ def test_a_simulated_network_is_inspected_explained_and_replayed_as_bn_explain_s
     assert "--simulate closes a network file's loop" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize("simulate", [[], ["--simulate", "--seed", "3"]])
+def test_a_bn_run_recording_replays_as_the_mind_that_runs_the_file(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], simulate: list[str]
+) -> None:
+    from triune.cli import main
+
+    kitchen = str(EXAMPLE.with_name("kitchen.yaml"))
+    trace = tmp_path / "bn.sqlite"
+    assert (
+        main(["bn", "run", kitchen, "--steps", "8", "--json", *simulate, "--record", str(trace)])
+        == 0
+    )
+    printed = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    explain = ["bn", "explain", kitchen, "--step", "5", "--behavior", "SERVE", "--json"]
+    assert main([*explain, *simulate]) == 0
+    expected = json.loads(capsys.readouterr().out)
+    with ReplayServer(trace) as replay:
+        status = get(replay.url + "status", replay.token)[1]
+        assert status["last_kept"] == 8 and status["network"] is True
+        mind = get(replay.url + "mind", replay.token)[1]
+        assert [m["name"] for m in mind["memories"]][2:] == [
+            "bn.activation",
+            "bn.selected",
+            "bn.theta",
+        ]
+        assert [c["name"] for c in mind["codelets"]] == [
+            "bn:BOIL",
+            "bn:CHOP",
+            "bn:SERVE",
+            "bn:selection",
+        ]
+        for t, line in enumerate(printed, start=1):  # the page's step t is the engine's t - 1
+            values = get(replay.url + f"steps/{t}", replay.token)[1]["values"]
+            assert values["bn.activation"]["value"] == line["activation"]
+            assert values["bn.theta"]["value"] == line["theta"]
+            assert values["bn.selected"]["value"] == line["selected"]
+        history = get(replay.url + "history/codelet/bn:SERVE", replay.token)[1]
+        assert history["activations"] == [line["activation"]["SERVE"] for line in printed]
+        assert get(replay.url + "explain/SERVE/6", replay.token)[1] == expected
+        assert get(replay.url + "steps/9", replay.token)[0] == 404
+
+
 def test_a_recording_whose_kept_network_is_broken_is_refused(tmp_path: Path) -> None:
-    from triune.inspector._explainer import NETWORK_FILE
+    from triune.bn import NETWORK_FILE
 
     trace = tmp_path / "run.sqlite"
     mind = counting_mind()

@@ -26,6 +26,7 @@ from triune.bn._dynamics import (
 from triune.bn._explain import Explanation, explain
 from triune.bn._files import load_network, parse_network, read_network_data, save_network
 from triune.bn._goals import Goals
+from triune.bn._kept_file import NETWORK_FILE, keep_network_file
 from triune.bn._links import Links, compile_links
 from triune.bn._modes import (
     FileSyntax,
@@ -50,6 +51,7 @@ from triune.bn._world import ActionCodelet, GymWorld, World
 __all__ = [
     "EXTENDED",
     "MAES",
+    "NETWORK_FILE",
     "SPBN",
     "THETA_DECAY",
     "TIE_TOLERANCE",
@@ -91,6 +93,7 @@ __all__ = [
     "check_network",
     "compile_links",
     "explain",
+    "keep_network_file",
     "load_network",
     "modes",
     "network_links",

@@ -15,6 +15,7 @@ from triune._cli_tools import help_handler, json_option, non_negative, record_op
 from triune._files import check_output
 from triune.bn._check import check_network, network_warnings
 from triune.bn._files import load_network, parse_network, read_network_data
+from triune.bn._kept_file import keep_network_file
 from triune.bn._recorder import PLOT_FORMATS, Recorder
 from triune.bn._render import FORMATS, render, to_dot
 from triune.bn._scenario import Scenario
@@ -160,6 +161,7 @@ def _run(args: argparse.Namespace) -> int:
         if args.record:
             recorder = stack.enter_context(TraceRecorder(args.record))
             recorder.follow(scenario.network.events, source="network")
+            keep_network_file(recorder, args.file, args.seed if args.simulate else None)
         _print_run(
             scenario,
             args.steps,

@@ -6,7 +6,8 @@ Needs the extra ``web``.
 """
 
 from triune._web import Endpoint
-from triune.inspector._explainer import Explainer, keep_network_file
+from triune.bn import keep_network_file
+from triune.inspector._explainer import Explainer
 from triune.inspector._mind_json import codelet_json, memory_json, mind_json
 from triune.inspector._replay_server import ReplayServer
 from triune.inspector._runner import RealTimeRunner, Runner

@@ -13,16 +13,13 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Callable
-from pathlib import Path
 from typing import Any
 
-from triune.bn import Recorder, Scenario, Simulation, parse_network, read_network_data
+from triune.bn import NETWORK_FILE, Recorder, Scenario, Simulation, parse_network
 from triune.core import Event, Mind, StepEnded
 from triune.errors import FileFormatError, ValidationError
-from triune.trace import TraceReader, TraceRecorder
+from triune.trace import TraceReader
 
-NETWORK_FILE = "network_file"
-"""The source under which a recording keeps the network file its mind runs."""
 KEEP = 10_000
 """How many recent steps an explainer keeps."""
 
@@ -38,20 +35,6 @@ class NotExplainedError(ValidationError):
 
 Stepped = Scenario | Simulation
 """What an explainer steps: a network file's scenario, or its simulation (``--simulate``)."""
-
-
-def keep_network_file(
-    recorder: TraceRecorder, path: str | Path, simulate: int | None = None
-) -> None:
-    """Keep a network file's contents in a recording: a replay then explains its behaviors.
-
-    ``simulate``: the seed of the simulation the run closed its loop with, if it did.
-
-    Raises:
-        FileFormatError: the file cannot be read or parsed.
-    """
-    data = {"source": str(path), "network": read_network_data(path), "simulate": simulate}
-    recorder.snapshot(data, None, source=NETWORK_FILE)
 
 
 def recorded_network(reader: TraceReader) -> Callable[[], Stepped] | None:

@@ -12,6 +12,7 @@ from triune._checks import finite
 from triune._web import Endpoint, ServesPages, Stream, WebServer, require_web
 from triune.errors import FileFormatError, ValidationError
 from triune.inspector._explainer import KEEP, Explainer, NotExplainedError, recorded_network
+from triune.inspector._network_replay import NetworkRecording, is_network_recording
 from triune.inspector._replay import (
     codelet_history_from_trace,
     memory_history_from_trace,
@@ -69,6 +70,12 @@ class ReplayServer(ServesPages):
             self.last_step = reader.last_step
             network = recorded_network(reader)
             span = reader.time_span()
+            on_engine = is_network_recording(reader)
+        self.network_run = NetworkRecording(self.path) if on_engine else None
+        """For a recording of a network run on the engine (``triune bn run --record``), its
+        steps shown as a mind's; ``None`` for a recording of a mind."""
+        if self.network_run is not None:
+            self.last_step = self.network_run.last_step
         # A recording without steps is of a mind in real time: shown tick by tick.
         self.ticks_from = None if self.last_step is not None or span is None else span[0]
         """For a recording of a mind in real time, when its first event happened (its ticks
@@ -78,12 +85,15 @@ class ReplayServer(ServesPages):
         self.explainer = None
         if network is not None and self.ticks_from is None and self.last_step:
             self.explainer = Explainer(network, max(KEEP, min(self.last_step, EXPLAINED)))
-        if not snapshots:
+        if self.network_run is not None:
+            self.mind = self.network_run.mind
+        elif snapshots:
+            self.mind = mind_from_snapshot(snapshots[0][1], None if span is None else span[0])
+        else:
             raise FileFormatError(
-                f"{self.path}: the recording has no snapshot of a mind to show (record with "
-                "--record, or TraceRecorder.of_mind)"
+                f"{self.path}: the recording has no snapshot of a mind nor a network's steps to "
+                "show (record with --record, or TraceRecorder.of_mind)"
             )
-        self.mind = mind_from_snapshot(snapshots[0][1], None if span is None else span[0])
         self._names = [m["name"] for m in self.mind["memories"]]
         self._codelets = [c["name"] for c in self.mind["codelets"]]
         self._web = WebServer(self._routes(), endpoint, name="replay", readable=readable_route)
@@ -119,6 +129,8 @@ class ReplayServer(ServesPages):
         """A recorded step (or tick) with every memory's value at its end; ``None``: none."""
         if not 1 <= step <= (self.last_step or 0):
             return None
+        if self.network_run is not None:
+            return self.network_run.step_view(step)
         with TraceReader(self.path) as reader:
             if self.ticks_from is not None:
                 return tick_from_trace(reader, step, self.ticks_from, self.tick, self._names)
@@ -129,6 +141,8 @@ class ReplayServer(ServesPages):
         kind = "codelets" if what == "codelet" else "memories"
         if name not in {entry["name"] for entry in self.mind[kind]}:
             return None
+        if self.network_run is not None:
+            return self.network_run.history(what, name)
         with TraceReader(self.path) as reader:
             if what == "codelet":
                 return codelet_history_from_trace(reader, name)

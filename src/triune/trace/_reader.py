@@ -131,6 +131,11 @@ class TraceReader(Closing):
         )
         return [(step, json.loads(data)) for step, data in rows]
 
+    def has_kind(self, kind: str) -> bool:
+        """Whether any event of ``kind`` was recorded."""
+        row = self._db.execute("SELECT 1 FROM events WHERE kind = ? LIMIT 1", (kind,)).fetchone()
+        return row is not None
+
     def write_at(self, memory: str, step: int) -> RecordedEvent | None:
         """The last write to ``memory`` at or before ``step`` (``None``: none was recorded)."""
         row = self._db.execute(
