@@ -555,3 +555,22 @@ def test_a_replay_takes_an_endpoint_and_its_old_keywords_warn(tmp_path: Path) ->
         assert old.token == "t0k"
     with pytest.raises(TypeError, match="unexpected keyword argument 'hots'"):
         ReplayServer(trace, hots="127.0.0.1")
+
+
+def test_names_holding_a_slash_have_their_history() -> None:
+    from urllib.parse import quote
+
+    from tests.inspector.test_inspector_steps_browser import odd_mind
+
+    with InspectorServer(odd_mind()) as server:
+        for _ in range(2):
+            server.runner.step()
+        code, memory = get(
+            server.url + "history/memory/" + quote("arm/left", safe=""), server.token
+        )
+        assert code == 200 and memory["steps"] == [1, 2]
+        code, turns = get(
+            server.url + "history/codelet/" + quote("arm/move", safe=""), server.token
+        )
+        assert code == 200 and turns["outcomes"] == ["ran", "ran"]
+        assert get(server.url + "history/memory/arm/right", server.token)[0] == 404

@@ -141,7 +141,9 @@ def test_a_network_file_shows_its_behaviors_and_explains_one(tmp_path: Path) -> 
             f"{activation:.4f}"
         )
         tab.click(f'#behaviors tr[data-behavior="{first}"]')
-        expect(tab.locator("#explanation")).to_contain_text(f"{first} at step 5")
+        expect(tab.locator("#explanation")).to_contain_text(
+            f"{first} at step 6"
+        )  # the step the page shows
         chart = tab.locator("#network-chart")
         expect(chart.locator("polyline")).to_have_count(len(names) + 1)  # and θ_now
         expect(chart.locator(f'polyline[data-label="{first}"]')).to_have_attribute(

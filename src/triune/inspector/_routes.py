@@ -205,7 +205,7 @@ def api_routes(target: Inspected) -> list[Any]:
         Route("/mind", get_mind),
         Route("/status", get_status),
         Route("/steps/{step}", get_step),
-        Route("/history/{what}/{name}", get_history),
-        Route("/explain/{behavior}/{step}", get_explanation),
+        Route("/history/{what}/{name:path}", get_history),  # a name may hold "/"
+        Route("/explain/{behavior:path}/{step}", get_explanation),
         Route("/events", get_events),
     ]

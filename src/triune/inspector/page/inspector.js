@@ -9,11 +9,18 @@ let structure = null;  // the mind as /mind gives it
 let values = {};       // memory name → {value, version, writer}, live
 let lastStep = null;   // the latest step's summary
 let scrubbing = null;  // the step shown when not live
+let initial = {};      // memory name → its value before any write, as /mind first gave it
 const rows = { codelets: {}, memories: {} };
 const dots = {};
 
+// A value as the tables show it: JSON, its fractions to six significant digits (the JSON
+// routes and the exports keep every digit).
 function text(value) {
-  return value === undefined ? "—" : JSON.stringify(value);
+  return value === undefined ? "—" : JSON.stringify(value, (key, v) => typeof v === "number" ? num(v) : v);
+}
+
+function num(v) {
+  return Number.isFinite(v) && !Number.isInteger(v) ? Number(v.toPrecision(6)) : v;
 }
 
 function set(cell, content) {
@@ -24,6 +31,7 @@ function build(mind) {
   structure = mind;
   values = {};
   for (const m of mind.memories) values[m.name] = { value: m.I, version: m.version, writer: null };
+  initial = { ...values };
   const svg = document.getElementById("graph");
   const width = svg.clientWidth || 600;
   const y = (i, n) => 20 + (i + 0.5) * (440 / Math.max(n, 1));
@@ -75,7 +83,7 @@ function build(mind) {
       td.textContent = content;
       row.appendChild(td);
     }
-    row.addEventListener("click", () => select("codelet", c.name));
+    openable(row, () => select("codelet", c.name));
     rows.codelets[c.name] = row;
     return row;
   }));
@@ -88,10 +96,19 @@ function build(mind) {
       row.appendChild(td);
     }
     row.children[1].className = "value";
-    row.addEventListener("click", () => select("memory", m.name));
+    openable(row, () => select("memory", m.name));
     rows.memories[m.name] = row;
     return row;
   }));
+}
+
+// A row opened by a click, or from the keyboard: Tab reaches it, Enter or Space opens it.
+function openable(row, open) {
+  row.tabIndex = 0;
+  row.addEventListener("click", open);
+  row.addEventListener("keydown", e => {
+    if (e.key === "Enter" || e.key === " ") { e.preventDefault(); open(); }
+  });
 }
 
 // Show a step: every row, or (live) only the memories just written (`written`, their names).
@@ -121,7 +138,7 @@ function show(step, shownValues, written) {
   for (const name of written || structure.memories.map(m => m.name)) {
     const row = rows.memories[name];
     if (!row) continue;
-    const known = shownValues[name];
+    const known = shownValues[name] || initial[name];  // never written by then: as it began
     set(row.children[1], known ? text(known.value) : "—");
     set(row.children[2], known ? String(known.version) : "—");
     set(row.children[3], known && known.writer ? known.writer : "—");
@@ -140,7 +157,7 @@ function showNetwork(step, shownValues) {
   if (!network) return;
   const activation = shownValues["bn.activation"], theta = shownValues["bn.theta"];
   const selected = shownValues["bn.selected"];
-  set(document.getElementById("theta"), theta ? Number(theta.value).toFixed(4) : "—");
+  set(document.getElementById("theta"), theta ? String(num(Number(theta.value))) : "—");
   set(document.getElementById("selected"), selected && selected.value ? selected.value : "none");
   if (!activation) return;
   const body = document.querySelector("#behaviors tbody");
@@ -152,7 +169,7 @@ function showNetwork(step, shownValues) {
       const label = document.createElement("td"), value = document.createElement("td");
       label.textContent = name;
       row.append(label, value);
-      row.addEventListener("click", () => explainBehavior(name));
+      openable(row, () => explainBehavior(name));
       return row;
     }));
   }
@@ -170,12 +187,13 @@ async function explainBehavior(name) {
   const body = await answer.json();
   const shown = document.getElementById("explanation");
   if (!answer.ok) { shown.textContent = body.error; return; }
-  const lines = [`${body.behavior} at step ${body.step}: ${body.reason}`,
-    `previous ${body.previous}`,
-    ...Object.entries(body.terms).map(([k, v]) => `  ${k} ${v}`),
-    `raw ${body.raw}, clamped ${body.clamped}, scale ${body.scale}, scaled ${body.scaled}`,
-    `executable ${body.executable}; θ_now ${body.theta_now}; selected ${body.selected}`,
-    `final ${body.final}`];
+  // the page's step t is the mind's cycle t, which `bn explain --step` calls t − 1 (body.step)
+  const lines = [`${body.behavior} at step ${step}: ${body.reason}`,
+    `previous ${num(body.previous)}`,
+    ...Object.entries(body.terms).map(([k, v]) => `  ${k} ${num(v)}`),
+    `raw ${num(body.raw)}, clamped ${num(body.clamped)}, scale ${num(body.scale)}, scaled ${num(body.scaled)}`,
+    `executable ${num(body.executable)}; θ_now ${num(body.theta_now)}; selected ${body.selected}`,
+    `final ${num(body.final)}`];
   shown.textContent = lines.join("\n");
   shown.dataset.behavior = body.behavior;
   shown.dataset.scaled = body.scaled;
@@ -205,7 +223,7 @@ const showGlas = throttled(async () => {
     drawChart(document.getElementById("glas-chart"), [
       { label: "F_i", steps, values: body.iterations.map(i => i.normalized_fitness) },
       { label: `N / ${most}`, steps, values: body.iterations.map(i => i.nodes / most) },
-    ]);
+    ], null);  // over iterations, not steps: no cursor
   }
   if (body.tree) drawTree(document.getElementById("tree-drawing"), body.tree, body.node);
   set(document.getElementById("tree"), body.text || "No tree yet.");
@@ -230,6 +248,10 @@ function showStatus(status) {
     network = true;
     document.getElementById("network").hidden = false;
   }
+  const speed = document.getElementById("speed");
+  if (!status.replay && document.activeElement !== speed && speed.value !== String(status.speed)) {
+    speed.value = String(status.speed);  // the server's speed, whatever --speed said
+  }
   if (status.replay) {
     document.getElementById("controls").hidden = true;
     set(document.getElementById("state"), "recorded");
@@ -242,7 +264,7 @@ function showStatus(status) {
   if (status.first_kept !== null) {
     scrubber.min = status.recorded ? 1 : status.first_kept;
     scrubber.max = status.last_kept;
-    if (scrubbing === null) scrubber.value = status.last_kept;
+    scrubber.value = scrubbing === null ? status.last_kept : scrubbing;  // once the range is known
   }
 }
 
@@ -273,11 +295,22 @@ async function post(path) {
   else showStatus(body);
 }
 
+let asked = 0;  // how many steps were asked for: an answer overtaken by a later ask is dropped
+let askedStep = null;  // the step asked for last (shown once its answer comes)
+
 async function showStep(step) {
+  step = Number(step);
+  const ask = ++asked;
+  askedStep = step;
   const answer = await fetch(`/steps/${step}`);
   const body = await answer.json();
+  if (ask !== asked) return;  // overtaken by a later ask
   if (!answer.ok) { document.getElementById("error").textContent = body.error; return; }
   scrubbing = step;
+  document.getElementById("scrubber").value = String(step);
+  history.replaceState(null, "", `#step=${step}`);
+  if (selected) showHistory();
+  if (network) showNetworkChart();
   set(document.getElementById("shown"), realTime
     ? `tick ${step}, ended ${new Date(body.time * 1000).toISOString().slice(11, 23)} UTC`
     : `step ${step}`);
@@ -285,7 +318,12 @@ async function showStep(step) {
 }
 
 function goLive() {
+  asked++;  // an answer still on its way is no longer wanted
+  askedStep = null;
   scrubbing = null;
+  history.replaceState(null, "", location.pathname);
+  if (selected) showHistory();
+  if (network) showNetworkChart();
   set(document.getElementById("shown"), "live");
   show(lastStep, values);
 }
@@ -305,8 +343,9 @@ function svgElement(name, attributes, content) {
   return element;
 }
 
-// Draw series over steps: each {label, steps, values, cls}; y spans every value shown.
-function drawChart(svg, series) {
+// Draw series over steps: each {label, steps, values, cls}; y spans every value shown. A
+// cursor marks the step the tables show, when it is not the live one.
+function drawChart(svg, series, cursor = scrubbing) {
   const width = svg.clientWidth || 560, height = svg.clientHeight || 160;
   const pad = 34 + 11 * Math.floor((series.length - 1) / Math.max(1, Math.floor((width - 68) / 110)));
   const xs = range(series.flatMap(s => s.steps)), ys = range(series.flatMap(s => s.values));
@@ -336,6 +375,11 @@ function drawChart(svg, series) {
     nodes.push(line, svgElement("line", { class: cls, x1: x, y1: y - 3, x2: x + 14, y2: y - 3 }),
                svgElement("text", { x: x + 18, y }, s.label));
   });
+  if (cursor !== null && cursor >= xs[0] && cursor <= xs[1]) {
+    const line = svgElement("line", { class: "cursor", x1: X(cursor), y1: pad, x2: X(cursor), y2: height - pad });
+    line.dataset.step = String(cursor);
+    nodes.push(line);
+  }
   svg.replaceChildren(...nodes);
 }
 
@@ -370,8 +414,10 @@ const showHistory = throttled(async () => {
   } else {
     set(figure.querySelector("figcaption"), `${name}: ${h.steps.length} writes over the steps kept`);
     drawChart(svg, [{ label: name, steps: h.steps, values: h.values }]);
-    const last = h.steps.slice(-10).map((step, i) => {
-      const j = h.steps.length - Math.min(10, h.steps.length) + i;
+    // the last ten writes by the step shown (the live end when live)
+    const upto = scrubbing === null ? h.steps.length : h.steps.filter(step => step <= scrubbing).length;
+    const last = h.steps.slice(Math.max(0, upto - 10), upto).map((step, i) => {
+      const j = Math.max(0, upto - 10) + i;
       return `step ${step}: ${text(h.values[j])} (version ${h.versions[j]}, ${h.writers[j] || "no codelet"})`;
     });
     set(figure.querySelector("pre"), last.join("\n"));
@@ -443,12 +489,31 @@ document.getElementById("speed").addEventListener("change", e => post(`/speed/${
 document.getElementById("scrubber").addEventListener("input", e => showStep(e.target.value));
 document.getElementById("live").addEventListener("click", goLive);
 
-fetch("/mind").then(r => r.json()).then(mind => {
+// ← and → show the step before and after the one shown (when no field has the keyboard).
+document.addEventListener("keydown", e => {
+  if (!["ArrowLeft", "ArrowRight"].includes(e.key) || e.target.closest("input, textarea, select")) return;
+  const scrubber = document.getElementById("scrubber");
+  const from = askedStep !== null ? askedStep : Number(scrubber.value);
+  const to = from + (e.key === "ArrowLeft" ? -1 : 1);
+  if (to < Number(scrubber.min) || to > Number(scrubber.max) || to < 1) return;
+  e.preventDefault();
+  showStep(to);
+});
+
+fetch("/mind", { headers: { Accept: "application/json" } }).then(r => r.json()).then(mind => {
   build(mind);
   show(lastStep, values);
   fetch("/status").then(r => r.json()).then(showStatus);
   follow(0);
+  showLinkedStep();
+  window.addEventListener("hashchange", showLinkedStep);
 });
+
+// A link to a step (#step=120) shows that step.
+function showLinkedStep() {
+  const wanted = /^#step=(\d+)$/.exec(location.hash);
+  if (wanted) showStep(Number(wanted[1]));
+}
 
 // The stream reconnects after a growing wait when it ends (the server stopped, or it serves
 // as many pages as it may): the page says so meanwhile.

@@ -1,0 +1,137 @@
+"""The inspector's page in Chromium: the step shown everywhere, the keyboard, names and numbers."""
+
+from __future__ import annotations
+
+import shutil
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+import pytest
+from playwright.sync_api import Page, Route, expect, sync_playwright
+
+from tests import web_client
+from triune import Mind, codelet
+from triune.inspector import InspectorServer, Running
+
+CHROMIUM = shutil.which("chromium")
+pytestmark = pytest.mark.skipif(
+    CHROMIUM is None, reason="Chromium is not installed (CI installs it)"
+)
+
+
+def odd_mind() -> Mind:
+    """A counter ``x``, a memory never written, and names holding a slash."""
+    mind = Mind(seed=0)
+    mind.create_memory_object("x", 0)
+    mind.create_memory_object("idle", 7)
+    mind.create_memory_object("arm/left", 0.0)
+    mind.insert_codelet(codelet(inputs=["x"], outputs=["x"], name="inc")(lambda x: x + 1))
+    mind.insert_codelet(
+        codelet(inputs=["x"], outputs=["arm/left"], name="arm/move")(lambda x: x * 0.1)
+    )
+    return mind
+
+
+@contextmanager
+def opened(
+    mind: Mind, steps: int = 0, path: str = "", speed: float = 10.0
+) -> Iterator[tuple[InspectorServer, Page]]:
+    with InspectorServer(mind, running=Running(speed=speed)) as server, sync_playwright() as p:
+        for _ in range(steps):
+            server.runner.step()
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=web_client.CHROMIUM_FLAGS)
+        tab = browser.new_page()
+        errors: list[str] = []
+        tab.on("pageerror", lambda error: errors.append(str(error)))
+        tab.goto(server.sign_in_url)
+        expect(tab.locator("#memories tbody tr")).to_have_count(len(mind.memories))
+        if path:
+            tab.goto(server.url + path)
+            expect(tab.locator("#memories tbody tr")).to_have_count(len(mind.memories))
+        yield server, tab
+        browser.close()
+        assert errors == []
+
+
+def row(tab: Page, table: str, name: str) -> object:
+    return tab.locator(f"#{table} tbody tr[data-{table[:-1]}='{name}']")
+
+
+def test_the_speed_field_shows_the_speed_the_server_runs_at() -> None:
+    with opened(odd_mind(), speed=3.0) as (_, tab):
+        expect(tab.locator("#speed")).to_have_value("3")
+
+
+def test_a_step_in_the_address_is_shown_and_the_arrow_keys_move_by_one() -> None:
+    with opened(odd_mind(), steps=3, path="#step=2") as (_, tab):
+        expect(tab.locator("#shown")).to_have_text("step 2")
+        expect(tab.locator("body")).to_have_attribute("data-shown-step", "2")
+        expect(tab.locator("#step")).to_have_text("3")  # the steps kept are known
+        expect(tab.locator("#scrubber")).to_have_value("2")
+        tab.keyboard.press("ArrowRight")
+        expect(tab.locator("#shown")).to_have_text("step 3")
+        tab.keyboard.press("ArrowLeft")
+        tab.keyboard.press("ArrowLeft")
+        expect(tab.locator("#shown")).to_have_text("step 1")
+        assert tab.evaluate("location.hash") == "#step=1"
+        expect(tab.locator("#scrubber")).to_have_value("1")
+        tab.click("#live")
+        expect(tab.locator("#shown")).to_have_text("live")
+        assert tab.evaluate("location.hash") == ""
+
+
+def test_an_answer_overtaken_by_a_later_step_is_dropped() -> None:
+    def late(route: Route) -> None:
+        time.sleep(0.8)  # the first step's answer arrives after the second's
+        route.continue_()
+
+    with opened(odd_mind(), steps=3) as (_, tab):
+        tab.route("**/steps/1", late)
+        tab.evaluate("showStep(1); setTimeout(() => showStep(2), 100)")
+        expect(tab.locator("#shown")).to_have_text("step 2")
+        tab.wait_for_timeout(1200)  # the late answer has come and gone
+        expect(tab.locator("#shown")).to_have_text("step 2")
+        expect(tab.locator("body")).to_have_attribute("data-shown-step", "2")
+
+
+def test_a_memory_never_written_shows_its_first_value_at_any_step() -> None:
+    with opened(odd_mind(), steps=2, path="#step=1") as (_, tab):
+        expect(tab.locator("#shown")).to_have_text("step 1")
+        idle = tab.locator("#memories tbody tr[data-memory='idle'] td")
+        expect(idle.nth(1)).to_have_text("7")
+        expect(idle.nth(2)).to_have_text("0")  # its version: never written
+
+
+def test_values_are_shown_to_six_significant_digits() -> None:
+    with opened(odd_mind(), steps=3) as (_, tab):
+        # 3 × 0.1 is 0.30000000000000004 in binary floating point
+        arm = tab.locator("#memories tbody tr[data-memory='arm/left'] td")
+        expect(arm.nth(1)).to_have_text("0.3")
+
+
+def test_rows_open_from_the_keyboard_and_names_with_a_slash_are_charted() -> None:
+    with opened(odd_mind(), steps=3) as (_, tab):
+        memory = tab.locator("#memories tbody tr[data-memory='arm/left']")
+        memory.focus()
+        tab.keyboard.press("Enter")
+        chart = tab.locator("#memory-chart")
+        expect(chart).to_be_visible()
+        expect(chart.locator("figcaption")).to_have_text("arm/left: 3 writes over the steps kept")
+        codelet_row = tab.locator("#codelets tbody tr[data-codelet='arm/move']")
+        codelet_row.focus()
+        tab.keyboard.press(" ")
+        expect(tab.locator("#codelet-chart")).to_be_visible()
+        expect(tab.locator("#codelet-chart figcaption")).to_contain_text("arm/move")
+
+
+def test_scrubbed_the_last_writes_end_at_the_step_shown_and_charts_mark_it() -> None:
+    with opened(odd_mind(), steps=4) as (_, tab):
+        tab.locator("#memories tbody tr[data-memory='x']").click()
+        expect(tab.locator("#memory-chart pre")).to_contain_text("step 4: 4")
+        tab.evaluate("showStep(2)")
+        expect(tab.locator("#shown")).to_have_text("step 2")
+        last = tab.locator("#memory-chart pre")
+        expect(last).not_to_contain_text("step 3")
+        assert last.inner_text().splitlines()[-1].startswith("step 2: 2 ")
+        expect(tab.locator("#memory-chart line.cursor")).to_have_attribute("data-step", "2")
