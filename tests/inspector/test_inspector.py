@@ -60,6 +60,22 @@ def post(url: str, token: str | None = None) -> tuple[int, Any]:
         return error.code, json.loads(body) if body.startswith(b"{") else body.decode()
 
 
+def explained(url: str, token: str) -> tuple[int, Any]:
+    """GET an explanation from a replay, asking again while its copy has not reached the step.
+
+    A replay's copy of the network runs ahead in a thread from the start; until it reaches a
+    step, that step is answered 404 with ``Retry-After``, as a client is told to retry.
+    """
+    deadline = time.monotonic() + 20
+    while True:
+        code, body = get(url, token)
+        if code != 404 or "not reached yet" not in body.get("error", ""):
+            return code, body
+        if time.monotonic() > deadline:
+            return code, body
+        time.sleep(0.05)
+
+
 @pytest.fixture
 def server() -> Iterator[InspectorServer]:
     with InspectorServer(counting_mind()) as running:
@@ -350,7 +366,7 @@ def test_a_replay_of_a_network_file_explains_with_the_numbers_of_bn_explain(
     with ReplayServer(trace) as replay:
         assert get(replay.url + "status", replay.token)[1]["network"] is True
         # the mind's step 11 is the engine's step 10
-        code, shown = get(replay.url + "explain/EAT/11", replay.token)
+        code, shown = explained(replay.url + "explain/EAT/11", replay.token)
         assert code == 200 and shown == expected
         assert get(replay.url + "explain/FLY/3", replay.token)[0] == 404
 
@@ -373,7 +389,7 @@ def test_a_simulated_network_is_inspected_explained_and_replayed_as_bn_explain_s
     open_loop = json.loads(capsys.readouterr().out)
     assert expected["final"] != open_loop["final"]  # the world's answer changed step 5
     with ReplayServer(trace) as replay:
-        code, shown = get(replay.url + "explain/SERVE/6", replay.token)
+        code, shown = explained(replay.url + "explain/SERVE/6", replay.token)
         assert code == 200 and shown == expected
         code, step = get(replay.url + "steps/6", replay.token)
         assert step["values"]["bn.activation"]["value"]["SERVE"] == expected["final"]
@@ -419,7 +435,7 @@ def test_a_bn_run_recording_replays_as_the_mind_that_runs_the_file(
             assert values["bn.selected"]["value"] == line["selected"]
         history = get(replay.url + "history/codelet/bn:SERVE", replay.token)[1]
         assert history["activations"] == [line["activation"]["SERVE"] for line in printed]
-        assert get(replay.url + "explain/SERVE/6", replay.token)[1] == expected
+        assert explained(replay.url + "explain/SERVE/6", replay.token)[1] == expected
         assert get(replay.url + "steps/9", replay.token)[0] == 404
 
 

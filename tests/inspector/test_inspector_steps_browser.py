@@ -35,8 +35,12 @@ def odd_mind() -> Mind:
 
 @contextmanager
 def opened(
-    mind: Mind, steps: int = 0, path: str = "", speed: float = 10.0
+    mind: Mind, steps: int = 0, path: str = "", speed: float = 10.0, expect_rows: bool = True
 ) -> Iterator[tuple[InspectorServer, Page]]:
+    """The page signed in on ``mind`` after ``steps`` steps (at ``path``), and its server.
+
+    With ``expect_rows``, it waits until every memory has its row (a small mind's all fit).
+    """
     with InspectorServer(mind, running=Running(speed=speed)) as server, sync_playwright() as p:
         for _ in range(steps):
             server.runner.step()
@@ -44,18 +48,16 @@ def opened(
         tab = browser.new_page()
         errors: list[str] = []
         tab.on("pageerror", lambda error: errors.append(str(error)))
+        rows = tab.locator("#memories tbody tr[data-memory]")
         tab.goto(server.sign_in_url)
-        expect(tab.locator("#memories tbody tr")).to_have_count(len(mind.memories))
+        expect(rows.first).to_be_visible()
+        if expect_rows:
+            expect(rows).to_have_count(len(mind.memories))
         if path:
             tab.goto(server.url + path)
-            expect(tab.locator("#memories tbody tr")).to_have_count(len(mind.memories))
         yield server, tab
         browser.close()
         assert errors == []
-
-
-def row(tab: Page, table: str, name: str) -> object:
-    return tab.locator(f"#{table} tbody tr[data-{table[:-1]}='{name}']")
 
 
 def test_the_speed_field_shows_the_speed_the_server_runs_at() -> None:

@@ -10,7 +10,10 @@ let values = {};       // memory name → {value, version, writer}, live
 let lastStep = null;   // the latest step's summary
 let scrubbing = null;  // the step shown when not live
 let initial = {};      // memory name → its value before any write, as /mind first gave it
-const rows = { codelets: {}, memories: {} };
+// The two long tables put in the page only the rows in view (table.js).
+const codeletTable = new VirtualTable(document.getElementById("codelets"), "codelet", name => select("codelet", name));
+const memoryTable = new VirtualTable(document.getElementById("memories"), "memory", name => select("memory", name), [1]);
+const tables = { codelet: codeletTable, memory: memoryTable };
 const dots = {};
 
 // A value as the tables show it: JSON, its fractions to six significant digits (the JSON
@@ -74,32 +77,10 @@ function build(mind) {
   set(document.getElementById("coalitions"), mind.coalitions.length
     ? "Coalitions: " + mind.coalitions.map(c => `[${c.join(", ")}]`).join(" ")
     : "No coalitions.");
-  document.querySelector("#codelets tbody").replaceChildren(...mind.codelets.map(c => {
-    const row = document.createElement("tr");
-    row.dataset.codelet = c.name;
-    for (const content of [c.name, c.group || "—", "", "", "no turn",
-                           c.proc_count === null ? "—" : String(c.proc_count), "—"]) {
-      const td = document.createElement("td");
-      td.textContent = content;
-      row.appendChild(td);
-    }
-    openable(row, () => select("codelet", c.name));
-    rows.codelets[c.name] = row;
-    return row;
-  }));
-  document.querySelector("#memories tbody").replaceChildren(...mind.memories.map(m => {
-    const row = document.createElement("tr");
-    row.dataset.memory = m.name;
-    for (const content of [m.name, "", "", "", String(m.evaluation), m.shared || "no"]) {
-      const td = document.createElement("td");
-      td.textContent = content;
-      row.appendChild(td);
-    }
-    row.children[1].className = "value";
-    openable(row, () => select("memory", m.name));
-    rows.memories[m.name] = row;
-    return row;
-  }));
+  codeletTable.setRows(mind.codelets.map(c => [c.name,
+    [c.name, c.group || "—", "", "", "no turn", c.proc_count === null ? "—" : String(c.proc_count), "—"]]));
+  memoryTable.setRows(mind.memories.map(m => [m.name,
+    [m.name, "", "", "", String(num(m.evaluation)), m.shared || "no"]]));
 }
 
 // A row opened by a click, or from the keyboard: Tab reaches it, Enter or Space opens it.
@@ -119,30 +100,31 @@ function show(step, shownValues, written) {
   const outcomes = step ? step.outcomes : {};
   const activations = step && step.activations ? step.activations : {};
   for (const c of structure.codelets) {
-    const row = rows.codelets[c.name];
-    const outcome = outcomes[c.name] || "no turn";
-    const kind = outcome === "ran" ? "ran" : outcome.startsWith("failed") ? "failed" : "";
-    if (row.className !== kind) row.className = kind;
-    const [activation, threshold] = activations[c.name] || [c.activation, c.threshold];
-    set(row.children[2], activation.toFixed(3));
-    set(row.children[3], threshold.toFixed(3));
-    set(row.children[4], outcome);
-    if (step !== lastStep) set(row.children[5], "—");  // a step gone by: its counts are not kept
-    else if (counts[c.name] !== undefined) set(row.children[5], String(counts[c.name]));
-    const took = step && step.micros ? step.micros[c.name]
-      : step && step.seconds && step.seconds[c.name] !== undefined ? Math.round(step.seconds[c.name] * 1e6) : undefined;
-    if (took !== undefined) set(row.children[6], String(took));
+    const name = c.name;
+    const outcome = outcomes[name] || "no turn";
+    codeletTable.rowClass(name, outcome === "ran" ? "ran" : outcome.startsWith("failed") ? "failed" : "");
+    const [activation, threshold] = activations[name] || [c.activation, c.threshold];
+    codeletTable.cell(name, 2, activation.toFixed(3));
+    codeletTable.cell(name, 3, threshold.toFixed(3));
+    codeletTable.cell(name, 4, outcome);
+    if (step !== lastStep) codeletTable.cell(name, 5, "—");  // a step gone by: its counts are not kept
+    else if (counts[name] !== undefined) codeletTable.cell(name, 5, String(counts[name]));
+    const took = step && step.micros ? step.micros[name]
+      : step && step.seconds && step.seconds[name] !== undefined ? Math.round(step.seconds[name] * 1e6) : undefined;
+    if (took !== undefined) codeletTable.cell(name, 6, String(took));
     const dotClass = "codelet" + (outcome === "ran" ? " ran" : "");
-    if (dots[c.name].getAttribute("class") !== dotClass) dots[c.name].setAttribute("class", dotClass);
+    if (dots[name].getAttribute("class") !== dotClass) dots[name].setAttribute("class", dotClass);
   }
+  const wrote = step && step.writes ? step.writes : {};  // marked: written in the step shown
   for (const name of written || structure.memories.map(m => m.name)) {
-    const row = rows.memories[name];
-    if (!row) continue;
     const known = shownValues[name] || initial[name];  // never written by then: as it began
-    set(row.children[1], known ? text(known.value) : "—");
-    set(row.children[2], known ? String(known.version) : "—");
-    set(row.children[3], known && known.writer ? known.writer : "—");
+    memoryTable.cell(name, 1, known ? text(known.value) : "—");
+    memoryTable.cell(name, 2, known ? String(known.version) : "—");
+    memoryTable.cell(name, 3, known && known.writer ? known.writer : "—");
   }
+  if (!written) for (const m of structure.memories) memoryTable.rowClass(m.name, m.name in wrote ? "written" : "");
+  codeletTable.schedule();
+  memoryTable.schedule();
   showNetwork(step, shownValues);
   const spot = step && step.spotlights.length ? step.spotlights[step.spotlights.length - 1] : null;
   set(document.getElementById("spotlight"), spot
@@ -272,11 +254,20 @@ let updates = 0;  // how many messages were shown (read by the benchmark: window
 
 const live = { outcomes: {}, activations: {}, counts: {} };  // each message says what changed
 
+// Messages are taken in as they come, and shown once per frame of the display: however fast
+// they come, the tables and the graph are touched at most once a frame.
+let unshown = null;  // the memories written since the last frame shown; null: nothing to show
+
 function onMessage(message) {
   window.inspectorUpdates = ++updates;
   for (const [name, [value, version, writer]] of Object.entries(message.writes)) {
     values[name] = { value, version, writer };
   }
+  if (unshown === null) {
+    unshown = new Set();
+    requestAnimationFrame(showLive);
+  }
+  for (const name of Object.keys(message.writes)) unshown.add(name);
   Object.assign(live.outcomes, message.step.outcomes);
   Object.assign(live.activations, message.step.activations);
   Object.assign(live.counts, message.step.counts || {});
@@ -285,7 +276,12 @@ function onMessage(message) {
   showGlas();
   if (network) showNetworkChart();
   if (selected) showHistory();
-  if (scrubbing === null) show(lastStep, values, Object.keys(message.writes));
+}
+
+function showLive() {
+  const written = unshown;
+  unshown = null;
+  if (scrubbing === null && written !== null) show(lastStep, values, [...written]);
 }
 
 async function post(path) {
@@ -386,12 +382,9 @@ function drawChart(svg, series, cursor = scrubbing) {
 let selected = null;  // [what, name]: the codelet or memory whose history is shown
 
 function select(what, name) {
-  if (selected) {
-    const old = rows[selected[0] === "codelet" ? "codelets" : "memories"][selected[1]];
-    if (old) old.classList.remove("selected");
-  }
+  if (selected && selected[0] !== what) tables[selected[0]].select(null);
   selected = [what, name];
-  rows[what === "codelet" ? "codelets" : "memories"][name].classList.add("selected");
+  tables[what].select(name);
   showHistory();
 }
 
@@ -488,6 +481,8 @@ document.getElementById("one").addEventListener("click", () => post("/control/st
 document.getElementById("speed").addEventListener("change", e => post(`/speed/${e.target.value}`));
 document.getElementById("scrubber").addEventListener("input", e => showStep(e.target.value));
 document.getElementById("live").addEventListener("click", goLive);
+document.getElementById("codelet-filter").addEventListener("input", e => codeletTable.filter(e.target.value));
+document.getElementById("memory-filter").addEventListener("input", e => memoryTable.filter(e.target.value));
 
 // ← and → show the step before and after the one shown (when no field has the keyboard).
 document.addEventListener("keydown", e => {

@@ -1,0 +1,67 @@
+"""The inspector's page with many rows, in Chromium: only the rows in view, filter and sort."""
+
+from __future__ import annotations
+
+import shutil
+
+import pytest
+from playwright.sync_api import Locator, Page, expect
+
+from tests.inspector.test_inspector_steps_browser import opened
+from triune import Mind, codelet
+
+CHROMIUM = shutil.which("chromium")
+pytestmark = pytest.mark.skipif(
+    CHROMIUM is None, reason="Chromium is not installed (CI installs it)"
+)
+MEMORIES = 400
+
+
+def wide_mind() -> Mind:
+    """400 memories, m0 to m399, memory i holding i; a codelet that writes m7 each step."""
+    mind = Mind(seed=0)
+    for i in range(MEMORIES):
+        mind.create_memory_object(f"m{i}", i)
+    mind.insert_codelet(codelet(inputs=["m7"], outputs=["m7"], name="bump")(lambda v: v + 1000))
+    return mind
+
+
+def memory_rows(tab: Page) -> Locator:
+    return tab.locator("#memories tbody tr[data-memory]")
+
+
+def test_only_the_rows_in_view_are_in_the_page_and_scrolling_brings_the_others() -> None:
+    with opened(wide_mind(), steps=1, expect_rows=False) as (_, tab):
+        expect(tab.locator("#memories")).to_have_attribute("data-rows", str(MEMORIES))
+        in_page = memory_rows(tab).count()
+        assert 10 < in_page < 80
+        expect(tab.locator("#memories tbody tr[data-memory='m399']")).to_have_count(0)
+        tab.locator("#memories").evaluate("t => t.parentElement.scrollTop = 1e6")
+        expect(tab.locator("#memories tbody tr[data-memory='m399']")).to_have_count(1)
+        expect(tab.locator("#memories tbody tr[data-memory='m0']")).to_have_count(0)
+        assert memory_rows(tab).count() < 80
+
+
+def test_rows_are_filtered_by_name_and_sorted_by_a_column() -> None:
+    with opened(wide_mind(), steps=2, expect_rows=False) as (_, tab):
+        tab.fill("#memory-filter", "m39")
+        expect(tab.locator("#memories")).to_have_attribute("data-rows", "11")  # m39, m390–m399
+        names = memory_rows(tab).evaluate_all("rows => rows.map(r => r.dataset.memory)")
+        assert names == ["m39", *(f"m{i}" for i in range(390, 400))]
+        tab.fill("#memory-filter", "")
+        value = tab.locator("#memories thead th").nth(1)
+        value.click()  # ascending by value
+        expect(value).to_have_attribute("aria-sort", "ascending")
+        value.focus()
+        tab.keyboard.press("Enter")  # and again, from the keyboard: descending
+        expect(value).to_have_attribute("aria-sort", "descending")
+        first = memory_rows(tab).first
+        expect(first).to_have_attribute("data-memory", "m7")  # 2007, written twice
+        expect(memory_rows(tab).nth(1)).to_have_attribute("data-memory", "m399")
+
+
+def test_the_memories_written_in_a_scrubbed_step_are_marked() -> None:
+    with opened(wide_mind(), steps=2, path="#step=1", expect_rows=False) as (_, tab):
+        expect(tab.locator("#shown")).to_have_text("step 1")
+        expect(tab.locator("#memories tbody tr[data-memory='m7']")).to_have_class("written")
+        expect(tab.locator("#memories tbody tr[data-memory='m8']")).not_to_have_class("written")
