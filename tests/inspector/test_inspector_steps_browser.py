@@ -137,3 +137,57 @@ def test_scrubbed_the_last_writes_end_at_the_step_shown_and_charts_mark_it() -> 
         expect(last).not_to_contain_text("step 3")
         assert last.inner_text().splitlines()[-1].startswith("step 2: 2 ")
         expect(tab.locator("#memory-chart line.cursor")).to_have_attribute("data-step", "2")
+
+
+def test_a_scrubbed_step_lists_its_turns_and_writes_old_to_new_and_downloads() -> None:
+    import csv
+    import io
+    import json
+    from pathlib import Path
+
+    with opened(odd_mind(), steps=3, path="#step=3") as (_, tab):
+        expect(tab.locator("#shown")).to_have_text("step 3")
+        expect(tab.locator("#changes-caption")).to_have_text(
+            "Step 3: 2 turns, 2 memories written, in the order taken"
+        )
+        turns = tab.locator("#change-list > li")
+        expect(turns).to_have_count(2)
+        expect(turns.nth(0)).to_have_attribute("data-codelet", "inc")
+        expect(turns.nth(0).locator("li.write")).to_have_text("x: 2 → 3 (version 3)")
+        expect(turns.nth(1).locator("li.write")).to_have_text("arm/left: 0.2 → 0.3 (version 3)")
+        with tab.expect_download() as got:
+            tab.click("#export-csv")
+        rows = list(csv.reader(io.StringIO(Path(got.value.path()).read_text())))
+        assert rows[0] == ["memory", "value", "version", "writer", "written in this step"]
+        assert ["x", "3", "3", "inc", "true"] in rows
+        with tab.expect_download() as got:
+            tab.click("#export-json")
+        saved = json.loads(Path(got.value.path()).read_text())
+        assert saved["step"] == 3 and saved["before"]["x"]["value"] == 2
+        assert saved["values"]["arm/left"]["value"] == 0.30000000000000004  # every digit
+        tab.locator("#memories tbody tr[data-memory='x']").click()
+        expect(tab.locator("#memory-chart")).to_be_visible()
+        with tab.expect_download() as got:
+            tab.locator("#memory-chart .chart-export button[data-format='csv']").click()
+        chart = list(csv.reader(io.StringIO(Path(got.value.path()).read_text())))
+        assert chart == [["series", "step", "value"], *(["x", str(t), str(t)] for t in (1, 2, 3))]
+        tab.click("#live")
+        expect(tab.locator("#change-list > li")).to_have_count(0)
+        expect(tab.locator("#export")).to_be_hidden()
+
+
+def test_a_long_chart_draws_at_most_a_point_a_pixel_and_tells_values_on_hover() -> None:
+    with opened(odd_mind(), steps=1500) as (_, tab):
+        tab.locator("#memories tbody tr[data-memory='x']").click()
+        line = tab.locator("#memory-chart polyline").first
+        expect(line).to_have_attribute("data-label", "x")
+        width = tab.locator("#memory-chart svg").evaluate("svg => svg.clientWidth")
+        drawn = int(line.get_attribute("data-points") or 0)
+        assert 0 < drawn <= width < 1500
+        box = tab.locator("#memory-chart svg").bounding_box()
+        assert box is not None
+        tab.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+        hover = tab.locator("#memory-chart text.hover")
+        expect(hover).to_contain_text("step ")
+        step = int(hover.get_attribute("data-step") or 0)
+        assert 500 < step < 1000 and hover.text_content() == f"step {step}: x {step}"

@@ -298,10 +298,15 @@ async function showStep(step) {
   step = Number(step);
   const ask = ++asked;
   askedStep = step;
-  const answer = await fetch(`/steps/${step}`);
+  const [answer, previous] = await Promise.all(
+    [fetch(`/steps/${step}`), step > 1 ? fetch(`/steps/${step - 1}`) : Promise.resolve(null)]);
   const body = await answer.json();
+  const prior = previous && previous.ok ? await previous.json() : null;
   if (ask !== asked) return;  // overtaken by a later ask
   if (!answer.ok) { document.getElementById("error").textContent = body.error; return; }
+  // every memory at the end of the step before (not written by then: its first value)
+  const before = step === 1 ? initial : prior ? { ...initial, ...prior.values } : null;
+  listChanges(structure.codelets.map(c => c.name), body, before);
   scrubbing = step;
   document.getElementById("scrubber").value = String(step);
   history.replaceState(null, "", `#step=${step}`);
@@ -317,6 +322,7 @@ function goLive() {
   asked++;  // an answer still on its way is no longer wanted
   askedStep = null;
   scrubbing = null;
+  clearChanges();
   history.replaceState(null, "", location.pathname);
   if (selected) showHistory();
   if (network) showNetworkChart();
@@ -356,12 +362,11 @@ function drawChart(svg, series, cursor = scrubbing) {
     svgElement("text", { x: pad, y: height - pad + 14 }, String(xs[0])),
     svgElement("text", { x: width - pad, y: height - pad + 14, "text-anchor": "end" }, String(xs[1])),
   ];
+  const kept = [];  // each series' points drawn, [x, y, step, value], for the hover
   series.forEach((s, i) => {
-    const points = [];
-    s.steps.forEach((x, j) => {
-      const y = s.values[j];
-      if (typeof y === "number" && isFinite(y)) points.push(`${X(x).toFixed(1)},${Y(y).toFixed(1)}`);
-    });
+    const drawn = onePerPixel(s.steps, s.values, X, Y);
+    kept.push(drawn);
+    const points = drawn.map(([px, py]) => `${px.toFixed(1)},${py.toFixed(1)}`);
     const cls = s.cls || `s${i % 6}`;
     const line = svgElement("polyline", { class: cls, points: points.join(" ") });
     line.dataset.label = s.label;
@@ -376,7 +381,46 @@ function drawChart(svg, series, cursor = scrubbing) {
     line.dataset.step = String(cursor);
     nodes.push(line);
   }
+  const hover = svgElement("text", { class: "hover", x: pad + 4, y: height - 4 }, "");
+  nodes.push(hover);
   svg.replaceChildren(...nodes);
+  svg.series = series;  // for the chart's downloads
+  svg.onmousemove = e => {  // the values at the step under the pointer
+    const box = svg.getBoundingClientRect();
+    const at = e.clientX - box.left;
+    const near = kept.map((points, i) => [nearest(points, at), series[i].label]).filter(([p]) => p);
+    if (!near.length) return;
+    const step = near[0][0][2];
+    hover.textContent = `step ${step}: ` +
+      near.map(([p, label]) => `${label} ${p[3] === undefined ? "—" : num(p[3])}`).join(", ");
+    hover.dataset.step = String(step);
+  };
+  svg.onmouseleave = () => { hover.textContent = ""; };
+}
+
+// The points of a series to draw: at most one per pixel of the chart's width (in each pixel,
+// the one farthest from the point drawn before it, so that a spike stays), finite values only.
+function onePerPixel(steps, values, X, Y) {
+  const out = [];
+  let column = null, best = null, last = null;
+  const flush = () => { if (best) { out.push(best); last = best; } };
+  steps.forEach((step, j) => {
+    const value = values[j];
+    if (typeof value !== "number" || !isFinite(value)) return;
+    const point = [X(step), Y(value), step, value];
+    const here = Math.floor(point[0]);
+    if (here !== column) { flush(); column = here; best = point; return; }
+    const from = last ? last[1] : point[1];
+    if (Math.abs(point[1] - from) > Math.abs(best[1] - from)) best = point;
+  });
+  flush();
+  return out;
+}
+
+function nearest(points, x) {
+  let best = null;
+  for (const p of points) if (!best || Math.abs(p[0] - x) < Math.abs(best[0] - x)) best = p;
+  return best;
 }
 
 let selected = null;  // [what, name]: the codelet or memory whose history is shown
@@ -481,6 +525,14 @@ document.getElementById("one").addEventListener("click", () => post("/control/st
 document.getElementById("speed").addEventListener("change", e => post(`/speed/${e.target.value}`));
 document.getElementById("scrubber").addEventListener("input", e => showStep(e.target.value));
 document.getElementById("live").addEventListener("click", goLive);
+document.getElementById("export-json").addEventListener("click", () => exportStep("json"));
+document.getElementById("export-csv").addEventListener("click", () => exportStep("csv"));
+for (const button of document.querySelectorAll(".chart-export button")) {
+  button.addEventListener("click", () => {
+    const figure = button.closest("figure"), svg = figure.querySelector("svg");
+    if (svg.series) exportChart(figure.dataset.name || svg.id || "chart", svg.series, button.dataset.format);
+  });
+}
 document.getElementById("codelet-filter").addEventListener("input", e => codeletTable.filter(e.target.value));
 document.getElementById("memory-filter").addEventListener("input", e => memoryTable.filter(e.target.value));
 
