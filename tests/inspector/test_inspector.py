@@ -471,6 +471,16 @@ def test_a_glas_agent_shows_its_iterations_and_the_tree_in_use() -> None:
         tree = agent.tree
         assert tree is not None and view["tree"] == tree.to_json()
         assert 1 <= view["node"] <= tree.n and f"walk is at node {view['node']}" in view["text"]
+        # at a step gone by: the iterations by then and the tree then in use
+        first, second = view["iterations"]
+        assert first["step"] < second["step"] <= server.mind.step_count
+        code, before = get(server.url + f"glas?step={first['step']}", server.token)
+        assert code == 200 and [i["events"] for i in before["iterations"]] == [50]
+        assert before["tree"] == agent.iterations[0].tree.to_json() and before["node"] is None
+        assert f"the tree in use at step {first['step']}" in before["text"]
+        code, none = get(server.url + f"glas?step={first['step'] - 1}", server.token)
+        assert none["iterations"] == [] and none["tree"] is None
+        assert get(server.url + "glas?step=x", server.token)[0] == 404
     with InspectorServer(counting_mind()) as plain:
         assert get(plain.url + "glas", plain.token)[0] == 404
 

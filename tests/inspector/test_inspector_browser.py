@@ -175,6 +175,15 @@ def test_a_glas_agent_shows_its_learning_in_the_page() -> None:
         drawing = tab.locator("#tree-drawing")
         expect(drawing.locator("circle")).to_have_count(len(view["tree"]["parents"]))
         expect(drawing.locator("circle.at")).to_have_attribute("data-node", str(view["node"]))
+        first = view["iterations"][0]["step"]  # back to the step of the first iteration
+        tab.evaluate(f"showStep({first})")
+        expect(tab.locator("#iterations tbody tr")).to_have_count(1)
+        expect(tab.locator("#tree")).to_contain_text(f"the tree in use at step {first}")
+        tab.evaluate(f"showStep({first - 1})")  # before any: no tree
+        expect(tab.locator("#iterations tbody tr")).to_have_count(0)
+        expect(drawing.locator("circle")).to_have_count(0)
+        tab.click("#live")
+        expect(tab.locator("#iterations tbody tr")).to_have_count(2)
         browser.close()
 
 

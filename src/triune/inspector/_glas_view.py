@@ -3,10 +3,15 @@
 from __future__ import annotations
 
 import threading
+from bisect import bisect_right
+from collections import deque
 from typing import Any
 
 from triune.core import Event, Mind
 from triune.glas import ActionSelection, SolutionTree, TreeLearned, tree_text
+
+TREES_KEPT = 1000
+"""How many recent learned trees a view keeps, to show the tree in use at a step gone by."""
 
 
 class GlasView:
@@ -19,7 +24,9 @@ class GlasView:
     def __init__(self, mind: Mind) -> None:
         self.mind = mind
         self.iterations: list[dict[str, Any]] = []
-        """Each learning iteration heard: its number, events, F_i, N, ε and accuracy."""
+        """Each learning iteration heard: its number, the step it ended in (``None`` in real
+        time), its events, F_i, N, ε and accuracy."""
+        self._trees: deque[tuple[int, SolutionTree]] = deque(maxlen=TREES_KEPT)
         self._lock = threading.Lock()
         self._unsubscribe = mind.events.subscribe(self._learned, kinds=[TreeLearned])
 
@@ -31,6 +38,22 @@ class GlasView:
     def close(self) -> None:
         """Stop following the mind."""
         self._unsubscribe()
+
+    def view_at(self, step: int) -> dict[str, Any]:
+        """The iterations by the end of ``step``, and the tree then in use.
+
+        The walk's node is not kept for a step gone by: ``node`` is ``None`` then.
+        """
+        with self._lock:
+            iterations = [i for i in self.iterations if i["step"] is not None and i["step"] <= step]
+            steps = [at for at, _ in self._trees]
+            at = bisect_right(steps, step)
+            tree = self._trees[at - 1][1] if at else None
+        shown: dict[str, Any] = {"iterations": iterations, "node": None, "step": step}
+        if tree is None:
+            return {**shown, "tree": None, "text": None}
+        text = tree_text(tree, f"the tree in use at step {step}")
+        return {**shown, "tree": tree.to_json(), "text": text}
 
     def view(self) -> dict[str, Any]:
         """The iterations so far, and the tree in use as text with the node the walk is at."""
@@ -52,9 +75,12 @@ class GlasView:
         assert isinstance(event, TreeLearned)
         i = event.iteration
         with self._lock:
+            if event.step is not None:
+                self._trees.append((event.step, i.tree))
             self.iterations.append(
                 {
                     "iteration": i.iteration,
+                    "step": event.step,
                     "events": i.events,
                     "normalized_fitness": i.normalized_fitness,
                     "nodes": i.nodes,

@@ -33,7 +33,7 @@ from triune.inspector._glas_view import GlasView
 from triune.inspector._kept import Shown, write_json
 from triune.inspector._mind_json import mind_json
 from triune.inspector._replay import step_from_trace
-from triune.inspector._routes import api_routes, page_routes, readable_route
+from triune.inspector._routes import api_routes, page_routes, readable_route, step_number
 from triune.inspector._runner import RealTimeRunner, Runner
 from triune.inspector._running import Running
 from triune.inspector._step_log import StepLog
@@ -238,10 +238,14 @@ class InspectorServer(ServesPages):
             if self.glas is None:
                 return JSONResponse({"error": "this mind runs no GLAS agent"}, status_code=404)
             view = self.glas
+            text = request.query_params.get("step")
+            step = None if text is None else step_number(text)
+            if text is not None and step is None:
+                return JSONResponse({"error": f"step {text[:20]!r} is no step"}, status_code=404)
 
             def read() -> dict[str, Any]:
                 with self.runner.lock:
-                    return view.view()
+                    return view.view() if step is None else view.view_at(step)
 
             return JSONResponse(await asyncio.to_thread(read))
 

@@ -184,7 +184,7 @@ async function explainBehavior(name) {
 let glas = false;  // whether the mind runs on-line GLAS
 const showGlas = throttled(async () => {
   if (!glas) return;
-  const answer = await fetch("/glas");
+  const answer = await fetch(scrubbing === null ? "/glas" : `/glas?step=${scrubbing}`);
   if (!answer.ok) return;
   const body = await answer.json();
   const rowsShown = document.querySelector("#iterations tbody");
@@ -208,6 +208,7 @@ const showGlas = throttled(async () => {
     ], null);  // over iterations, not steps: no cursor
   }
   if (body.tree) drawTree(document.getElementById("tree-drawing"), body.tree, body.node);
+  else document.getElementById("tree-drawing").replaceChildren();  // none learned by then
   set(document.getElementById("tree"), body.text || "No tree yet.");
 }, 500);
 
@@ -312,6 +313,7 @@ async function showStep(step) {
   history.replaceState(null, "", `#step=${step}`);
   if (selected) showHistory();
   if (network) showNetworkChart();
+  showGlas();
   set(document.getElementById("shown"), realTime
     ? `tick ${step}, ended ${new Date(body.time * 1000).toISOString().slice(11, 23)} UTC`
     : `step ${step}`);
@@ -326,6 +328,7 @@ function goLive() {
   history.replaceState(null, "", location.pathname);
   if (selected) showHistory();
   if (network) showNetworkChart();
+  showGlas();
   set(document.getElementById("shown"), "live");
   show(lastStep, values);
 }
