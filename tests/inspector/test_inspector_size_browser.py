@@ -65,3 +65,54 @@ def test_the_memories_written_in_a_scrubbed_step_are_marked() -> None:
         expect(tab.locator("#shown")).to_have_text("step 1")
         expect(tab.locator("#memories tbody tr[data-memory='m7']")).to_have_class("written")
         expect(tab.locator("#memories tbody tr[data-memory='m8']")).not_to_have_class("written")
+
+
+def grouped_mind() -> Mind:
+    """200 codelets in 5 groups, each writing its own memory, among 1,000 memories."""
+    mind = Mind(seed=0)
+    for g in range(5):
+        mind.create_group(f"g{g}")
+    for i in range(1000):
+        mind.create_memory_object(f"m{i}", 0)
+    for c in range(200):
+        mind.insert_codelet(
+            codelet(inputs=[f"m{200 + c}"], outputs=[f"m{c}"], name=f"w{c}", group=f"g{c % 5}")(
+                lambda v: v
+            )
+        )
+    return mind
+
+
+OVERLAPS = """svg => {
+  const boxes = [...svg.querySelectorAll("text")].map(t => t.getBBox())
+    .filter(b => b.width > 0).map(b => [b.x, b.y, b.x + b.width, b.y + b.height]);
+  let overlaps = 0;
+  boxes.sort((a, b) => a[1] - b[1]);
+  for (let i = 0; i < boxes.length; i++) {
+    for (let j = i + 1; j < boxes.length && boxes[j][1] < boxes[i][3]; j++) {
+      const [a, b] = [boxes[i], boxes[j]];
+      if (a[0] < b[2] && b[0] < a[2]) overlaps++;
+    }
+  }
+  return [boxes.length, overlaps];
+}"""
+
+
+def test_the_graph_of_200_codelets_has_no_two_labels_overlapping_and_groups_fold() -> None:
+    with opened(grouped_mind(), steps=1, expect_rows=False) as (_, tab):
+        graph = tab.locator("#graph")
+        expect(graph.locator("circle.codelet")).to_have_count(200)
+        labels, overlapping = graph.evaluate(OVERLAPS)
+        assert labels == 200 + 1000 + 5 and overlapping == 0  # codelets, memories, group headers
+        header = graph.locator("text.group-header[data-group='g0']")
+        expect(header).to_have_text("▾ g0 (40)")
+        header.click()  # g0 folds into one node, with its codelets' reads and writes
+        expect(graph.locator("circle.codelet")).to_have_count(161)
+        folded = graph.locator("circle.group[data-group='g0']")
+        expect(folded).to_have_class("codelet group ran")  # its codelets ran in the step shown
+        expect(graph.locator("line.edge[data-group='g0']")).to_have_count(80)
+        expect(graph.locator("text.group-header[data-group='g0']")).to_have_text("▸ g0 (40)")
+        tab.locator("#graph text.group-header[data-group='g0']").focus()
+        tab.keyboard.press("Enter")  # and unfolds from the keyboard
+        expect(graph.locator("circle.codelet")).to_have_count(200)
+        expect(tab.locator("#coalitions")).to_contain_text("coalitions; the largest, of")

@@ -18,6 +18,7 @@ from triune.inspector._explainer import NotExplainedError
 _FILES = {
     "inspector.js": "text/javascript; charset=utf-8",
     "table.js": "text/javascript; charset=utf-8",
+    "graph.js": "text/javascript; charset=utf-8",
     "changes.js": "text/javascript; charset=utf-8",
     "inspector.css": "text/css; charset=utf-8",
 }

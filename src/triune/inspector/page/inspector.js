@@ -14,7 +14,10 @@ let initial = {};      // memory name → its value before any write, as /mind f
 const codeletTable = new VirtualTable(document.getElementById("codelets"), "codelet", name => select("codelet", name));
 const memoryTable = new VirtualTable(document.getElementById("memories"), "memory", name => select("memory", name), [1]);
 const tables = { codelet: codeletTable, memory: memoryTable };
-const dots = {};
+const behaviorTable = new VirtualTable(document.getElementById("behaviors"), "behavior", name => {
+  behaviorTable.select(name);
+  explainBehavior(name);
+});
 
 // A value as the tables show it: JSON, its fractions to six significant digits (the JSON
 // routes and the exports keep every digit).
@@ -35,52 +38,25 @@ function build(mind) {
   values = {};
   for (const m of mind.memories) values[m.name] = { value: m.I, version: m.version, writer: null };
   initial = { ...values };
-  const svg = document.getElementById("graph");
-  const width = svg.clientWidth || 600;
-  const y = (i, n) => 20 + (i + 0.5) * (440 / Math.max(n, 1));
-  const where = {};
-  mind.memories.forEach((m, i) => { where[m.name] = [width * 0.72, y(i, mind.memories.length)]; });
-  const nodes = [];
-  mind.codelets.forEach((c, i) => {
-    const [cx, cy] = [width * 0.25, y(i, mind.codelets.length)];
-    for (const [kind, list] of [["read", c.inputs], ["write", c.outputs]]) {
-      for (const m of list) {
-        const target = where[m.name];
-        if (!target) continue;
-        const line = svgElement("line", { class: `edge ${kind}`, x1: cx, y1: cy, x2: target[0], y2: target[1] });
-        line.dataset.codelet = c.name;
-        line.dataset.memory = m.name;
-        nodes.push(line);
-      }
-    }
-    const dot = document.createElementNS(SVG, "circle");
-    dot.setAttribute("class", "codelet");
-    dot.setAttribute("cx", cx); dot.setAttribute("cy", cy); dot.setAttribute("r", 9);
-    dot.dataset.codelet = c.name;
-    dots[c.name] = dot;
-    const label = svgElement("text", { x: cx - 14, y: cy + 4, "text-anchor": "end" }, c.name);
-    nodes.push(dot, label);
-    if (c.group) nodes.push(svgElement("text", { class: "group", x: cx - 14, y: cy + 15, "text-anchor": "end" }, c.group));
-  });
-  mind.memories.forEach(m => {
-    const [x, yy] = where[m.name];
-    const box = document.createElementNS(SVG, "rect");
-    box.setAttribute("class", "memory");
-    box.setAttribute("x", x - 8); box.setAttribute("y", yy - 8);
-    box.setAttribute("width", 16); box.setAttribute("height", 16);
-    const label = document.createElementNS(SVG, "text");
-    label.setAttribute("x", x + 14); label.setAttribute("y", yy + 4);
-    label.textContent = m.name;
-    nodes.push(box, label);
-  });
-  svg.replaceChildren(...nodes);
-  set(document.getElementById("coalitions"), mind.coalitions.length
-    ? "Coalitions: " + mind.coalitions.map(c => `[${c.join(", ")}]`).join(" ")
-    : "No coalitions.");
+  drawGraph(mind);  // graph.js
+  showCoalitions(mind.coalitions);
   codeletTable.setRows(mind.codelets.map(c => [c.name,
     [c.name, c.group || "—", "", "", "no turn", c.proc_count === null ? "—" : String(c.proc_count), "—"]]));
   memoryTable.setRows(mind.memories.map(m => [m.name,
     [m.name, "", "", "", String(num(m.evaluation)), m.shared || "no"]]));
+}
+
+// The coalitions in a line; when they are many, how many and the largest, the rest on demand.
+function showCoalitions(coalitions) {
+  const shown = coalitions.map(c => `[${c.join(", ")}]`).join(" ");
+  const line = document.getElementById("coalitions"), all = document.getElementById("all-coalitions");
+  if (!coalitions.length) { set(line, "No coalitions."); all.hidden = true; return; }
+  if (shown.length <= 200) { set(line, "Coalitions: " + shown); all.hidden = true; return; }
+  const largest = coalitions.reduce((a, b) => (b.length > a.length ? b : a));
+  const brief = largest.length > 6 ? `${largest.slice(0, 6).join(", ")}, …` : largest.join(", ");
+  set(line, `${coalitions.length} coalitions; the largest, of ${largest.length}: [${brief}]`);
+  set(all.querySelector("pre"), coalitions.map(c => `[${c.join(", ")}]`).join("\n"));
+  all.hidden = false;
 }
 
 // A row opened by a click, or from the keyboard: Tab reaches it, Enter or Space opens it.
@@ -99,6 +75,7 @@ function show(step, shownValues, written) {
   document.body.dataset.shownStep = step ? String(step.step) : "0";  // the step the tables show
   const outcomes = step ? step.outcomes : {};
   const activations = step && step.activations ? step.activations : {};
+  const ran = new Set();
   for (const c of structure.codelets) {
     const name = c.name;
     const outcome = outcomes[name] || "no turn";
@@ -112,9 +89,9 @@ function show(step, shownValues, written) {
     const took = step && step.micros ? step.micros[name]
       : step && step.seconds && step.seconds[name] !== undefined ? Math.round(step.seconds[name] * 1e6) : undefined;
     if (took !== undefined) codeletTable.cell(name, 6, String(took));
-    const dotClass = "codelet" + (outcome === "ran" ? " ran" : "");
-    if (dots[name].getAttribute("class") !== dotClass) dots[name].setAttribute("class", dotClass);
+    if (outcome === "ran") ran.add(name);
   }
+  lightCodelets(ran);  // graph.js
   const wrote = step && step.writes ? step.writes : {};  // marked: written in the step shown
   for (const name of written || structure.memories.map(m => m.name)) {
     const known = shownValues[name] || initial[name];  // never written by then: as it began
@@ -142,25 +119,16 @@ function showNetwork(step, shownValues) {
   set(document.getElementById("theta"), theta ? String(num(Number(theta.value))) : "—");
   set(document.getElementById("selected"), selected && selected.value ? selected.value : "none");
   if (!activation) return;
-  const body = document.querySelector("#behaviors tbody");
   const names = Object.keys(activation.value);
-  if (body.children.length !== names.length) {
-    body.replaceChildren(...names.map(name => {
-      const row = document.createElement("tr");
-      row.dataset.behavior = name;
-      const label = document.createElement("td"), value = document.createElement("td");
-      label.textContent = name;
-      row.append(label, value);
-      openable(row, () => explainBehavior(name));
-      return row;
-    }));
+  if (behaviorTable.names.length !== names.length || names.some((n, i) => behaviorTable.names[i] !== n)) {
+    behaviorTable.setRows(names.map(name => [name, [name, ""]]));
   }
-  for (const row of body.children) {
-    const name = row.dataset.behavior;
-    set(row.children[1], Number(activation.value[name]).toFixed(4));
-    const kind = selected && selected.value === name ? "ran" : "";
-    if (row.className !== kind) row.className = kind;
+  const ran = new Set(selected && selected.value ? [].concat(selected.value) : []);
+  for (const name of names) {
+    behaviorTable.cell(name, 1, Number(activation.value[name]).toFixed(4));
+    behaviorTable.rowClass(name, ran.has(name) ? "ran" : "");
   }
+  behaviorTable.schedule();
 }
 
 async function explainBehavior(name) {
@@ -538,6 +506,7 @@ for (const button of document.querySelectorAll(".chart-export button")) {
 }
 document.getElementById("codelet-filter").addEventListener("input", e => codeletTable.filter(e.target.value));
 document.getElementById("memory-filter").addEventListener("input", e => memoryTable.filter(e.target.value));
+document.getElementById("behavior-filter").addEventListener("input", e => behaviorTable.filter(e.target.value));
 
 // ← and → show the step before and after the one shown (when no field has the keyboard).
 document.addEventListener("keydown", e => {
