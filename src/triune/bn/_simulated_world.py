@@ -10,10 +10,9 @@ are the simulation's, to the last bit.
 
 from __future__ import annotations
 
-from triune._checks import whole
-from triune._seeding import derive_rng
 from triune.bn._codelets import NetworkBinding
-from triune.bn._scenario import Effect, Scenario
+from triune.bn._scenario import Scenario
+from triune.bn._simulation import WorldAnswers
 from triune.bn._truth import state_set
 from triune.core import Codelet, Group
 
@@ -40,24 +39,17 @@ class SimulatedWorld(Codelet):
         )
         self._prefix = prefix
         self._mode = binding.mode
-        self._effects = dict(scenario.effects)
         self._behaviors = {b.name: b for b in scenario.network.behaviors}
-        self._seed_rng = derive_rng(whole(seed, "simulation", "seed"), "bn", "simulate")
-        self._pending: list[tuple[int, str]] = []  # (the step it happens at, the behavior)
+        self._answers = WorldAnswers(scenario.effects, seed)  # as a Simulation draws them
         self._step = -1  # the engine's step of this cycle (the mind's cycle − 1)
 
     def proc(self) -> None:
         """Queue the effects of what ran this step, then apply those due."""
         self._step += 1
         step, prefix = self._step, self._prefix
-        for name in self._mode.ran(self.read(f"{prefix}.selected")):
-            effect = self._effects.get(name, Effect())
-            if effect.success >= 1.0 or self._seed_rng.random() < effect.success:
-                self._pending.append((step + effect.delay, name))
-        due = [name for at, name in self._pending if at <= step]
+        due = self._answers.due(step, self._mode.ran(self.read(f"{prefix}.selected")))
         if not due:
             return
-        self._pending = [(at, name) for at, name in self._pending if at > step]
         truth = dict(self._mode.truth_of(self.read(f"{prefix}.state")))
         for name in due:  # as the engine's update_state: the add list, then the delete list
             behavior = self._behaviors[name]

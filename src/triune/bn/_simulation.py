@@ -8,7 +8,7 @@ false: with the entry's ``success`` probability (drawn from the seed), ``delay``
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 
 from triune._checks import whole
@@ -34,6 +34,34 @@ class SimulatedStep:
     truth_after: Mapping[str, float] | None = None
 
 
+class WorldAnswers:
+    """Which behaviors' effects happen when: a file's ``world`` entries, drawn from a seed.
+
+    A behavior that ran succeeds with its entry's ``success`` probability (one draw, only for
+    a success below 1) and its effects are due ``delay`` steps after the step it ran in.
+
+    Args:
+        effects: Each behavior's ``world`` entry (a behavior without one always succeeds).
+        seed: Seeds the draws.
+    """
+
+    def __init__(self, effects: Mapping[str, Effect], seed: int = 0) -> None:
+        self._effects = dict(effects)
+        self._rng = derive_rng(whole(seed, "simulation", "seed"), "bn", "simulate")
+        self._pending: list[tuple[int, str]] = []  # (the step it happens at, the behavior)
+
+    def due(self, step: int, ran: Iterable[str]) -> list[str]:
+        """Take the behaviors that ran at ``step``; return those whose effects happen now."""
+        for name in ran:
+            effect = self._effects.get(name, Effect())
+            if effect.success >= 1.0 or self._rng.random() < effect.success:
+                self._pending.append((step + effect.delay, name))
+        due = [name for at, name in self._pending if at <= step]
+        if due:
+            self._pending = [(at, name) for at, name in self._pending if at > step]
+        return due
+
+
 class Simulation:
     """A scenario whose world answers the network.
 
@@ -53,20 +81,14 @@ class Simulation:
 
     def __init__(self, scenario: Scenario, seed: int = 0) -> None:
         self.scenario = scenario
-        self._rng = derive_rng(whole(seed, "simulation", "seed"), "bn", "simulate")
-        self._pending: list[tuple[int, str]] = []  # (the step it happens at, the behavior)
+        self._answers = WorldAnswers(scenario.effects, seed)
 
     def step(self) -> SimulatedStep:
         """Run one step and apply the effects due."""
         network = self.scenario.network
         result = self.scenario.step()
-        for name in result.ran:  # in an extended network, every behavior that ran
-            effect = self.scenario.effects.get(name, Effect())
-            if effect.success >= 1.0 or self._rng.random() < effect.success:
-                self._pending.append((result.step + effect.delay, name))
-        due = [name for at, name in self._pending if at <= result.step]
+        due = self._answers.due(result.step, result.ran)  # extended: all that ran
         if due:
-            self._pending = [(at, name) for at, name in self._pending if at > result.step]
             by_name = {b.name: b for b in network.behaviors}
             for name in due:
                 behavior = by_name[name]

@@ -20,17 +20,17 @@ def mind_from_snapshot(snapshot: dict[str, Any], started: float | None = None) -
     """
     start = int((time.time() if started is None else started) * 1000)
 
-    def stamps(stamp: float) -> tuple[int, int | None]:
-        stepped = stamp < STAMPED_BY_CYCLE
-        return (start, int(stamp)) if stepped else (int(stamp * 1000), None)
+    def stamps(stamp: float) -> dict[str, int | None]:
+        if stamp < STAMPED_BY_CYCLE:  # a cycle number: the recording's start, and the cycle
+            return {"timestamp": start, "step": int(stamp)}
+        return {"timestamp": int(stamp * 1000), "step": None}
 
     memories = [
         {
             "name": m["name"],
             "I": m.get("info"),
             "evaluation": m.get("evaluation", 0.0),
-            "timestamp": stamps(float(m.get("timestamp", 0)))[0],
-            "step": stamps(float(m.get("timestamp", 0)))[1],
+            **stamps(float(m.get("timestamp", 0))),
             "group": m.get("group"),
             "memories": [],
             "id": i,

@@ -59,15 +59,6 @@ function showCoalitions(coalitions) {
   all.hidden = false;
 }
 
-// A row opened by a click, or from the keyboard: Tab reaches it, Enter or Space opens it.
-function openable(row, open) {
-  row.tabIndex = 0;
-  row.addEventListener("click", open);
-  row.addEventListener("keydown", e => {
-    if (e.key === "Enter" || e.key === " ") { e.preventDefault(); open(); }
-  });
-}
-
 // Show a step: every row, or (live) only the memories just written (`written`, their names).
 function show(step, shownValues, written) {
   if (!structure) return;
