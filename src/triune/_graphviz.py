@@ -2,16 +2,46 @@
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from triune._files import write_whole
 from triune.errors import TriuneError
 
 FORMATS = (".dot", ".svg", ".png", ".pdf")
+
+
+def quote(text: str) -> str:
+    """``text`` as a DOT string: in double quotes, its backslashes and quotes escaped."""
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def lay_out(dot_text: str, *, timeout: float, dot_command: str | None = None) -> dict[str, Any]:
+    """Graphviz's layout of ``dot_text``: what ``dot -Tjson`` says of it, parsed.
+
+    Raises:
+        TriuneError: ``dot`` is not installed, failed, or took more than ``timeout`` seconds.
+    """
+    command = dot_command or shutil.which("dot")
+    if command is None:
+        raise TriuneError("Graphviz's 'dot' is not installed")
+    try:
+        result = subprocess.run(
+            [command, "-Tjson"], input=dot_text, text=True, capture_output=True, timeout=timeout
+        )
+    except subprocess.TimeoutExpired:
+        raise TriuneError(f"dot took more than {timeout:g} s") from None
+    except OSError as exc:
+        raise TriuneError(f"{command} could not be run: {exc.strerror}") from None
+    if result.returncode != 0:
+        raise TriuneError(f"dot failed: {result.stderr.strip()[:200]}")
+    laid_out: dict[str, Any] = json.loads(result.stdout)
+    return laid_out
 
 
 @dataclass(frozen=True)

@@ -38,19 +38,19 @@ def test_stepping_from_the_page_updates_the_graph_and_the_tables(
 ) -> None:
     server, tab = page
     expect(tab.locator("#codelets tbody tr")).to_have_count(2)
-    expect(tab.locator("#graph circle.codelet")).to_have_count(2)
+    expect(tab.locator("#graph rect.codelet")).to_have_count(2)
     expect(tab.locator("#graph rect.memory")).to_have_count(2)
     for _ in range(3):
         tab.click("#one")
     expect(tab.locator("#step")).to_have_text("3")
     expect(tab.locator('#memories tr[data-memory="x"] td.value')).to_have_text("3")
     expect(tab.locator('#codelets tr[data-codelet="inc"] td').nth(4)).to_have_text("ran")
-    expect(tab.locator('#graph circle[data-codelet="inc"]')).to_have_class("codelet ran")
+    expect(tab.locator('#graph rect[data-codelet="inc"]')).to_have_class("codelet ran")
     expect(tab.locator("#spotlight")).to_contain_text("Spotlight: [inc]")
     expect(tab.locator('#codelets tr[data-codelet="inc"] td').nth(5)).to_have_text("3")  # runs
     expect(tab.locator("#coalitions")).to_have_text("Coalitions: [inc] [global_workspace]")
-    expect(tab.locator('#graph line.edge.read[data-codelet="inc"]')).to_have_count(1)
-    expect(tab.locator('#graph line.edge.write[data-memory="x"]')).to_have_count(1)
+    expect(tab.locator('#graph path.edge.read[data-codelet="inc"]')).to_have_count(1)
+    expect(tab.locator('#graph path.edge.write[data-memory="x"]')).to_have_count(1)
     assert server.mind.step_count == 3
 
 

@@ -7,7 +7,9 @@ import shutil
 import pytest
 from playwright.sync_api import Locator, Page, expect
 
+from tests.inspector.test_graph_layout import grouped_mind
 from tests.inspector.test_inspector_steps_browser import opened
+from tests.web_client import get_json
 from triune import Mind, codelet
 
 CHROMIUM = shutil.which("chromium")
@@ -67,22 +69,6 @@ def test_the_memories_written_in_a_scrubbed_step_are_marked() -> None:
         expect(tab.locator("#memories tbody tr[data-memory='m8']")).not_to_have_class("written")
 
 
-def grouped_mind() -> Mind:
-    """200 codelets in 5 groups, each writing its own memory, among 1,000 memories."""
-    mind = Mind(seed=0)
-    for g in range(5):
-        mind.create_group(f"g{g}")
-    for i in range(1000):
-        mind.create_memory_object(f"m{i}", 0)
-    for c in range(200):
-        mind.insert_codelet(
-            codelet(inputs=[f"m{200 + c}"], outputs=[f"m{c}"], name=f"w{c}", group=f"g{c % 5}")(
-                lambda v: v
-            )
-        )
-    return mind
-
-
 OVERLAPS = """svg => {
   const boxes = [...svg.querySelectorAll("text")].map(t => t.getBBox())
     .filter(b => b.width > 0).map(b => [b.x, b.y, b.x + b.width, b.y + b.height]);
@@ -98,21 +84,35 @@ OVERLAPS = """svg => {
 }"""
 
 
-def test_the_graph_of_200_codelets_has_no_two_labels_overlapping_and_groups_fold() -> None:
-    with opened(grouped_mind(), steps=1, expect_rows=False) as (_, tab):
-        graph = tab.locator("#graph")
-        expect(graph.locator("circle.codelet")).to_have_count(200)
+def test_the_graph_draws_what_is_in_view_no_two_labels_overlapping_and_groups_fold() -> None:
+    with opened(grouped_mind(), steps=1, expect_rows=False) as (server, tab):
+        laid = get_json(f"{server.url}graph", server.token)
+        graph, box = tab.locator("#graph"), tab.locator(".graph-box")
+        expect(graph).to_have_attribute("data-nodes", "1200")
+        expect(graph.locator("rect.codelet").first).to_be_attached()
+        assert 0 < graph.locator("rect.codelet, rect.memory").count() < 200  # of 1,200
         labels, overlapping = graph.evaluate(OVERLAPS)
-        assert labels == 200 + 1000 + 5 and overlapping == 0  # codelets, memories, group headers
+        assert labels > 20 and overlapping == 0
+        memories = [n for n in laid["nodes"] if n["kind"] == "memory"]
+        top = min(memories, key=lambda n: n["box"][1])
+        bottom = max(memories, key=lambda n: n["box"][1])
+        box.evaluate("(box, y) => { box.scrollTop = y; }", bottom["box"][1])
+        expect(graph.locator(f"rect[data-memory='{bottom['name']}']")).to_have_count(1)
+        expect(graph.locator(f"rect[data-memory='{top['name']}']")).to_have_count(0)
+        assert graph.evaluate(OVERLAPS)[1] == 0
+        g0 = next(g for g in laid["groups"] if g["key"] == "g0")
+        box.evaluate("(box, y) => { box.scrollTop = y; }", g0["box"][1] - 20)
         header = graph.locator("text.group-header[data-group='g0']")
         expect(header).to_have_text("▾ g0 (40)")
         header.click()  # g0 folds into one node, with its codelets' reads and writes
-        expect(graph.locator("circle.codelet")).to_have_count(161)
-        folded = graph.locator("circle.group[data-group='g0']")
+        folded = graph.locator("rect.group[data-group='g0']")
         expect(folded).to_have_class("codelet group ran")  # its codelets ran in the step shown
-        expect(graph.locator("line.edge[data-group='g0']")).to_have_count(80)
-        expect(graph.locator("text.group-header[data-group='g0']")).to_have_text("▸ g0 (40)")
-        tab.locator("#graph text.group-header[data-group='g0']").focus()
+        expect(graph.locator("path.edge[data-group='g0']")).to_have_count(80)
+        expect(header).to_have_text("▸ g0 (40)")
+        expect(graph.locator("rect.codelet[data-codelet='w0']")).to_have_count(0)
+        header.focus()
         tab.keyboard.press("Enter")  # and unfolds from the keyboard
-        expect(graph.locator("circle.codelet")).to_have_count(200)
+        expect(folded).to_have_count(0)
+        expect(header).to_have_text("▾ g0 (40)")
+        expect(header).to_be_focused()
         expect(tab.locator("#coalitions")).to_contain_text("coalitions; the largest, of")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shutil
 import time
 from collections.abc import Iterator
@@ -31,6 +32,9 @@ def odd_mind() -> Mind:
         codelet(inputs=["x"], outputs=["arm/left"], name="arm/move")(lambda x: x * 0.1)
     )
     return mind
+
+
+WRITTEN = re.compile(r"\bwritten\b")  # a row's class: written in the step shown
 
 
 @contextmanager
@@ -95,6 +99,22 @@ def test_an_answer_overtaken_by_a_later_step_is_dropped() -> None:
         tab.wait_for_timeout(1200)  # the late answer has come and gone
         expect(tab.locator("#shown")).to_have_text("step 2")
         expect(tab.locator("body")).to_have_attribute("data-shown-step", "2")
+
+
+SLOW_STEP_3 = """() => {
+  const fetched = window.fetch;  // the answer for step 3 comes 1.5 s late
+  window.fetch = (url, ...rest) => /\\/steps\\/3$/.test(String(url))
+    ? new Promise(done => setTimeout(done, 1500)).then(() => fetched(url, ...rest))
+    : fetched(url, ...rest);
+}"""
+
+
+def test_while_a_later_step_is_on_its_way_an_earlier_answer_is_shown() -> None:
+    with opened(odd_mind(), steps=3) as (_, tab):
+        tab.evaluate(SLOW_STEP_3)
+        tab.evaluate("() => { showStep(2); showStep(3); }")  # a drag: 3 asked before 2 answers
+        expect(tab.locator("#shown")).to_have_text("step 2", timeout=1200)
+        expect(tab.locator("#shown")).to_have_text("step 3")
 
 
 def test_a_memory_never_written_shows_its_first_value_at_any_step() -> None:
@@ -171,19 +191,27 @@ def test_a_scrubbed_step_lists_its_turns_and_writes_old_to_new_and_downloads() -
             tab.locator("#memory-chart .chart-export button[data-format='csv']").click()
         chart = list(csv.reader(io.StringIO(Path(got.value.path()).read_text())))
         assert chart == [["series", "step", "value"], *(["x", str(t), str(t)] for t in (1, 2, 3))]
-        tab.click("#live")
-        expect(tab.locator("#change-list > li")).to_have_count(0)
-        expect(tab.locator("#export")).to_be_hidden()
+        tab.click("#live")  # live, the list is the latest step's, and follows the mind
+        caption = tab.locator("#changes-caption")
+        expect(caption).to_have_text(
+            "Latest: Step 3: 2 turns, 2 memories written, in the order taken"
+        )
+        tab.click("#one")
+        expect(caption).to_have_attribute("data-step", "4")
+        expect(turns.nth(0).locator("li.write")).to_have_text("x: 3 → 4 (version 4)")
+        expect(tab.locator("#memories tbody tr[data-memory='x']")).to_have_class(WRITTEN)
 
 
 def test_a_long_chart_draws_at_most_a_point_a_pixel_and_tells_values_on_hover() -> None:
     with opened(odd_mind(), steps=1500) as (_, tab):
+        expect(tab.locator("#changes-caption")).to_have_attribute("data-step", "1500")
         tab.locator("#memories tbody tr[data-memory='x']").click()
         line = tab.locator("#memory-chart polyline").first
         expect(line).to_have_attribute("data-label", "x")
         width = tab.locator("#memory-chart svg").evaluate("svg => svg.clientWidth")
         drawn = int(line.get_attribute("data-points") or 0)
         assert 0 < drawn <= width < 1500
+        tab.locator("#memory-chart svg").scroll_into_view_if_needed()
         box = tab.locator("#memory-chart svg").bounding_box()
         assert box is not None
         tab.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)

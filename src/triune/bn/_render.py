@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from triune._graphviz import FORMATS, Rendered, render
+from triune._graphviz import FORMATS, Rendered, quote, render
 from triune.bn._behavior import Behavior
 
 __all__ = ["FORMATS", "Link", "Rendered", "network_links", "render", "to_dot"]
@@ -65,10 +65,6 @@ def network_links(behaviors: Sequence[Behavior], soft: bool = True) -> list[Link
     return out
 
 
-def _quote(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
-
-
 def to_dot(behaviors: Sequence[Behavior], *, soft: bool = True, title: str | None = None) -> str:
     """The network as Graphviz DOT text.
 
@@ -79,19 +75,19 @@ def to_dot(behaviors: Sequence[Behavior], *, soft: bool = True, title: str | Non
     lines = [
         "digraph behavior_network {",
         "  graph [rankdir=LR, fontname=Helvetica, labelloc=t"
-        + (f", label={_quote(title)}" if title else "")
+        + (f", label={quote(title)}" if title else "")
         + "];",
         '  node [shape=ellipse, style=filled, fillcolor="#e8eef7", fontname=Helvetica];',
         "  edge [fontname=Helvetica, fontsize=10];",
     ]
     for b in behaviors:
-        lines.append(f"  {_quote(b.name)};")
+        lines.append(f"  {quote(b.name)};")
     for link in network_links(behaviors, soft):
-        attributes = [f"label={_quote(link.proposition)}"]
+        attributes = [f"label={quote(link.proposition)}"]
         if link.kind == "conflicter":
             attributes += ['color="#b22222"', 'fontcolor="#b22222"', "arrowhead=box"]
         if link.soft:
             attributes.append("style=dashed")
-        lines.append(f"  {_quote(link.source)} -> {_quote(link.target)} [{', '.join(attributes)}];")
+        lines.append(f"  {quote(link.source)} -> {quote(link.target)} [{', '.join(attributes)}];")
     lines.append("}")
     return "\n".join(lines) + "\n"

@@ -14,6 +14,7 @@ from typing import Any, Protocol
 from triune._web import Stream, WebServer
 from triune.errors import ValidationError
 from triune.inspector._explainer import NotExplainedError
+from triune.inspector._graph_layout import Layouts
 
 _FILES = {
     "inspector.js": "text/javascript; charset=utf-8",
@@ -24,8 +25,8 @@ _FILES = {
 }
 
 
-READABLE = frozenset({"/", "/mind", "/status"})
-READABLE_UNDER = ("/steps/", "/history/", "/explain/")
+READABLE = frozenset({"/", "/mind", "/graph", "/status", "/compare"})
+READABLE_UNDER = ("/steps/", "/history/", "/explain/", "/other/history/")
 
 
 def readable_route(path: str) -> bool:
@@ -105,6 +106,8 @@ def page_routes(mind_view: Callable[[], dict[str, Any]]) -> list[Any]:
     return [Route("/", page), *(Route(f"/{name}", static(name)) for name in _FILES)]
 
 
+MAX_FOLDED = 1000
+"""At most this many groups are folded in one ``/graph`` request (more are not looked at)."""
 MAX_STEP_DIGITS = 15
 """A step in a path has at most this many digits (more is no step of any run)."""
 
@@ -152,7 +155,8 @@ class Inspected(Protocol):
 def api_routes(target: Inspected) -> list[Any]:
     """The read-only API, live or replayed.
 
-    ``/mind``, ``/status``, ``/steps/{t}``, ``/history/{codelet|memory}/{name}``,
+    ``/mind``, ``/graph`` (its layout; ``?fold=G``, repeatable, folds group ``G``),
+    ``/status``, ``/steps/{t}``, ``/history/{codelet|memory}/{name}``,
     ``/explain/{behavior}/{t}`` and ``/events``.
     """
     from starlette.requests import Request
@@ -161,6 +165,13 @@ def api_routes(target: Inspected) -> list[Any]:
 
     async def get_mind(request: Request) -> Response:
         return JSONResponse(await asyncio.to_thread(target.mind_view))
+
+    layouts = Layouts()
+
+    async def get_graph(request: Request) -> Response:
+        folded = frozenset(request.query_params.getlist("fold")[:MAX_FOLDED])
+        view = await asyncio.to_thread(target.mind_view)
+        return JSONResponse(await asyncio.to_thread(layouts, view, folded))
 
     async def get_status(request: Request) -> Response:
         return JSONResponse(target.status())
@@ -206,6 +217,7 @@ def api_routes(target: Inspected) -> list[Any]:
 
     return [
         Route("/mind", get_mind),
+        Route("/graph", get_graph),
         Route("/status", get_status),
         Route("/steps/{step}", get_step),
         Route("/history/{what}/{name:path}", get_history),  # a name may hold "/"

@@ -6,8 +6,9 @@
 const shownStep = { step: null, before: null };
 
 // codelets: the mind's codelet names in turn order; step: a /steps/{t} answer; before: every
-// memory's {value, version, writer} at the end of the step before (null: not known).
-function listChanges(codelets, step, before) {
+// memory's {value, version, writer} at the end of the step before (null: not known); live:
+// the step is the latest.
+function listChanges(codelets, step, before, live = false) {
   shownStep.step = step;
   shownStep.before = before;
   const list = document.getElementById("change-list");
@@ -49,19 +50,30 @@ function listChanges(codelets, step, before) {
   }
   list.replaceChildren(...items);
   const caption = document.getElementById("changes-caption");
-  caption.textContent = items.length
+  caption.textContent = (live ? "Latest: " : "") + (items.length
     ? `Step ${step.step}: ${Object.keys(step.outcomes || {}).length} turns, ` +
       `${Object.keys(step.writes || {}).length} memories written, in the order taken`
-    : `Step ${step.step}: no turn was recorded`;
-  document.getElementById("export").hidden = false;
+    : `Step ${step.step}: no turn was recorded`);
+  caption.dataset.step = String(step.step);
+  for (const button of document.querySelectorAll("#export button")) button.disabled = false;
+}
+
+// While the mind runs live: no list, and a caption that says when there is one.
+function runningChanges() {
+  const caption = document.getElementById("changes-caption");
+  const running = "Running: the latest step is listed when the mind pauses.";
+  if (caption.textContent === running) return;
+  clearChanges();
+  caption.textContent = running;
 }
 
 function clearChanges() {
   shownStep.step = null;
+  delete document.getElementById("changes-caption").dataset.step;
   document.getElementById("change-list").replaceChildren();
   document.getElementById("changes-caption").textContent =
-    "Live. Pick a step with the slider to list what happened in it.";
-  document.getElementById("export").hidden = true;
+    "Live: the latest step is listed once the mind has run one.";
+  for (const button of document.querySelectorAll("#export button")) button.disabled = true;
 }
 
 // A file the browser saves: `name`, holding `content` of type `type`.

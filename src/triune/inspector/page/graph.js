@@ -1,103 +1,146 @@
 "use strict";
-// The mind as a graph: the codelets in a column, group by group under a header that folds the
-// group into one node (Enter or a click), and the memories in a second column. Every node has
-// a row of its own, so no two labels overlap however many there are: the drawing grows and
-// its box scrolls. An edge is a read (dashed) or a write (solid).
-const ROW = 18;  // px between two rows of the drawing
-const graph = { mind: null, folded: new Set(), dots: {}, groupDots: {}, members: {}, ran: new Set() };
+// The mind as a graph, laid out by the server (GET /graph: Graphviz's dot when it is
+// installed, two columns otherwise): the codelets in boxes inside their group's box, whose
+// header folds the group into one node (a click, or Enter), and the memories in boxes of their
+// own; an edge is a read (dashed) or a write (solid). Only what is in view is in the page:
+// scrolling draws the rest, so that a mind of any size costs the page the same.
+const MARGIN = 200;  // px drawn beyond each side of the view
+const graph = {
+  layout: null, folded: new Set(), ran: new Set(), asked: 0, due: false, view: null,
+  dots: {}, groupDots: {},
+};
 
-function drawGraph(mind) {
-  graph.mind = mind;
+// keep: {key, offset}: a group whose header stays where it was in the view (it was folded).
+async function drawGraph(keep = null) {
+  const ask = ++graph.asked;
+  const query = [...graph.folded].map(key => `fold=${encodeURIComponent(key)}`).join("&");
+  const answer = await fetch(query ? `/graph?${query}` : "/graph");
+  if (!answer.ok || ask !== graph.asked) return;
+  const first = graph.layout === null;
+  graph.layout = await answer.json();
   const svg = document.getElementById("graph");
-  const width = svg.clientWidth || 600;
-  const groups = new Map();  // group → its codelets, in the mind's order
-  for (const c of mind.codelets) {
-    const group = c.group || "no group";
-    if (!groups.has(group)) groups.set(group, []);
-    groups.get(group).push(c);
+  svg.style.width = `${graph.layout.width}px`;
+  svg.style.height = `${graph.layout.height}px`;
+  svg.dataset.by = graph.layout.by;
+  svg.dataset.nodes = String(graph.layout.nodes.length);
+  if (graph.layout.why) svg.dataset.why = graph.layout.why;
+  const box = svg.parentElement;
+  const kept = keep && graph.layout.groups.find(g => g.key === keep.key);
+  if (kept) box.scrollTop = Math.max(0, kept.box[1] - keep.offset);
+  else if (first && graph.layout.groups.length) {  // the codelets in view, however many memories
+    const top = Math.min(...graph.layout.groups.map(g => g.box[1]));
+    box.scrollTop = Math.max(0, top - 10);
   }
-  const rows = [];
-  for (const [group, members] of groups) {
-    rows.push({ group, members });
-    if (!graph.folded.has(group)) for (const c of members) rows.push({ group, codelet: c });
-  }
-  const y = i => 20 + (i + 0.5) * ROW;
-  const memoryY = {};
-  mind.memories.forEach((m, i) => { memoryY[m.name] = y(i); });
-  svg.style.height = `${40 + ROW * Math.max(rows.length, mind.memories.length, 1)}px`;
-  const cx = Math.max(160, width * 0.38), mx = width * 0.68;
-  const edges = [], nodes = [];
-  graph.dots = {};
-  graph.groupDots = {};
-  graph.members = {};
-  const edgesOf = (codelets, from, data) => {
-    const seen = new Set();
-    for (const c of codelets) {
-      for (const [kind, list] of [["read", c.inputs], ["write", c.outputs]]) {
-        for (const m of list) {
-          if (memoryY[m.name] === undefined || seen.has(`${kind} ${m.name}`)) continue;
-          seen.add(`${kind} ${m.name}`);
-          const line = svgElement("line", { class: `edge ${kind}`, x1: cx, y1: from, x2: mx, y2: memoryY[m.name] });
-          Object.assign(line.dataset, data, { memory: m.name });
-          edges.push(line);
-        }
-      }
-    }
-  };
-  rows.forEach((row, i) => {
-    const at = y(i);
-    if (row.codelet) {
-      const c = row.codelet;
-      edgesOf([c], at, { codelet: c.name });
-      const dot = svgElement("circle", { class: "codelet", cx, cy: at, r: 6 });
-      dot.dataset.codelet = c.name;
-      graph.dots[c.name] = dot;
-      nodes.push(dot, svgElement("text", { x: cx - 10, y: at + 4, "text-anchor": "end" }, c.name));
-      return;
-    }
-    const folded = graph.folded.has(row.group);
-    const header = svgElement("text", { class: "group-header", x: 6, y: at + 4 },
-      `${folded ? "▸" : "▾"} ${row.group} (${row.members.length})`);
-    header.dataset.group = row.group;
+  graph.view = null;
+  drawInView();
+}
+
+function scheduleGraph() {
+  if (graph.due) return;
+  graph.due = true;
+  requestAnimationFrame(() => { graph.due = false; drawInView(); });
+}
+
+function overlaps(box, view) {
+  return box[0] <= view[2] && box[0] + box[2] >= view[0] && box[1] <= view[3] && box[1] + box[3] >= view[1];
+}
+
+function label(spec, cls) {
+  const attributes = { x: spec.x, y: spec.y, "text-anchor": spec.anchor };
+  if (spec.width) Object.assign(attributes, { textLength: spec.width, lengthAdjust: "spacingAndGlyphs" });
+  if (cls) attributes.class = cls;
+  return svgElement("text", attributes, spec.text);
+}
+
+// Draw the groups, edges and nodes that lie in the view (and MARGIN around it).
+function drawInView() {
+  const layout = graph.layout;
+  if (!layout) return;
+  const frame = document.getElementById("graph").parentElement;
+  const view = [frame.scrollLeft - MARGIN, frame.scrollTop - MARGIN,
+    frame.scrollLeft + frame.clientWidth + MARGIN, frame.scrollTop + frame.clientHeight + MARGIN];
+  const at = view.map(Math.round).join();
+  if (at === graph.view) return;
+  graph.view = at;
+  const focused = document.activeElement && document.activeElement.dataset
+    ? document.activeElement.dataset.group : undefined;
+  const clusters = [], edges = [], nodes = [];
+  for (const g of layout.groups) {
+    if (!overlaps(g.box, view)) continue;
+    const [x, y, width, height] = g.box;
+    clusters.push(svgElement("rect", { class: "cluster", x, y, width, height }));
+    const header = label(g.label, "group-header");
+    Object.assign(header.dataset, { group: g.key });
     header.setAttribute("tabindex", "0");
     header.setAttribute("role", "button");
-    header.setAttribute("aria-expanded", String(!folded));
-    const toggle = () => {
-      if (graph.folded.has(row.group)) graph.folded.delete(row.group); else graph.folded.add(row.group);
-      drawGraph(graph.mind);
-    };
-    header.addEventListener("click", toggle);
+    header.setAttribute("aria-expanded", String(!g.folded));
+    header.addEventListener("click", () => fold(g.key));
     header.addEventListener("keydown", e => {
-      if (e.key === "Enter" || e.key === " ") { e.preventDefault(); toggle(); }
+      if (e.key === "Enter" || e.key === " ") { e.preventDefault(); fold(g.key); }
     });
-    nodes.push(header);
-    if (folded) {  // the group as one node, with every read and write of its codelets
-      edgesOf(row.members, at, { group: row.group });
-      const dot = svgElement("circle", { class: "codelet group", cx, cy: at, r: 8 });
-      dot.dataset.group = row.group;
-      graph.groupDots[row.group] = dot;
-      graph.members[row.group] = row.members.map(c => c.name);
-      nodes.push(dot);
-    }
-  });
-  for (const m of mind.memories) {
-    const box = svgElement("rect", { class: "memory", x: mx - 6, y: memoryY[m.name] - 6, width: 12, height: 12 });
-    box.dataset.memory = m.name;
-    nodes.push(box, svgElement("text", { x: mx + 10, y: memoryY[m.name] + 4 }, m.name));
+    clusters.push(header);
   }
-  svg.replaceChildren(...edges, ...nodes);
+  for (const e of layout.edges) {
+    if (!overlaps(e.box, view)) continue;
+    const path = svgElement("path", { class: `edge ${e.kind}`, d: e.d });
+    if (e.codelet !== null) path.dataset.codelet = e.codelet;
+    if (e.group !== null) path.dataset.group = e.group;
+    path.dataset.memory = e.memory;
+    edges.push(path);
+  }
+  graph.dots = {};
+  graph.groupDots = {};
+  for (const n of layout.nodes) {
+    if (!overlaps(n.box, view)) continue;
+    const [x, y, width, height] = n.box;
+    const cls = n.kind === "group" ? "codelet group" : n.kind;
+    const rect = svgElement("rect", { class: cls, x, y, width, height, rx: n.kind === "memory" ? 0 : 4 });
+    if (n.kind === "codelet") { rect.dataset.codelet = n.name; graph.dots[n.name] = rect; }
+    if (n.kind === "group") { rect.dataset.group = n.name; graph.groupDots[n.name] = rect; }
+    if (n.kind === "memory") rect.dataset.memory = n.name;
+    nodes.push(rect, label(n.label));
+  }
+  document.getElementById("graph").replaceChildren(arrowhead(), ...clusters, ...edges, ...nodes);
   lightCodelets(graph.ran);
+  if (focused !== undefined) {  // the header that had the keyboard keeps it
+    const header = document.querySelector(`#graph text.group-header[data-group="${CSS.escape(focused)}"]`);
+    if (header) header.focus();
+  }
+}
+
+// The arrowhead at the end of every edge: from the memory read, to the memory written.
+function arrowhead() {
+  const defs = svgElement("defs", {});
+  const marker = svgElement("marker", { id: "arrow", viewBox: "0 0 10 10", refX: 10, refY: 5,
+    markerWidth: 7, markerHeight: 7, orient: "auto-start-reverse" });
+  marker.appendChild(svgElement("path", { d: "M0,0 L10,5 L0,10 z", class: "arrowhead" }));
+  defs.appendChild(marker);
+  return defs;
+}
+
+function fold(key) {
+  const group = graph.layout.groups.find(g => g.key === key);
+  const offset = group.box[1] - document.getElementById("graph").parentElement.scrollTop;
+  if (graph.folded.has(key)) graph.folded.delete(key); else graph.folded.add(key);
+  drawGraph({ key, offset });
 }
 
 // Light the codelets that ran in the step shown (a folded group: if any of its codelets did).
 function lightCodelets(ran) {
   graph.ran = ran;
-  for (const [name, dot] of Object.entries(graph.dots)) {
+  for (const [name, rect] of Object.entries(graph.dots)) {
     const cls = ran.has(name) ? "codelet ran" : "codelet";
-    if (dot.getAttribute("class") !== cls) dot.setAttribute("class", cls);
+    if (rect.getAttribute("class") !== cls) rect.setAttribute("class", cls);
   }
-  for (const [group, dot] of Object.entries(graph.groupDots)) {
-    const cls = graph.members[group].some(name => ran.has(name)) ? "codelet group ran" : "codelet group";
-    if (dot.getAttribute("class") !== cls) dot.setAttribute("class", cls);
+  const members = {};
+  if (graph.layout && Object.keys(graph.groupDots).length) {
+    for (const c of structure.codelets) (members[c.group || ""] = members[c.group || ""] || []).push(c.name);
+  }
+  for (const [key, rect] of Object.entries(graph.groupDots)) {
+    const cls = (members[key] || []).some(name => ran.has(name)) ? "codelet group ran" : "codelet group";
+    if (rect.getAttribute("class") !== cls) rect.setAttribute("class", cls);
   }
 }
+
+document.getElementById("graph").parentElement.addEventListener("scroll", scheduleGraph, { passive: true });
+window.addEventListener("resize", scheduleGraph);

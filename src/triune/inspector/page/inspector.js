@@ -38,7 +38,7 @@ function build(mind) {
   values = {};
   for (const m of mind.memories) values[m.name] = { value: m.I, version: m.version, writer: null };
   initial = { ...values };
-  drawGraph(mind);  // graph.js
+  drawGraph();  // graph.js: laid out by the server
   showCoalitions(mind.coalitions);
   codeletTable.setRows(mind.codelets.map(c => [c.name,
     [c.name, c.group || "—", "", "", "no turn", c.proc_count === null ? "—" : String(c.proc_count), "—"]]));
@@ -83,16 +83,20 @@ function show(step, shownValues, written) {
     if (outcome === "ran") ran.add(name);
   }
   lightCodelets(ran);  // graph.js
-  const wrote = step && step.writes ? step.writes : {};  // marked: written in the step shown
+  const wrote = step && step.writes ? step.writes : {};
   for (const name of written || structure.memories.map(m => m.name)) {
     const known = shownValues[name] || initial[name];  // never written by then: as it began
     memoryTable.cell(name, 1, known ? text(known.value) : "—");
     memoryTable.cell(name, 2, known ? String(known.version) : "—");
     memoryTable.cell(name, 3, known && known.writer ? known.writer : "—");
   }
-  if (!written) for (const m of structure.memories) memoryTable.rowClass(m.name, m.name in wrote ? "written" : "");
-  codeletTable.schedule();
-  memoryTable.schedule();
+  // marked: written in the step shown (live: since the last frame shown)
+  const marked = written ? new Set(written) : null;
+  for (const m of structure.memories) {
+    memoryTable.rowClass(m.name, (marked ? marked.has(m.name) : m.name in wrote) ? "written" : "");
+  }
+  codeletTable.refresh();
+  memoryTable.refresh();
   showNetwork(step, shownValues);
   const spot = step && step.spotlights.length ? step.spotlights[step.spotlights.length - 1] : null;
   set(document.getElementById("spotlight"), spot
@@ -119,7 +123,7 @@ function showNetwork(step, shownValues) {
     behaviorTable.cell(name, 1, Number(activation.value[name]).toFixed(4));
     behaviorTable.rowClass(name, ran.has(name) ? "ran" : "");
   }
-  behaviorTable.schedule();
+  behaviorTable.refresh();
 }
 
 async function explainBehavior(name) {
@@ -171,6 +175,31 @@ const showGlas = throttled(async () => {
   set(document.getElementById("tree"), body.text || "No tree yet.");
 }, 500);
 
+let compared = null;  // a replay of two recordings: their names (the charts draw both)
+
+// Where the two recordings part, asked again until the server has compared them.
+async function showComparison() {
+  const answer = await fetch("/compare");
+  if (!answer.ok) return;
+  const body = await answer.json();
+  const line = document.getElementById("comparison");
+  line.hidden = false;
+  if (!body.done) {
+    set(line, `Comparing ${body.names[0]} with ${body.names[1]}…`);
+    setTimeout(showComparison, 500);
+    return;
+  }
+  if (!body.divergence) {
+    set(line, `${body.names[0]} and ${body.names[1]} agree at every step.`);
+    return;
+  }
+  const link = document.createElement("a");
+  link.href = `#step=${body.divergence.step}`;
+  link.textContent = `show step ${body.divergence.step}`;
+  line.replaceChildren(`${body.divergence.sentence}. `, link);
+  line.dataset.step = String(body.divergence.step);
+}
+
 let realTime = false;  // a real-time mind: ticks instead of steps, no single steps, no speed
 let newestStatus = -1;  // the step of the newest status shown: answers can arrive out of order
 
@@ -193,6 +222,10 @@ function showStatus(status) {
   const speed = document.getElementById("speed");
   if (!status.replay && document.activeElement !== speed && speed.value !== String(status.speed)) {
     speed.value = String(status.speed);  // the server's speed, whatever --speed said
+  }
+  if (status.compare && !compared) {
+    compared = status.compare;
+    showComparison();
   }
   if (status.replay) {
     document.getElementById("controls").hidden = true;
@@ -233,6 +266,7 @@ function onMessage(message) {
   Object.assign(live.counts, message.step.counts || {});
   lastStep = { ...message.step, outcomes: live.outcomes, activations: live.activations };
   showStatus(message.status);
+  if (!message.status.running) listLive.now(); else if (scrubbing === null) { runningChanges(); listedLive = 0; }
   showGlas();
   if (network) showNetworkChart();
   if (selected) showHistory();
@@ -251,21 +285,31 @@ async function post(path) {
   else showStatus(body);
 }
 
-let asked = 0;  // how many steps were asked for: an answer overtaken by a later ask is dropped
+let asked = 0;  // how many steps were asked for
+let shownAsk = 0;  // which ask the step shown answered: an answer to an older one is dropped
 let askedStep = null;  // the step asked for last (shown once its answer comes)
+
+// A step's /steps answer, and every memory at the end of the step before (not written by
+// then: its first value; null: not known).
+async function stepAndBefore(step) {
+  const [answer, previous] = await Promise.all(
+    [fetch(`/steps/${step}`), step > 1 ? fetch(`/steps/${step - 1}`) : Promise.resolve(null)]);
+  const body = await answer.json();
+  const prior = previous && previous.ok ? await previous.json() : null;
+  const before = step === 1 ? initial : prior ? { ...initial, ...prior.values } : null;
+  return [answer.ok, body, before];
+}
 
 async function showStep(step) {
   step = Number(step);
   const ask = ++asked;
   askedStep = step;
-  const [answer, previous] = await Promise.all(
-    [fetch(`/steps/${step}`), step > 1 ? fetch(`/steps/${step - 1}`) : Promise.resolve(null)]);
-  const body = await answer.json();
-  const prior = previous && previous.ok ? await previous.json() : null;
-  if (ask !== asked) return;  // overtaken by a later ask
-  if (!answer.ok) { document.getElementById("error").textContent = body.error; return; }
-  // every memory at the end of the step before (not written by then: its first value)
-  const before = step === 1 ? initial : prior ? { ...initial, ...prior.values } : null;
+  const [ok, body, before] = await stepAndBefore(step);
+  // Older than the step shown: dropped. Newer, it is shown though a later ask is still on its
+  // way, so that a drag shows the steps it passes as their answers come, never out of order.
+  if (ask < shownAsk) return;
+  shownAsk = ask;
+  if (!ok) { document.getElementById("error").textContent = body.error; return; }
   listChanges(structure.codelets.map(c => c.name), body, before);
   scrubbing = step;
   document.getElementById("scrubber").value = String(step);
@@ -279,11 +323,25 @@ async function showStep(step) {
   show(body, body.values);
 }
 
+// Live, the change list is the latest step's once the mind is paused or stepped by hand; while
+// it runs, steps go by faster than a list can be read (and building it costs the page).
+let listedLive = 0;  // the step the live list shows
+const listLive = throttled(async () => {
+  if (scrubbing !== null || askedStep !== null || !lastStep || lastStep.step === listedLive) return;
+  const step = lastStep.step;
+  const [ok, body, before] = await stepAndBefore(step);
+  if (!ok || scrubbing !== null || askedStep !== null) return;  // scrubbed meanwhile
+  listedLive = step;
+  listChanges(structure.codelets.map(c => c.name), body, before, true);
+}, 1000);
+
 function goLive() {
-  asked++;  // an answer still on its way is no longer wanted
+  shownAsk = ++asked;  // an answer still on its way is no longer wanted
   askedStep = null;
   scrubbing = null;
   clearChanges();
+  listedLive = 0;
+  listLive();
   history.replaceState(null, "", location.pathname);
   if (selected) showHistory();
   if (network) showNetworkChart();
@@ -397,9 +455,14 @@ function select(what, name) {
 const showHistory = throttled(async () => {
   if (!selected) return;
   const [what, name] = selected;
-  const answer = await fetch(`/history/${what}/${encodeURIComponent(name)}`);
+  const path = `history/${what}/${encodeURIComponent(name)}`;
+  const [answer, other] = await Promise.all(
+    [fetch(`/${path}`), compared ? fetch(`/other/${path}`) : Promise.resolve(null)]);
   if (!answer.ok) return;
   const h = await answer.json();
+  const o = other && other.ok ? await other.json() : null;  // the other recording's
+  const [a, b] = compared || ["", ""];
+  const named = label => (compared ? `${label} (${a})` : label);
   const figure = document.getElementById(`${what}-chart`);
   figure.hidden = false;
   for (const other of ["codelet", "memory"]) if (other !== what) document.getElementById(`${other}-chart`).hidden = true;
@@ -408,11 +471,16 @@ const showHistory = throttled(async () => {
     set(figure.querySelector("figcaption"), h.activations.length
       ? `${name}: activation and threshold over the steps kept`
       : `${name}: ${h.steps.length} turns, but no levels were recorded`);
-    drawChart(svg, [{ label: "activation", steps: h.steps, values: h.activations },
-                    { label: "threshold", steps: h.steps, values: h.thresholds, cls: "theta" }]);
+    const series = [{ label: named("activation"), steps: h.steps, values: h.activations },
+                    { label: named("threshold"), steps: h.steps, values: h.thresholds, cls: "theta" }];
+    if (o) series.push({ label: `activation (${b})`, steps: o.steps, values: o.activations, cls: "s1" },
+                       { label: `threshold (${b})`, steps: o.steps, values: o.thresholds, cls: "s3" });
+    drawChart(svg, series);
   } else {
     set(figure.querySelector("figcaption"), `${name}: ${h.steps.length} writes over the steps kept`);
-    drawChart(svg, [{ label: name, steps: h.steps, values: h.values }]);
+    const series = [{ label: named(name), steps: h.steps, values: h.values }];
+    if (o) series.push({ label: `${name} (${b})`, steps: o.steps, values: o.values, cls: "s1" });
+    drawChart(svg, series);
     // the last ten writes by the step shown (the live end when live)
     const upto = scrubbing === null ? h.steps.length : h.steps.filter(step => step <= scrubbing).length;
     const last = h.steps.slice(Math.max(0, upto - 10), upto).map((step, i) => {
@@ -468,9 +536,10 @@ function drawTree(svg, tree, at) {
 }
 
 // At most one call per `ms`, and never stale: a call too soon is made when it is due.
+// call.now() calls at once (a call due later still comes).
 function throttled(fn, ms) {
   let asked = 0, later = null;
-  return function call() {
+  function call() {
     const wait = ms - (Date.now() - asked);
     if (wait > 0) {
       if (later === null) later = setTimeout(() => { later = null; call(); }, wait);
@@ -478,7 +547,9 @@ function throttled(fn, ms) {
     }
     asked = Date.now();
     fn();
-  };
+  }
+  call.now = () => { asked = Date.now(); fn(); };
+  return call;
 }
 
 document.getElementById("run").addEventListener("click", () => post("/control/run"));

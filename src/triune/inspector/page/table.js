@@ -27,7 +27,13 @@ class VirtualTable {
     this.sortedAt = 0;
     this.selected = null;
     this.frame = null;
-    this.scroller.addEventListener("scroll", () => this.schedule());
+    this.view = null;  // the scroller's height, the header's and where it is scrolled to
+    this.before = this.spacer();  // the rows above the view and below it, in two tall rows
+    this.after = this.spacer();
+    // The geometry is read when it changes, never after a write: no layout is forced.
+    const moved = () => { this.view = null; this.schedule(); };
+    this.scroller.addEventListener("scroll", moved, { passive: true });
+    new ResizeObserver(moved).observe(this.scroller);
     [...table.tHead.rows[0].cells].forEach((th, column) => {
       th.tabIndex = 0;
       th.title = "sort by this column";
@@ -85,6 +91,7 @@ class VirtualTable {
     this.filterText = text.trim().toLowerCase();
     this.dirtyOrder = true;
     this.scroller.scrollTop = 0;
+    this.view = null;
     this.schedule();
   }
 
@@ -124,6 +131,11 @@ class VirtualTable {
     return names;
   }
 
+  // After cells changed: a new layout of rows only when the order may have changed.
+  refresh() {
+    if (this.dirtyOrder) this.schedule();
+  }
+
   schedule() {
     if (this.frame === null) this.frame = requestAnimationFrame(() => { this.frame = null; this.render(); });
   }
@@ -137,9 +149,12 @@ class VirtualTable {
     } else if (this.dirtyOrder) {
       this.schedule();
     }
-    const height = this.scroller.clientHeight || 400;
-    const header = this.table.tHead.offsetHeight || 0;
-    const top = Math.max(0, this.scroller.scrollTop - header);
+    if (this.view === null) {
+      this.view = { height: this.scroller.clientHeight || 400, header: this.table.tHead.offsetHeight || 0,
+                    scrolled: this.scroller.scrollTop };
+    }
+    const { height, header, scrolled } = this.view;
+    const top = Math.max(0, scrolled - header);
     const many = Math.ceil(height / this.rowHeight) + 2 * this.overscan;
     let first = Math.max(0, Math.floor(top / this.rowHeight) - this.overscan);
     if (this.shown.length <= many) first = 0;
@@ -150,9 +165,9 @@ class VirtualTable {
       if (!keep.has(name)) { element.remove(); this.elements.delete(name); }
     }
     const children = [];
-    if (first > 0) children.push(this.spacer(first * this.rowHeight));
+    if (first > 0) children.push(this.sized(this.before, first * this.rowHeight));
     for (const name of inView) children.push(this.elements.get(name) || this.make(name));
-    if (last < this.shown.length) children.push(this.spacer((this.shown.length - last) * this.rowHeight));
+    if (last < this.shown.length) children.push(this.sized(this.after, (this.shown.length - last) * this.rowHeight));
     const now = this.body.children;
     if (now.length !== children.length || children.some((child, i) => now[i] !== child)) {
       this.body.replaceChildren(...children);
@@ -179,14 +194,19 @@ class VirtualTable {
     return element;
   }
 
-  spacer(pixels) {
+  spacer() {
     const row = document.createElement("tr");
     row.className = "spacer";
     row.setAttribute("aria-hidden", "true");
     const td = document.createElement("td");
     td.colSpan = this.columns;
-    td.style.height = `${pixels}px`;
     row.appendChild(td);
     return row;
+  }
+
+  sized(spacer, pixels) {
+    const height = `${pixels}px`;
+    if (spacer.firstChild.style.height !== height) spacer.firstChild.style.height = height;
+    return spacer;
   }
 }
