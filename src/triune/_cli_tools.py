@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
+import threading
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -199,16 +200,21 @@ class Serving(Protocol):
     def token(self) -> str: ...
 
 
-def serve(server: Serving, args: argparse.Namespace, what: str) -> None:
+def serve(
+    server: Serving, args: argparse.Namespace, what: str, then: Callable[[], str] | None = None
+) -> None:
     """Say where ``server`` is and how to sign in, then serve until ``--duration`` or Ctrl-C.
 
     ``what`` begins the first line ("screen at URL (user at ROOM3)"); the second gives the
-    sign-in address, which holds the token; ``--token-file`` gets the token alone.
+    sign-in address, which holds the token; ``--token-file`` gets the token alone. A line
+    ``then()`` says, once it can (in a thread of its own), comes after them.
     """
     if args.token_file:
         write_private(args.token_file, server.token + "\n")
     print(f"{what}; Ctrl-C stops", flush=True)
     print(f"sign in at {server.sign_in_url}", flush=True)
+    if then is not None:
+        threading.Thread(target=lambda: print(then(), flush=True), daemon=True).start()
     with contextlib.suppress(KeyboardInterrupt):
         wait_interruptibly(args.duration)
 

@@ -223,10 +223,13 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     from triune.inspector import Endpoint, ReplayServer
 
     check_serving(args)
-    server = ReplayServer(args.file, endpoint=Endpoint.of(args), tick=args.tick)
+    server = ReplayServer(args.file, endpoint=Endpoint.of(args), tick=args.tick, compare=args.other)
     with server:
         unit = "steps" if server.ticks_from is None else f"ticks of {args.tick:g} s"
-        serve(server, args, f"replay of {args.file} ({server.last_step} {unit}) at {server.url}")
+        then = server.comparison_line if args.other else None
+        serve(
+            server, args, f"replay of {args.file} ({server.last_step} {unit}) at {server.url}", then
+        )
     return EXIT_OK
 
 
@@ -273,10 +276,12 @@ def _add_inspect(sub: Any) -> None:
         help="show a recorded run in the inspector's page (extra web)",
         description=(
             "Serve the inspector's page for FILE, a trace store recorded with --record: the "
-            "mind as it was at any recorded step, read-only."
+            "mind as it was at any recorded step, read-only. With OTHER, a second recording's "
+            "charts are drawn over FILE's, and the first step where the two runs part is named."
         ),
     )
     p.add_argument("file", metavar="FILE", help="a trace store (.sqlite)")
+    p.add_argument("other", metavar="OTHER", nargs="?", help="a second trace store to compare")
     serving_arguments(p, INSPECTOR_PORT)
     origin_option(p)
     tick_option(p, "for a recording of a mind in real time")

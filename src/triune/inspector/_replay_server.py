@@ -4,25 +4,18 @@ from __future__ import annotations
 
 import asyncio
 import json
+import threading
 from collections.abc import AsyncGenerator
 from pathlib import Path
 from typing import Any
 
-from triune._checks import finite
 from triune._web import Endpoint, ServesPages, Stream, WebServer, require_web
 from triune.errors import FileFormatError, ValidationError
-from triune.inspector._explainer import KEEP, Explainer, NotExplainedError, recorded_network
-from triune.inspector._network_replay import NetworkRecording, is_network_recording
-from triune.inspector._replay import (
-    codelet_history_from_trace,
-    memory_history_from_trace,
-    mind_from_snapshot,
-    step_from_trace,
-    tick_from_trace,
-)
+from triune.inspector._divergence import Divergence, first_divergence
+from triune.inspector._explainer import KEEP, Explainer, NotExplainedError
+from triune.inspector._recording import Recording
 from triune.inspector._routes import api_routes, page_routes, readable_route
 from triune.inspector._tick_log import TICK
-from triune.trace import TraceReader
 
 EXPLAINED = 100_000
 """A replay explains at most the first this many steps of a recording."""
@@ -42,15 +35,22 @@ class ReplayServer(ServesPages):
     is answered 404 with ``Retry-After``. Every request needs the sign-in, as on the live
     inspector.
 
+    With ``compare``, a second recording of a stepped mind is read beside the first: its
+    charts are drawn over the first's (``GET /other/history/{what}/{name}``), and, in a
+    thread from the start, the two are compared step by step, turns and writes, until the
+    first step where they part (``GET /compare``, :meth:`divergence`).
+
     Args:
         path: The trace store file (recorded with the mind's snapshot, as ``--record`` does).
         endpoint: Where the page is served and the token that signs in (loopback, any free
             port and a new random token by default). The keywords ``host``, ``port``,
             ``allow_remote`` and ``token`` still work for this release, with a warning.
         tick: For a recording of a mind in real time, the length of a tick, in seconds.
+        compare: Another recording to compare with this one.
 
     Raises:
-        FileFormatError: not a trace store, or one without a snapshot of a mind.
+        FileFormatError: not a trace store, or one without a snapshot of a mind; or, with
+            ``compare``, a recording of a mind in real time (it has no steps to compare).
     """
 
     def __init__(
@@ -59,51 +59,60 @@ class ReplayServer(ServesPages):
         *,
         endpoint: Endpoint | None = None,
         tick: float = TICK,
+        compare: str | Path | None = None,
         **old: Any,
     ) -> None:
         require_web()
         endpoint = Endpoint.given(endpoint, old, "ReplayServer")
-        self.path = Path(path)
-        self.tick = finite(tick, "replay", "tick", 0.001, 3600.0)
-        with TraceReader(self.path) as reader:
-            snapshots = reader.snapshots()
-            self.last_step = reader.last_step
-            network = recorded_network(reader)
-            span = reader.time_span()
-            on_engine = is_network_recording(reader)
-        self.network_run = NetworkRecording(self.path) if on_engine else None
-        """For a recording of a network run on the engine (``triune bn run --record``), its
-        steps shown as a mind's; ``None`` for a recording of a mind."""
-        if self.network_run is not None:
-            self.last_step = self.network_run.last_step
-        # A recording without steps is of a mind in real time: shown tick by tick.
-        self.ticks_from = None if self.last_step is not None or span is None else span[0]
-        """For a recording of a mind in real time, when its first event happened (its ticks
-        count from then); ``None`` for a stepped one."""
-        if self.ticks_from is not None and span is not None:
-            self.last_step = int((span[1] - span[0]) // self.tick) + 1
+        self.recording = Recording(path, tick)
+        self.path, self.tick = self.recording.path, self.recording.tick
+        self.last_step, self.ticks_from = self.recording.last_step, self.recording.ticks_from
+        self.network_run, self.mind = self.recording.network_run, self.recording.mind
+        self.other = None if compare is None else Recording(compare, tick)
+        """The recording compared with this one (``triune replay A B``), or ``None``."""
+        for recording in (self.recording, self.other) if self.other is not None else ():
+            if recording.ticks_from is not None:
+                raise FileFormatError(
+                    f"{recording.path}: a recording of a mind in real time has no steps to "
+                    "compare; compare two recordings of stepped minds"
+                )
         self.explainer = None
+        network = self.recording.network
         if network is not None and self.ticks_from is None and self.last_step:
             self.explainer = Explainer(network, max(KEEP, min(self.last_step, EXPLAINED)))
-        if self.network_run is not None:
-            self.mind = self.network_run.mind
-        elif snapshots:
-            self.mind = mind_from_snapshot(snapshots[0][1], None if span is None else span[0])
-        else:
-            raise FileFormatError(
-                f"{self.path}: the recording has no snapshot of a mind nor a network's steps to "
-                "show (record with --record, or TraceRecorder.of_mind)"
-            )
-        self._names = [m["name"] for m in self.mind["memories"]]
-        self._codelets = [c["name"] for c in self.mind["codelets"]]
+        self._compared = threading.Event()
+        self._divergence: Divergence | None = None
         self._web = WebServer(self._routes(), endpoint, name="replay", readable=readable_route)
 
     def start(self) -> ReplayServer:
-        """Start serving (and the explainer's copy of the network running ahead); return self."""
+        """Start serving, the explainer and the comparison running ahead; return self."""
         super().start()
         if self.explainer is not None and self.last_step:
             self.explainer.run_ahead(min(self.last_step, EXPLAINED))
+        if self.other is not None:
+            threading.Thread(target=self._compare, name="replay-compare", daemon=True).start()
         return self
+
+    def _compare(self) -> None:
+        assert self.other is not None
+        self._divergence = first_divergence(self.recording.steps_done(), self.other.steps_done())
+        self._compared.set()
+
+    def divergence(self, timeout: float | None = None) -> tuple[bool, Divergence | None]:
+        """Whether the comparison is done (within ``timeout`` s), and where the runs part.
+
+        Where: ``None`` if they never do, or while it is not known yet.
+        """
+        done = self._compared.wait(timeout)
+        return done, self._divergence
+
+    def comparison_line(self) -> str:
+        """Once the comparison is done, one line saying where the two runs part, or not."""
+        _, found = self.divergence()
+        a, b = self.names()
+        if found is None:
+            return f"{a} and {b} agree at every one of their {self.last_step or 0} steps"
+        return found.sentence(a, b)
 
     def stop(self) -> None:
         """Stop serving and explaining."""
@@ -123,30 +132,22 @@ class ReplayServer(ServesPages):
             "replay": True,
             "mode": "stepped" if self.ticks_from is None else "real_time",
             "network": self.explainer is not None,
+            "compare": None if self.other is None else self.names(),
         }
+
+    def names(self) -> list[str]:
+        """The two recordings' names as the page and the command line say them."""
+        assert self.other is not None
+        a, b = self.path.name, self.other.path.name
+        return [str(self.path), str(self.other.path)] if a == b else [a, b]
 
     def step_view(self, step: int) -> dict[str, Any] | None:
         """A recorded step (or tick) with every memory's value at its end; ``None``: none."""
-        if not 1 <= step <= (self.last_step or 0):
-            return None
-        if self.network_run is not None:
-            return self.network_run.step_view(step)
-        with TraceReader(self.path) as reader:
-            if self.ticks_from is not None:
-                return tick_from_trace(reader, step, self.ticks_from, self.tick, self._names)
-            return step_from_trace(reader, step, self._names, self._codelets)
+        return self.recording.step_view(step)
 
     def history(self, what: str, name: str) -> dict[str, list[Any]] | None:
         """A codelet's or memory's recorded history; ``None``: the recording has no such one."""
-        kind = "codelets" if what == "codelet" else "memories"
-        if name not in {entry["name"] for entry in self.mind[kind]}:
-            return None
-        if self.network_run is not None:
-            return self.network_run.history(what, name)
-        with TraceReader(self.path) as reader:
-            if what == "codelet":
-                return codelet_history_from_trace(reader, name)
-            return memory_history_from_trace(reader, name)
+        return self.recording.history(what, name)
 
     def mind_view(self) -> dict[str, Any]:
         """The mind as the recording's first snapshot describes it."""
@@ -169,7 +170,41 @@ class ReplayServer(ServesPages):
         return self.explainer.explain(behavior, step - 1)  # the engine counts from 0
 
     def _routes(self) -> list[Any]:
-        return [*page_routes(self.mind_view), *api_routes(self)]
+        return [*page_routes(self.mind_view), *api_routes(self), *self._comparison_routes()]
+
+    def _comparison_routes(self) -> list[Any]:
+        """``/compare`` (where the runs part) and ``/other/history/...`` (the other run's)."""
+        from starlette.requests import Request
+        from starlette.responses import JSONResponse, Response
+        from starlette.routing import Route
+
+        async def compared(request: Request) -> Response:
+            if self.other is None:
+                return JSONResponse({"error": "this replay compares no recordings"}, 404)
+            done, found = self.divergence(0)
+            answer = {"done": done, "names": self.names(), "divergence": None}
+            if found is not None:
+                answer["divergence"] = {
+                    **found.to_json(),
+                    "sentence": found.sentence(*self.names()),
+                }
+            return JSONResponse(answer)
+
+        async def other_history(request: Request) -> Response:
+            what, name = request.path_params["what"], request.path_params["name"]
+            answer = None
+            if self.other is not None and what in ("codelet", "memory"):
+                answer = await asyncio.to_thread(self.other.history, what, name)
+            if answer is None:
+                return JSONResponse(
+                    {"error": f"no {what[:20]} {name[:60]!r} in the other run"}, 404
+                )
+            return JSONResponse(answer)
+
+        return [
+            Route("/compare", compared),
+            Route("/other/history/{what}/{name:path}", other_history),
+        ]
 
     async def messages(self, stream: Stream) -> AsyncGenerator[bytes, None]:
         """The last recorded step once, then keep-alives (a recording does not change)."""

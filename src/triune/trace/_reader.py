@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import sqlite3
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -113,6 +114,19 @@ class TraceReader(Closing):
             (source, start, end),
         )
         return [_event(row) for row in rows]
+
+    def stepped(self, kinds: Sequence[str], source: str = "mind") -> Iterator[RecordedEvent]:
+        """The events of ``kinds`` that have a step, step by step (in each, as published).
+
+        Read as they are wanted, so that a long recording is gone through in little memory.
+        """
+        marks = ", ".join("?" for _ in kinds)
+        rows = self._db.execute(
+            "SELECT id, source, kind, step, time, subject, data FROM events "
+            f"WHERE source = ? AND step IS NOT NULL AND kind IN ({marks}) ORDER BY step, id",
+            (source, *kinds),
+        )
+        return (_event(row) for row in rows)
 
     def write_before(self, memory: str, end: float) -> RecordedEvent | None:
         """The last write to ``memory`` before time ``end`` (``None``: none was recorded)."""
