@@ -1,14 +1,15 @@
 """Take the inspector's screenshots for docs/inspector.md (headless Chromium, through Playwright).
 
 Usage: ``python scripts/inspector_screenshots.py`` (from the repository's root; needs the
-extras ``web`` and ``gym``, and Chromium at /usr/bin/chromium). Writes four PNG files to
+extras ``web`` and ``gym``, and Chromium at /usr/bin/chromium). Writes five PNG files to
 ``docs/images/``: a mind stepped with a codelet's chart open, the same mind scrubbed back to
-a step with what happened in it, a network file with a behavior explained, and an on-line
-GLAS agent's learning and tree.
+a step with what happened in it, a network file with a behavior explained, an on-line
+GLAS agent's learning and tree, and two recordings of a network compared.
 """
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 from playwright.sync_api import Page, expect, sync_playwright
@@ -31,6 +32,7 @@ def shoot(
         browser = playwright.chromium.launch(executable_path="/usr/bin/chromium", args=FLAGS)
         page: Page = browser.new_page(viewport={"width": 1400, "height": 1000})
         page.goto(server.sign_in_url)
+        expect(page.locator("#graph rect.codelet").first).to_be_attached()  # laid out
         for _ in range(steps):
             server.runner.step()
         page.click("#one")
@@ -45,8 +47,34 @@ def shoot(
         print(f"wrote {IMAGES / name}")
 
 
+def shoot_comparison(name: str) -> None:
+    """Two runs of the kitchen network (two seeds of its world) replayed side by side."""
+    import tempfile
+
+    from triune.cli import main as triune
+    from triune.inspector import ReplayServer
+
+    kitchen = str(NETWORK.with_name("kitchen.yaml"))
+    with tempfile.TemporaryDirectory() as folder:
+        runs = [Path(folder) / f"seed{seed}.sqlite" for seed in (1, 2)]
+        for seed, run in zip((1, 2), runs, strict=True):
+            argv = ["bn", "run", kitchen, "--steps", "40", "--simulate", "--seed", str(seed)]
+            triune([*argv, "--record", str(run)])
+        with ReplayServer(runs[0], compare=runs[1]) as server, sync_playwright() as playwright:
+            browser = playwright.chromium.launch(executable_path="/usr/bin/chromium", args=FLAGS)
+            page: Page = browser.new_page(viewport={"width": 1400, "height": 1000})
+            page.goto(server.sign_in_url)
+            expect(page.locator("#comparison")).to_have_attribute("data-step", re.compile(r"\d"))
+            page.click('#codelets tr[data-codelet="bn:SERVE"]')
+            expect(page.locator("#codelet-chart polyline")).to_have_count(4)
+            page.wait_for_timeout(500)
+            page.locator("body").screenshot(path=str(IMAGES / name))
+            browser.close()
+    print(f"wrote {IMAGES / name}")
+
+
 def main() -> None:
-    """Take the four screenshots."""
+    """Take the five screenshots."""
     IMAGES.mkdir(parents=True, exist_ok=True)
     mind = load_mind(f"{ROOT / 'examples' / 'my_mind.py'}:build", 0)
     shoot(
@@ -76,6 +104,7 @@ def main() -> None:
 
     agent = OnlineAgent("triune/OneTwoAX-v0", AgentConfig(seed=0, every=100, first_nodes=(2, 4)))
     shoot(InspectorServer(agent.mind), 600, "#glas h2", "inspector-glas.png", "#glas")
+    shoot_comparison("inspector-compare.png")
 
 
 if __name__ == "__main__":

@@ -369,7 +369,16 @@ function svgElement(name, attributes, content) {
 // cursor marks the step the tables show, when it is not the live one.
 function drawChart(svg, series, cursor = scrubbing) {
   const width = svg.clientWidth || 560, height = svg.clientHeight || 160;
-  const pad = 34 + 11 * Math.floor((series.length - 1) / Math.max(1, Math.floor((width - 68) / 110)));
+  // The legend, above: each label as wide as its text, a row after another as they fill.
+  const legend = [];
+  let lx = 0, rows = 0;
+  for (const s of series) {
+    const wide = 24 + 6 * s.label.length;
+    if (lx > 0 && lx + wide > width - 68) { lx = 0; rows++; }
+    legend.push([lx, rows]);
+    lx += wide;
+  }
+  const pad = 34 + 11 * rows;
   const xs = range(series.flatMap(s => s.steps)), ys = range(series.flatMap(s => s.values));
   if (!xs || !ys) { svg.replaceChildren(svgElement("text", { x: pad, y: 20 }, "Nothing recorded yet.")); return; }
   const X = x => pad + (x - xs[0]) / (xs[1] - xs[0]) * (width - 2 * pad);
@@ -391,8 +400,7 @@ function drawChart(svg, series, cursor = scrubbing) {
     const line = svgElement("polyline", { class: cls, points: points.join(" ") });
     line.dataset.label = s.label;
     line.dataset.points = String(points.length);
-    const perRow = Math.max(1, Math.floor((width - 2 * pad) / 110));  // the legend, above
-    const x = pad + (i % perRow) * 110, y = 11 + 11 * Math.floor(i / perRow);
+    const x = 34 + legend[i][0], y = 11 + 11 * legend[i][1];
     nodes.push(line, svgElement("line", { class: cls, x1: x, y1: y - 3, x2: x + 14, y2: y - 3 }),
                svgElement("text", { x: x + 18, y }, s.label));
   });
