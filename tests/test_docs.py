@@ -124,8 +124,9 @@ PUBLIC_MODULES = [
     "triune.experiments",
     "triune.errors",
 ]
-NOT_NAMES = {"run", "record"}
-"""Words the pages use for a command (``triune bn run``) or a variable, not for an import."""
+NOT_NAMES = {"run", "record", "text", "done"}
+"""Words the pages use for a command (``triune bn run``), a variable or a JSON field, not for an
+import."""
 NAME = re.compile(r"`([A-Za-z_][A-Za-z0-9_]*)(\(|`|\.|\[| )")
 
 

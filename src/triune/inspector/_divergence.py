@@ -68,7 +68,7 @@ def _shown(value: Any) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
-def differences(a: StepDone, b: StepDone) -> list[dict[str, Any]]:
+def step_differences(a: StepDone, b: StepDone) -> list[dict[str, Any]]:
     """What one step did differently in two runs: turns first, then writes, by name."""
     out = []
     for name in sorted(a.outcomes.keys() | b.outcomes.keys()):
@@ -116,9 +116,11 @@ def first_divergence(a: Iterable[StepDone], b: Iterable[StepDone]) -> Divergence
         if here.step != there.step:  # a step one run has and the other skipped
             step = min(here.step, there.step)
             only = StepDone(step, {}, {})
-            found = differences(here, only) if here.step == step else differences(only, there)
+            found = (
+                step_differences(here, only) if here.step == step else step_differences(only, there)
+            )
         else:
-            step, found = here.step, differences(here, there)
+            step, found = here.step, step_differences(here, there)
         if found:
             return Divergence(step, found[:LISTED], len(found))
     return None
