@@ -238,6 +238,20 @@ def test_a_reader_that_goes_away_leaves_no_traceback(tmp_path: Path) -> None:
     assert "Traceback" not in error and error == ""
 
 
+def test_glas_online_stops_quietly_when_its_reader_goes_away() -> None:
+    argv = ["glas", "online", "--events", "100000", "--every", "100", "--seed", "0"]
+    process = subprocess.Popen(
+        [sys.executable, "-m", "triune.cli", *argv], stdout=subprocess.PIPE, stderr=subprocess.PIPE
+    )
+    assert process.stdout is not None and process.stderr is not None
+    process.stdout.readline()  # the header
+    process.stdout.readline()  # the first iteration: the run is under way
+    process.stdout.close()  # like `| head -2`
+    error = process.stderr.read().decode()
+    assert process.wait(timeout=120) == 1
+    assert "Traceback" not in error and error == ""
+
+
 def _commands(parser: argparse.ArgumentParser, name: str = "triune") -> list[tuple[str, Any]]:
     """Every command of ``parser`` (and their subcommands), each with its parser."""
     out = [(name, parser)]

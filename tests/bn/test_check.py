@@ -59,6 +59,33 @@ timeline:
     )
 
 
+def test_every_field_of_an_entry_and_of_the_parameters_is_checked_on_its_own(
+    tmp_path: Path,
+) -> None:
+    path = write(
+        tmp_path,
+        """
+parameters: {theta: -1, gamma: x}
+behaviors:
+  - name: A
+    add: p
+    preconditions: 3
+  - name: A
+    add: [q]
+goals: {permanent: [p]}
+""",
+    )
+    assert check_network(path).errors == (
+        f"{path}: behaviors[0] (A): field 'add': must be a list of proposition names, got the "
+        "text 'p'",
+        f"{path}: behaviors[0] (A): field 'preconditions': must be a list of proposition names, "
+        "got the number 3",
+        f"{path}: behaviors[1] (A): duplicate behavior name 'A' (first at behaviors[0])",
+        f"{path}: parameters: theta must be a finite number >= 0 and <= 1e+06, got -1",
+        f"{path}: parameters: field 'gamma': must be a number, got the text 'x'",
+    )
+
+
 def test_the_command_prints_errors_and_exits_2_and_warnings_exit_0(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

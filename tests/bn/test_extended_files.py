@@ -108,7 +108,7 @@ def test_check_reads_every_part_with_the_files_mode(tmp_path: Path) -> None:
     assert check_network(KITCHEN).errors == () and check_network(KITCHEN).warnings == ()
     plain = write(tmp_path, KITCHEN.read_text().replace("mode: extended\n", ""))
     errors = check_network(plain).errors
-    assert len(errors) == 4  # resources, BOIL's and CHOP's expectations, SERVE's uses
+    assert len(errors) == 6  # resources; BOIL's and CHOP's expectations and uses; SERVE's uses
     assert all("extended networks only" in e for e in errors)
 
 

@@ -110,15 +110,17 @@ def _errors(data: Any, source: str) -> list[str]:
     else:
         first: dict[str, int] = {}
         for i, entry in enumerate(behaviors):
-            problem = _message({**context, "behaviors": [entry]}, source, i, "behaviors")
-            found.append(problem)
-            if problem is None and first.setdefault(entry["name"], i) != i:
+            found.extend(_entry_errors(context, entry, i, source))
+            name = entry.get("name") if isinstance(entry, Mapping) else None
+            if isinstance(name, str) and first.setdefault(name, i) != i:
                 found.append(
-                    f"{source}: behaviors[{i}] ({entry['name']}): duplicate behavior name "
-                    f"{entry['name']!r} (first at behaviors[{first[entry['name']]}])"
+                    f"{source}: behaviors[{i}] ({name}): duplicate behavior name "
+                    f"{name!r} (first at behaviors[{first[name]}])"
                 )
     for key in ("version", "name", "description", "parameters", "state", "goals"):
-        if key in data:
+        if key == "parameters" and isinstance(data.get(key), Mapping) and len(data[key]) > 1:
+            found.extend(_parameter_errors(context, data[key], source))
+        elif key in data:
             found.append(_message({**context, key: data[key], "behaviors": []}, source))
     timeline = data.get("timeline", [])
     if not isinstance(timeline, list):
@@ -132,6 +134,39 @@ def _errors(data: Any, source: str) -> list[str]:
         whole = _message(data, source)
         errors = [whole] if whole is not None else []
     return errors
+
+
+def _parameter_errors(
+    context: dict[str, Any], parameters: Mapping[str, Any], source: str
+) -> list[str | None]:
+    """The parameters' errors: each alone, then, if none, all of them together."""
+    alone = [
+        _message({**context, "parameters": {key: value}, "behaviors": []}, source)
+        for key, value in parameters.items()
+    ]
+    if any(alone):
+        return alone
+    return [_message({**context, "parameters": dict(parameters), "behaviors": []}, source)]
+
+
+def _entry_errors(context: dict[str, Any], entry: Any, index: int, source: str) -> list[str | None]:
+    """A behavior's errors: each field alone (beside its name), then, if none, the whole entry."""
+    whole = {**context, "behaviors": [entry]}
+    if not isinstance(entry, Mapping) or not isinstance(entry.get("name"), str):
+        return [_message(whole, source, index, "behaviors")]
+    fields = [key for key in entry if key != "name"]
+    alone = [
+        _message(
+            {**context, "behaviors": [{"name": entry["name"], key: entry[key]}]},
+            source,
+            index,
+            "behaviors",
+        )
+        for key in fields
+    ]
+    if any(alone):
+        return alone
+    return [_message(whole, source, index, "behaviors")]
 
 
 def _message(part: Any, source: str, index: int = 0, listed: str = "") -> str | None:

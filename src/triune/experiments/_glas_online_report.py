@@ -376,9 +376,12 @@ def write(a: Aggregate, seeds: list[int], budget: int, task_seeds: list[int]) ->
         "",
         "Figures reported for re-implementations in the archibrain project (Martinolli, "
         "Gerstner and Gilra), not run here: archibrain resets memory between outer loops and "
-        "trains its LSTM with supervision, as our LSTM does.",
+        "trains its LSTM with supervision, as our LSTM does. They count outer loops to "
+        "archibrain's strong criterion, not to the two-epoch criterion of the table above, so "
+        "they are not comparable with it; the experiment `glas-strong` runs GLAS and our LSTM "
+        "to the strong criterion beside them.",
         "",
-        "| learner | outer loops to criterion | succeeding runs |",
+        "| learner | outer loops to the strong criterion | succeeding runs |",
         "|---|---:|---:|",
     ]
     lines += [f"| {a} | {b} | {c} |" for a, b, c in LITERATURE]

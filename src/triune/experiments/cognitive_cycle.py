@@ -119,7 +119,7 @@ def run(context: Context) -> Outcome:
         f"The percept held the spotlight in {np.mean(share):.1%} of the cycles "
         f"(std {np.std(share):.1%} across seeds), "
         + (
-            "exactly when its salience exceeded the "
+            "exactly when its salience exceeded "
             if consistent == total_cycles
             else f"and in {total_cycles - consistent} cycles it did not go where its salience "
             "said it should, against "

@@ -156,7 +156,7 @@ def _finding(
         f"time against {best_spbn['share_hungry']:.1%} and idle {best_ext['share_idle']:.1%} "
         f"against {best_spbn['share_idle']:.1%}; Maes' network there is hungry "
         f"{maes['share_hungry']:.1%} of the time. "
-        "At the thesis' γ = {GAMMAS[0]:g} it is hungry "
+        f"At the thesis' γ = {GAMMAS[0]:g} it is hungry "
         f"{thesis_ext['share_hungry']:.1%} of the time against {thesis_spbn['share_hungry']:.1%}: "
         "its goals give energy in proportion to how untrue they are and to their relevance, "
         "which at that γ is too little against the energy the state spreads."

@@ -50,14 +50,18 @@ def run_online(args: argparse.Namespace) -> int:
             f"{'iteration':>9}  {'events':>6}  {'F_i':>6}  {'N':>3}  {'ε':>6}  "
             f"{'accuracy':>8}  {'targets':>7}  {'seconds':>7}"
         )
-    agent.mind.events.subscribe(
-        lambda event: _print_iteration(event, args.json), kinds=[TreeLearned]
-    )
+    # Printed by the loop, not by the subscriber: a reader gone away (``| head``) must stop
+    # the run, and the mind's events keep going whatever a subscriber raises.
+    learned: list[Any] = []
+    agent.mind.events.subscribe(learned.append, kinds=[TreeLearned])
     with contextlib.ExitStack() as stack:
         if args.record:
             stack.enter_context(TraceRecorder.of_mind(args.record, agent.mind))
         while agent.events < args.events:
             agent.step()
+            for event in learned:
+                _print_iteration(event, args.json)
+            learned.clear()
             if agent.mind.failure_count:
                 failure = agent.mind.errors[0]
                 print(f"triune: the agent failed: {failure}\n{failure.traceback}", file=sys.stderr)
