@@ -30,6 +30,7 @@ FUNCTION_LINES = (60, 80)
 EXEMPT: dict[str, str] = {
     "triune.core._turn:take_turns": "a cycle's turns: the turn-taker's own fields of each "
     "taker, read without a call per taker",
+    "triune.core._turn:take_timed_turns": "a summed-up cycle's turns, as take_turns takes them",
     "triune.baselines.lstm:._flat_weights": "torch's LSTM: its weights must be flattened "
     "again after they are loaded, and torch offers no public call for it",
     "triune.glas._fast:_walk_population": "the compiled walk: one loop, which numba compiles "

@@ -157,3 +157,44 @@ def test_no_write_is_noted_for_a_digest_while_the_mind_runs_in_real_time() -> No
             time.sleep(0.005)
     mind.step()  # the writes of the real-time run are not this cycle's
     assert heard[-1].written == ("x",) and heard[-1].writers == ("inc",)
+
+
+def odd_turns_mind() -> Mind:
+    """A turn that runs, one below its threshold, one that fails, one on change (no new input
+    after its first turn)."""
+    mind = Mind(seed=0)
+    mind.create_memory_object("x", 0)
+    mind.create_memory_object("y", 0)
+    mind.create_memory_object("idle", 0)
+    mind.insert_codelet(codelet(inputs=["x"], outputs=["x"], name="inc")(lambda x: x + 1))
+    low = codelet(outputs=["y"], name="low")(lambda: 1)
+    low.threshold = 0.5
+    mind.insert_codelet(low)
+
+    @codelet(inputs=["x"], name="fails")
+    def fails(x: int) -> None:
+        raise ValueError(f"x is {x}")
+
+    mind.insert_codelet(fails)
+    mind.insert_codelet(
+        codelet(inputs=["idle"], outputs=["y"], name="waits", on_change=True)(lambda v: v + 1)
+    )
+    return mind
+
+
+def test_the_digest_alone_says_what_it_says_beside_the_turn_events() -> None:
+    alone, beside = odd_turns_mind(), odd_turns_mind()
+    beside.events.subscribe(lambda event: None, kinds=[CodeletRan])  # each turn observed
+    heard, heard_beside = digests(alone), digests(beside)
+    alone.run(3)
+    beside.run(3)
+
+    def shown(d: TurnsTaken) -> tuple[object, ...]:
+        failures = tuple(None if isinstance(o, str | None) else str(o) for o in d.outcomes)
+        plain = tuple(o if isinstance(o, str | None) else "failed" for o in d.outcomes)
+        return d.step, d.codelets, plain, failures, d.written, d.writers, d.activations
+
+    assert [shown(d) for d in heard] == [shown(d) for d in heard_beside]
+    assert heard[0].outcomes[1] == BELOW_THRESHOLD and heard[1].outcomes[3] == NO_NEW_INPUT
+    assert heard[0].outcomes[0] is None and not isinstance(heard[0].outcomes[2], str | None)
+    assert alone.failure_count == beside.failure_count == 3

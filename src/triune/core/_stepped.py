@@ -101,33 +101,37 @@ class SteppedScheduler:
             Codelet.take_turns(self._rack.order, mind, step)
             return False
         events.publish(StepBegun, step)
-        turn = take_observed_turn if self._observation.observed_turns else Codelet.take_turn
+        observed = self._observation.observed_turns
         if self._observation.summarized_turns:
-            self._summarized(turn, step)
+            self._summarized(take_observed_turn if observed else None, step)
         else:
+            turn = take_observed_turn if observed else Codelet.take_turn
             for c in self._rack.order:
                 turn(c, mind, step)
         return True
 
-    def _summarized(self, turn: Callable[[Codelet, MindHost, int], Outcome], step: int) -> None:
+    def _summarized(
+        self, turn: Callable[[Codelet, MindHost, int], Outcome] | None, step: int
+    ) -> None:
         """Every codelet's turn, timed and with the memories it wrote, then one digest of them.
 
-        What ``turn_writes`` gained during a turn, that turn wrote.
+        ``turn`` takes each turn (``None``: the plain turn, with no event per turn). What
+        ``turn_writes`` gained during a turn, that turn wrote.
         """
         mind = self.mind
         written = self._turn_writes
         outside = len(written)
         order, names = self._rack.order, self._rack.names
-        outcomes: list[Outcome] = []
-        ends: list[float] = []
-        counts: list[int] = []
-        add_outcome, add_end, add_count = outcomes.append, ends.append, counts.append
         clock = time.perf_counter
         start = clock()
-        for c in order:
-            add_outcome(turn(c, mind, step))
-            add_end(clock())
-            add_count(len(written))
+        if turn is None:  # no event per turn: the commonest turn taken inside the loop
+            outcomes, ends, counts = Codelet.take_timed_turns(order, mind, step, written, clock)
+        else:
+            outcomes, ends, counts = [], [], []
+            for c in order:
+                outcomes.append(turn(c, mind, step))
+                ends.append(clock())
+                counts.append(len(written))
         # Each turn's writes, and how long it took, as differences of what was noted after
         # each turn: worked out by map and chain, not a loop of the interpreter's.
         wrote = map(sub, counts, [outside, *counts[:-1]])

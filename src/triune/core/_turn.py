@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import threading
 from abc import ABC, abstractmethod
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence, Sized
 from operator import attrgetter
 from typing import Protocol, SupportsFloat
 
@@ -185,6 +185,41 @@ class TurnTaker(ABC):
                 except (SystemExit, KeyboardInterrupt) as exc:
                     host.record_failure(taker, "proc", exc, step)
                     raise
+
+    @staticmethod
+    def take_timed_turns(
+        takers: Sequence[TurnTaker],
+        host: TurnHost,
+        step: int,
+        written: Sized,
+        clock: Callable[[], float],
+    ) -> tuple[list[Outcome], list[float], list[int]]:
+        """Each of ``takers``' turn, as :meth:`take_turns`, noting what a digest of them needs.
+
+        Each turn's outcome, the ``clock`` when it ended and how many writes ``written`` holds
+        then; the commonest turn is taken here, without a call to :meth:`take_turn`.
+        """
+        outcomes: list[Outcome] = []
+        ends: list[float] = []
+        counts: list[int] = []
+        add_outcome, add_end, add_count = outcomes.append, ends.append, counts.append
+        for taker in takers:
+            if taker._plain_host is not host or taker._activation < taker._threshold:
+                add_outcome(taker.take_turn(host, step))
+            else:
+                taker.proc_count += 1
+                outcome: Outcome = None
+                try:
+                    taker.proc()
+                except Exception as exc:
+                    outcome = host.record_failure(taker, "proc", exc, step)
+                except (SystemExit, KeyboardInterrupt) as exc:
+                    host.record_failure(taker, "proc", exc, step)
+                    raise
+                add_outcome(outcome)
+            add_end(clock())
+            add_count(len(written))
+        return outcomes, ends, counts
 
     def _enter(self, host: TurnHost | None, changed: threading.Event | None) -> None:
         """Take turns in ``host`` from now on (``None``: in no mind), waking on ``changed``."""
