@@ -43,7 +43,15 @@ def cluster() -> Iterator[Any]:
     import dask
 
     with (
-        dask.config.set({"distributed.scheduler.allowed-failures": 3}),
+        # A worker killed with results the scheduler has yet to gather: the gather's connection
+        # is refused at once, but dask waits out its connect timeout (30 s) before it
+        # reschedules; on this machine's loopback 5 s is ample.
+        dask.config.set(
+            {
+                "distributed.scheduler.allowed-failures": 3,
+                "distributed.comm.timeouts.connect": "5s",
+            }
+        ),
         distributed.LocalCluster(
             n_workers=2,
             threads_per_worker=1,
