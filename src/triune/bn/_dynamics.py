@@ -245,17 +245,38 @@ class Selection:
     ran_activations: tuple[float, ...] = ()
 
 
+def highest_first(values: Floats, among: Bools) -> list[int]:
+    """The indexes ``among`` holds, highest value first; values within rounding, first declared.
+
+    Values equal to within the take rule's tolerance (:func:`weaker`) count as equal: sums of
+    the same terms added in another order must not decide which comes first.
+    """
+    order = np.flatnonzero(among)[np.argsort(-values[among], kind="stable")].tolist()
+    out: list[int] = []
+    start = 0
+    while start < len(order):
+        top = float(values[order[start]])
+        end = start + 1
+        while end < len(order) and not weaker(float(values[order[end]]), top):
+            end += 1
+        out.extend(sorted(order[start:end]))
+        start = end
+    return out
+
+
 def select(scaled: Floats, executable: Bools, theta_now: float, theta: float) -> Selection:
     """Pick the active behavior (Expression 4.10): executable, at or above θ_now, the highest.
 
-    Ties go to the first declared. The winner's activation is reset to 0 and
-    θ_now to θ; with no winner θ_now decays by 10%.
+    Activations equal to within rounding (the take rule's tolerance) are ties, and ties go to
+    the first declared. The winner's activation is reset to 0 and θ_now to θ; with no winner
+    θ_now decays by 10%.
     """
     eligible = executable & (scaled >= theta_now)
     activation = scaled.copy()
     if not eligible.any():
         return Selection(activation, None, None, theta_now, theta_now * THETA_DECAY)
-    winner = int(np.argmax(np.where(eligible, scaled, -np.inf)))
+    top = float(np.max(scaled[eligible]))
+    winner = int(np.argmax(eligible & ~weaker(scaled, np.full_like(scaled, top))))
     won = float(scaled[winner])
     activation[winner] = 0.0
     return Selection(activation, winner, won, theta_now, theta, (winner,), (won,))

@@ -13,7 +13,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from triune.bn._dynamics import THETA_DECAY, Selection, Terms, normalize, weaker
+from triune.bn._dynamics import THETA_DECAY, Selection, Terms, highest_first, normalize, weaker
 from triune.bn._goals import Goals
 from triune.bn._links import Floats, Links, scatter
 from triune.bn._modes import Uses
@@ -177,9 +177,9 @@ def select_concurrent(
     """Run every behavior that can, highest execution value first, as resources allow.
 
     A behavior is eligible when it is executable (e > 0) and its execution value α·e is at
-    or above θ_now. In decreasing order of α·e (ties: the first declared), each eligible
-    behavior runs if every resource it uses still has the units it needs, which it then
-    occupies for the step. Each one that runs has its activation reset to 0; θ_now resets
+    or above θ_now. In decreasing order of α·e (ties, within rounding: the first declared),
+    each eligible behavior runs if every resource it uses still has the units it needs, which
+    it then occupies for the step. Each one that runs has its activation reset to 0; θ_now resets
     to θ when at least one runs, else it decays by 10%.
     """
     value = scaled * e
@@ -187,7 +187,7 @@ def select_concurrent(
     activation = scaled.copy()
     free = list(amounts)
     ran: list[int] = []
-    for x in np.flatnonzero(eligible)[np.argsort(-value[eligible], kind="stable")].tolist():
+    for x in highest_first(value, eligible):
         needs = uses[x]
         if all(free[i] >= amount for i, amount in needs):
             for i, amount in needs:
