@@ -153,6 +153,7 @@ def test_the_quick_experiment_says_what_agrees_and_what_differs(tmp_path: Path) 
     outcome = REGISTRY.get("assistive").run(
         Context(seed=0, quick=True, directory=tmp_path, progress=Progress(enabled=False))
     )
+    outcome.validate("assistive")  # a verdict, and its summary finished prose
     # Our p is far from the thesis' 4.5e-74, and the first suggestion at HALL1 is water (a
     # three-way tie broken by declaration order), not the thesis' orange juice.
     assert [c.quantity for c in outcome.differing] == [

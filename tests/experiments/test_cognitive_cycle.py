@@ -25,6 +25,7 @@ def test_the_quick_run_reports_numbers_checks_and_a_figure(tmp_path: Path) -> No
     outcome = REGISTRY.get("cognitive-cycle").run(
         Context(seed=0, quick=True, directory=tmp_path, progress=Progress(enabled=False))
     )
+    outcome.validate("cognitive-cycle")  # a verdict, and its summary finished prose
     assert outcome.numbers["seeds"] == [0, 1, 2] and outcome.numbers["cycles_per_seed"] == 100
     assert all(check.agrees for check in outcome.checks)
     (figure,) = outcome.figures

@@ -36,6 +36,7 @@ def test_the_quick_run_agrees_with_the_thesis(tmp_path: Path) -> None:
     outcome = REGISTRY.get("explorer").run(
         Context(seed=0, quick=True, directory=tmp_path, progress=Progress(enabled=False))
     )
+    outcome.validate("explorer")  # a verdict, and its summary finished prose
     assert [c.agrees for c in outcome.checks] == [True, True, True, None]
     assert outcome.status == "agrees"
     assert {row["theta"] for row in outcome.numbers["theta_sweep"]} == {0.1, 0.3, 1.0}

@@ -68,5 +68,6 @@ def test_the_quick_runs_agree_with_what_we_found(name: str, tmp_path: Path) -> N
     outcome = REGISTRY.get(name).run(
         Context(seed=0, quick=True, directory=tmp_path, progress=Progress(enabled=False))
     )
+    outcome.validate(name)  # a verdict, and its summary finished prose
     assert outcome.status == "agrees", [c for c in outcome.checks if not c.agrees]
     assert all(c.reference_source == "ours" for c in outcome.checks)

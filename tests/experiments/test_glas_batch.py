@@ -12,6 +12,7 @@ def test_the_quick_run_reproduces_figure_5_9s_numbers(tmp_path: Path) -> None:
     outcome = REGISTRY.get("glas-batch").run(
         Context(seed=0, quick=True, directory=tmp_path, progress=Progress(enabled=False))
     )
+    outcome.validate("glas-batch")  # a verdict, and its summary finished prose
     checks = {c.quantity: c for c in outcome.checks}
     for n in (6, 7, 8):
         assert checks[f"best fitness, N = {n} (published profile)"].agrees

@@ -10,9 +10,11 @@ from triune.experiments import REGISTRY, Context, Progress
 
 
 def _quick(name: str, tmp_path: Path) -> object:
-    return REGISTRY.get(name).run(
+    outcome = REGISTRY.get(name).run(
         Context(seed=0, quick=True, directory=tmp_path, progress=Progress(enabled=False))
     )
+    outcome.validate(name)  # a verdict, and its summary finished prose
+    return outcome
 
 
 def test_glas_strong_runs_to_a_streak_of_1000(tmp_path: Path) -> None:

@@ -20,6 +20,7 @@ def test_the_quick_run(tmp_path: Path) -> None:
     outcome = REGISTRY.get("glas-online").run(
         Context(seed=0, quick=True, directory=tmp_path, progress=Progress(enabled=False))
     )
+    outcome.validate("glas-online")  # a verdict, and its summary finished prose
     numbers = outcome.numbers
     assert numbers["figure_6_2"]["iterations"] == 8 and len(numbers["figure_6_2"]["runs"]) == 3
     assert numbers["standard_task"]["summary"]["GLAS"]["reached"] == 2

@@ -22,6 +22,7 @@ from triune.experiments import (
     Progress,
     reproduce,
 )
+from triune.experiments._registry import prose_problems
 
 QUIET = Progress(enabled=False)
 
@@ -374,3 +375,15 @@ def test_a_dask_cluster_makes_the_runs_and_changes_no_number(tmp_path: Path) -> 
     with pytest.raises(ExperimentError, match="jobs and dask exclude each other"):
         reproduce([], tmp_path / "both", progress=QUIET, registry=reg, jobs=2, dask="local:2")
     assert not (tmp_path / "both").exists()
+
+
+def test_a_summary_with_a_placeholder_left_or_a_doubled_word_is_refused() -> None:
+    check = Check("x", 1.0, 1.0, True, "equal")
+    unformatted = Outcome("At γ = {GAMMAS[0]:g} it is hungry.", {}, checks=[check])
+    with pytest.raises(ExperimentError, match=r"unformatted placeholder \{GAMMAS\[0\]:g\}"):
+        unformatted.validate("x")
+    doubled = Outcome("its salience exceeded the the urge", {}, checks=[check])
+    with pytest.raises(ExperimentError, match="a doubled word 'the the'"):
+        doubled.validate("x")
+    fine = Outcome('Written `{"served": 1}`; the tree is `L L R`, and a table | L | L |.', {})
+    assert prose_problems(fine.summary) == []

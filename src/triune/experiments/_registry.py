@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import builtins
 import importlib
+import re
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -131,16 +132,36 @@ class Outcome:
         return "differs" if self.differing else "agrees"
 
     def validate(self, experiment: str) -> None:
-        """Refuse an outcome that no check judges.
+        """Refuse an outcome that no check judges, or whose summary is not finished prose.
 
         Raises:
-            ExperimentError: no check has a verdict.
+            ExperimentError: no check has a verdict; or the summary holds a placeholder left
+                unformatted (``{GAMMAS[0]:g}``) or a word twice in a row ("the the").
         """
         if not any(c.agrees is not None for c in self.checks):
             raise ExperimentError(
                 f"experiment {experiment!r} returned no check with a verdict, so nothing says "
                 "whether it reproduces what it claims"
             )
+        problems = prose_problems(self.summary)
+        if problems:
+            raise ExperimentError(f"experiment {experiment!r}: its summary has {problems[0]}")
+
+
+_CODE = re.compile(r"```.*?```|`[^`\n]*`", re.DOTALL)
+_PLACEHOLDER = re.compile(r"\{[A-Za-z_][\w.\[\]'\"]*(?:![rsa])?(?::[^{}\n]*)?\}")
+_DOUBLED = re.compile(r"\b([A-Za-z]{2,})\s+\1\b", re.IGNORECASE)
+
+
+def prose_problems(markdown: str) -> list[str]:
+    """What is unfinished in ``markdown``'s prose (code spans and blocks aside).
+
+    A placeholder left unformatted (an f-string without its ``f``) and a word twice in a row.
+    """
+    prose = _CODE.sub(" ", markdown)
+    found = [f"an unformatted placeholder {m.group(0)}" for m in _PLACEHOLDER.finditer(prose)]
+    found += [f"a doubled word {m.group(0)!r}" for m in _DOUBLED.finditer(prose)]
+    return found
 
 
 @dataclass
