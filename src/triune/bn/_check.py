@@ -118,10 +118,8 @@ def _errors(data: Any, source: str) -> list[str]:
                     f"{name!r} (first at behaviors[{first[name]}])"
                 )
     for key in ("version", "name", "description", "parameters", "state", "goals"):
-        if key == "parameters" and isinstance(data.get(key), Mapping) and len(data[key]) > 1:
-            found.extend(_parameter_errors(context, data[key], source))
-        elif key in data:
-            found.append(_message({**context, key: data[key], "behaviors": []}, source))
+        if key in data:
+            found.extend(_section_errors(context, key, data[key], source))
     timeline = data.get("timeline", [])
     if not isinstance(timeline, list):
         found.append(_message({**context, "timeline": timeline, "behaviors": []}, source))
@@ -136,17 +134,25 @@ def _errors(data: Any, source: str) -> list[str]:
     return errors
 
 
-def _parameter_errors(
-    context: dict[str, Any], parameters: Mapping[str, Any], source: str
+FIELD_BY_FIELD = frozenset({"parameters"})
+"""The sections whose every field is checked alone, so that each field's error is listed."""
+
+
+def _alone_then_whole(
+    parts: list[Any], whole: Any, source: str, index: int, listed: str
 ) -> list[str | None]:
-    """The parameters' errors: each alone, then, if none, all of them together."""
-    alone = [
-        _message({**context, "parameters": {key: value}, "behaviors": []}, source)
-        for key, value in parameters.items()
-    ]
-    if any(alone):
-        return alone
-    return [_message({**context, "parameters": dict(parameters), "behaviors": []}, source)]
+    """The errors of each of ``parts`` parsed alone; if there are none, those of ``whole``."""
+    alone = [_message(part, source, index, listed) for part in parts]
+    return alone if any(alone) else [_message(whole, source, index, listed)]
+
+
+def _section_errors(context: dict[str, Any], key: str, value: Any, source: str) -> list[str | None]:
+    """A top-level section's errors (field by field for :data:`FIELD_BY_FIELD`)."""
+    whole = {**context, key: value, "behaviors": []}
+    if key not in FIELD_BY_FIELD or not isinstance(value, Mapping):
+        return [_message(whole, source)]
+    parts = [{**context, key: {field: item}, "behaviors": []} for field, item in value.items()]
+    return _alone_then_whole(parts, whole, source, 0, "")
 
 
 def _entry_errors(context: dict[str, Any], entry: Any, index: int, source: str) -> list[str | None]:
@@ -154,19 +160,13 @@ def _entry_errors(context: dict[str, Any], entry: Any, index: int, source: str) 
     whole = {**context, "behaviors": [entry]}
     if not isinstance(entry, Mapping) or not isinstance(entry.get("name"), str):
         return [_message(whole, source, index, "behaviors")]
-    fields = [key for key in entry if key != "name"]
-    alone = [
-        _message(
-            {**context, "behaviors": [{"name": entry["name"], key: entry[key]}]},
-            source,
-            index,
-            "behaviors",
-        )
-        for key in fields
+    name = entry["name"]
+    parts = [
+        {**context, "behaviors": [{"name": name, field: item}]}
+        for field, item in entry.items()
+        if field != "name"
     ]
-    if any(alone):
-        return alone
-    return [_message(whole, source, index, "behaviors")]
+    return _alone_then_whole(parts, whole, source, index, "behaviors")
 
 
 def _message(part: Any, source: str, index: int = 0, listed: str = "") -> str | None:

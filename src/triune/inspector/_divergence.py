@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import collections
 import itertools
 import json
 from collections.abc import Iterable, Mapping
@@ -32,32 +33,55 @@ class StepDone:
 
 
 @dataclass(frozen=True)
+class DifferenceKind:
+    """A kind of thing two runs can do differently in a step, and how a sentence names it."""
+
+    what: str
+    """Its name in the JSON (``what``)."""
+    said: str
+    """How a sentence names one ("the turn", then the codelet's name)."""
+
+    def difference(self, name: str, a: Any, b: Any, **more: Any) -> dict[str, Any]:
+        """One difference of this kind, as JSON data: what each run had."""
+        return {"what": self.what, "name": name, "a": a, "b": b, **more}
+
+
+TURN = DifferenceKind("codelet", "the turn")
+WRITE = DifferenceKind("memory", "the write of")
+KINDS = {kind.what: kind for kind in (TURN, WRITE)}
+
+
+@dataclass(frozen=True)
 class Divergence:
     """The first step where two runs part, and what differs there (``a`` and ``b``)."""
 
     step: int
     differences: list[dict[str, Any]] = field(default_factory=list)
-    """Up to :data:`LISTED`: ``what`` (``"codelet"``, ``"memory"`` or ``"run"``), ``name``,
-    and what each run had (``a``, ``b``)."""
+    """Up to :data:`LISTED` of the step's differences (:meth:`DifferenceKind.difference`)."""
     count: int = 0
     """How many differences the step has in all."""
+    ends: tuple[int, int] | None = None
+    """When one run ended first, each run's last step (they agreed up to the shorter's)."""
 
     def to_json(self) -> dict[str, Any]:
-        """The divergence as JSON data."""
-        return {"step": self.step, "differences": self.differences, "count": self.count}
+        """The divergence as JSON data (a run that ended is a difference of ``what`` run)."""
+        differences = self.differences
+        if self.ends is not None:
+            a, b = self.ends
+            differences = [{"what": "run", "name": "last step", "a": a, "b": b}]
+        return {"step": self.step, "differences": differences, "count": max(self.count, 1)}
 
     def sentence(self, a: str, b: str) -> str:
         """One line saying where ``a`` and ``b`` part and how."""
-        first = self.differences[0]
-        if first["what"] == "run":
-            ended, going = (a, b) if first["a"] < first["b"] else (b, a)
+        if self.ends is not None:
+            ended, going = (a, b) if self.ends[0] < self.ends[1] else (b, a)
             return (
                 f"{a} and {b} agree up to step {self.step - 1}, where {ended} ends; {going} "
-                f"goes on to step {max(first['a'], first['b'])}"
+                f"goes on to step {max(self.ends)}"
             )
-        what = "turn" if first["what"] == "codelet" else "write of"
+        first = self.differences[0]
         here, there = _shown(first["a"]), _shown(first["b"])
-        told = f"the {what} {first['name']} is {here} in {a}, {there} in {b}"
+        told = f"{KINDS[first['what']].said} {first['name']} is {here} in {a}, {there} in {b}"
         more = self.count - 1
         others = f" (and {more} more difference{'s' if more > 1 else ''})" if more else ""
         return f"{a} and {b} part at step {self.step}: {told}{others}"
@@ -74,22 +98,14 @@ def step_differences(a: StepDone, b: StepDone) -> list[dict[str, Any]]:
     for name in sorted(a.outcomes.keys() | b.outcomes.keys()):
         here, there = a.outcomes.get(name, NO_TURN), b.outcomes.get(name, NO_TURN)
         if here != there:
-            out.append({"what": "codelet", "name": name, "a": here, "b": there})
+            out.append(TURN.difference(name, here, there))
     for name in sorted(a.writes.keys() | b.writes.keys()):
-        here, there = a.writes.get(name), b.writes.get(name)
+        here, there = (
+            a.writes.get(name, (NOT_WRITTEN, None)),
+            b.writes.get(name, (NOT_WRITTEN, None)),
+        )
         if here != there:
-            out.append(
-                {
-                    "what": "memory",
-                    "name": name,
-                    "a": NOT_WRITTEN if here is None else here[0],
-                    "b": NOT_WRITTEN if there is None else there[0],
-                    "writers": [
-                        None if here is None else here[1],
-                        None if there is None else there[1],
-                    ],
-                }
-            )
+            out.append(WRITE.difference(name, here[0], there[0], writers=[here[1], there[1]]))
     return out
 
 
@@ -99,28 +115,21 @@ def first_divergence(a: Iterable[StepDone], b: Iterable[StepDone]) -> Divergence
     Steps are compared by number: a step only one run recorded differs in all it did. A run
     that ends first parts from the other at the step after its last.
     """
-    last = {"a": 0, "b": 0}
+    last_a = last_b = 0
     pairs = itertools.zip_longest(a, b)
     for here, there in pairs:
         if here is None or there is None:  # one run ended: the other's last step is counted
-            going = there if here is None else here
-            assert going is not None
-            final = going.step
-            for rest in pairs:
-                final = (rest[0] or rest[1] or going).step
-            ended = "a" if here is None else "b"
-            ends = {"a": last["a"], "b": last["b"], ("b" if ended == "a" else "a"): final}
-            stop = {"what": "run", "name": "last step", "a": ends["a"], "b": ends["b"]}
-            return Divergence(last[ended] + 1, [stop], 1)
-        last["a"], last["b"] = here.step, there.step
-        if here.step != there.step:  # a step one run has and the other skipped
-            step = min(here.step, there.step)
-            only = StepDone(step, {}, {})
-            found = (
-                step_differences(here, only) if here.step == step else step_differences(only, there)
-            )
-        else:
-            step, found = here.step, step_differences(here, there)
+            rest = (p[0] or p[1] for p in pairs)
+            final = collections.deque(itertools.chain([here or there], rest), maxlen=1)[0]
+            assert final is not None
+            ends = (last_a, final.step) if here is None else (final.step, last_b)
+            return Divergence(min(ends) + 1, ends=ends)
+        last_a, last_b = here.step, there.step
+        step = min(here.step, there.step)
+        nothing = StepDone(step, {}, {})  # a step only one run has: it did all of it alone
+        found = step_differences(
+            here if here.step == step else nothing, there if there.step == step else nothing
+        )
         if found:
             return Divergence(step, found[:LISTED], len(found))
     return None

@@ -266,8 +266,8 @@ def _columns(structure: Structure, folded: frozenset[str], why: str) -> dict[str
     placed: dict[str, float] = {}
     for i, (key, node) in enumerate(rows):
         if not node:
-            members = [j for j, (k, n) in enumerate(rows) if k == key]
-            box = [left - 14, y(i) - 4, max(codelet_width, header_width) + 28, ROW * len(members)]
+            shown = 2 if key in folded else 1 + len(structure.groups[key])  # the header's too
+            box = [left - 14, y(i) - 4, max(codelet_width, header_width) + 28, ROW * shown]
             header = _left(
                 _label(key, len(structure.groups[key]), key in folded),
                 [box[0], y(i), box[2], ROW - 4],

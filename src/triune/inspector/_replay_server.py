@@ -65,9 +65,7 @@ class ReplayServer(ServesPages):
         require_web()
         endpoint = Endpoint.given(endpoint, old, "ReplayServer")
         self.recording = Recording(path, tick)
-        self.path, self.tick = self.recording.path, self.recording.tick
-        self.last_step, self.ticks_from = self.recording.last_step, self.recording.ticks_from
-        self.network_run, self.mind = self.recording.network_run, self.recording.mind
+        """The recording served."""
         self.other = None if compare is None else Recording(compare, tick)
         """The recording compared with this one (``triune replay A B``), or ``None``."""
         for recording in (self.recording, self.other) if self.other is not None else ():
@@ -83,6 +81,31 @@ class ReplayServer(ServesPages):
         self._compared = threading.Event()
         self._divergence: Divergence | None = None
         self._web = WebServer(self._routes(), endpoint, name="replay", readable=readable_route)
+
+    @property
+    def path(self) -> Path:
+        """The trace store file served."""
+        return self.recording.path
+
+    @property
+    def tick(self) -> float:
+        """For a recording of a mind in real time, the length of a tick, in seconds."""
+        return self.recording.tick
+
+    @property
+    def last_step(self) -> int | None:
+        """The last step (or tick) recorded; ``None``: none."""
+        return self.recording.last_step
+
+    @property
+    def ticks_from(self) -> float | None:
+        """For a recording of a mind in real time, when its ticks count from (else ``None``)."""
+        return self.recording.ticks_from
+
+    @property
+    def mind(self) -> dict[str, Any]:
+        """The mind as the recording describes it (CST's ``MindJson``)."""
+        return self.recording.mind
 
     def start(self) -> ReplayServer:
         """Start serving, the explainer and the comparison running ahead; return self."""

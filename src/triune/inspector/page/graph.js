@@ -7,7 +7,7 @@
 const MARGIN = 200;  // px drawn beyond each side of the view
 const graph = {
   layout: null, folded: new Set(), ran: new Set(), asked: 0, due: false, view: null,
-  dots: {}, groupDots: {},
+  dots: {}, groupDots: {}, members: {},  // members: each group's codelets, by its key
 };
 
 // keep: {key, offset}: a group whose header stays where it was in the view (it was folded).
@@ -18,6 +18,8 @@ async function drawGraph(keep = null) {
   if (!answer.ok || ask !== graph.asked) return;
   const first = graph.layout === null;
   graph.layout = await answer.json();
+  graph.members = {};  // worked out once a layout, not at every frame that lights the nodes
+  for (const c of structure.codelets) (graph.members[c.group || ""] = graph.members[c.group || ""] || []).push(c.name);
   const svg = document.getElementById("graph");
   svg.style.width = `${graph.layout.width}px`;
   svg.style.height = `${graph.layout.height}px`;
@@ -132,12 +134,8 @@ function lightCodelets(ran) {
     const cls = ran.has(name) ? "codelet ran" : "codelet";
     if (rect.getAttribute("class") !== cls) rect.setAttribute("class", cls);
   }
-  const members = {};
-  if (graph.layout && Object.keys(graph.groupDots).length) {
-    for (const c of structure.codelets) (members[c.group || ""] = members[c.group || ""] || []).push(c.name);
-  }
   for (const [key, rect] of Object.entries(graph.groupDots)) {
-    const cls = (members[key] || []).some(name => ran.has(name)) ? "codelet group ran" : "codelet group";
+    const cls = (graph.members[key] || []).some(name => ran.has(name)) ? "codelet group ran" : "codelet group";
     if (rect.getAttribute("class") !== cls) rect.setAttribute("class", cls);
   }
 }
