@@ -59,6 +59,8 @@ class EagerMode(SpbnMode):
         theta: float,
         uses: Any,
         amounts: Sequence[int],
+        carry: Any = None,
+        raw: Any = None,
     ) -> Selection:
         return select(scaled, inputs.fixed.executable, 0.0, theta)
 
@@ -200,8 +202,10 @@ def test_a_mode_defined_outside_the_package_steps_after_one_registration(
 
 
 def test_a_name_is_read_once_and_unknown_names_list_the_modes() -> None:
-    assert list(modes()) == ["spbn", "maes", "extended"]
-    with pytest.raises(ValidationError, match="must be one of spbn, maes, extended, got 'fuzzy'"):
+    assert list(modes()) == ["spbn", "maes", "extended", "cst"]
+    with pytest.raises(
+        ValidationError, match="must be one of spbn, maes, extended, cst, got 'fuzzy'"
+    ):
         network_mode("fuzzy")
     with pytest.raises(ValidationError, match=r"mode must be a NetworkMode .*got 'extended'"):
         Parameters(mode="extended")  # type: ignore[arg-type]

@@ -8,6 +8,7 @@ one codelet per behavior.
 from triune.bn._mode_spbn import MAES, SPBN, MaesMode, SpbnMode  # registered first: the default
 
 from triune.bn._mode_extended import EXTENDED, ExtendedMode  # isort: skip
+from triune.bn._mode_cst import CST, CstMode, CstSelected  # isort: skip
 from triune.bn._behavior import Behavior
 from triune.bn._check import NetworkCheck, NetworkWarning, check_network, network_warnings
 from triune.bn._codelets import BehaviorCodelet, NetworkBinding, SelectionCodelet
@@ -49,6 +50,7 @@ from triune.bn._timeline_input import TimelineInput
 from triune.bn._world import ActionCodelet, GymWorld, World
 
 __all__ = [
+    "CST",
     "EXTENDED",
     "MAES",
     "NETWORK_FILE",
@@ -60,6 +62,8 @@ __all__ = [
     "BehaviorCodelet",
     "BehaviorNetwork",
     "Contribution",
+    "CstMode",
+    "CstSelected",
     "Effect",
     "Explanation",
     "ExtendedMode",

@@ -40,7 +40,7 @@ from typing import Any
 import numpy as np
 
 from triune.bn._advice import checked_advice
-from triune.bn._dynamics import Selection, normalize
+from triune.bn._dynamics import Selection
 from triune.bn._extended import resource_uses
 from triune.bn._links import Floats
 from triune.bn._network import BehaviorNetwork
@@ -64,6 +64,7 @@ class BehaviorCodelet(Codelet):
                 f"{prefix}.goals",
                 f"{prefix}.activation",
                 f"{prefix}.advice",
+                *([f"{prefix}.selected"] if binding.mode.carries else []),
             ],
             outputs=[f"{prefix}.proposals"],
         )
@@ -72,13 +73,12 @@ class BehaviorCodelet(Codelet):
         self._index = index
 
     def proc(self) -> None:
-        """Write α_y + state + goals − protect + Σ backward + Σ forward − Σ take."""
+        """Write the mode's proposal (the thesis': α_y + state + goals − protect + … − take)."""
         b = self._binding
         alpha = b.previous()
         y = self._index
-        terms = b.mode.behavior_terms(b.links, y, alpha, b.inputs())
-        state, goals, protect, backward, forward, take = terms
-        raw = float(alpha[y]) + state + goals - protect + backward + forward - take
+        terms = b.mode.behavior_terms(b.links, y, alpha, b.inputs(), b.carried())
+        raw = b.mode.proposal(float(alpha[y]), terms)
         self.write(f"{b.prefix}.proposals", raw, evaluation=raw)
 
 
@@ -104,9 +104,10 @@ class SelectionCodelet(Codelet):
             [proposals.member(f"{b.prefix}:{name}").info for name in b.links.names],
             dtype=np.float64,
         )
-        _, _, scaled = normalize(raw, b.parameters.pi)
+        carry = b.carried()
+        scaled = b.mode.settle(raw, b.previous(), carry, b.parameters.pi)
         theta_now = float(self.read(f"{b.prefix}.theta"))
-        selection = b.select(scaled, theta_now)
+        selection = b.select(scaled, theta_now, carry, raw)
         b.mode.drop_achieved(b.goals.info, b.truth())
         names = b.links.names
         self.write(
@@ -239,12 +240,25 @@ class NetworkBinding:
         self._inputs = (key, inputs)
         return inputs
 
-    def select(self, scaled: Floats, theta_now: float) -> Selection:
-        """The selection of a step from the scaled activations."""
+    def select(
+        self, scaled: Floats, theta_now: float, carry: Any = None, raw: Floats | None = None
+    ) -> Selection:
+        """The selection of a step from the scaled activations (and the proposals, ``raw``)."""
         amounts = list(self.resources.values())
         return self.mode.select(
-            scaled, self.inputs(), theta_now, self.parameters.theta, self._uses, amounts
+            scaled,
+            self.inputs(),
+            theta_now,
+            self.parameters.theta,
+            self._uses,
+            amounts,
+            carry,
+            raw,
         )
+
+    def carried(self) -> Any:
+        """What the last step carried over (kept in the selection memory), for the mode."""
+        return self.mode.carried(self.selected.info)
 
     def previous(self) -> np.ndarray[Any, np.dtype[np.float64]]:
         """The activations at the end of the last step, in declaration order."""

@@ -10,7 +10,7 @@ this to match the engine bit for bit.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import overload
+from typing import Any, overload
 
 import numpy as np
 
@@ -233,7 +233,8 @@ class Selection:
 
     ``ran`` lists every behavior that became active, in the order taken (at most one in
     the spBN), and ``ran_activations`` their activations when they did; ``selected`` is
-    the first of them.
+    the first of them. ``carry`` is what a mode that carries state from step to step hands
+    the next step (``None`` for the others).
     """
 
     activation: Floats
@@ -243,6 +244,7 @@ class Selection:
     theta_after: float
     ran: tuple[int, ...] = ()
     ran_activations: tuple[float, ...] = ()
+    carry: Any = None
 
 
 def highest_first(values: Floats, among: Bools) -> list[int]:

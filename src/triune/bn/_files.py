@@ -5,7 +5,7 @@ timeline of changes::
 
     name: explorer                     # optional
     description: Table 4.2             # optional
-    mode: spbn                         # optional: spbn (the default), maes or extended
+    mode: spbn                         # optional: spbn (the default), maes, extended or cst
     parameters: {phi: 0.1, gamma: 0.01, delta: 0.02, pi: 0.5, theta: 1.0}
     behaviors:
       - {name: EAT, preconditions: [foundFood], soft_preconditions: [hungry],
@@ -210,7 +210,7 @@ def _parameters(fail: FieldChecks, value: Any) -> Parameters:
         warnings.warn(f"{fail.source}: {SOFT_FALSE}", FutureWarning, stacklevel=4)
         mode = network_mode("maes")
     try:
-        return Parameters(**raw, mode=mode)
+        return Parameters.for_mode(mode, **raw)
     except ValidationError as exc:
         raise fail.error("parameters", str(exc).removeprefix("parameters: ")) from None
 

@@ -106,10 +106,12 @@ class ExtendedMode(NetworkMode):
         g, r = goal_vectors(links, goals, truth, tau)
         return ExtendedInputs(tau, with_advice(links, g, advice) if advice else g, r, e)
 
-    def terms(self, links: Links, alpha: Floats, inputs: Any) -> Terms:
+    def terms(self, links: Links, alpha: Floats, inputs: Any, carry: Any = None) -> Terms:
         return extended_terms(links, alpha, inputs.tau, inputs.g, inputs.r)
 
-    def behavior_terms(self, links: Links, y: int, alpha: Floats, inputs: Any) -> BehaviorTerms:
+    def behavior_terms(
+        self, links: Links, y: int, alpha: Floats, inputs: Any, carry: Any = None
+    ) -> BehaviorTerms:
         return extended_behavior_terms(links, y, alpha, inputs.tau, inputs.g, inputs.r, inputs.e)
 
     def select(
@@ -120,6 +122,8 @@ class ExtendedMode(NetworkMode):
         theta: float,
         uses: Uses,
         amounts: Sequence[int],
+        carry: Any = None,
+        raw: Floats | None = None,
     ) -> Selection:
         return select_concurrent(scaled, inputs.e, theta_now, theta, uses, amounts)
 

@@ -58,10 +58,8 @@ def proposition_vector(links: Links, names: Iterable[str]) -> Bools:
     return vector
 
 
-class SpbnMode(NetworkMode):
-    """The soft-preconditions behavior network of the thesis (sections 4.2 and 4.3)."""
-
-    name: ClassVar[str] = "spbn"
+class CrispWorld:
+    """True-or-false worlds and networks without extended parts (the spBN, Maes', CST's)."""
 
     def truth_values(self, propositions: Iterable[str] | Mapping[str, float]) -> dict[str, float]:
         return truth_values(propositions, graded=False)
@@ -84,6 +82,12 @@ class SpbnMode(NetworkMode):
             what = "goal importance and relevance" if goals.extended else "resources"
             raise ValidationError(f"behavior network: {what} {NEEDS_EXTENDED}")
 
+
+class SpbnMode(CrispWorld, NetworkMode):
+    """The soft-preconditions behavior network of the thesis (sections 4.2 and 4.3)."""
+
+    name: ClassVar[str] = "spbn"
+
     def drop_achieved(self, goals: Goals, truth: Mapping[str, float]) -> list[str]:
         return goals.drop_achieved(truth.keys())
 
@@ -104,10 +108,12 @@ class SpbnMode(NetworkMode):
         r = proposition_vector(links, goals.protected) & s
         return SpbnInputs(s, with_advice(links, g, advice) if advice else g, r, fixed)
 
-    def terms(self, links: Links, alpha: Floats, inputs: Any) -> Terms:
+    def terms(self, links: Links, alpha: Floats, inputs: Any, carry: Any = None) -> Terms:
         return step_terms(links, alpha, inputs.s, inputs.g, inputs.r, inputs.fixed)
 
-    def behavior_terms(self, links: Links, y: int, alpha: Floats, inputs: Any) -> BehaviorTerms:
+    def behavior_terms(
+        self, links: Links, y: int, alpha: Floats, inputs: Any, carry: Any = None
+    ) -> BehaviorTerms:
         return behavior_terms(
             links, y, alpha, inputs.s, inputs.g, inputs.r, inputs.fixed.executable
         )
@@ -120,6 +126,8 @@ class SpbnMode(NetworkMode):
         theta: float,
         uses: Uses,
         amounts: Sequence[int],
+        carry: Any = None,
+        raw: Floats | None = None,
     ) -> Selection:
         return select(scaled, inputs.fixed.executable, theta_now, theta)
 

@@ -18,6 +18,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar, Protocol
 
+from triune.bn._dynamics import normalize
 from triune.errors import ValidationError
 
 if TYPE_CHECKING:
@@ -85,6 +86,11 @@ class NetworkMode(ABC):
     """Whether soft preconditions make links (``False``: Maes' 1989 network)."""
     syntax: ClassVar[FileSyntax] = FileSyntax()
     """What the mode's files may say."""
+    defaults: ClassVar[Mapping[str, float]] = {}
+    """Parameters a file of the mode takes when it does not give them (else the thesis')."""
+    carries: ClassVar[bool] = False
+    """Whether a step reads what the last step carried over (:meth:`carried`), beyond the
+    activations and θ_now."""
 
     def __repr__(self) -> str:
         return f"<network mode {self.name}>"
@@ -138,12 +144,31 @@ class NetworkMode(ABC):
         """
 
     @abstractmethod
-    def terms(self, links: Links, alpha: Floats, inputs: Any) -> Terms:
-        """Every term of every behavior from the previous activations ``alpha``."""
+    def terms(self, links: Links, alpha: Floats, inputs: Any, carry: Any = None) -> Terms:
+        """Every term of every behavior from the previous activations ``alpha``.
+
+        ``carry``: what the last step carried over (:attr:`Selection.carry`; ``None`` before
+        the first step), for a mode that :attr:`carries`.
+        """
 
     @abstractmethod
-    def behavior_terms(self, links: Links, y: int, alpha: Floats, inputs: Any) -> BehaviorTerms:
+    def behavior_terms(
+        self, links: Links, y: int, alpha: Floats, inputs: Any, carry: Any = None
+    ) -> BehaviorTerms:
         """Behavior ``y``'s terms, link by link: :meth:`terms`'s values for ``y`` to the bit."""
+
+    def proposal(self, alpha_y: float, terms: BehaviorTerms) -> float:
+        """What a behavior's codelet proposes from its previous activation and its terms.
+
+        The thesis' sum α_y + state + goals − protect + backward + forward − take, added in
+        that order (the engine's ``raw``).
+        """
+        state, goals, protect, backward, forward, take = terms
+        return alpha_y + state + goals - protect + backward + forward - take
+
+    def settle(self, raw: Floats, alpha: Floats, carry: Any, pi: float) -> Floats:
+        """The activations the selection reads, from every codelet's proposal (Expression 4.9)."""
+        return normalize(raw, pi)[2]
 
     @abstractmethod
     def select(
@@ -154,8 +179,15 @@ class NetworkMode(ABC):
         theta: float,
         uses: Uses,
         amounts: Sequence[int],
+        carry: Any = None,
+        raw: Floats | None = None,
     ) -> Selection:
-        """The behaviors that become active, from the scaled activations."""
+        """The behaviors that become active, from the scaled activations.
+
+        ``carry`` is what the last step carried over and ``raw`` the step's proposals (the
+        engine's ``terms.raw``), for a mode that :attr:`carries`; its selection's ``carry``
+        is what this step carries over.
+        """
 
     @abstractmethod
     def selected_value(self, names: Sequence[str], selection: Selection) -> Any:
@@ -164,6 +196,10 @@ class NetworkMode(ABC):
     @abstractmethod
     def ran(self, value: Any) -> list[str]:
         """The behaviors a selection memory's value says ran."""
+
+    def carried(self, value: Any) -> Any:
+        """What a selection memory's value carries over to the next step (``None``: nothing)."""
+        return None
 
     # -- explanations ---------------------------------------------------------------------
 

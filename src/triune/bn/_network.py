@@ -91,6 +91,8 @@ class BehaviorNetwork:
         """The last step's inputs, for the links and the state they were computed for."""
         self._advice: dict[str, float] = {}
         self._uses: tuple[tuple[Any, ...], Any] | None = None
+        self._carry: tuple[tuple[str, ...], Any] | None = None
+        """What the last step carried over, for its links' names (a mode that carries)."""
 
     # -- structure -----------------------------------------------------------------------
 
@@ -270,6 +272,7 @@ class BehaviorNetwork:
         """Set every activation to 0, θ_now to θ and the step count to 0 (state and goals stay)."""
         self._activation = dict.fromkeys(self._activations(), 0.0)
         self._alpha = None
+        self._carry = None
         self._theta_now = self._parameters.theta
         self._step = 0
 
@@ -281,8 +284,11 @@ class BehaviorNetwork:
         achieved = tuple(mode.drop_achieved(self.goals, self._truth))
         alpha = self._alpha_vector(links)
         inputs = self.step_inputs()
+        carry = (
+            self._carry[1] if self._carry is not None and self._carry[0] == links.names else None
+        )
         with np.errstate(over="ignore", invalid="ignore"):
-            terms = mode.terms(links, alpha, inputs)
+            terms = mode.terms(links, alpha, inputs, carry)
         if not np.isfinite(terms.scaled).all():
             raise StateError(
                 f"behavior network: activations overflowed at step {self._step} "
@@ -290,8 +296,16 @@ class BehaviorNetwork:
             )
         uses, amounts = self._resource_uses(links)
         selection = mode.select(
-            terms.scaled, inputs, self._theta_now, self._parameters.theta, uses, amounts
+            terms.scaled,
+            inputs,
+            self._theta_now,
+            self._parameters.theta,
+            uses,
+            amounts,
+            carry,
+            terms.raw,
         )
+        self._carry = (links.names, selection.carry)
         selection.activation.flags.writeable = False  # the next step's α(t−1), shared
         self._alpha, self._fresh = (links.names, selection.activation), False
         self._theta_now = selection.theta_after
@@ -312,6 +326,8 @@ class BehaviorNetwork:
             ran_activations=selection.ran_activations,
             truth=mode.step_truth(self._truth),
             advice=dict(self._advice) or None,
+            inputs=inputs,
+            carried=carry,
         )
         self._step += 1
         self.events.publish(NetworkStepped, result.step, result=result)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass, field
+from typing import Any
 
 from triune._checks import finite
 from triune.bn._modes import NetworkMode, modes, network_mode
@@ -94,6 +95,16 @@ class Parameters:
                 if self.mode is spbn:
                     object.__setattr__(self, "mode", network_mode("maes"))
             object.__setattr__(self, "soft", None)
+
+    @classmethod
+    def for_mode(cls, mode: NetworkMode, **values: float) -> Parameters:
+        """``mode``'s parameters: ``values``, else the mode's own defaults, else the thesis'.
+
+        >>> Parameters.for_mode(network_mode("cst"), theta=0.5).describe()
+        'φ=0.05 γ=0.2 δ=0.05 π=0.5 θ=0.5 cst'
+        """
+        given: dict[str, Any] = {**mode.defaults, **values}
+        return cls(**given, mode=mode)
 
     def describe(self) -> str:
         """The parameters in one line, for messages: ``φ=0.1 γ=0.01 δ=0.02 π=0.5 θ=1``."""

@@ -36,6 +36,9 @@ class StepResult:
         truth: In an extended network, the truth value of every proposition above 0 (then
             ``state`` holds their names); ``None`` in the spBN.
         advice: The advice the step took (proposition → weight), or ``None`` without any.
+        inputs: What the step read of the state, the goals and the advice (the mode's inputs).
+        carried: What the step started from beyond the activations, for a mode that carries
+            state from step to step (``None`` for the others).
     """
 
     step: int
@@ -54,6 +57,8 @@ class StepResult:
     ran_activations: tuple[float, ...] = ()
     truth: Mapping[str, float] | None = None
     advice: Mapping[str, float] | None = None
+    inputs: Any = None
+    carried: Any = None
 
     def activation_of(self, name: str) -> float:
         """The activation of behavior ``name`` at the end of the step."""
