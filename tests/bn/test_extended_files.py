@@ -56,13 +56,19 @@ def test_an_extended_file_loads_steps_and_round_trips(tmp_path: Path) -> None:
     ("text", "message"),
     [
         ("mode: fuzzy\nbehaviors: []\n", "field 'mode': must be one of spbn, maes, extended"),
-        ("resources: {hands: 1}\nbehaviors: []\n", "field 'resources': is for extended networks"),
+        (
+            "resources: {hands: 1}\nbehaviors: []\n",
+            "field 'resources': is for extended or dorer networks",
+        ),
         (
             "behaviors: [{name: A, add: {p: 0.5}}]\n",
-            "behaviors[0] (A): field 'add': expectations are for extended networks only "
+            "behaviors[0] (A): field 'add': expectations are for extended or dorer networks only "
             "(add 'mode: extended' to the file)",
         ),
-        ("behaviors: []\nstate: {p: 0.5}\n", "state: truth values are for extended networks"),
+        (
+            "behaviors: []\nstate: {p: 0.5}\n",
+            "state: truth values are for extended or dorer networks",
+        ),
         (
             "mode: extended\nbehaviors: [{name: A, uses: {legs: 1}}]\n",
             "behaviors[0] (A): field 'uses': names the resource 'legs', which 'resources' does "
@@ -109,7 +115,7 @@ def test_check_reads_every_part_with_the_files_mode(tmp_path: Path) -> None:
     plain = write(tmp_path, KITCHEN.read_text().replace("mode: extended\n", ""))
     errors = check_network(plain).errors
     assert len(errors) == 6  # resources; BOIL's and CHOP's expectations and uses; SERVE's uses
-    assert all("extended networks only" in e for e in errors)
+    assert all("extended or dorer networks only" in e for e in errors)
 
 
 def test_run_prints_every_behavior_that_ran_and_truth_values(

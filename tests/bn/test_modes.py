@@ -202,9 +202,9 @@ def test_a_mode_defined_outside_the_package_steps_after_one_registration(
 
 
 def test_a_name_is_read_once_and_unknown_names_list_the_modes() -> None:
-    assert list(modes()) == ["spbn", "maes", "extended", "cst"]
+    assert list(modes()) == ["spbn", "maes", "extended", "cst", "dorer"]
     with pytest.raises(
-        ValidationError, match="must be one of spbn, maes, extended, cst, got 'fuzzy'"
+        ValidationError, match="must be one of spbn, maes, extended, cst, dorer, got 'fuzzy'"
     ):
         network_mode("fuzzy")
     with pytest.raises(ValidationError, match=r"mode must be a NetworkMode .*got 'extended'"):

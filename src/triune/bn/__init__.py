@@ -9,6 +9,7 @@ from triune.bn._mode_spbn import MAES, SPBN, MaesMode, SpbnMode  # registered fi
 
 from triune.bn._mode_extended import EXTENDED, ExtendedMode  # isort: skip
 from triune.bn._mode_cst import CST, CstMode, CstSelected  # isort: skip
+from triune.bn._mode_dorer import DORER, DorerMode, DorerSelected  # isort: skip
 from triune.bn._behavior import Behavior
 from triune.bn._check import NetworkCheck, NetworkWarning, check_network, network_warnings
 from triune.bn._codelets import BehaviorCodelet, NetworkBinding, SelectionCodelet
@@ -51,6 +52,7 @@ from triune.bn._world import ActionCodelet, GymWorld, World
 
 __all__ = [
     "CST",
+    "DORER",
     "EXTENDED",
     "MAES",
     "NETWORK_FILE",
@@ -64,6 +66,8 @@ __all__ = [
     "Contribution",
     "CstMode",
     "CstSelected",
+    "DorerMode",
+    "DorerSelected",
     "Effect",
     "Explanation",
     "ExtendedMode",

@@ -77,8 +77,9 @@ class BehaviorCodelet(Codelet):
         b = self._binding
         alpha = b.previous()
         y = self._index
-        terms = b.mode.behavior_terms(b.links, y, alpha, b.inputs(), b.carried())
-        raw = b.mode.proposal(float(alpha[y]), terms)
+        inputs = b.inputs()
+        terms = b.mode.behavior_terms(b.links, y, alpha, inputs, b.carried())
+        raw = b.mode.proposal(float(alpha[y]), terms, inputs)
         self.write(f"{b.prefix}.proposals", raw, evaluation=raw)
 
 

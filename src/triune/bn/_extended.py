@@ -17,16 +17,23 @@ from triune.bn._dynamics import THETA_DECAY, Selection, Terms, highest_first, no
 from triune.bn._goals import Goals
 from triune.bn._links import Floats, Links, scatter
 from triune.bn._modes import Uses
+from triune.bn._truth import literal, truth_of
 
 
 def truth_vector(links: Links, truth: Mapping[str, float]) -> Floats:
-    """τ over ``links.propositions``: each proposition's truth value, 0 where none is given."""
+    """τ over ``links.propositions``: each proposition's truth value, 0 where none is given.
+
+    A proposition written ``"not p"`` has 1 − τ(p).
+    """
     index = links.proposition_index
     tau = np.zeros(len(links.propositions))
     known = [(index[p], v) for p, v in truth.items() if p in index]
     if known:
         positions, values = zip(*known, strict=True)
         tau[list(positions)] = values
+    for j, name in enumerate(links.propositions):
+        if literal(name)[1]:
+            tau[j] = truth_of(name, truth)
     return tau
 
 
@@ -41,7 +48,7 @@ def goal_vectors(
     """
     index = links.proposition_index
     size = len(links.propositions)
-    achieved = {p for p in goals.once_only if truth.get(p, 0.0) >= 1.0}
+    achieved = {p for p in goals.once_only if truth_of(p, truth) >= 1.0}
     wanted = [p for p in goals.permanent | (goals.once_only - achieved) if p in index]
     g = np.zeros(size)
     g[[index[p] for p in wanted]] = _strengths(goals, wanted, truth)

@@ -6,6 +6,7 @@ from collections.abc import Iterable, Mapping
 
 from triune._checks import finite
 from triune._limits import brief
+from triune.bn._truth import truth_of
 from triune.errors import ValidationError
 
 IMPORTANCE_LIMIT = 1e6
@@ -99,7 +100,7 @@ class Goals:
     def strength(self, goal: str, truth: Mapping[str, float]) -> float:
         """A goal's importance times its relevance's truth value in ``truth`` (extended)."""
         relevance = self.relevance.get(goal)
-        weight = 1.0 if relevance is None else truth.get(relevance, 0.0)
+        weight = 1.0 if relevance is None else truth_of(relevance, truth)
         return self.importance.get(goal, 1.0) * weight
 
     @property

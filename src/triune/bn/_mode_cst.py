@@ -83,7 +83,7 @@ class CstMode(CrispWorld, NetworkMode):
     ) -> BehaviorTerms:
         return cst_behavior_terms(links, y, alpha, inputs, carry)
 
-    def proposal(self, alpha_y: float, terms: BehaviorTerms) -> float:
+    def proposal(self, alpha_y: float, terms: BehaviorTerms, inputs: Any) -> float:
         return cst_sum(terms)
 
     def settle(self, raw: Floats, alpha: Floats, carry: Any, pi: float) -> Floats:

@@ -31,7 +31,7 @@ from triune.bn._modes import (
     Uses,
     register_mode,
 )
-from triune.bn._truth import truth_values
+from triune.bn._truth import truth_of, truth_values
 from triune.errors import ValidationError
 
 if TYPE_CHECKING:
@@ -51,13 +51,8 @@ class ExtendedInputs:
     e: Floats
 
 
-class ExtendedMode(NetworkMode):
-    """Dorer's extended behavior network (1999, 2004) over the spBN's links."""
-
-    name: ClassVar[str] = "extended"
-    syntax: ClassVar[FileSyntax] = FileSyntax(
-        truth_values=True, resources=True, expectations=True, goal_strengths=True
-    )
+class GradedWorld:
+    """Truth values in [0, 1], and behaviors that use resources: what extended networks share."""
 
     def truth_values(self, propositions: Iterable[str] | Mapping[str, float]) -> dict[str, float]:
         return truth_values(propositions, graded=True)
@@ -87,8 +82,17 @@ class ExtendedMode(NetworkMode):
                         f"{resources[resource]}: it could never run"
                     )
 
+
+class ExtendedMode(GradedWorld, NetworkMode):
+    """Dorer's extended behavior network (1999, 2004) over the spBN's links."""
+
+    name: ClassVar[str] = "extended"
+    syntax: ClassVar[FileSyntax] = FileSyntax(
+        truth_values=True, resources=True, expectations=True, goal_strengths=True
+    )
+
     def drop_achieved(self, goals: Goals, truth: Mapping[str, float]) -> list[str]:
-        return goals.drop_achieved([p for p in goals.once_only if truth.get(p, 0.0) >= 1.0])
+        return goals.drop_achieved([p for p in goals.once_only if truth_of(p, truth) >= 1.0])
 
     def inputs(
         self,

@@ -157,7 +157,7 @@ class NetworkMode(ABC):
     ) -> BehaviorTerms:
         """Behavior ``y``'s terms, link by link: :meth:`terms`'s values for ``y`` to the bit."""
 
-    def proposal(self, alpha_y: float, terms: BehaviorTerms) -> float:
+    def proposal(self, alpha_y: float, terms: BehaviorTerms, inputs: Any) -> float:
         """What a behavior's codelet proposes from its previous activation and its terms.
 
         The thesis' sum α_y + state + goals − protect + backward + forward − take, added in

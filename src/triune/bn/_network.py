@@ -328,6 +328,7 @@ class BehaviorNetwork:
             advice=dict(self._advice) or None,
             inputs=inputs,
             carried=carry,
+            carry=selection.carry,
         )
         self._step += 1
         self.events.publish(NetworkStepped, result.step, result=result)

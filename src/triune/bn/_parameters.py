@@ -14,6 +14,17 @@ PARAMETER_LIMIT = 1e6
 """The largest value φ, γ, δ, π and θ may take."""
 
 
+SYMBOLS = {
+    "phi": "φ",
+    "gamma": "γ",
+    "delta": "δ",
+    "pi": "π",
+    "theta": "θ",
+    "beta": "β",
+    "theta_reduction": "Δθ",
+}
+"""How messages write each parameter."""
+
 SOFT_FALSE = (
     "soft: false is Maes' network, now a mode of its own: give mode 'maes' instead "
     "(soft will be removed in the next release)"
@@ -53,6 +64,14 @@ class Parameters:
             behaviors; see ``docs/bn.md``).
         soft: Deprecated: ``False`` reads as ``mode=MAES``, with a warning; it is ``None``
             once read.
+        beta: Inertia β in [0, 1] of Dorer's network (``mode: dorer``): the share of its last
+            activation a behavior keeps.
+        theta_reduction: How much Dorer's network lowers a resource's threshold in a round
+            where a behavior asked for it, Δθ >= 0.
+
+    Other modes give their own defaults (:meth:`for_mode`; a file of the mode takes them):
+    CST's network φ = 0.05, γ = 0.2, δ = 0.05, θ = 1; Dorer's γ = 0.8, δ = 0.7, β = 0.5,
+    θ = 0.8, Δθ = 0.1.
     """
 
     phi: float = 0.1
@@ -62,6 +81,8 @@ class Parameters:
     theta: float = 1.0
     soft: bool | None = None
     mode: NetworkMode = field(default_factory=lambda: network_mode("spbn"))
+    beta: float = 0.5
+    theta_reduction: float = 0.1
 
     def __post_init__(self) -> None:
         rules = {
@@ -70,12 +91,15 @@ class Parameters:
             "delta": (0.0, True),
             "pi": (0.0, False),
             "theta": (0.0, True),
+            "theta_reduction": (0.0, True),
         }
         for name, (low, inclusive) in rules.items():
             value = finite(
                 getattr(self, name), "parameters", name, low, PARAMETER_LIMIT, above=not inclusive
             )
             object.__setattr__(self, name, value)
+        beta = finite(self.beta, "parameters", "beta", 0.0, 1.0)
+        object.__setattr__(self, "beta", beta)
         if not isinstance(self.mode, NetworkMode):
             raise ValidationError(
                 f"parameters: mode must be a NetworkMode (one of {', '.join(modes())}: "
@@ -101,13 +125,15 @@ class Parameters:
         """``mode``'s parameters: ``values``, else the mode's own defaults, else the thesis'.
 
         >>> Parameters.for_mode(network_mode("cst"), theta=0.5).describe()
-        'φ=0.05 γ=0.2 δ=0.05 π=0.5 θ=0.5 cst'
+        'φ=0.05 γ=0.2 δ=0.05 θ=0.5 cst'
         """
         given: dict[str, Any] = {**mode.defaults, **values}
         return cls(**given, mode=mode)
 
     def describe(self) -> str:
-        """The parameters in one line, for messages: ``φ=0.1 γ=0.01 δ=0.02 π=0.5 θ=1``."""
-        text = f"φ={self.phi:g} γ={self.gamma:g} δ={self.delta:g} π={self.pi:g} θ={self.theta:g}"
+        """The mode's parameters in one line, for messages: ``φ=0.1 γ=0.01 δ=0.02 π=0.5 θ=1``."""
+        text = " ".join(
+            f"{SYMBOLS[name]}={getattr(self, name):g}" for name in self.mode.syntax.parameters
+        )
         word = self.mode.describe()
         return f"{text} {word}" if word else text

@@ -39,6 +39,7 @@ class StepResult:
         inputs: What the step read of the state, the goals and the advice (the mode's inputs).
         carried: What the step started from beyond the activations, for a mode that carries
             state from step to step (``None`` for the others).
+        carry: What the step hands the next one, for such a mode.
     """
 
     step: int
@@ -59,6 +60,7 @@ class StepResult:
     advice: Mapping[str, float] | None = None
     inputs: Any = None
     carried: Any = None
+    carry: Any = None
 
     def activation_of(self, name: str) -> float:
         """The activation of behavior ``name`` at the end of the step."""

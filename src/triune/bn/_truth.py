@@ -46,3 +46,20 @@ def truth_values(
                 "extended network (mode: extended)"
             )
     return values
+
+
+NEGATION = "not "
+"""In an extended or Dorer network ``"not p"`` is the negation of ``p``: its truth is 1 − τ(p)."""
+
+
+def literal(name: str) -> tuple[str, bool]:
+    """``"not p"`` as ``("p", True)``; any other name as itself, not negated."""
+    rest = name[len(NEGATION) :].strip() if name.startswith(NEGATION) else ""
+    return (rest, True) if rest else (name, False)
+
+
+def truth_of(name: str, truth: Mapping[str, float]) -> float:
+    """τ of a proposition in ``truth``, ``"not p"`` read as 1 − τ(p)."""
+    base, negated = literal(name)
+    value = truth.get(base, 0.0)
+    return 1.0 - value if negated else value
