@@ -17,7 +17,7 @@ from typing import Any
 
 import pytest
 
-from triune.bn import DORER, BehaviorNetwork, StepResult, load_network
+from triune.bn import DORER, BehaviorNetwork, StepResult, explain, load_network
 from triune.errors import ValidationError
 
 HERE = Path(__file__).parent / "kdo"
@@ -128,3 +128,50 @@ def test_a_behavior_that_needs_units_the_network_lacks_is_refused(tmp_path: Path
     path.write_text(json.dumps(network))
     with pytest.raises(ValidationError, match="could never run"):
         load_network(path)
+
+
+def test_explain_gives_each_goal_s_strongest_link_and_every_spreading() -> None:
+    net = load_network(HERE / "conflictor_links.json").network
+    result = net.step()
+    why = explain(net, result, "UNDOES_HALF")
+    (take,) = why.contributions
+    assert (take.term, take.source, take.proposition) == ("take", "NEEDS_HALF", "p2")
+    assert take.amount == pytest.approx(-0.7 * 0.5 * 0.5 * 0.5)
+    assert why.terms["take"] == pytest.approx(0.0875)
+    assert why.reason.startswith("did not run (spread 1: α = -0.0875")
+    assert why.reason.count("spread ") == len(result.carry.spreads) == 1
+
+
+def test_a_decision_spreads_again_until_something_runs(tmp_path: Path) -> None:
+    """A = 0.8·0.25 = 0.2 < θ = 0.5 at the first spreading; 0.5·0.2 + 0.2 = 0.3 at the second
+    (the threshold now 0.5 − 0.1 = 0.4), 0.35 at the third (0.3), which runs."""
+    path = tmp_path / "slow.json"
+    path.write_text(
+        json.dumps(
+            {
+                "mode": "dorer",
+                "parameters": {"theta": 0.5},
+                "resources": {"hands": 1},
+                "behaviors": [{"name": "A", "add": ["g"], "uses": {"hands": 1}}],
+                "goals": {"permanent": ["g"], "importance": {"g": 0.25}},
+            }
+        )
+    )
+    result = load_network(path).network.step()
+    assert [spread[0][0] for spread in result.carry.spreads] == pytest.approx([0.2, 0.3, 0.35])
+    assert [spread[1] for spread in result.carry.spreads] == [(), (), (0,)]
+    assert result.ran == ("A",) and result.activation_of("A") == pytest.approx(0.35)
+    assert result.theta == pytest.approx(0.2)  # asked three times: 0.5 − 3 · 0.1
+
+
+def test_extended_networks_read_negated_propositions() -> None:
+    from triune.bn import EXTENDED, Behavior, BehaviorNetwork, Goals, Parameters
+
+    rest = Behavior("REST", ["not busy"], [], ["rested"], [])
+    net = BehaviorNetwork(
+        [rest], Parameters(mode=EXTENDED), state={"busy": 0.25}, goals=Goals(["rested"])
+    )
+    result = net.step()
+    assert result.terms.executability is not None
+    assert float(result.terms.executability[0]) == pytest.approx(0.75)  # 1 − τ(busy)
+    assert float(result.terms.state[0]) == pytest.approx(0.1 * 0.75)  # φ / 1 / 1 · τ(not busy)

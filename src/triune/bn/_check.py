@@ -19,6 +19,7 @@ from typing import Any
 from triune.bn._behavior import Behavior
 from triune.bn._files import TOP_KEYS, parse_network, read_network_data
 from triune.bn._scenario import GOAL_KEYS, Scenario
+from triune.bn._truth import NEGATION, literal, truth_of
 from triune.errors import FileFormatError
 
 CONTEXT_KEYS = ("mode", "resources")
@@ -184,10 +185,15 @@ def network_warnings(scenario: Scenario, data: Any = None) -> list[NetworkWarnin
     network = scenario.network
     behaviors = network.behaviors
     goals = network.goals
+    negations = network.mode.syntax.negations
     initial = set(network.state)
     for event in scenario.timeline:
         initial |= set(event.set)
-    added = {p for b in behaviors for p in b.add}
+    makes = [_made_true(b, negations) for b in behaviors]
+    if negations:  # "not p" holds at the start unless p is wholly true
+        named = _mentions(scenario, None)
+        initial |= {n for n in named if literal(n)[1] and truth_of(n, network.truth) > 0}
+    added = {p for made in makes for p in made}
     deleted = {p for b in behaviors for p in b.delete}
     goal_names = goals.permanent | goals.once_only | goals.protected
     for event in scenario.timeline:
@@ -204,7 +210,7 @@ def network_warnings(scenario: Scenario, data: Any = None) -> list[NetworkWarnin
                 f"{p}: {what} that no behavior adds and that is not true at the start",
             )
         )
-    reachable = _reachable(behaviors, initial)
+    reachable = _reachable(behaviors, makes, initial)
     for b in behaviors:
         missing = sorted(set(b.preconditions) - reachable)
         if missing:
@@ -236,6 +242,11 @@ def network_warnings(scenario: Scenario, data: Any = None) -> list[NetworkWarnin
                 NetworkWarning("unused_resource", r, f"{r}: a resource that no behavior uses")
             )
     counts = _mentions(scenario, data)
+    if negations:  # "not p" names p
+        merged: Counter[str] = Counter()
+        for name, times in counts.items():
+            merged[literal(name)[0]] += times
+        counts = merged
     for p in sorted(name for name, n in counts.items() if n == 1):
         hint = ""
         if len(counts) <= MOST_NAMES_COMPARED:  # each against all: a bound keeps it quick
@@ -250,10 +261,19 @@ def network_warnings(scenario: Scenario, data: Any = None) -> list[NetworkWarnin
     return found
 
 
-def _reachable(behaviors: Sequence[Behavior], initial: set[str]) -> set[str]:
+def _made_true(b: Behavior, negations: bool) -> list[str]:
+    """What a behavior makes true: its adds, and with negations ``"not p"`` for each delete p."""
+    if not negations:
+        return list(b.add)
+    return [*b.add, *(NEGATION + p if not literal(p)[1] else literal(p)[0] for p in b.delete)]
+
+
+def _reachable(
+    behaviors: Sequence[Behavior], makes: Sequence[Sequence[str]], initial: set[str]
+) -> set[str]:
     """Every proposition that could ever be true, deletes aside, from ``initial``.
 
-    A behavior whose preconditions are all reachable adds its add list; each proposition is
+    A behavior whose preconditions are all reachable makes ``makes`` true; each proposition is
     taken up once, and each behavior counts down its missing preconditions (linear in the
     links, for networks of any size).
     """
@@ -266,7 +286,7 @@ def _reachable(behaviors: Sequence[Behavior], initial: set[str]) -> set[str]:
             waiting.setdefault(p, []).append(i)
     reachable: set[str] = set()
     todo = list(initial)
-    todo.extend(p for b, n in zip(behaviors, missing, strict=True) if n == 0 for p in b.add)
+    todo.extend(p for made, n in zip(makes, missing, strict=True) if n == 0 for p in made)
     while todo:
         p = todo.pop()
         if p in reachable:
@@ -275,7 +295,7 @@ def _reachable(behaviors: Sequence[Behavior], initial: set[str]) -> set[str]:
         for i in waiting.get(p, ()):
             missing[i] -= 1
             if missing[i] == 0:
-                todo.extend(behaviors[i].add)
+                todo.extend(makes[i])
     return reachable
 
 

@@ -319,9 +319,9 @@ def cst_terms(links: Links, alpha: Floats, inputs: CstInputs, carry: CstCarry | 
         forward,
         take,
         raw,
-        updated,
+        np.maximum(raw, 0.0),
         1.0,
-        updated.copy(),
+        updated,
     )
 
 

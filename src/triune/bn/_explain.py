@@ -36,6 +36,10 @@ class Explanation:
     candidates: list[tuple[str, float]] = field(default_factory=list)
     executability: float | None = None
     ran: list[str] = field(default_factory=list)
+    inertia: float = 1.0
+    """How much of its last activation the raw sum keeps (1 in the thesis' network)."""
+    normalized: bool = True
+    """Whether the mode scales activations to a total of n·π."""
 
     def to_json(self) -> dict[str, Any]:
         """The explanation as JSON data."""
@@ -67,6 +71,9 @@ class Explanation:
         """A readable account."""
         lines = [f"{self.behavior} at step {self.step}", ""]
         lines.append(f"  activation after step {self.step - 1:<6} {self.previous:12.6g}")
+        if self.inertia != 1.0:
+            kept = self.previous * self.inertia
+            lines.append(f"  × {self.inertia:g} (what the raw sum keeps of it)  {kept:12.6g}")
         signs = {
             "state": "+",
             "goals": "+",
@@ -86,7 +93,10 @@ class Explanation:
         lines.append(f"  = raw                          {self.raw:12.6g}")
         if self.clamped != self.raw:
             lines.append(f"  clamped at 0                   {self.clamped:12.6g}")
-        if self.scale != 1.0:
+        if not self.normalized:
+            if self.scaled != self.clamped:
+                lines.append(f"  updated as this mode does      {self.scaled:12.6g}")
+        elif self.scale != 1.0:
             lines.append(
                 f"  × {self.scale:.6g} (total {self.total:.6g} > n·π = {self.ceiling:.6g})"
                 f"{'':<4}{self.scaled:12.6g}"
@@ -177,4 +187,6 @@ def _explanation(
         candidates=candidates,
         executability=None if t.executability is None else float(t.executability[y]),
         ran=list(result.ran),
+        inertia=network.mode.inertia(network.parameters),
+        normalized=network.mode.normalizes,
     )

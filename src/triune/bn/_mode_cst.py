@@ -50,6 +50,10 @@ class CstMode(CrispWorld, NetworkMode):
     syntax: ClassVar[FileSyntax] = FileSyntax(parameters=("phi", "gamma", "delta", "theta"))
     defaults: ClassVar[Mapping[str, float]] = CST_DEFAULTS
     carries: ClassVar[bool] = True
+    normalizes: ClassVar[bool] = False
+
+    def inertia(self, parameters: Any) -> float:
+        return 0.0  # CST's raw sum leaves the last activation to its update
 
     def drop_achieved(self, goals: Goals, truth: Mapping[str, float]) -> list[str]:
         return []  # CST reads a once-only goal as a goal, and never drops it

@@ -64,9 +64,14 @@ class DorerMode(GradedWorld, NetworkMode):
         resources=True,
         expectations=True,
         goal_strengths=True,
+        negations=True,
     )
     defaults: ClassVar[Mapping[str, float]] = DORER_DEFAULTS
     carries: ClassVar[bool] = True
+    normalizes: ClassVar[bool] = False
+
+    def inertia(self, parameters: Any) -> float:
+        return float(parameters.beta)
 
     def drop_achieved(self, goals: Goals, truth: Mapping[str, float]) -> list[str]:
         return goals.drop_achieved([p for p in goals.once_only if truth_of(p, truth) >= 1.0])

@@ -88,7 +88,7 @@ class ExtendedMode(GradedWorld, NetworkMode):
 
     name: ClassVar[str] = "extended"
     syntax: ClassVar[FileSyntax] = FileSyntax(
-        truth_values=True, resources=True, expectations=True, goal_strengths=True
+        truth_values=True, resources=True, expectations=True, goal_strengths=True, negations=True
     )
 
     def drop_achieved(self, goals: Goals, truth: Mapping[str, float]) -> list[str]:

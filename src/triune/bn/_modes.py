@@ -49,6 +49,7 @@ class FileSyntax:
         resources: The file may declare resources, and behaviors ``uses``.
         expectations: Behaviors may give their effects expectations.
         goal_strengths: Goals may have importance and relevance.
+        negations: A proposition written ``"not p"`` is the negation of ``p``.
     """
 
     parameters: tuple[str, ...] = THESIS_PARAMETERS
@@ -56,6 +57,7 @@ class FileSyntax:
     resources: bool = False
     expectations: bool = False
     goal_strengths: bool = False
+    negations: bool = False
 
 
 class ExplainedNetwork(Protocol):
@@ -88,6 +90,8 @@ class NetworkMode(ABC):
     """What the mode's files may say."""
     defaults: ClassVar[Mapping[str, float]] = {}
     """Parameters a file of the mode takes when it does not give them (else the thesis')."""
+    normalizes: ClassVar[bool] = True
+    """Whether a step scales the activations down to a total of n·π (Expression 4.9)."""
     carries: ClassVar[bool] = False
     """Whether a step reads what the last step carried over (:meth:`carried`), beyond the
     activations and θ_now."""
@@ -165,6 +169,10 @@ class NetworkMode(ABC):
         """
         state, goals, protect, backward, forward, take = terms
         return alpha_y + state + goals - protect + backward + forward - take
+
+    def inertia(self, parameters: Any) -> float:
+        """How much of its last activation a behavior's raw sum keeps (1: all of it)."""
+        return 1.0
 
     def settle(self, raw: Floats, alpha: Floats, carry: Any, pi: float) -> Floats:
         """The activations the selection reads, from every codelet's proposal (Expression 4.9)."""
