@@ -175,3 +175,24 @@ def test_extended_networks_read_negated_propositions() -> None:
     assert result.terms.executability is not None
     assert float(result.terms.executability[0]) == pytest.approx(0.75)  # 1 − τ(busy)
     assert float(result.terms.state[0]) == pytest.approx(0.1 * 0.75)  # φ / 1 / 1 · τ(not busy)
+
+
+def test_a_simulated_not_p_effect_makes_p_false(tmp_path: Path) -> None:
+    from triune.bn import Simulation
+
+    path = tmp_path / "rest.json"
+    path.write_text(
+        json.dumps(
+            {
+                "mode": "dorer",
+                "behaviors": [
+                    {"name": "STOP", "add": ["not busy", "rested"], "delete": ["not calm"]}
+                ],
+                "state": {"busy": 1.0},
+                "goals": {"permanent": ["rested"]},
+            }
+        )
+    )
+    step = Simulation(load_network(path)).step()
+    assert step.result.ran == ("STOP",)
+    assert step.truth_after == {"rested": 1.0, "calm": 1.0}  # busy is 0 now, calm made true

@@ -289,22 +289,19 @@ class BehaviorNetwork:
         )
         with np.errstate(over="ignore", invalid="ignore"):
             terms = mode.terms(links, alpha, inputs, carry)
-        if not np.isfinite(terms.scaled).all():
-            raise StateError(
-                f"behavior network: activations overflowed at step {self._step} "
-                f"(parameters {self._parameters.describe()}); use smaller φ, δ, θ or a larger γ"
+            self._check_finite(terms.scaled)
+            uses, amounts = self._resource_uses(links)
+            selection = mode.select(
+                terms.scaled,
+                inputs,
+                self._theta_now,
+                self._parameters.theta,
+                uses,
+                amounts,
+                carry,
+                terms.raw,
             )
-        uses, amounts = self._resource_uses(links)
-        selection = mode.select(
-            terms.scaled,
-            inputs,
-            self._theta_now,
-            self._parameters.theta,
-            uses,
-            amounts,
-            carry,
-            terms.raw,
-        )
+            self._check_finite(selection.activation)
         self._carry = (links.names, selection.carry)
         selection.activation.flags.writeable = False  # the next step's α(t−1), shared
         self._alpha, self._fresh = (links.names, selection.activation), False
@@ -333,6 +330,18 @@ class BehaviorNetwork:
         self._step += 1
         self.events.publish(NetworkStepped, result.step, result=result)
         return result
+
+    def _check_finite(self, activation: Floats) -> None:
+        if not np.isfinite(activation).all():
+            advice = (
+                "use smaller φ, δ, θ or a larger γ"
+                if self.mode.normalizes
+                else f"mode {self.mode.name} does not normalize: smaller γ and δ keep it bounded"
+            )
+            raise StateError(
+                f"behavior network: activations overflowed at step {self._step} "
+                f"(parameters {self._parameters.describe()}); {advice}"
+            )
 
     def _activations(self) -> dict[str, float]:
         """Every activation by name, rebuilt from the last step's vector when it is newer."""

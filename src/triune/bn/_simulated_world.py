@@ -13,7 +13,7 @@ from __future__ import annotations
 from triune.bn._codelets import NetworkBinding
 from triune.bn._scenario import Scenario
 from triune.bn._simulation import WorldAnswers
-from triune.bn._truth import state_set
+from triune.bn._truth import effect_changes, state_set
 from triune.core import Codelet, Group
 
 
@@ -51,10 +51,12 @@ class SimulatedWorld(Codelet):
         if not due:
             return
         truth = dict(self._mode.truth_of(self.read(f"{prefix}.state")))
+        negations = self._mode.syntax.negations
         for name in due:  # as the engine's update_state: the add list, then the delete list
             behavior = self._behaviors[name]
-            truth.update(self._mode.truth_values(behavior.add))
-            for proposition in state_set(behavior.delete):
+            made_true, made_false = effect_changes(behavior.add, behavior.delete, negations)
+            truth.update(self._mode.truth_values(made_true))
+            for proposition in state_set(made_false):
                 truth.pop(proposition, None)
             truth = {p: v for p, v in truth.items() if v > 0.0}
         self.write(f"{prefix}.state", self._mode.state_value(truth))

@@ -15,6 +15,7 @@ from triune._checks import whole
 from triune._seeding import derive_rng
 from triune.bn._scenario import Effect, Scenario
 from triune.bn._step_result import StepResult
+from triune.bn._truth import effect_changes
 
 
 @dataclass(frozen=True)
@@ -72,7 +73,7 @@ class Simulation:
     the step that selected it (0: at the end of that very step). Effects due at the same step
     happen in the order the behaviors were selected. In an extended network every behavior
     that ran has its effects so (each drawn on its own); an add makes its proposition's
-    truth value 1, a delete 0.
+    truth value 1, a delete 0 (in a mode with negations, ``"not p"`` the other way).
 
     Args:
         scenario: The scenario (its network is stepped and its state changed).
@@ -90,9 +91,11 @@ class Simulation:
         due = self._answers.due(result.step, result.ran)  # extended: all that ran
         if due:
             by_name = {b.name: b for b in network.behaviors}
+            negations = network.mode.syntax.negations
             for name in due:
                 behavior = by_name[name]
-                network.update_state(set=behavior.add, unset=behavior.delete)
+                made_true, made_false = effect_changes(behavior.add, behavior.delete, negations)
+                network.update_state(set=made_true, unset=made_false)
         truth = network.mode.step_truth(network.truth)
         return SimulatedStep(result, network.state, tuple(due), truth)
 

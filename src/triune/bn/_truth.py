@@ -63,3 +63,24 @@ def truth_of(name: str, truth: Mapping[str, float]) -> float:
     base, negated = literal(name)
     value = truth.get(base, 0.0)
     return 1.0 - value if negated else value
+
+
+def effect_changes(
+    add: Iterable[str], delete: Iterable[str], negations: bool
+) -> tuple[list[str], list[str]]:
+    """What a behavior's effects make true and what false, in the world's propositions.
+
+    With ``negations`` an add ``"not p"`` makes p false and a delete ``"not p"`` makes p true;
+    without, every name is a proposition of its own.
+    """
+    if not negations:
+        return list(add), list(delete)
+    made_true: list[str] = []
+    made_false: list[str] = []
+    for name in add:
+        base, negated = literal(name)
+        (made_false if negated else made_true).append(base)
+    for name in delete:
+        base, negated = literal(name)
+        (made_true if negated else made_false).append(base)
+    return made_true, made_false

@@ -18,6 +18,7 @@ from triune.experiments import (
     glas_strong,
     glas_tasks,
     kitchen,
+    maes_robot,
 )
 from triune.experiments._registry import (
     REGISTRY,
@@ -53,6 +54,7 @@ __all__ = [
     "glas_strong",
     "glas_tasks",
     "kitchen",
+    "maes_robot",
     "register",
     "render_markdown",
     "reproduce",
