@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+import re
 import threading
 from pathlib import Path
 from typing import Any
@@ -22,7 +23,7 @@ from triune.experiments import (
     Progress,
     reproduce,
 )
-from triune.experiments._registry import prose_problems
+from triune.experiments._prose import prose_problems, unsourced_numbers
 
 QUIET = Progress(enabled=False)
 
@@ -387,3 +388,35 @@ def test_a_summary_with_a_placeholder_left_or_a_doubled_word_is_refused() -> Non
         doubled.validate("x")
     fine = Outcome('Written `{"served": 1}`; the tree is `L L R`, and a table | L | L |.', {})
     assert prose_problems(fine.summary) == []
+
+
+def test_a_number_in_prose_that_the_results_do_not_hold_is_refused() -> None:
+    check = Check("meals", 4.0, 3.9, True, "within 0.2")
+    numbers = {"rows": [{"share": 0.153, "steps": 21}], "limit": 300, "seeds": [1, 2, 3]}
+    good = "In 3 seeds it was hungry 15.3% of the time and done by step 21 (limit 300, 3.9 meals)."
+    Outcome(good, numbers, checks=[check]).validate("x")
+    stale = Outcome("It was hungry 16.0% of the time.", numbers, checks=[check])
+    with pytest.raises(ExperimentError, match=r"says 16\.0%, which no number"):
+        stale.validate("x")
+    # cited figures, tables, sections and years are not results; code spans are not prose
+    cited = "Figures 4.7 and 4.8, Table 5.1 and section 6.3 (Maes 1989); `N = 7`."
+    assert unsourced_numbers(cited, [{}]) == []
+    assert unsourced_numbers("0.2 and 0.12", [{"a": 0.1234}]) == ["0.2"]  # 0.12 ← 0.1234
+
+
+@pytest.mark.over_budget(reason="runs the quick configuration of every default experiment, ~20 s")
+def test_the_whole_quick_report_is_finished_prose_whose_numbers_are_its_results(
+    tmp_path: Path,
+) -> None:
+    """Every experiment that runs by default, rendered into one report: no placeholder left
+    unformatted, no word doubled, and no number in its prose that results.json does not hold
+    (run dates, versions and wall times aside: the report's header and the time each took)."""
+    target = tmp_path / "report"
+    reproduce([], target, seed=0, quick=True, progress=QUIET)
+    text = (target / "report.md").read_text()
+    results = json.loads((target / "results.json").read_text())
+    assert prose_problems(text) == []
+    body = text.split("\n## ", 1)[1]  # past the header (date, versions, the command)
+    body = re.sub(r"\(\d+(?:\.\d+)? s\)|took [\d.]+ s|[\d.]+ s\b", " ", body)
+    assert unsourced_numbers(body, [results]) == []
+    assert all(e["status"] != "failed" for e in results["experiments"].values())

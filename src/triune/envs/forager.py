@@ -23,6 +23,10 @@ HUNGRY_AT = 0.5
 """The hunger from which the forager counts as hungry (and a proposition as true)."""
 
 
+FORAGING_EFFORT = 1.5
+"""Foraging spends this many times the energy exploring does."""
+
+
 @dataclass
 class ForagerWorld:
     """A seeded world of hunger, energy and food.
@@ -106,7 +110,7 @@ class ForagerWorld:
                 self.exploring = not foraging
                 found = self.find_foraging if foraging else self.find_exploring
                 self.food = self.food or chance < found
-                spent = self.effort * (1.5 if foraging else 1.0)
+                spent = self.effort * (FORAGING_EFFORT if foraging else 1.0)
                 self.energy = max(0.0, round(self.energy - spent, 12))
             elif behavior == "EAT" and self.food:
                 self.meals.append((self.tick, self.hunger))

@@ -160,6 +160,7 @@ def numbers(a: Aggregate, seeds: list[int], budget: int, task_seeds: list[int]) 
         a.share,
     )
     return {
+        "literature": [list(row) for row in LITERATURE],
         "figure_6_2": {
             "seeds": seeds,
             "iterations": iterations,

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import builtins
 import importlib
-import re
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -16,6 +15,7 @@ import numpy as np
 from triune._parallel import Mapper
 from triune._progress import Progress, Task
 from triune.errors import ExperimentError
+from triune.experiments._prose import prose_problems, unsourced_numbers
 
 
 @dataclass(frozen=True)
@@ -146,22 +146,13 @@ class Outcome:
         problems = prose_problems(self.summary)
         if problems:
             raise ExperimentError(f"experiment {experiment!r}: its summary has {problems[0]}")
-
-
-_CODE = re.compile(r"```.*?```|`[^`\n]*`", re.DOTALL)
-_PLACEHOLDER = re.compile(r"\{[A-Za-z_][\w.\[\]'\"]*(?:![rsa])?(?::[^{}\n]*)?\}")
-_DOUBLED = re.compile(r"\b([A-Za-z]{2,})\s+\1\b", re.IGNORECASE)
-
-
-def prose_problems(markdown: str) -> list[str]:
-    """What is unfinished in ``markdown``'s prose (code spans and blocks aside).
-
-    A placeholder left unformatted (an f-string without its ``f``) and a word twice in a row.
-    """
-    prose = _CODE.sub(" ", markdown)
-    found = [f"an unformatted placeholder {m.group(0)}" for m in _PLACEHOLDER.finditer(prose)]
-    found += [f"a doubled word {m.group(0)!r}" for m in _DOUBLED.finditer(prose)]
-    return found
+        checked = [[c.reference, c.ours, c.note] for c in self.checks]
+        stray = unsourced_numbers(self.summary, [self.numbers, checked])
+        if stray:
+            raise ExperimentError(
+                f"experiment {experiment!r}: its summary says {', '.join(stray[:5])}, which no "
+                "number of its results or its checks gives (write prose from the results)"
+            )
 
 
 @dataclass

@@ -69,6 +69,7 @@ def run(context: Context) -> Outcome:
             "runs": runs,
             "models": COST_MODELS,
             "thesis_menu": {
+                "options": [9, 36],
                 "main": reach(9),
                 "do_9": reach(9),
                 "do_36": reach(36),

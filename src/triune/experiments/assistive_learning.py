@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from triune.assistive.users import (
+    MAIN_MENU_OPTIONS,
     SHIPPED_PROFILES,
     SIMULATED_AGENTS,
     shipped_profile,
@@ -95,12 +96,24 @@ def run(context: Context) -> Outcome:
     if plt is not None:
         figures.append(curves_figure(plt, context, runs, wants, CHANGE_DAY))
     level = _seeds_not_ahead(runs)
-    text = _text(table, adapted, bits, len(seeds), days, level)
+    interface = {
+        "bci_accuracy": first.bci_accuracy,
+        "menu_options": MAIN_MENU_OPTIONS,
+        "bits_per_selection": bits,
+        "bits_when_sure": wolpaw_bits(1.0),
+        "wants_per_day": wants,
+    }
+    gaps = _gaps(table)
+    text = _text(table, adapted, interface, gaps, len(seeds), days, level)
     numbers = {
         "days": days,
         "seeds": seeds,
         "wants_per_day": wants,
         "bits_per_selection": bits,
+        "interface": interface,
+        "gaps_last_7_days": gaps,
+        "change_day": CHANGE_DAY,
+        "recovered_share": RECOVERED,
         "table": table,
         "adaptation_days": adapted,
         "seeds_learning_not_ahead_of_markov1": level,
@@ -227,14 +240,31 @@ def _checks(table: dict[str, dict[str, Any]], seeds: int, days: int) -> list[Che
     ]
 
 
+def _gaps(table: dict[str, dict[str, Any]]) -> dict[str, dict[str, float]]:
+    """Per user, learning's accept rate in the last 7 days less markov1's and the thesis'."""
+
+    def last(profile: str, agent: str) -> float:
+        return float(table[profile][agent]["accept_rate_last_7_days"])
+
+    return {
+        p: {
+            "learning_less_markov1": last(p, "learning") - last(p, "markov1"),
+            "learning_less_thesis": last(p, "learning") - last(p, "thesis"),
+        }
+        for p in SHIPPED_PROFILES
+    }
+
+
 def _text(
     table: dict[str, dict[str, Any]],
     adapted: dict[str, int | None],
-    bits: float,
+    interface: dict[str, Any],
+    gaps: dict[str, dict[str, float]],
     seeds: int,
     days: int,
     level: dict[str, int],
 ) -> str:
+    i = interface
     rows = []
     for p in SHIPPED_PROFILES:
         for a in AGENTS:
@@ -244,33 +274,33 @@ def _text(
                 f"{r['interactions_per_want']:.2f} | {r['interactions_per_want_last_7_days']:.2f} |"
             )
     return (
-        f"Each shipped user lived {days} days of 8 wants, {seeds} seeds each, at 90% "
-        "interface accuracy, helped by each agent in turn on the same wants and the same "
+        f"Each shipped user lived {days} days of {i['wants_per_day']} wants, {seeds} seeds each, "
+        f"at {i['bci_accuracy']:.0%} interface accuracy, helped by each agent in turn on the "
+        "same wants and the same "
         "errors. The learning agent is GLAS learning the routine from the last 14 days, once "
         "a day, its prediction entering the thesis' network as goal energy for the predicted "
         "want's DO behaviors; the network deliberates along the path to it. No profile has "
-        f"an agenda. At 90% accuracy each selection on a 9-option menu carries {bits:.2f} "
-        "bits (Wolpaw's formula), against log2 9 = 3.17 for a sure one.\n\n"
+        f"an agenda. At {i['bci_accuracy']:.0%} accuracy each selection on a "
+        f"{i['menu_options']}-option menu carries {i['bits_per_selection']:.2f} bits (Wolpaw's "
+        f"formula), against log2 {i['menu_options']} = {i['bits_when_sure']:.2f} for a sure "
+        "one.\n\n"
         "| user | agent | accept rate | last 7 days | interactions a want | last 7 days |\n"
         "|---|---|---:|---:|---:|---:|\n"
         + "\n".join(rows)
         + "\n\n"
-        + _findings(table, adapted, level, seeds)
+        + _findings(gaps, adapted, level, seeds)
     )
 
 
 def _findings(
-    table: dict[str, dict[str, Any]],
+    gaps: dict[str, dict[str, float]],
     adapted: dict[str, int | None],
     level: dict[str, int],
     seeds: int,
 ) -> str:
-    def last(profile: str, agent: str) -> float:
-        return float(table[profile][agent]["accept_rate_last_7_days"])
-
     parts = []
     for p in SHIPPED_PROFILES:
-        gap = last(p, "learning") - last(p, "markov1")
+        gap = gaps[p]["learning_less_markov1"]
         versus = (
             f"learning is ahead of markov1 by {gap:.3f}"
             if gap > 0
@@ -281,7 +311,7 @@ def _findings(
         parts.append(
             f"On **{p}**, in the last 7 days, {versus} (learning is not ahead on {level[p]} of "
             f"{seeds} seeds), and learning is "
-            f"{last(p, 'learning') - last(p, 'thesis'):+.3f} against the thesis' agent."
+            f"{gaps[p]['learning_less_thesis']:+.3f} against the thesis' agent."
         )
     if adapted:
 

@@ -78,6 +78,7 @@ def run(context: Context) -> Outcome:
         "seeds": seeds,
         "cycles_per_seed": cycles,
         "behavior_urge": BEHAVIOR_URGE,
+        "comfort": COMFORT,
         "spotlight_consistent_share": consistent / total_cycles,
         "spotlight_share_perception_mean": float(np.mean(share)),
         "spotlight_share_perception_std": float(np.std(share)),

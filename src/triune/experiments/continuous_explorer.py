@@ -15,8 +15,20 @@ import numpy as np
 from triune.bn import Parameters
 from triune.bn.forager import FORAGER_KINDS, forager_network
 from triune.envs import ForagerWorld
-from triune.envs.forager import HUNGRY_AT
+from triune.envs.forager import FORAGING_EFFORT, HUNGRY_AT
 from triune.experiments._registry import Check, Context, Outcome, register
+
+_DEFAULT = ForagerWorld()
+WORLD = {
+    "hunger_rate": _DEFAULT.hunger_rate,
+    "find_exploring": _DEFAULT.find_exploring,
+    "find_foraging": _DEFAULT.find_foraging,
+    "effort_exploring": _DEFAULT.effort,
+    "effort_foraging": _DEFAULT.effort * FORAGING_EFFORT,
+    "rest": _DEFAULT.rest,
+    "true_from": HUNGRY_AT,
+}
+"""The forager world's constants, as the report states them."""
 
 NAMES = {"maes": "Maes", "spbn": "spBN", "extended": "extended"}
 GAMMAS = (0.01, 0.05, 0.2)
@@ -109,12 +121,31 @@ def run(context: Context) -> Outcome:
             reference_source="ours",
         ),
     ]
-    text = (
-        f"Three networks drove the same seeded worlds ({len(seeds)} seeds, {ticks} ticks): "
-        "hunger grows by 0.05 a tick; exploring finds food with probability 0.15 and spends "
-        "0.08 energy, foraging finds it with 0.5 and spends 0.12, resting restores 0.25. The "
-        "extended network reads hunger and energy as truth values; the spBN and Maes' see a "
-        "proposition true from 0.5. φ = 0.1, δ = 0.02, π = 0.5 (the thesis'); γ and θ swept. "
+    text = _text(len(seeds), ticks, rows) + _finding(
+        rows, best_ext, best_spbn, thesis_ext, thesis_spbn
+    )
+    parameters = {"phi": Parameters().phi, "delta": Parameters().delta, "pi": Parameters().pi}
+    numbers = {
+        "seeds": seeds,
+        "ticks": ticks,
+        "world": WORLD,
+        "parameters": parameters,
+        "rows": rows,
+    }
+    return Outcome(summary=text, numbers=numbers, checks=checks)
+
+
+def _text(seeds: int, ticks: int, rows: list[dict[str, Any]]) -> str:
+    """The set-up and the table, from the world's constants and the rows."""
+    w, p = WORLD, Parameters()
+    return (
+        f"Three networks drove the same seeded worlds ({seeds} seeds, {ticks} ticks): "
+        f"hunger grows by {w['hunger_rate']:g} a tick; exploring finds food with probability "
+        f"{w['find_exploring']:g} and spends {w['effort_exploring']:g} energy, foraging finds it "
+        f"with {w['find_foraging']:g} and spends {w['effort_foraging']:g}, resting restores "
+        f"{w['rest']:g}. The extended network reads hunger and energy as truth values; the spBN "
+        f"and Maes' see a proposition true from {w['true_from']:g}. φ = {p.phi:g}, "
+        f"δ = {p.delta:g}, π = {p.pi:g} (the thesis'); γ and θ swept. "
         "Shares are of the ticks; a tick is idle when no behavior ran.\n\n"
         "| γ | θ | network | meals | before hungry | time hungry | time idle |\n"
         "|---:|---:|---|---:|---:|---:|---:|\n"
@@ -124,10 +155,7 @@ def run(context: Context) -> Outcome:
             for r in rows
         )
         + "\n\n"
-        + _finding(rows, best_ext, best_spbn, thesis_ext, thesis_spbn)
     )
-    numbers = {"seeds": seeds, "ticks": ticks, "rows": rows}
-    return Outcome(summary=text, numbers=numbers, checks=checks)
 
 
 def _finding(

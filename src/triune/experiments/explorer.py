@@ -22,6 +22,15 @@ from triune.bn.explorer import table_4_1, table_4_2
 from triune.envs import ExplorerWorld
 from triune.experiments._registry import Check, Context, Figure, Outcome, register
 
+_DEFAULT = ExplorerWorld()
+WORLD = {
+    "hunger_rate": _DEFAULT.hunger_rate,
+    "hungry_at": _DEFAULT.hungry_at,
+    "find_exploring": _DEFAULT.find_exploring,
+    "find_foraging": _DEFAULT.find_foraging,
+}
+"""The explorer world's constants, as the report states them."""
+
 THETA = 0.3
 AGENTS = {"maes": ("Maes (Table 4.1)", table_4_1), "spbn": ("spBN (Table 4.2)", table_4_2)}
 
@@ -105,6 +114,8 @@ def run(context: Context) -> Outcome:
         "theta": THETA,
         "seeds": seeds,
         "ticks": ticks,
+        "world": WORLD,
+        "pi": Parameters().pi,
         "summary": summary,
         "per_seed": per_seed,
         "theta_sweep": sweep,
@@ -180,8 +191,10 @@ def _text(
     )
     return (
         f"Both explorers ran {ticks} ticks in the same seeded worlds ({len(seeds)} seeds, "
-        f"θ = {THETA:g}, the thesis' φ, γ, δ, π = 0.5). Hunger grows by 0.05 a tick (hungry from "
-        "0.5); exploring finds food with probability 0.15, foraging with 0.5. "
+        f"θ = {THETA:g}, the thesis' φ, γ, δ, π = {Parameters().pi:g}). Hunger grows by "
+        f"{WORLD['hunger_rate']:g} a tick (hungry from {WORLD['hungry_at']:g}); exploring finds "
+        f"food with probability {WORLD['find_exploring']:g}, foraging with "
+        f"{WORLD['find_foraging']:g}. "
         f"The Maes agent ate {m['meals_mean']:.1f} meals a run, {maes_early_text}, and "
         f"was hungry {m['share_hungry_mean']:.1%} of the time; the spBN agent ate "
         f"{s['meals_mean']:.1f}, {s['meals_before_hungry_mean']:.1f} of them before it was "

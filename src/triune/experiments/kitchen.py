@@ -17,6 +17,14 @@ from triune.bn.kitchen import kitchen_network
 from triune.envs import KitchenWorld
 from triune.experiments._registry import Check, Context, Outcome, register
 
+_DEFAULT = KitchenWorld()
+TURNS = {
+    "boil": round(1 / _DEFAULT.boil_step),
+    "chop": round(1 / _DEFAULT.chop_step),
+    "success": _DEFAULT.success,
+}
+"""Successful turns to boil and to chop, and each turn's chance, as the report states them."""
+
 GAMMA = 0.2
 THETAS = (0.05, 0.1, 0.3)
 COMPARED = 0.1
@@ -90,9 +98,10 @@ def run(context: Context) -> Outcome:
         ),
     ]
     text = (
-        f"The same network (γ = {GAMMA:g}, the thesis' φ, δ and π = 0.5) served a meal in "
-        f"{len(seeds)} seeded kitchens: boiling takes four successful turns at the stove, "
-        "chopping five of the hands, each turn succeeding with probability 0.8; serving needs "
+        f"The same network (γ = {GAMMA:g}, the thesis' φ, δ and π = {Parameters().pi:g}) served "
+        f"a meal in {len(seeds)} seeded kitchens: boiling takes {TURNS['boil']:g} successful "
+        f"turns at the stove, chopping {TURNS['chop']:g} of the hands, each turn succeeding with "
+        f"probability {TURNS['success']:g}; serving needs "
         "the hands and both done. With a stove and hands, behaviors on different resources may "
         "run in the same step; with one body, one behavior runs a step.\n\n"
         "| θ | resources | served | steps to serve | steps with two behaviors |\n"
@@ -105,8 +114,29 @@ def run(context: Context) -> Outcome:
         + "\n\n"
         + _finding(rows)
     )
-    numbers = {"seeds": seeds, "gamma": GAMMA, "limit": LIMIT, "rows": rows}
+    numbers = {
+        "seeds": seeds,
+        "gamma": GAMMA,
+        "pi": Parameters().pi,
+        "world": TURNS,
+        "limit": LIMIT,
+        "rows": rows,
+        "saved": _saved(rows),
+    }
     return Outcome(summary=text, numbers=numbers, checks=checks)
+
+
+def _saved(rows: list[dict[str, Any]]) -> dict[str, float | None]:
+    """At each θ, the share of the steps that concurrency saves (``None``: not comparable)."""
+    out: dict[str, float | None] = {}
+    for theta in THETAS:
+        both, one = (
+            next(r for r in rows if (r["theta"], r["concurrent"]) == (theta, c))
+            for c in (True, False)
+        )
+        known = both["steps_mean"] is not None and one["steps_mean"] is not None
+        out[f"{theta:g}"] = 1 - both["steps_mean"] / one["steps_mean"] if known else None
+    return out
 
 
 def _steps(row: dict[str, Any]) -> str:

@@ -4,7 +4,7 @@ BCI users and their profiles, the cost study of Figure 4.7, the users' agents an
 their routine.
 """
 
-from triune.assistive.users._bci import BciUser, wolpaw_bits
+from triune.assistive.users._bci import MAIN_MENU_OPTIONS, BciUser, wolpaw_bits
 from triune.assistive.users._profile import (
     SHIPPED_PROFILES,
     Phase,
@@ -44,6 +44,7 @@ from triune.assistive.users._user_simulation import LAST_DAYS, Day, simulate_day
 __all__ = [
     "COST_MODELS",
     "LAST_DAYS",
+    "MAIN_MENU_OPTIONS",
     "SCENARIOS",
     "SHIPPED_PROFILES",
     "SIMULATED_AGENTS",
