@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import math
 import random
+from typing import Any
 
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from triune.bn._cst import CstInputs, cst_select
 from triune.bn._dynamics import highest_first, select
 from triune.bn._extended import select_concurrent
 
@@ -53,6 +55,9 @@ def test_summing_a_steps_terms_in_other_orders_selects_the_same(
         select_concurrent(x, np.ones(len(rows)), 0.0, 1.0, [()] * len(rows), []) for x in (a, b)
     ]
     assert values[0].ran == values[1].ran
+    none: Any = None  # CST's choice reads only executability (and the state, for the active)
+    cst = CstInputs(none, executable, np.zeros(0), executable, executable, frozenset())
+    assert cst_select(a, cst, 0.0, 1.0, None, a).ran == cst_select(b, cst, 0.0, 1.0, None, b).ran
 
 
 def test_two_activations_a_bit_apart_are_a_tie_and_the_first_declared_wins() -> None:
