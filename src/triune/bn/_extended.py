@@ -9,6 +9,7 @@ concurrently where their resources allow (:func:`select_concurrent`).
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -31,10 +32,21 @@ def truth_vector(links: Links, truth: Mapping[str, float]) -> Floats:
     if known:
         positions, values = zip(*known, strict=True)
         tau[list(positions)] = values
-    for j, name in enumerate(links.propositions):
-        if literal(name)[1]:
-            tau[j] = truth_of(name, truth)
+    for j in negated(links):
+        tau[j] = truth_of(links.propositions[j], truth)
     return tau
+
+
+_NEGATED: weakref.WeakKeyDictionary[Links, list[int]] = weakref.WeakKeyDictionary()
+
+
+def negated(links: Links) -> list[int]:
+    """The indexes of ``links``' propositions written ``"not p"`` (found once per links)."""
+    found = _NEGATED.get(links)
+    if found is None:
+        found = [j for j, name in enumerate(links.propositions) if literal(name)[1]]
+        _NEGATED[links] = found
+    return found
 
 
 def goal_vectors(

@@ -285,7 +285,7 @@ class BehaviorNetwork:
         alpha = self._alpha_vector(links)
         inputs = self.step_inputs()
         carry = (
-            self._carry[1] if self._carry is not None and self._carry[0] == links.names else None
+            self._carry[1] if self._carry is not None and self._carry[0] is links.names else None
         )
         with np.errstate(over="ignore", invalid="ignore"):
             terms = mode.terms(links, alpha, inputs, carry)
