@@ -23,6 +23,7 @@ from triune.assistive.agent import (
 from triune.assistive.users import (
     SIMULATED_AGENTS,
     UserAgent,
+    UserProfile,
     register_user_agent,
     shipped_profile,
     simulate_days,
@@ -43,7 +44,9 @@ class YesterdayAgent:
         self.wanted: dict[int, str] = {}
 
     @classmethod
-    def for_user(cls, building: Building, agenda: Agenda | None) -> UserAgent:
+    def for_user(
+        cls, building: Building, agenda: Agenda | None, profile: UserProfile | None = None
+    ) -> UserAgent:
         return cls()
 
     def suggest(self, moment: Moment) -> str | None:
@@ -61,10 +64,18 @@ def yesterday() -> Iterator[type[UserAgent]]:
 
 
 def test_the_shipped_helpers_are_registered_classes_of_one_protocol() -> None:
-    assert list(SIMULATED_AGENTS) == ["none", "thesis", "markov1", "learning", "oracle"]
+    assert list(SIMULATED_AGENTS) == [
+        "none",
+        "thesis",
+        "markov1",
+        "ngram",
+        "learning",
+        "bayes",
+        "oracle",
+    ]
     profile = shipped_profile("first-order", BUILDING)
     for name, kind in SIMULATED_AGENTS.items():
-        agent = kind.for_user(BUILDING, None)
+        agent = kind.for_user(BUILDING, None, profile)
         assert isinstance(agent, kind) and agent.name == name
         days = simulate_days(profile, BUILDING, agent, 2, seed=0)
         assert len(days) == 2 and all(d.interactions > 0 for d in days)

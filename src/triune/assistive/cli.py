@@ -24,6 +24,7 @@ from triune._cli_tools import (
 from triune._files import check_output
 from triune._graphviz import FORMATS, render
 from triune._seeding import derive_rng
+from triune.assistive._users_cli import add_users_parser
 from triune.assistive.agent import LearningAgent, MindSuggestionAgent, RoutineLearner
 from triune.assistive.screen import HOLD, MAX_HOLD, Endpoint, ScreenServer, ScreenSession
 from triune.assistive.users import (
@@ -57,6 +58,7 @@ def add_parser(sub: Any) -> None:
     _add_suggest(commands)
     _add_screen(commands)
     _add_simulate(commands)
+    add_users_parser(commands)
     _add_render(commands)
 
 
@@ -132,8 +134,10 @@ def _add_simulate(commands: Any) -> None:
         description="Simulate days of the user of a profile (its routine of wants and the "
         "accuracy of its brain-computer interface) at the menu screen, helped by an agent: "
         "none (no suggestions), thesis (the thesis' agent: room, time and agenda), markov1 "
-        "(the want that most often followed the last one), learning (GLAS learning the "
-        "routine, its prediction advising the thesis' network), oracle (the true next want). "
+        "(the want that most often followed the last one), ngram (counts of the last one to "
+        "three wants, backing off to shorter ones), learning (GLAS learning the routine, its "
+        "prediction advising the thesis' network), bayes (the user's true profile's most "
+        "probable next want: the ceiling), oracle (the true next want). "
         "Prints a line a day; with --json one object a day, {day, wants, accepted, "
         "interactions, errors}, and a last line {summary: {agent, days, accept_rate, "
         "interactions_per_want, accept_rate_last_7_days}}.",
@@ -301,7 +305,7 @@ def _simulate(args: argparse.Namespace) -> int:
     building = load_building(args.building)
     user = _profile(args.user, building)
     agenda = load_agenda(user.agenda) if user.agenda is not None else None
-    agent = SIMULATED_AGENTS[args.agent].for_user(building, agenda)
+    agent = SIMULATED_AGENTS[args.agent].for_user(building, agenda, user)
     sweeping = args.sweep is not None
     days = simulate_days(user, building, agent, args.days, args.seed, sweep=sweeping)
     result = summary(args.agent, days)

@@ -49,7 +49,7 @@ def run_one(task: tuple[str, str, int, int]) -> list[tuple[int, int]]:
     profile_name, agent_name, seed, days = task
     building = load_building()
     profile = shipped_profile(profile_name, building)
-    agent = SIMULATED_AGENTS[agent_name].for_user(building, None)
+    agent = SIMULATED_AGENTS[agent_name].for_user(building, None, profile)
     return [
         (d.accepted, d.interactions) for d in simulate_days(profile, building, agent, days, seed)
     ]

@@ -157,8 +157,13 @@ class LearningAgent:
         self._today: list[str] = []
 
     @classmethod
-    def for_user(cls, building: Building, agenda: Agenda | None) -> LearningAgent:
-        """A fresh agent (on the engine) for a user of ``building`` with ``agenda``."""
+    def for_user(
+        cls, building: Building, agenda: Agenda | None, profile: object = None
+    ) -> LearningAgent:
+        """A fresh agent (on the engine) for a user of ``building`` with ``agenda``.
+
+        It learns the routine; the user's true ``profile`` is not read.
+        """
         return cls(building, agenda)
 
     def suggest(self, moment: Moment) -> str | None:

@@ -5,6 +5,15 @@ their routine.
 """
 
 from triune.assistive.users._bci import MAIN_MENU_OPTIONS, BciUser, wolpaw_bits
+from triune.assistive.users._generate import (
+    BCI_ACCURACY,
+    CONCENTRATION,
+    ORDERS,
+    PHASE_DAYS,
+    WANTS,
+    WANTS_PER_DAY,
+    generate_profiles,
+)
 from triune.assistive.users._profile import (
     SHIPPED_PROFILES,
     Phase,
@@ -32,7 +41,9 @@ from triune.assistive.users._study import (
 )
 from triune.assistive.users._user_agents import (
     SIMULATED_AGENTS,
+    BayesAgent,
     Markov1Agent,
+    NgramAgent,
     NoAgent,
     OracleAgent,
     ThesisAgent,
@@ -42,18 +53,26 @@ from triune.assistive.users._user_agents import (
 from triune.assistive.users._user_simulation import LAST_DAYS, Day, simulate_days, summary
 
 __all__ = [
+    "BCI_ACCURACY",
+    "CONCENTRATION",
     "COST_MODELS",
     "LAST_DAYS",
     "MAIN_MENU_OPTIONS",
+    "ORDERS",
+    "PHASE_DAYS",
     "SCENARIOS",
     "SHIPPED_PROFILES",
     "SIMULATED_AGENTS",
+    "WANTS",
+    "WANTS_PER_DAY",
+    "BayesAgent",
     "BciUser",
     "Cost",
     "Day",
     "Markov1Agent",
     "MiddleOfMenu",
     "Move",
+    "NgramAgent",
     "NoAgent",
     "OracleAgent",
     "Phase",
@@ -66,6 +85,7 @@ __all__ = [
     "cost",
     "costs",
     "drive",
+    "generate_profiles",
     "large_menus",
     "load_profile",
     "parse_profile",

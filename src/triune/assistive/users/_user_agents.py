@@ -5,9 +5,18 @@
   it knows the user's room, the time and the agenda, and deliberates until it suggests;
 - ``markov1`` suggests the want that has most often followed the last one (the first want
   of a day: the most frequent first want), counted over every day so far;
+- ``ngram`` counts what followed each of the last one, two and three wants (and the day's
+  start) over the last 14 days, and suggests the most frequent follower of the longest of
+  them seen at least twice (back-off, as prediction by partial matching does);
 - ``learning`` is GLAS and the thesis' network together
   (:class:`~triune.assistive.agent.LearningAgent`);
-- ``oracle`` suggests the true next want: an upper bound.
+- ``bayes`` knows the user's true profile and suggests the want it makes most probable: no
+  agent that does not know the coming want can do better on average, so it is the ceiling
+  every other is read against;
+- ``oracle`` suggests the true next want: an upper bound no real agent can reach.
+
+``markov1``, ``ngram`` and ``bayes`` suggest their prediction directly (as ``oracle`` does);
+``learning`` puts GLAS' prediction into the thesis' network as advice.
 
 Each is a class of the :class:`UserAgent` protocol, registered by its name
 (:func:`register_user_agent`): a new agent is one class.
@@ -15,15 +24,21 @@ Each is a class of the :class:`UserAgent` protocol, registered by its name
 
 from __future__ import annotations
 
-from collections import Counter
+from collections import Counter, deque
+from collections.abc import Mapping
 from typing import ClassVar, Protocol, TypeVar
 
-from triune.assistive.agent import EngineSuggestionAgent, LearningAgent, Moment
+from triune.assistive.agent import WINDOW, EngineSuggestionAgent, LearningAgent, Moment
+from triune.assistive.users._profile import UserProfile
 from triune.assistive.world import Agenda, Building
 from triune.errors import ValidationError
 
 DELIBERATION = 50
 """The most steps the thesis' agent deliberates before each want."""
+NGRAM_ORDER = 3
+"""The longest context ``ngram`` counts (the day's start counting as a want)."""
+NGRAM_LEAST = 2
+"""How often ``ngram`` must have seen a context to predict from it."""
 
 
 class UserAgent(Protocol):
@@ -33,8 +48,13 @@ class UserAgent(Protocol):
     """How the command line and the studies name it."""
 
     @classmethod
-    def for_user(cls, building: Building, agenda: Agenda | None) -> UserAgent:
-        """A fresh agent for a user of ``building`` with ``agenda``."""
+    def for_user(
+        cls, building: Building, agenda: Agenda | None, profile: UserProfile | None = None
+    ) -> UserAgent:
+        """A fresh agent for a user of ``building`` with ``agenda``.
+
+        ``profile`` is the user's true profile: only ``bayes`` reads it.
+        """
         ...
 
     def suggest(self, moment: Moment) -> str | None:
@@ -63,7 +83,9 @@ class _NeedsNothing:
     """An agent made without the building or the agenda."""
 
     @classmethod
-    def for_user(cls, building: Building, agenda: Agenda | None) -> UserAgent:
+    def for_user(
+        cls, building: Building, agenda: Agenda | None, profile: UserProfile | None = None
+    ) -> UserAgent:
         agent: UserAgent = cls()  # type: ignore[assignment]
         return agent
 
@@ -106,14 +128,100 @@ class Markov1Agent(_NeedsNothing):
     def suggest(self, moment: Moment) -> str | None:
         """The most frequent follower of the last want (ties: the first in name order)."""
         seen = self.counts.get(moment.history[-1] if moment.history else None)
-        if not seen:
-            return None
-        return min(seen, key=lambda want: (-seen[want], want))
+        return _most(seen) if seen else None
 
     def observe(self, moment: Moment, want: str, accepted: bool) -> None:
         """Count the want after the last one."""
         last = moment.history[-1] if moment.history else None
         self.counts.setdefault(last, Counter())[want] += 1
+
+
+def _most(counts: Mapping[str, float]) -> str:
+    """The want counted most (ties: the first in name order)."""
+    return min(counts, key=lambda want: (-counts[want], want))
+
+
+class NgramAgent(_NeedsNothing):
+    """Variable-order counting with back-off over the last ``window`` days.
+
+    Before each want it looks at the day's start and wants so far, and tries the contexts of
+    the last ``order``, ``order`` − 1, …, 1 tokens (the day's start is a token), then none
+    (every want's frequency): the first context seen at least ``least`` times in the window
+    gives its most frequent follower (ties: the first in name order).
+
+    Args:
+        order: The longest context, in wants (the day's start counting as one).
+        least: How often a context must have been seen to be used.
+        window: How many days back it counts, today included.
+    """
+
+    name: ClassVar[str] = "ngram"
+
+    def __init__(self, order: int = NGRAM_ORDER, least: int = NGRAM_LEAST, window: int = WINDOW):
+        self.order, self.least, self.window = order, least, window
+        self.days: deque[tuple[int, list[str]]] = deque()
+        """The days in the window: (day, its wants so far)."""
+
+    def counts(self, context: tuple[str | None, ...]) -> Counter[str]:
+        """What followed ``context`` (``None``: the day's start) in the window."""
+        k = len(context)
+        out: Counter[str] = Counter()
+        for _, wants in self.days:
+            tokens: list[str | None] = [None, *wants]
+            for i in range(max(k, 1), len(tokens)):  # the day's start follows nothing
+                if tuple(tokens[i - k : i]) == context:
+                    out[tokens[i]] += 1  # type: ignore[index]
+        return out
+
+    def suggest(self, moment: Moment) -> str | None:
+        """The most frequent follower of the longest context seen often enough."""
+        self._forget_before(moment.day)
+        tokens: tuple[str | None, ...] = (None, *moment.history)
+        for k in range(min(self.order, len(tokens)), -1, -1):
+            seen = self.counts(tokens[len(tokens) - k :] if k else ())
+            if sum(seen.values()) >= (self.least if k else 1):
+                return _most(seen)
+        return None
+
+    def observe(self, moment: Moment, want: str, accepted: bool) -> None:
+        """Add the want to the day's."""
+        self._forget_before(moment.day)
+        if not self.days or self.days[-1][0] != moment.day:
+            self.days.append((moment.day, []))
+        self.days[-1][1].append(want)
+
+    def _forget_before(self, day: int) -> None:
+        """Drop the days that are no longer in the window that ends on ``day``."""
+        while self.days and self.days[0][0] <= day - self.window:
+            self.days.popleft()
+
+
+class BayesAgent:
+    """Knows the user's true profile: suggests the want it makes most probable.
+
+    Args:
+        profile: The user's profile (the routine of each day).
+    """
+
+    name: ClassVar[str] = "bayes"
+
+    def __init__(self, profile: UserProfile) -> None:
+        self.profile = profile
+
+    @classmethod
+    def for_user(
+        cls, building: Building, agenda: Agenda | None, profile: UserProfile | None = None
+    ) -> UserAgent:
+        if profile is None:
+            raise ValidationError("the agent bayes needs the user's profile (it is the ceiling)")
+        return cls(profile)
+
+    def suggest(self, moment: Moment) -> str | None:
+        """The most probable next want after the day's wants so far (ties: name order)."""
+        return _most(self.profile.odds(moment.history, moment.day))
+
+    def observe(self, moment: Moment, want: str, accepted: bool) -> None:
+        """Needs nothing."""
 
 
 class ThesisAgent:
@@ -141,7 +249,9 @@ class ThesisAgent:
         self._day = 0
 
     @classmethod
-    def for_user(cls, building: Building, agenda: Agenda | None) -> UserAgent:
+    def for_user(
+        cls, building: Building, agenda: Agenda | None, profile: UserProfile | None = None
+    ) -> UserAgent:
         return cls(building, agenda)
 
     def suggest(self, moment: Moment) -> str | None:
@@ -163,5 +273,13 @@ class ThesisAgent:
         self.agent.controller.mark_done(want)
 
 
-for _agent in (NoAgent, ThesisAgent, Markov1Agent, LearningAgent, OracleAgent):
+for _agent in (
+    NoAgent,
+    ThesisAgent,
+    Markov1Agent,
+    NgramAgent,
+    LearningAgent,
+    BayesAgent,
+    OracleAgent,
+):
     register_user_agent(_agent)
