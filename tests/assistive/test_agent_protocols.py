@@ -22,8 +22,8 @@ from triune.assistive.agent import (
 )
 from triune.assistive.users import (
     SIMULATED_AGENTS,
+    SimulatedUser,
     UserAgent,
-    UserProfile,
     register_user_agent,
     shipped_profile,
     simulate_days,
@@ -45,7 +45,7 @@ class YesterdayAgent:
 
     @classmethod
     def for_user(
-        cls, building: Building, agenda: Agenda | None, profile: UserProfile | None = None
+        cls, building: Building, agenda: Agenda | None, profile: SimulatedUser | None = None
     ) -> UserAgent:
         return cls()
 

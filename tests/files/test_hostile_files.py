@@ -102,6 +102,18 @@ def _profile(path: Path) -> object:
     return load_profile(path, load_building())
 
 
+def _mapping(path: Path) -> object:
+    from triune.assistive.users import load_mapping
+
+    return load_mapping(path, load_building())
+
+
+def _activity_log(path: Path) -> object:
+    from triune.assistive.users import load_activity_log
+
+    return load_activity_log(path, {"Meal_Preparation": "COFFEE", "Relax": "TV"}, load_building())
+
+
 def _checked(path: Path) -> None:
     """bn check never raises: every error it finds is one line that names the file."""
     for error in check_network(path).errors:
@@ -177,6 +189,14 @@ FORMATS = [
         _profile,
         lambda data: json_text(data).encode("utf-8"),
     ),
+    Format(
+        "activity-mapping",
+        ".json",
+        _read("tests/assistive/data/casas_mapping.json"),
+        _mapping,
+        lambda data: json_text(data).encode("utf-8"),
+    ),
+    Format("activity-log", ".txt", _read("tests/assistive/data/casas_small.txt"), _activity_log),
     Format("events", ".csv", _read("src/triune/data/table-5.3-events.csv"), load_events),
     Format(
         "tree",

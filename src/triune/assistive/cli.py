@@ -6,7 +6,6 @@ import argparse
 import contextlib
 import datetime as dt
 import json
-import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -17,30 +16,24 @@ from triune._cli_tools import (
     help_handler,
     json_option,
     non_negative,
-    seed_option,
     serve,
     serving_arguments,
 )
 from triune._files import check_output
 from triune._graphviz import FORMATS, render
 from triune._seeding import derive_rng
+from triune.assistive._simulate_cli import add_simulate_parser, user_profile
 from triune.assistive._users_cli import add_users_parser
-from triune.assistive.agent import LearningAgent, MindSuggestionAgent, RoutineLearner
+from triune.assistive.agent import MindSuggestionAgent, RoutineLearner
 from triune.assistive.screen import HOLD, MAX_HOLD, Endpoint, ScreenServer, ScreenSession
-from triune.assistive.users import (
-    LAST_DAYS,
-    SHIPPED_PROFILES,
-    SIMULATED_AGENTS,
-    UserProfile,
-    load_profile,
-    shipped_profile,
-    simulate_days,
-    summary,
-    wolpaw_bits,
+from triune.assistive.world import (
+    Building,
+    building_dot,
+    load_agenda,
+    load_building,
+    network_dot,
 )
-from triune.assistive.world import Building, building_dot, load_agenda, load_building, network_dot
 from triune.errors import ValidationError
-from triune.glas import tree_text
 
 MAX_ROUTINE_DAYS = 365
 """The most days ``screen --routine`` learns from."""
@@ -57,7 +50,7 @@ def add_parser(sub: Any) -> None:
     commands = assistive.add_subparsers(dest="assistive_command", metavar="COMMAND")
     _add_suggest(commands)
     _add_screen(commands)
-    _add_simulate(commands)
+    add_simulate_parser(commands)
     add_users_parser(commands)
     _add_render(commands)
 
@@ -125,43 +118,6 @@ def _add_screen(commands: Any) -> None:
     )
     p.add_argument("--routine-seed", type=non_negative, default=0, help="seeds those days")
     p.set_defaults(handler=_screen)
-
-
-def _add_simulate(commands: Any) -> None:
-    p = commands.add_parser(
-        "simulate",
-        help="days of a simulated user, helped by an agent",
-        description="Simulate days of the user of a profile (its routine of wants and the "
-        "accuracy of its brain-computer interface) at the menu screen, helped by an agent: "
-        "none (no suggestions), thesis (the thesis' agent: room, time and agenda), markov1 "
-        "(the want that most often followed the last one), ngram (counts of the last one to "
-        "three wants, backing off to shorter ones), learning (GLAS learning the routine, its "
-        "prediction advising the thesis' network), bayes (the user's true profile's most "
-        "probable next want: the ceiling), oracle (the true next want). "
-        "Prints a line a day; with --json one object a day, {day, wants, accepted, "
-        "interactions, errors}, and a last line {summary: {agent, days, accept_rate, "
-        "interactions_per_want, accept_rate_last_7_days}}.",
-    )
-    p.add_argument(
-        "--user",
-        required=True,
-        metavar="FILE",
-        help="user profile (JSON), or the name of a shipped one: " + ", ".join(SHIPPED_PROFILES),
-    )
-    p.add_argument("--building", help="building JSON file (default: Figure 4.4, reconstructed)")
-    p.add_argument("--agent", required=True, choices=sorted(SIMULATED_AGENTS), help="who helps")
-    p.add_argument("--days", type=int, required=True, help="days to simulate (at least 7)")
-    seed_option(p, "the wants and the interface's errors")
-    p.add_argument(
-        "--sweep",
-        type=float,
-        metavar="PERIOD",
-        help="the screen in automatic sweep mode, the box moving every PERIOD seconds: the "
-        "user waits for it and only selects; each day also counts the periods waited and "
-        "their seconds",
-    )
-    json_option(p, "one object per day, then a summary")
-    p.set_defaults(handler=_simulate)
 
 
 def _add_render(commands: Any) -> None:
@@ -282,62 +238,12 @@ def _learned_routine(args: argparse.Namespace, building: Building) -> RoutineLea
         raise ValidationError(
             f"--routine-days must be from 1 to {MAX_ROUTINE_DAYS}, got {args.routine_days}"
         )
-    user = _profile(args.routine, building)
+    user = user_profile(args.routine, building)
     learner = RoutineLearner(building.actions())
     rng = derive_rng(args.routine_seed, "assistive-user", user.name, "wants")
     for day in range(1, args.routine_days + 1):
         learner.record_day(user.day(day, rng))
     return learner
-
-
-def _profile(name: str, building: Building) -> UserProfile:
-    """A profile file, or a shipped profile by name (when no such file exists)."""
-    if name in SHIPPED_PROFILES and not os.path.exists(name):
-        return shipped_profile(name, building)
-    return load_profile(name, building)
-
-
-def _simulate(args: argparse.Namespace) -> int:
-    if args.days < LAST_DAYS:
-        raise ValidationError(f"--days must be at least {LAST_DAYS}, got {args.days}")
-    if args.sweep is not None and not args.sweep > 0:
-        raise ValidationError(f"--sweep must be a period > 0 seconds, got {args.sweep}")
-    building = load_building(args.building)
-    user = _profile(args.user, building)
-    agenda = load_agenda(user.agenda) if user.agenda is not None else None
-    agent = SIMULATED_AGENTS[args.agent].for_user(building, agenda, user)
-    sweeping = args.sweep is not None
-    days = simulate_days(user, building, agent, args.days, args.seed, sweep=sweeping)
-    result = summary(args.agent, days)
-    if args.json:
-        for day in days:
-            line: dict[str, Any] = day.to_json()
-            if day.periods is not None:
-                line["seconds"] = day.periods * args.sweep
-            print(json.dumps(line))
-        print(json.dumps({"summary": result}))
-        return 0
-    bits = wolpaw_bits(user.bci_accuracy)
-    print(
-        f"{user.name} with the agent {args.agent}, {args.days} days, seed {args.seed}; at "
-        f"{user.bci_accuracy:.0%} accuracy a selection among 9 options carries {bits:.2f} bits"
-    )
-    print(f"{'day':>5}  {'wants':>5}  {'accepted':>8}  {'interactions':>12}  {'errors':>6}")
-    for day in days:
-        print(
-            f"{day.day:>5}  {day.wants:>5}  {day.accepted:>8}  {day.interactions:>12}  "
-            f"{day.errors:>6}"
-        )
-    print(
-        f"a suggestion taken for {result['accept_rate']:.1%} of the wants "
-        f"({result['accept_rate_last_7_days']:.1%} in the last {LAST_DAYS} days); "
-        f"{result['interactions_per_want']:.2f} interactions a want"
-    )
-    if isinstance(agent, LearningAgent):
-        learner = agent.learner
-        print(f"the routine GLAS learned from the last {len(learner.days)} days:")
-        print(tree_text(learner.tree))
-    return 0
 
 
 def _render(args: argparse.Namespace) -> int:

@@ -4,6 +4,7 @@ BCI users and their profiles, the cost study of Figure 4.7, the users' agents an
 their routine.
 """
 
+from triune.assistive.users._activity_log import ActivityLog, load_activity_log, load_mapping
 from triune.assistive.users._bci import MAIN_MENU_OPTIONS, BciUser, wolpaw_bits
 from triune.assistive.users._generate import (
     BCI_ACCURACY,
@@ -17,6 +18,7 @@ from triune.assistive.users._generate import (
 from triune.assistive.users._profile import (
     SHIPPED_PROFILES,
     Phase,
+    SimulatedUser,
     UserProfile,
     load_profile,
     parse_profile,
@@ -65,6 +67,7 @@ __all__ = [
     "SIMULATED_AGENTS",
     "WANTS",
     "WANTS_PER_DAY",
+    "ActivityLog",
     "BayesAgent",
     "BciUser",
     "Cost",
@@ -78,6 +81,7 @@ __all__ = [
     "Phase",
     "Scenario",
     "ScreenCosts",
+    "SimulatedUser",
     "ThesisAgent",
     "Trip",
     "UserAgent",
@@ -87,6 +91,8 @@ __all__ = [
     "drive",
     "generate_profiles",
     "large_menus",
+    "load_activity_log",
+    "load_mapping",
     "load_profile",
     "parse_profile",
     "reach",

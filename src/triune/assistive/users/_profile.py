@@ -25,7 +25,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -77,6 +77,27 @@ class Phase:
             if key in self.rows:
                 return key, self.rows[key]
         raise KeyError(history[-1])  # a checked profile has a row for every want
+
+
+class SimulatedUser(Protocol):
+    """What a simulation reads of a user: a profile, or a real activity log."""
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def start(self) -> str: ...
+
+    @property
+    def bci_accuracy(self) -> float: ...
+
+    def day(self, day: int, rng: np.random.Generator) -> list[str]:
+        """The wants of ``day`` (from 1)."""
+        ...
+
+    def odds(self, history: Sequence[str], day: int) -> Mapping[str, float]:
+        """The odds of each next want after ``history`` on ``day`` (for the ceiling)."""
+        ...
 
 
 @dataclass(frozen=True)

@@ -29,7 +29,7 @@ from collections.abc import Mapping
 from typing import ClassVar, Protocol, TypeVar
 
 from triune.assistive.agent import WINDOW, EngineSuggestionAgent, LearningAgent, Moment
-from triune.assistive.users._profile import UserProfile
+from triune.assistive.users._profile import SimulatedUser
 from triune.assistive.world import Agenda, Building
 from triune.errors import ValidationError
 
@@ -49,7 +49,7 @@ class UserAgent(Protocol):
 
     @classmethod
     def for_user(
-        cls, building: Building, agenda: Agenda | None, profile: UserProfile | None = None
+        cls, building: Building, agenda: Agenda | None, profile: SimulatedUser | None = None
     ) -> UserAgent:
         """A fresh agent for a user of ``building`` with ``agenda``.
 
@@ -84,7 +84,7 @@ class _NeedsNothing:
 
     @classmethod
     def for_user(
-        cls, building: Building, agenda: Agenda | None, profile: UserProfile | None = None
+        cls, building: Building, agenda: Agenda | None, profile: SimulatedUser | None = None
     ) -> UserAgent:
         agent: UserAgent = cls()  # type: ignore[assignment]
         return agent
@@ -199,18 +199,21 @@ class NgramAgent(_NeedsNothing):
 class BayesAgent:
     """Knows the user's true profile: suggests the want it makes most probable.
 
+    For a real activity log there is no true profile: its odds are the counts of the whole
+    log (an in-sample ceiling, :meth:`~triune.assistive.users.ActivityLog.odds`).
+
     Args:
-        profile: The user's profile (the routine of each day).
+        profile: The user's profile (the routine of each day), or an activity log.
     """
 
     name: ClassVar[str] = "bayes"
 
-    def __init__(self, profile: UserProfile) -> None:
+    def __init__(self, profile: SimulatedUser) -> None:
         self.profile = profile
 
     @classmethod
     def for_user(
-        cls, building: Building, agenda: Agenda | None, profile: UserProfile | None = None
+        cls, building: Building, agenda: Agenda | None, profile: SimulatedUser | None = None
     ) -> UserAgent:
         if profile is None:
             raise ValidationError("the agent bayes needs the user's profile (it is the ceiling)")
@@ -250,7 +253,7 @@ class ThesisAgent:
 
     @classmethod
     def for_user(
-        cls, building: Building, agenda: Agenda | None, profile: UserProfile | None = None
+        cls, building: Building, agenda: Agenda | None, profile: SimulatedUser | None = None
     ) -> UserAgent:
         return cls(building, agenda)
 

@@ -20,7 +20,7 @@ from triune._seeding import derive_rng
 from triune.assistive.agent import Moment
 from triune.assistive.screen import MenuScreen
 from triune.assistive.users._bci import BciUser
-from triune.assistive.users._profile import UserProfile
+from triune.assistive.users._profile import SimulatedUser
 from triune.assistive.users._user_agents import UserAgent
 from triune.assistive.world import Building
 
@@ -79,7 +79,7 @@ class _Place:
 
 
 def simulate_days(
-    profile: UserProfile,
+    profile: SimulatedUser,
     building: Building,
     agent: UserAgent,
     days: int,
@@ -105,7 +105,7 @@ def simulate_days(
 
 
 def _one_day(
-    profile: UserProfile,
+    profile: SimulatedUser,
     building: Building,
     agent: UserAgent,
     bci: BciUser,
