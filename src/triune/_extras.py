@@ -19,6 +19,7 @@ EXTRAS: dict[str, tuple[str, ...]] = {
     "fast": ("numba",),
     "dask": ("distributed",),
     "popgym": ("popgym", "gymnasium"),
+    "pomdp": ("pomdp_py",),
 }
 """Each extra of ``pip install 'triune[...]'`` and the modules it installs."""
 

@@ -72,6 +72,7 @@ def test_the_shipped_helpers_are_registered_classes_of_one_protocol() -> None:
         "learning",
         "bayes",
         "oracle",
+        "pomdp",
     ]
     profile = shipped_profile("first-order", BUILDING)
     for name, kind in SIMULATED_AGENTS.items():

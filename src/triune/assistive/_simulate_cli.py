@@ -14,6 +14,8 @@ from triune.assistive.users import (
     LAST_DAYS,
     SHIPPED_PROFILES,
     SIMULATED_AGENTS,
+    WRONG_COST,
+    PomdpAgent,
     SimulatedUser,
     UserProfile,
     load_activity_log,
@@ -40,7 +42,8 @@ def add_simulate_parser(commands: Any) -> None:
         "(the want that most often followed the last one), ngram (counts of the last one to "
         "three wants, backing off to shorter ones), learning (GLAS learning the routine, its "
         "prediction advising the thesis' network), bayes (the user's true profile's most "
-        "probable next want: the ceiling), oracle (the true next want). "
+        "probable next want: the ceiling), oracle (the true next want), pomdp (the suggestion "
+        "that saves the most interactions in expectation, or none; needs the extra pomdp). "
         "Prints a line a day; with --json one object a day, {day, wants, accepted, "
         "interactions, errors}, and a last line {summary: {agent, days, accept_rate, "
         "interactions_per_want, accept_rate_last_7_days}}.",
@@ -80,6 +83,14 @@ def add_simulate_parser(commands: Any) -> None:
         help="the screen in automatic sweep mode, the box moving every PERIOD seconds: the "
         "user waits for it and only selects; each day also counts the periods waited and "
         "their seconds",
+    )
+    p.add_argument(
+        "--wrong-cost",
+        type=float,
+        default=WRONG_COST,
+        metavar="C",
+        help="for --agent pomdp: what a wrong suggestion shown costs the user, in interactions "
+        f"(reading it; default {WRONG_COST:g})",
     )
     json_option(p, "one object per day, then a summary")
     p.set_defaults(handler=_simulate)
@@ -131,7 +142,11 @@ def _simulate(args: argparse.Namespace) -> int:
         raise ValidationError(f"--sweep must be a period > 0 seconds, got {args.sweep}")
     building = load_building(args.building)
     user, agenda, args.days = _user(args, building)
+    if not (args.wrong_cost >= 0 and args.wrong_cost < 1e6):
+        raise ValidationError(f"--wrong-cost must be from 0 to 10^6, got {args.wrong_cost}")
     agent = SIMULATED_AGENTS[args.agent].for_user(building, agenda, user)
+    if isinstance(agent, PomdpAgent):
+        agent.wrong_cost = args.wrong_cost
     sweeping = args.sweep is not None
     days = simulate_days(user, building, agent, args.days, args.seed, sweep=sweeping)
     result = summary(args.agent, days)

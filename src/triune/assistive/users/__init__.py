@@ -54,6 +54,10 @@ from triune.assistive.users._user_agents import (
 )
 from triune.assistive.users._user_simulation import LAST_DAYS, Day, simulate_days, summary
 
+from triune.assistive.users._pomdp_agent import WRONG_COST, PomdpAgent  # isort: skip
+
+register_user_agent(PomdpAgent)
+
 __all__ = [
     "BCI_ACCURACY",
     "CONCENTRATION",
@@ -67,6 +71,7 @@ __all__ = [
     "SIMULATED_AGENTS",
     "WANTS",
     "WANTS_PER_DAY",
+    "WRONG_COST",
     "ActivityLog",
     "BayesAgent",
     "BciUser",
@@ -79,6 +84,7 @@ __all__ = [
     "NoAgent",
     "OracleAgent",
     "Phase",
+    "PomdpAgent",
     "Scenario",
     "ScreenCosts",
     "SimulatedUser",

@@ -78,6 +78,11 @@ class _Place:
         return self._suggestion
 
 
+def place_for(building: Building, room: str, suggestion: str | None) -> _Place:
+    """What the screen sees in ``room`` with ``suggestion`` on it (for :class:`MenuScreen`)."""
+    return _Place(building, room, suggestion)
+
+
 def simulate_days(
     profile: SimulatedUser,
     building: Building,
