@@ -20,7 +20,7 @@ from triune.bn import (
     CST,
     Behavior,
     BehaviorNetwork,
-    CstSelected,
+    CarriedSelection,
     Goals,
     NetworkBinding,
     Parameters,
@@ -188,7 +188,7 @@ def test_the_binding_carries_the_step_in_the_selection_memory() -> None:
         mind.step()
         assert binding.activation.info == expected.activations()
         assert CST.ran(binding.selected.info) == list(expected.ran)
-    assert isinstance(binding.selected.info, CstSelected)
+    assert isinstance(binding.selected.info, CarriedSelection)
     assert binding.selected.info.carry is not None
     assert "bn.selected" in [memory.name for memory in binding.codelets[0].inputs]
 

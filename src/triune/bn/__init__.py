@@ -8,8 +8,9 @@ one codelet per behavior.
 from triune.bn._mode_spbn import MAES, SPBN, MaesMode, SpbnMode  # registered first: the default
 
 from triune.bn._mode_extended import EXTENDED, ExtendedMode  # isort: skip
-from triune.bn._mode_cst import CST, CstMode, CstSelected  # isort: skip
-from triune.bn._mode_dorer import DORER, DorerMode, DorerSelected  # isort: skip
+from triune.bn._mode_cst import CST, CstMode  # isort: skip
+from triune.bn._mode_dorer import DORER, DorerMode  # isort: skip
+from triune.bn._carried import CarriedSelection, CarriesInSelection  # isort: skip
 from triune.bn._behavior import Behavior
 from triune.bn._check import NetworkCheck, NetworkWarning, check_network, network_warnings
 from triune.bn._codelets import BehaviorCodelet, NetworkBinding, SelectionCodelet
@@ -63,11 +64,11 @@ __all__ = [
     "Behavior",
     "BehaviorCodelet",
     "BehaviorNetwork",
+    "CarriedSelection",
+    "CarriesInSelection",
     "Contribution",
     "CstMode",
-    "CstSelected",
     "DorerMode",
-    "DorerSelected",
     "Effect",
     "Explanation",
     "ExtendedMode",

@@ -6,15 +6,14 @@ The step's rules are in :mod:`triune.bn._cst` and ``docs/bn.md``.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
 from triune.bn._advice import with_advice
+from triune.bn._carried import CarriesInSelection
 from triune.bn._cst import (
     CST_DEFAULTS,
-    CstCarry,
     CstInputs,
     cst_behavior_terms,
     cst_lists,
@@ -35,21 +34,12 @@ if TYPE_CHECKING:
     from triune.bn._step_result import StepResult
 
 
-@dataclass(frozen=True)
-class CstSelected:
-    """What a CST network's selection memory holds: who runs, and what the step carries over."""
-
-    ran: tuple[str, ...]
-    carry: CstCarry | None = None
-
-
-class CstMode(CrispWorld, NetworkMode):
+class CstMode(CarriesInSelection, CrispWorld, NetworkMode):
     """The behavior network of CST's ``br.unicamp.cst.behavior.bn``, one synchronous step."""
 
     name: ClassVar[str] = "cst"
     syntax: ClassVar[FileSyntax] = FileSyntax(parameters=("phi", "gamma", "delta", "theta"))
     defaults: ClassVar[Mapping[str, float]] = CST_DEFAULTS
-    carries: ClassVar[bool] = True
     normalizes: ClassVar[bool] = False
 
     def inertia(self, parameters: Any) -> float:
@@ -106,15 +96,6 @@ class CstMode(CrispWorld, NetworkMode):
     ) -> Selection:
         sums = raw if raw is not None else np.zeros(scaled.size)
         return cst_select(scaled, inputs, theta_now, theta, carry, sums)
-
-    def selected_value(self, names: Sequence[str], selection: Selection) -> CstSelected:
-        return CstSelected(tuple(names[x] for x in selection.ran), selection.carry)
-
-    def ran(self, value: Any) -> list[str]:
-        return list(value.ran) if isinstance(value, CstSelected) else []
-
-    def carried(self, value: Any) -> Any:
-        return value.carry if isinstance(value, CstSelected) else None
 
     def explain(
         self, network: ExplainedNetwork, result: StepResult, y: int

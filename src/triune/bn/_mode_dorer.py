@@ -9,16 +9,15 @@ under the term of its kind); its activations are those after the last one.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
+from triune.bn._carried import CarriesInSelection
 from triune.bn._contribution import Contribution
 from triune.bn._dorer import (
     DORER_DEFAULTS,
     KIND_TERM,
-    DorerCarry,
     DorerInputs,
     DorerParameters,
     decide,
@@ -40,20 +39,12 @@ if TYPE_CHECKING:
     from triune.bn._step_result import StepResult
 
 
-@dataclass(frozen=True)
-class DorerSelected:
-    """What a Dorer network's selection memory holds: who ran, and what the step hands on."""
-
-    ran: tuple[str, ...]
-    carry: DorerCarry | None = None
-
-
 def _parameters(links: Links) -> DorerParameters:
     p: Any = links.parameters
     return DorerParameters(p.gamma, p.delta, p.beta, p.theta, p.theta_reduction)
 
 
-class DorerMode(GradedWorld, NetworkMode):
+class DorerMode(CarriesInSelection, GradedWorld, NetworkMode):
     """Dorer's extended behavior network, as his ``kdo.ebn`` steps it."""
 
     name: ClassVar[str] = "dorer"
@@ -67,7 +58,6 @@ class DorerMode(GradedWorld, NetworkMode):
         negations=True,
     )
     defaults: ClassVar[Mapping[str, float]] = DORER_DEFAULTS
-    carries: ClassVar[bool] = True
     normalizes: ClassVar[bool] = False
 
     def inertia(self, parameters: Any) -> float:
@@ -155,15 +145,6 @@ class DorerMode(GradedWorld, NetworkMode):
         return Selection(
             activation, first, won[0] if won else None, before, after, ran, won, handed
         )
-
-    def selected_value(self, names: Sequence[str], selection: Selection) -> DorerSelected:
-        return DorerSelected(tuple(names[x] for x in selection.ran), selection.carry)
-
-    def ran(self, value: Any) -> list[str]:
-        return list(value.ran) if isinstance(value, DorerSelected) else []
-
-    def carried(self, value: Any) -> Any:
-        return value.carry if isinstance(value, DorerSelected) else None
 
     def explain(
         self, network: ExplainedNetwork, result: StepResult, y: int
