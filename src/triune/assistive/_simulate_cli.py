@@ -15,6 +15,7 @@ from triune.assistive.users import (
     SHIPPED_PROFILES,
     SIMULATED_AGENTS,
     WRONG_COST,
+    ConfidenceGate,
     PomdpAgent,
     SimulatedUser,
     UserProfile,
@@ -92,6 +93,13 @@ def add_simulate_parser(commands: Any) -> None:
         help="for --agent pomdp: what a wrong suggestion shown costs the user, in interactions "
         f"(reading it; default {WRONG_COST:g})",
     )
+    p.add_argument(
+        "--min-confidence",
+        type=float,
+        metavar="P",
+        help="show a suggestion only when the agent's confidence in it is at least P (0 to "
+        "1): the share of its counts, or its probability; for the predicting agents",
+    )
     json_option(p, "one object per day, then a summary")
     p.set_defaults(handler=_simulate)
 
@@ -147,6 +155,8 @@ def _simulate(args: argparse.Namespace) -> int:
     agent = SIMULATED_AGENTS[args.agent].for_user(building, agenda, user)
     if isinstance(agent, PomdpAgent):
         agent.wrong_cost = args.wrong_cost
+    if args.min_confidence is not None:
+        agent = ConfidenceGate(agent, args.min_confidence)
     sweeping = args.sweep is not None
     days = simulate_days(user, building, agent, args.days, args.seed, sweep=sweeping)
     result = summary(args.agent, days)

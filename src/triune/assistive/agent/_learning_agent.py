@@ -153,6 +153,8 @@ class LearningAgent:
         """What the learner predicted before the latest want (``None``: nothing yet)."""
         self.reason = ""
         """Why the latest suggestion: the prediction's reason when it is the suggestion."""
+        self.confidence = 0.0
+        """How sure GLAS' latest prediction was (its node's share for the predicted want)."""
         self._day = 0
         self._today: list[str] = []
 
@@ -175,6 +177,7 @@ class LearningAgent:
             self._today = []
         self.agent.controller.set_time(moment.time)
         made = self.deliberate(moment.room)
+        self.confidence = 0.0 if self.prediction is None else self.prediction.confidence
         self.reason = (
             self.prediction.reason()
             if self.prediction is not None and made == self.prediction.want

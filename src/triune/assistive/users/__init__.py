@@ -55,6 +55,7 @@ from triune.assistive.users._user_agents import (
 from triune.assistive.users._user_simulation import LAST_DAYS, Day, simulate_days, summary
 
 from triune.assistive.users._pomdp_agent import WRONG_COST, PomdpAgent  # isort: skip
+from triune.assistive.users._confidence import ConfidenceGate  # isort: skip
 
 register_user_agent(PomdpAgent)
 
@@ -75,6 +76,7 @@ __all__ = [
     "ActivityLog",
     "BayesAgent",
     "BciUser",
+    "ConfidenceGate",
     "Cost",
     "Day",
     "Markov1Agent",

@@ -104,11 +104,15 @@ class PomdpAgent(NgramAgent):
     def suggest(self, moment: Moment) -> str | None:
         """The action pomdp-py's value iteration plans for the belief (``None``: nothing)."""
         belief = self.belief(moment)
+        self.confidence = 0.0
         if not belief:
             return None
         saved = {w: self.saved(moment.room, w) for w in belief}
         action = plan(belief, saved, self.accuracy, self.wrong_cost)
-        return None if action == NOTHING else action
+        if action == NOTHING:
+            return None
+        self.confidence = belief[action]
+        return action
 
 
 def plan(

@@ -107,6 +107,8 @@ class OracleAgent(_NeedsNothing):
     """Suggests the true next want."""
 
     name: ClassVar[str] = "oracle"
+    confidence: float = 1.0
+    """How sure its latest suggestion is: always."""
 
     def suggest(self, moment: Moment) -> str | None:
         """The want itself."""
@@ -124,11 +126,22 @@ class Markov1Agent(_NeedsNothing):
     def __init__(self) -> None:
         self.counts: dict[str | None, Counter[str]] = {}
         """Per last want (``None``: the day's start), how often each want came next."""
+        self.confidence = 0.0
+        """The share of its counts its latest suggestion had (0: it suggested nothing)."""
 
     def suggest(self, moment: Moment) -> str | None:
         """The most frequent follower of the last want (ties: the first in name order)."""
         seen = self.counts.get(moment.history[-1] if moment.history else None)
-        return _most(seen) if seen else None
+        return self._confident(seen)
+
+    def _confident(self, seen: Counter[str] | None) -> str | None:
+        """The most counted of ``seen``, and its share as the confidence."""
+        if not seen:
+            self.confidence = 0.0
+            return None
+        best = _most(seen)
+        self.confidence = seen[best] / sum(seen.values())
+        return best
 
     def observe(self, moment: Moment, want: str, accepted: bool) -> None:
         """Count the want after the last one."""
@@ -161,6 +174,8 @@ class NgramAgent(_NeedsNothing):
         self.order, self.least, self.window = order, least, window
         self.days: deque[tuple[int, list[str]]] = deque()
         """The days in the window: (day, its wants so far)."""
+        self.confidence = 0.0
+        """The share its latest suggestion had of its context's counts (0: none)."""
 
     def counts(self, context: tuple[str | None, ...]) -> Counter[str]:
         """What followed ``context`` (``None``: the day's start) in the window."""
@@ -180,7 +195,10 @@ class NgramAgent(_NeedsNothing):
         for k in range(min(self.order, len(tokens)), -1, -1):
             seen = self.counts(tokens[len(tokens) - k :] if k else ())
             if sum(seen.values()) >= (self.least if k else 1):
-                return _most(seen)
+                best = _most(seen)
+                self.confidence = seen[best] / sum(seen.values())
+                return best
+        self.confidence = 0.0
         return None
 
     def observe(self, moment: Moment, want: str, accepted: bool) -> None:
@@ -210,6 +228,8 @@ class BayesAgent:
 
     def __init__(self, profile: SimulatedUser) -> None:
         self.profile = profile
+        self.confidence = 0.0
+        """The probability of its latest suggestion."""
 
     @classmethod
     def for_user(
@@ -221,7 +241,10 @@ class BayesAgent:
 
     def suggest(self, moment: Moment) -> str | None:
         """The most probable next want after the day's wants so far (ties: name order)."""
-        return _most(self.profile.odds(moment.history, moment.day))
+        odds = self.profile.odds(moment.history, moment.day)
+        best = _most(odds)
+        self.confidence = float(odds[best])
+        return best
 
     def observe(self, moment: Moment, want: str, accepted: bool) -> None:
         """Needs nothing."""
