@@ -30,6 +30,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from enum import Enum
 
 import numpy as np
 
@@ -45,20 +46,58 @@ LOWEST_THRESHOLD = 0.00001
 """A resource's threshold is never lowered below this."""
 DORER_DEFAULTS = {"gamma": 0.8, "delta": 0.7, "beta": 0.5, "theta": 0.8, "theta_reduction": 0.1}
 """kdo's ``INetworkConstants`` defaults."""
-KIND_TERM = {"goal": "goals", "protected": "protect", "successor": "backward", "conflictor": "take"}
-"""Which term of a step each kind of link's energy is reported under."""
+
+
+class LinkKind(Enum):
+    """A kind of kdo link: how its value for a goal is made, and the term it is reported under.
+
+    A goal link is γ · strength · ex and a protected goal link −δ · strength · ex, ``weight``
+    being the goal's strength; a successor link γ · (1 − τ) · a · ex and a conflictor link
+    −δ · τ · a · ex, ``weight`` being the other behavior's activation a for the goal and τ the
+    truth of the precondition it goes through.
+    """
+
+    GOAL = ("goals", False, False)
+    PROTECTED = ("protect", False, True)
+    SUCCESSOR = ("backward", True, False)
+    CONFLICTOR = ("take", True, True)
+
+    def __init__(self, term: str, from_behavior: bool, inhibits: bool) -> None:
+        self.term = term
+        """The step's term its energy is reported under (protect and take as magnitudes)."""
+        self.from_behavior = from_behavior
+        """Whether it reads another behavior (else a goal)."""
+        self.inhibits = inhibits
+        """Whether its value is negative (δ) rather than positive (γ)."""
+
+    def energy(self, p: DorerParameters, weight: float, expectation: float, tau: float) -> float:
+        """The link's value for one goal (kdo's products, in kdo's order)."""
+        if self.from_behavior:
+            if self.inhibits:
+                return -p.delta * tau * weight * expectation
+            return p.gamma * (1.0 - tau) * weight * expectation
+        if self.inhibits:
+            return -p.delta * weight * expectation
+        return p.gamma * weight * expectation
+
+    @classmethod
+    def between(cls, from_behavior: bool, same: bool) -> LinkKind:
+        """The kind an effect's link is: to its own proposition (``same``) or its negation."""
+        if from_behavior:
+            return cls.SUCCESSOR if same else cls.CONFLICTOR
+        return cls.GOAL if same else cls.PROTECTED
 
 
 @dataclass(frozen=True)
 class Link:
     """One link of a behavior: from a goal, or from another behavior through a precondition.
 
-    ``kind`` is ``goal``, ``protected``, ``successor`` or ``conflictor``; ``other`` the goal's
-    index or the behavior whose per-goal activations the link reads; ``proposition`` the goal
-    or the precondition it goes through; ``expectation`` the behavior's effect's.
+    ``other`` is the goal's index or the behavior whose per-goal activations the link reads;
+    ``proposition`` the goal or the precondition it goes through; ``expectation`` the
+    behavior's effect's.
     """
 
-    kind: str
+    kind: LinkKind
     other: int
     proposition: str
     expectation: float
@@ -94,7 +133,7 @@ def _goal_links(effects: list[tuple[str, bool, float]], goals: Sequence[str]) ->
         base, negated = literal(goal)
         for e_base, e_negated, ex in effects:
             if e_base == base:
-                out.append(Link("goal" if e_negated == negated else "protected", i, goal, ex))
+                out.append(Link(LinkKind.between(False, e_negated == negated), i, goal, ex))
     return tuple(out)
 
 
@@ -126,8 +165,7 @@ def dorer_network(links: Links, goals: Sequence[str]) -> DorerNetwork:
             for (e_base, e_negated, ex), p in pairs:
                 p_base, p_negated = literal(p)
                 if e_base == p_base:
-                    kind = "successor" if e_negated == p_negated else "conflictor"
-                    own.append(Link(kind, y, p, ex))
+                    own.append(Link(LinkKind.between(True, e_negated == p_negated), y, p, ex))
         behavior_links.append(tuple(own))
     return DorerNetwork(
         tuple(goals),
@@ -190,21 +228,13 @@ def spread(inputs: DorerInputs, tracks: Tracks) -> tuple[Tracks, list[list[Winne
     for x in range(len(current)):
         best = [Winner(0.0, None) for _ in network.goals]
         for link in network.goal_links[x]:
-            strength = inputs.strengths[link.other]
-            if link.kind == "goal":
-                value = p.gamma * strength * link.expectation
-            else:
-                value = -p.delta * strength * link.expectation
+            value = link.kind.energy(p, inputs.strengths[link.other], link.expectation, 1.0)
             if abs(value) > abs(best[link.other].value):
                 best[link.other] = Winner(value, link)
         for link in network.behavior_links[x]:
             tau = truth_of(link.proposition, inputs.truth)
             for i in range(len(network.goals)):
-                other = current[link.other][i]
-                if link.kind == "successor":
-                    value = p.gamma * (1.0 - tau) * other * link.expectation
-                else:
-                    value = -p.delta * tau * other * link.expectation
+                value = link.kind.energy(p, current[link.other][i], link.expectation, tau)
                 if abs(value) > abs(best[i].value):
                     best[i] = Winner(value, link)
         current[x] = [w.value for w in best]
@@ -221,8 +251,8 @@ def split(winners: Sequence[Winner]) -> tuple[float, float, float, float, float,
     sums = dict.fromkeys(("goals", "protect", "backward", "take"), 0.0)
     for w in winners:
         if w.link is not None:
-            term = KIND_TERM[w.link.kind]
-            sums[term] += -w.value if term in ("protect", "take") else w.value
+            kind = w.link.kind
+            sums[kind.term] += -w.value if kind.inhibits else w.value
     return 0.0, sums["goals"], sums["protect"], sums["backward"], 0.0, sums["take"]
 
 

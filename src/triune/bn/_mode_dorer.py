@@ -17,7 +17,6 @@ from triune.bn._carried import CarriesInSelection
 from triune.bn._contribution import Contribution
 from triune.bn._dorer import (
     DORER_DEFAULTS,
-    KIND_TERM,
     DorerInputs,
     DorerParameters,
     decide,
@@ -155,10 +154,11 @@ class DorerMode(CarriesInSelection, GradedWorld, NetworkMode):
         shares = []
         for i, w in enumerate(winners[y]):
             if w.link is not None:
-                source = None if w.link.kind in ("goal", "protected") else names[w.link.other]
+                source = names[w.link.other] if w.link.kind.from_behavior else None
                 note = f"(its strongest link for the goal {inputs.network.goals[i]})"
-                term = KIND_TERM[w.link.kind]
-                shares.append(Contribution(term, w.link.proposition, source, w.value, note))
+                shares.append(
+                    Contribution(w.link.kind.term, w.link.proposition, source, w.value, note)
+                )
         behavior = network.behavior(names[y])
         missing = [q for q in behavior.preconditions if truth_of(q, inputs.truth) == 0.0]
         return shares, missing, _reason(result, y)

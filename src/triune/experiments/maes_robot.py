@@ -10,6 +10,8 @@ runs reach both goals and in how many steps, and where each of the others gets s
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Any
 
 from triune.bn import Parameters, Scenario, Simulation, network_mode
@@ -18,26 +20,35 @@ from triune.errors import StateError
 from triune.experiments._registry import Check, Context, Outcome, register
 
 MODES = ("maes", "spbn", "extended", "dorer", "cst")
-"""The shipped modes, Maes' first (the check reads her network with her parameters)."""
+"""The shipped modes."""
 LIMIT = 300
 """Steps after which a run counts as stuck."""
 TAIL = 50
 """The last steps that say what a stuck run keeps doing."""
-PARAMETER_SETS = ("defaults", "Maes 1989")
 
 
-def robot_parameters(mode_name: str, which: str) -> Parameters:
-    """The mode's own defaults, or Maes' parameters where the mode reads them."""
-    mode = network_mode(mode_name)
-    if which == "defaults":
-        return Parameters.for_mode(mode)
-    given = {k: v for k, v in MAES_PARAMETERS.items() if k in mode.syntax.parameters}
-    return Parameters.for_mode(mode, **given)
+@dataclass(frozen=True)
+class ParameterSet:
+    """Parameters a run gives, where its mode reads them; the mode's defaults for the rest."""
+
+    name: str
+    given: Mapping[str, float]
+
+    def parameters(self, mode_name: str) -> Parameters:
+        """The parameters of a network of ``mode_name``."""
+        mode = network_mode(mode_name)
+        read = {k: v for k, v in self.given.items() if k in mode.syntax.parameters}
+        return Parameters.for_mode(mode, **read)
 
 
-def run_robot(mode_name: str, which: str, hands: int, seed: int) -> dict[str, Any]:
+DEFAULTS = ParameterSet("defaults", {})
+MAES_1989 = ParameterSet("Maes 1989", MAES_PARAMETERS)
+PARAMETER_SETS = (DEFAULTS, MAES_1989)
+
+
+def run_robot(mode_name: str, which: ParameterSet, hands: int, seed: int) -> dict[str, Any]:
     """One run: the step each goal first held, and what the run did (or where it stopped)."""
-    parameters = robot_parameters(mode_name, which)
+    parameters = which.parameters(mode_name)
     simulation = Simulation(Scenario(robot_network(hands, parameters)), seed=seed)
     reached: dict[str, int] = {}
     ran: list[tuple[str, ...]] = []
@@ -59,7 +70,7 @@ def run_robot(mode_name: str, which: str, hands: int, seed: int) -> dict[str, An
             break
     return {
         "mode": mode_name,
-        "parameters": which,
+        "parameters": which.name,
         "hands": hands,
         "sanded": reached.get("board-sanded"),
         "painted": reached.get("self-painted"),
@@ -98,7 +109,9 @@ def run(context: Context) -> Outcome:
         for mode, which, hands in runs:
             rows.append(run_robot(mode, which, hands, context.seed))
             task.advance()
-    maes = next(r for r in rows if (r["mode"], r["parameters"], r["hands"]) == runs[2])
+    maes = next(
+        r for r in rows if (r["mode"], r["parameters"], r["hands"]) == ("maes", MAES_1989.name, 2)
+    )
     solved = [r for r in rows if r["both"] is not None]
     checks = [
         Check(

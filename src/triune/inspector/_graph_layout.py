@@ -16,6 +16,7 @@ import threading
 from collections import OrderedDict
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from enum import Enum
 from functools import cached_property
 from typing import Any
 
@@ -66,15 +67,35 @@ def _label(group: str, count: int, folded: bool) -> str:
     return f"{'▸' if folded else '▾'} {group or 'no group'} ({count})"
 
 
-def _edges(structure: Structure, folded: frozenset[str]) -> list[tuple[str, str, str]]:
-    """``(kind, node, memory index)`` of every read and write; a folded group's once each."""
+class Access(Enum):
+    """How a codelet touches a memory: the edge's kind, its direction and its DOT line."""
+
+    READ = "read"
+    WRITE = "write"
+
+    def dot(self, node: str, memory: str) -> str:
+        """The edge in DOT: a read dashed from the memory, a write from the codelet."""
+        if self is Access.READ:
+            return f"  {memory} -> {node} [style=dashed];"
+        return f"  {node} -> {memory};"
+
+    @staticmethod
+    def of(tail: str, head: str) -> tuple[Access, str, str]:
+        """A laid-out edge's access, codelet node and memory node (memories are ``m…``)."""
+        if tail.startswith("m"):
+            return Access.READ, head, tail
+        return Access.WRITE, tail, head
+
+
+def _edges(structure: Structure, folded: frozenset[str]) -> list[tuple[Access, str, str]]:
+    """``(access, node, memory index)`` of every read and write; a folded group's once each."""
     memory = {name: i for i, name in enumerate(structure.memories)}
-    out: list[tuple[str, str, str]] = []
-    seen: set[tuple[str, str, str]] = set()
+    out: list[tuple[Access, str, str]] = []
+    seen: set[tuple[Access, str, str]] = set()
     groups = list(structure.groups)
     for i, (_, group, reads, writes) in enumerate(structure.codelets):
         node = f"g{groups.index(group)}" if group in folded else f"c{i}"
-        for kind, names in (("read", reads), ("write", writes)):
+        for kind, names in ((Access.READ, reads), (Access.WRITE, writes)):
             for name in names:
                 edge = (kind, node, f"m{memory.get(name)}")
                 if name in memory and edge not in seen:
@@ -99,10 +120,7 @@ def _dot_text(structure: Structure, folded: frozenset[str]) -> str:
             lines.extend(f"    c{i} [label={quote(structure.codelets[i][0])}];" for i in members)
         lines.append("  }")
     lines.extend(f"  m{i} [label={quote(name)}];" for i, name in enumerate(structure.memories))
-    for kind, node, memory in _edges(structure, folded):
-        lines.append(
-            f"  {memory} -> {node} [style=dashed];" if kind == "read" else f"  {node} -> {memory};"
-        )
+    lines.extend(kind.dot(node, memory) for kind, node, memory in _edges(structure, folded))
     lines.append("}")
     return "\n".join(lines)
 
@@ -156,7 +174,7 @@ def _from_dot(
     edges = []
     for e in laid.get("edges", []):
         tail, head = ids[e["tail"]], ids[e["head"]]
-        kind, node, memory = ("read", head, tail) if tail.startswith("m") else ("write", tail, head)
+        kind, node, memory = Access.of(tail, head)
         points = _spline(e["pos"], height)
         curved = 1 + 3 * ((len(points) - 1) // 3)
         d = f"M{_xy(points[0])} C" + " ".join(_xy(p) for p in points[1:curved])
@@ -227,7 +245,7 @@ def _left(text: str, box: list[float]) -> dict[str, Any]:
 def _edge(
     structure: Structure,
     keys: list[str],
-    kind: str,
+    kind: Access,
     node: str,
     memory: str,
     d: str,
@@ -236,7 +254,7 @@ def _edge(
     xs, ys = [p[0] for p in points], [p[1] for p in points]
     index = int(node[1:])
     return {
-        "kind": kind,
+        "kind": kind.value,
         "codelet": structure.codelets[index][0] if node[0] == "c" else None,
         "group": keys[index] if node[0] == "g" else None,
         "memory": structure.memories[int(memory[1:])],
