@@ -84,3 +84,17 @@ def test_the_command_writes_the_files_and_never_overwrites(
                  "--days", "7", "--json"]) == 0  # fmt: skip
     assert main([*args, "--wants", "1", "-o", str(tmp_path / "none")]) == 2
     assert not (tmp_path / "none").exists()
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_the_learning_agent_beats_markov1_on_a_generated_second_order_user(seed: int) -> None:
+    from triune.assistive.agent import LearningAgent
+
+    (data,) = generate_profiles(2, 1, 0, BUILDING)  # the first user the generator gives
+    user = parse_profile(data, BUILDING)
+
+    def last_week(agent: object) -> float:
+        days = simulate_days(user, BUILDING, agent, 30, seed)[-7:]  # type: ignore[arg-type]
+        return sum(d.accepted for d in days) / sum(d.wants for d in days)
+
+    assert last_week(LearningAgent(BUILDING)) >= last_week(Markov1Agent()) + 0.05

@@ -68,24 +68,88 @@ def test_on_a_two_want_history_the_tree_says_which_history() -> None:
     agent = LearningAgent(BUILDING)
     simulate_days(two, BUILDING, agent, 20, seed=0)
     learner = agent.learner
-    prediction = learner.predict(["WATER", "COFFEE"])
-    assert prediction is not None
-    assert prediction.want == "RADIO" and prediction.context == ("WATER", "COFFEE")
-    # recount by hand: a start node holds until another start node's want comes, so the node
-    # under start WATER answers each COFFEE whose latest start want before it is WATER
+    # the profile: after WATER then COFFEE mostly RADIO, after RADIO then COFFEE mostly WATER
+    after_water = learner.predict(["WATER", "COFFEE"])
+    after_radio = learner.predict(["RADIO", "COFFEE"])
+    assert after_water is not None and after_radio is not None
+    assert (after_water.want, after_radio.want) == ("RADIO", "WATER")
+    # the tree found says it this way: a start node "two wants back: RADIO" takes over from
+    # the last want's start node, and the start node "last want: COFFEE" answers the rest
     tree = learner.tree
     kinds = tree.kinds()
-    starts = {tree.stimulus_name(tree.stimuli[k]) for k in range(tree.n) if kinds[k] == "start"}
-    assert {"START", "WATER"} <= starts and "COFFEE" not in starts
-    came: Counter[str] = Counter()
-    for day in learner.days:
-        for k in range(1, len(day)):
-            before = [w for w in ("START", *day[: k - 1]) if w in starts]
-            if day[k - 1] == "COFFEE" and before[-1] == "WATER":
-                came[day[k]] += 1
-    assert prediction.reason() == (
-        f"After WATER then COFFEE you wanted RADIO {came['RADIO']} of {sum(came.values())} times"
+    starts = {
+        tree.stimulus_name(tree.stimuli[k]): k + 1 for k in range(tree.n) if kinds[k] == "start"
+    }
+    assert "2:RADIO" in starts and not tree.children(starts["1:COFFEE"])
+    assert after_radio.context == ("RADIO", "*") and after_water.context == ("COFFEE",)
+    # recount by hand, over the days learned from and the day in progress
+    two_back: Counter[str] = Counter()
+    after_coffee: Counter[str] = Counter()
+    takes_over = {name.removeprefix("2:") for name in starts if name.startswith("2:")}
+    for day in [*learner.days, learner.today]:
+        for k, want in enumerate(day):
+            if k >= 2 and day[k - 2] == "RADIO":
+                two_back[want] += 1
+            elif k >= 1 and day[k - 1] == "COFFEE" and (k < 2 or day[k - 2] not in takes_over):
+                after_coffee[want] += 1
+    assert after_radio.reason() == (
+        f"After RADIO then any want you wanted WATER {two_back['WATER']} of "
+        f"{sum(two_back.values())} times"
     )
+    assert after_water.reason() == (
+        f"After COFFEE you wanted RADIO {after_coffee['RADIO']} of "
+        f"{sum(after_coffee.values())} times"
+    )
+
+
+def test_each_want_is_shown_to_glas_as_its_history_most_recent_first() -> None:
+    learner = RoutineLearner(["WATER", "COFFEE", "RADIO"], depth=3)
+    assert learner.positions == (1, 3, 2)
+    learner.days = [("WATER", "COFFEE", "RADIO")]
+    events = learner._events()
+    names = [learner.stimuli[s] for s in events.stimuli.tolist()]
+    # the last want, then three back, then two back; before the day's start: the day's start
+    assert names == [
+        *("1:START", "3:START", "2:START"),
+        *("1:WATER", "3:START", "2:START"),
+        *("1:COFFEE", "3:START", "2:WATER"),
+    ]
+    # only the last event of a want is rewarded, with the reward of a foreseen want
+    assert events.rewards.tolist() == [0.0, 0.0, 4.0] * 3
+    assert [learner.actions[a] for a in events.actions.tolist()[::3]] == [
+        "WATER",
+        "COFFEE",
+        "RADIO",
+    ]
+
+
+def test_the_learner_learns_from_the_day_in_progress() -> None:
+    learner = RoutineLearner(["WATER", "COFFEE"], depth=1)
+    learner.record_day(["WATER", "WATER", "WATER"])
+    before = learner.predict([])
+    assert before is not None and (before.want, before.seen) == ("WATER", 3)
+    # today started with COFFEE: the start of a day is now answered by what today showed
+    learner.record_day(["COFFEE", "WATER", "COFFEE"], finished=False)
+    during = learner.predict([])
+    assert during is not None and (during.want, during.seen) == ("COFFEE", 1)
+    assert list(learner.today) == ["COFFEE", "WATER", "COFFEE"] and learner.learned == 1
+    learner.record_day(["COFFEE", "WATER", "COFFEE", "WATER"])
+    assert not learner.today and learner.learned == 2 and len(learner.days) == 2
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "message"),
+    [
+        ("depth", 0, "depth"),
+        ("depth", 7, "depth"),
+        ("growth", 0, "growth"),
+        ("reward", 0.0, "reward"),
+        ("reward", float("nan"), "reward"),
+    ],
+)
+def test_the_learner_refuses_settings_out_of_range(field: str, value: float, message: str) -> None:
+    with pytest.raises(ValidationError, match=f"routine learner: {message}"):
+        RoutineLearner(["WATER"], **{field: value})  # type: ignore[arg-type]
 
 
 def test_the_learner_keeps_only_its_window_of_days() -> None:

@@ -7,7 +7,12 @@ user's routine with GLAS, and the codelets between them.
 from triune.assistive.agent._agent import BACKENDS, TRACE_KEEP, SuggestionAgent, suggestion_agent
 from triune.assistive.agent._deprecated import Suggester
 from triune.assistive.agent._engine_agent import EngineSuggestionAgent
-from triune.assistive.agent._learning_agent import CodeletAdviser, DirectAdviser, LearningAgent
+from triune.assistive.agent._learning_agent import (
+    CodeletAdviser,
+    DirectAdviser,
+    LearningAgent,
+    travel_toward,
+)
 from triune.assistive.agent._mind_agent import (
     ControllerInput,
     MindSuggestionAgent,
@@ -20,6 +25,7 @@ from triune.assistive.agent._routine import (
     Prediction,
     RoutineLearner,
     prediction_advice,
+    want_advice,
 )
 from triune.assistive.agent._routine_codelet import RoutineCodelet
 
@@ -43,4 +49,6 @@ __all__ = [
     "SuggestionOutput",
     "prediction_advice",
     "suggestion_agent",
+    "travel_toward",
+    "want_advice",
 ]

@@ -18,7 +18,9 @@ whichever room it is in. The GO behaviors stay off (PERFORM_GOTO_SUGGESTION fals
 on, the network wanders: in 50 steps from each of five rooms it selected only GO behaviors
 unadvised, and advised to RADIO reached a DO behavior from one room of the five.
 
-At the start of each day the learner learns from the day before. Nothing in the agent is drawn
+At the start of each day the learner learns from the day before, and before each want from
+the day's wants so far (on generated users of order 2 this foresaw 0.545 of the wants where
+learning once a day foresaw 0.504, on four users). Nothing in the agent is drawn
 at random.
 """
 
@@ -47,7 +49,7 @@ class Adviser(Protocol):
     """How the learner's prediction reaches the agent's network."""
 
     def before_want(self, finished: Sequence[str] | None, history: Sequence[str]) -> None:
-        """Before a want: learn a finished day (if one is given), then take the history."""
+        """Before a want: learn a finished day (if given), then the history (the day so far)."""
         ...
 
     def prediction(self) -> Prediction | None:
@@ -66,6 +68,8 @@ class DirectAdviser:
     def before_want(self, finished: Sequence[str] | None, history: Sequence[str]) -> None:
         if finished is not None:
             self.learner.record_day(list(finished))
+        if history:
+            self.learner.record_day(list(history), finished=False)
         self._prediction = self.learner.predict(tuple(history))
         self.agent.advise(prediction_advice(self._prediction, self.agent.network.parameters))
 
@@ -126,6 +130,9 @@ class LearningAgent:
             :class:`~triune.assistive.agent.EngineSuggestionAgent`, the learner called beside it) or
             ``"mind"`` (a :class:`~triune.assistive.agent.MindSuggestionAgent`, the learner a
             codelet of its mind).
+        through_network: Whether the prediction is the network's advice (the triune
+            agent's path) or the suggestion itself (the direct path, as the counting
+            baselines suggest).
     """
 
     name: ClassVar[str] = "learning"
@@ -138,8 +145,10 @@ class LearningAgent:
         *,
         window: int = WINDOW,
         backend: str = "engine",
+        through_network: bool = True,
     ) -> None:
         self.building = building
+        self.through_network = through_network
         self.learner = RoutineLearner(building.actions(), window=window)
         if backend not in ADVISED:
             raise ValidationError(
@@ -176,7 +185,8 @@ class LearningAgent:
         if new_day:
             self._today = []
         self.agent.controller.set_time(moment.time)
-        made = self.deliberate(moment.room)
+        room = moment.room
+        made = self.deliberate(room) if self.through_network else self.predicted(room)
         self.confidence = 0.0 if self.prediction is None else self.prediction.confidence
         self.reason = (
             self.prediction.reason()
@@ -185,39 +195,68 @@ class LearningAgent:
         )
         return made
 
+    def predicted(self, room: str) -> str | None:
+        """The learner's prediction itself, as the suggestion (the direct path).
+
+        In a mind, the learner's codelet predicts in a step of the mind.
+        """
+        if isinstance(self.adviser, CodeletAdviser):
+            self.agent.controller.at(room)
+            self.agent.step()
+        self.prediction = self.adviser.prediction()
+        return None if self.prediction is None else self.prediction.want
+
     def deliberate(self, room: str) -> str | None:
         """Run the network along the path to the predicted want's room; its suggestion.
 
         The first step is in ``room`` with no path (in a mind, the learner's codelet
         predicts in that step); then the path to the nearest room offering the predicted want
-        is planned and travelled.
+        is planned and travelled (:func:`travel_toward`).
         """
         controller = self.agent.controller
         controller.at(room)
         controller.set_path([])
         made = self.agent.step()
         self.prediction = self.adviser.prediction()
-        target = None
-        if self.prediction is not None:
-            target = self.building.nearest_offering(room, [self.prediction.want])
-        path = self.building.path(room, target) if target is not None else [room]
-        controller.set_path(path[1:])
-        steps = 1
-        for k, here in enumerate(path):
-            if k > 0:
-                controller.at(here)
-            stay = self.deliberation - steps
-            if k < len(path) - 1:
-                stay = min(stay, STEPS_PER_ROOM - (k == 0))
-            while made is None and stay > 0:
-                made = self.agent.step()
-                steps += 1
-                stay -= 1
-            if made is not None:
-                break
-        controller.set_path([])
-        return None if made is None else made.removeprefix("SU_")
+        want = None if self.prediction is None else self.prediction.want
+        return travel_toward(self.agent, self.building, room, want, self.deliberation, made)
 
     def observe(self, moment: Moment, want: str, accepted: bool) -> None:
         """Keep the want for the day's learning."""
         self._today.append(want)
+
+
+def travel_toward(
+    agent: SuggestionAgent,
+    building: Building,
+    room: str,
+    want: str | None,
+    deliberation: int,
+    made: str | None = None,
+) -> str | None:
+    """Deliberate along the path from ``room`` to the nearest room offering ``want``.
+
+    The network has stepped once in ``room`` (its suggestion then, ``made``, if any). The
+    controller is put in each room of the path in turn, for :data:`STEPS_PER_ROOM` steps (the
+    last room for the rest of the ``deliberation``); the first DO behavior selected is the
+    suggestion, without its ``SU_`` prefix (``None``: none in ``deliberation`` steps).
+    """
+    controller = agent.controller
+    target = None if want is None else building.nearest_offering(room, [want])
+    path = building.path(room, target) if target is not None else [room]
+    controller.set_path(path[1:])
+    steps = 1
+    for k, here in enumerate(path):
+        if k > 0:
+            controller.at(here)
+        stay = deliberation - steps
+        if k < len(path) - 1:
+            stay = min(stay, STEPS_PER_ROOM - (k == 0))
+        while made is None and stay > 0:
+            made = agent.step()
+            steps += 1
+            stay -= 1
+        if made is not None:
+            break
+    controller.set_path([])
+    return None if made is None else made.removeprefix("SU_")

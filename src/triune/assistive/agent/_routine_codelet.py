@@ -2,9 +2,10 @@
 
 The body interface writes two memory objects: ``routine.history``, the day's wants so far
 (written before each want), and ``routine.finished``, a whole day's wants once it is over.
-In each cycle the codelet learns from a newly finished day, and for a new history writes the
-learner's prediction to ``routine.prediction`` and its advice to the network's ``bn.advice``,
-which the network's codelets read later in the same cycle.
+In each cycle the codelet learns from a newly finished day, and for a new history learns from
+it as the day in progress and writes the learner's prediction to ``routine.prediction`` and
+its advice to the network's ``bn.advice``, which the network's codelets read later in the same
+cycle.
 """
 
 from __future__ import annotations
@@ -61,7 +62,7 @@ class RoutineCodelet(Codelet):
         )
 
     def proc(self) -> None:
-        """Learn from a finished day; predict after a new history and advise the network."""
+        """Learn from a finished day; for a new history, learn from it, predict and advise."""
         finished = self.input(FINISHED)
         if finished.version != self._finished:
             self._finished = finished.version
@@ -71,6 +72,8 @@ class RoutineCodelet(Codelet):
             return
         self._history = history.version
         wants: Sequence[str] = history.info
+        if wants:
+            self.learner.record_day(wants, finished=False)
         prediction = self.learner.predict(wants)
         self.write(PREDICTION, prediction)
         self.write(f"{self.prefix}.advice", prediction_advice(prediction, self.parameters))
