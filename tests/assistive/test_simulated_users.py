@@ -220,7 +220,9 @@ def test_the_command_prints_a_line_a_day_and_a_summary(
     assert main(["assistive", "simulate", "--user", str(path), "--agent", "markov1",
                  "--days", "7", "--json"]) == 0  # fmt: skip
     lines = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
-    assert lines[0] == {"day": 1, "wants": 4, "accepted": 1, "interactions": 26, "errors": 0}
+    # day 1: nothing counted before the fourth want (COFFEE then WATER again): one suggestion
+    first = {"day": 1, "wants": 4, "accepted": 1, "interactions": 26, "errors": 0, "suggested": 1}
+    assert lines[0] == first
     assert lines[-1]["summary"]["accept_rate"] == 25 / 28 and len(lines) == 8
     assert main(["assistive", "simulate", "--user", str(path), "--agent", "none",
                  "--days", "6"]) == 2  # fmt: skip

@@ -12,6 +12,7 @@ from triune._cli_tools import json_option, seed_option
 from triune.assistive.agent import LearningAgent
 from triune.assistive.users import (
     LAST_DAYS,
+    PATHS,
     SHIPPED_PROFILES,
     SIMULATED_AGENTS,
     WRONG_COST,
@@ -22,6 +23,7 @@ from triune.assistive.users import (
     load_activity_log,
     load_mapping,
     load_profile,
+    on_path,
     shipped_profile,
     simulate_days,
     summary,
@@ -46,7 +48,7 @@ def add_simulate_parser(commands: Any) -> None:
         "probable next want: the ceiling), oracle (the true next want), pomdp (the suggestion "
         "that saves the most interactions in expectation, or none; needs the extra pomdp). "
         "Prints a line a day; with --json one object a day, {day, wants, accepted, "
-        "interactions, errors}, and a last line {summary: {agent, days, accept_rate, "
+        "interactions, errors, suggested}, and a last line {summary: {agent, days, accept_rate, "
         "interactions_per_want, accept_rate_last_7_days}}.",
     )
     who = p.add_mutually_exclusive_group(required=True)
@@ -99,6 +101,13 @@ def add_simulate_parser(commands: Any) -> None:
         metavar="P",
         help="show a suggestion only when the agent's confidence in it is at least P (0 to "
         "1): the share of its counts, or its probability; for the predicting agents",
+    )
+    p.add_argument(
+        "--path",
+        choices=PATHS,
+        help="for the predicting agents: the prediction shown as the suggestion (direct) or "
+        "given to the thesis' network as advice, the network suggesting (network); by "
+        "default learning takes the network's path and the others the direct one",
     )
     json_option(p, "one object per day, then a summary")
     p.set_defaults(handler=_simulate)
@@ -155,6 +164,8 @@ def _simulate(args: argparse.Namespace) -> int:
     agent = SIMULATED_AGENTS[args.agent].for_user(building, agenda, user)
     if isinstance(agent, PomdpAgent):
         agent.wrong_cost = args.wrong_cost
+    if args.path is not None:
+        agent = on_path(agent, args.path, building, agenda)
     if args.min_confidence is not None:
         agent = ConfidenceGate(agent, args.min_confidence)
     sweeping = args.sweep is not None

@@ -9,6 +9,7 @@ and writes a report folder (``report.md``, ``results.json``, ``figures/``).
 from triune._progress import Progress, Task
 from triune.experiments import (
     assistive,
+    assistive_generalization,
     assistive_learning,
     cognitive_cycle,
     continuous_explorer,
@@ -45,6 +46,7 @@ __all__ = [
     "Report",
     "Task",
     "assistive",
+    "assistive_generalization",
     "assistive_learning",
     "cognitive_cycle",
     "continuous_explorer",

@@ -56,6 +56,7 @@ from triune.assistive.users._user_simulation import LAST_DAYS, Day, simulate_day
 
 from triune.assistive.users._pomdp_agent import WRONG_COST, PomdpAgent  # isort: skip
 from triune.assistive.users._confidence import ConfidenceGate  # isort: skip
+from triune.assistive.users._network_path import PATHS, ThroughNetwork, on_path  # isort: skip
 
 register_user_agent(PomdpAgent)
 
@@ -66,6 +67,7 @@ __all__ = [
     "LAST_DAYS",
     "MAIN_MENU_OPTIONS",
     "ORDERS",
+    "PATHS",
     "PHASE_DAYS",
     "SCENARIOS",
     "SHIPPED_PROFILES",
@@ -91,6 +93,7 @@ __all__ = [
     "ScreenCosts",
     "SimulatedUser",
     "ThesisAgent",
+    "ThroughNetwork",
     "Trip",
     "UserAgent",
     "UserProfile",
@@ -102,6 +105,7 @@ __all__ = [
     "load_activity_log",
     "load_mapping",
     "load_profile",
+    "on_path",
     "parse_profile",
     "reach",
     "register_user_agent",

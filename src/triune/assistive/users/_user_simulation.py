@@ -36,7 +36,8 @@ LAST_DAYS = 7
 class Day:
     """One simulated day: counts of wants, accepted suggestions, interactions and errors.
 
-    ``periods`` is the sweep periods waited, on a screen in automatic sweep mode (else None).
+    ``periods`` is the sweep periods waited, on a screen in automatic sweep mode (else None);
+    ``suggested`` the suggestions shown (``suggested`` − ``accepted`` were wrong).
     """
 
     day: int
@@ -45,6 +46,12 @@ class Day:
     interactions: int
     errors: int
     periods: int | None = None
+    suggested: int = 0
+
+    @property
+    def wrong(self) -> int:
+        """The wrong suggestions shown."""
+        return self.suggested - self.accepted
 
     def to_json(self) -> dict[str, int]:
         """The day as ``triune assistive simulate --json`` prints it."""
@@ -54,6 +61,7 @@ class Day:
             "accepted": self.accepted,
             "interactions": self.interactions,
             "errors": self.errors,
+            "suggested": self.suggested,
         }
         if self.periods is not None:
             out["periods"] = self.periods
@@ -119,7 +127,7 @@ def _one_day(
     sweep: bool,
 ) -> Day:
     room = profile.start
-    accepted = interactions = periods = 0
+    accepted = interactions = periods = suggested = 0
     errors_before = bci.errors
     date = FIRST_DAY + dt.timedelta(days=day - 1)
     for index, want in enumerate(wants):
@@ -140,9 +148,11 @@ def _one_day(
         interactions += screen.interactions
         periods += screen.periods
         accepted += taken
+        suggested += suggestion is not None
         agent.observe(moment, want, taken)
     errors = bci.errors - errors_before
-    return Day(day, len(wants), accepted, interactions, errors, periods if sweep else None)
+    periods_waited = periods if sweep else None
+    return Day(day, len(wants), accepted, interactions, errors, periods_waited, suggested)
 
 
 def _nearest(building: Building, room: str, want: str) -> str:

@@ -1,0 +1,115 @@
+"""One path for every prediction: into the thesis' network as advice, as the triune agent's.
+
+The triune agent (``learning``) does not show GLAS' prediction itself: the prediction is goal
+energy for the predicted want's DO behaviors, and the thesis' network, deliberating along
+the path to the nearest room offering it, makes the suggestion. :class:`ThroughNetwork` puts
+any predicting agent's prediction on that same path: the agent's suggestion, weighted by its
+confidence, is the network's advice, so that comparing ``markov1``, ``ngram``, ``pomdp`` or
+``bayes`` with ``learning`` compares predictions, not paths. The network still weighs what the
+prediction cannot see (an agenda's times, the room the user is in): it may make no
+suggestion where the prediction was one, and one of the room's wants where there was none.
+"""
+
+from __future__ import annotations
+
+from typing import ClassVar, cast
+
+from triune.assistive.agent import (
+    EngineSuggestionAgent,
+    LearningAgent,
+    Moment,
+    travel_toward,
+    want_advice,
+)
+from triune.assistive.users._confidence import PredictingAgent
+from triune.assistive.users._user_agents import DELIBERATION, UserAgent
+from triune.assistive.world import Agenda, Building
+from triune.errors import ValidationError
+
+
+class ThroughNetwork:
+    """``agent``'s prediction as advice into the thesis' network; the network suggests.
+
+    Args:
+        agent: A predicting agent (one with a ``confidence`` after each suggestion).
+        building: The building.
+        agenda: The user's agenda.
+        deliberation: The most steps the network deliberates before each want.
+
+    Raises:
+        ValidationError: ``agent`` makes no prediction to advise with, or is the triune agent
+            already (whose prediction takes this path of itself).
+    """
+
+    name: ClassVar[str] = "through-network"
+
+    def __init__(
+        self,
+        agent: UserAgent,
+        building: Building,
+        agenda: Agenda | None = None,
+        deliberation: int = DELIBERATION,
+    ) -> None:
+        if not hasattr(agent, "confidence"):
+            raise ValidationError(
+                f"--through-network: the agent {agent.name} makes no prediction to advise with"
+            )
+        if agent.name == "learning":
+            raise ValidationError(
+                "--through-network: the agent learning advises the network already"
+            )
+        self.agent = cast(PredictingAgent, agent)
+        self.building = building
+        self.network = EngineSuggestionAgent(building, agenda=agenda)
+        self.deliberation = deliberation
+        self.confidence = 0.0
+        """How sure the agent was of its latest prediction."""
+
+    @classmethod
+    def for_user(
+        cls, building: Building, agenda: Agenda | None, profile: object = None
+    ) -> UserAgent:
+        """Not made for a user: it wraps an agent made for one."""
+        raise ValidationError("ThroughNetwork wraps an agent: ThroughNetwork(agent, building)")
+
+    def suggest(self, moment: Moment) -> str | None:
+        """The network's suggestion, advised by the agent's prediction."""
+        predicted = self.agent.suggest(moment)
+        self.confidence = self.agent.confidence
+        network = self.network
+        network.advise(want_advice(predicted, self.confidence, network.network.parameters))
+        network.controller.set_time(moment.time)
+        network.controller.at(moment.room)
+        network.controller.set_path([])
+        made = network.step()
+        return travel_toward(
+            network, self.building, moment.room, predicted, self.deliberation, made
+        )
+
+    def observe(self, moment: Moment, want: str, accepted: bool) -> None:
+        """What the agent learns from the want."""
+        self.agent.observe(moment, want, accepted)
+
+
+PATHS = ("direct", "network")
+"""How a predicting agent's prediction reaches the user: as the suggestion itself, or as
+advice into the thesis' network."""
+
+
+def on_path(agent: UserAgent, path: str, building: Building, agenda: Agenda | None) -> UserAgent:
+    """``agent`` with its prediction reaching the user by ``path`` (one of :data:`PATHS`).
+
+    ``learning`` takes the network's path of itself, and on the direct path suggests GLAS'
+    prediction; the other predicting agents suggest theirs directly of themselves.
+
+    Raises:
+        ValidationError: an unknown path, or an agent that makes no prediction.
+    """
+    if path not in PATHS:
+        raise ValidationError(f"--path must be one of {', '.join(PATHS)}, got {path!r}")
+    if not hasattr(agent, "confidence"):
+        raise ValidationError(f"--path: the agent {agent.name} makes no prediction")
+    if isinstance(agent, LearningAgent):
+        agent.through_network = path == "network"
+        return agent
+    return ThroughNetwork(agent, building, agenda) if path == "network" else agent
