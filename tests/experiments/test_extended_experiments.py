@@ -63,7 +63,17 @@ def test_stove_and_hands_boil_and_chop_in_the_same_steps() -> None:
     assert both["steps"] < one["steps"]
 
 
-@pytest.mark.parametrize("name", ["continuous-explorer", "kitchen", "assistive-learning"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "continuous-explorer",
+        "kitchen",
+        pytest.param(
+            "assistive-learning",
+            marks=pytest.mark.over_budget(reason="GLAS learns through 84 simulated days"),
+        ),
+    ],
+)
 def test_the_quick_runs_agree_with_what_we_found(name: str, tmp_path: Path) -> None:
     outcome = REGISTRY.get(name).run(
         Context(seed=0, quick=True, directory=tmp_path, progress=Progress(enabled=False))

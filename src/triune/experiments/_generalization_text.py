@@ -166,7 +166,8 @@ def _curve_text(curve: dict[str, list[dict[str, float]]]) -> str:
     low, high = points[0], points[-1]
     return (
         "Holding back suggestions below a confidence threshold (--min-confidence) trades "
-        "interactions saved for wrong suggestions shown: for learning, from "
+        "interactions saved for wrong suggestions shown; over every day of every user, for "
+        "learning, from "
         f"{low['saved_per_want']:.2f} interactions saved a want and {low['wrong_per_day']:.2f} "
         f"wrong suggestions a day at {low['min_confidence']:g} to "
         f"{high['saved_per_want']:.2f} and {high['wrong_per_day']:.2f} at "

@@ -277,8 +277,8 @@ def _text(
         f"Each shipped user lived {days} days of {i['wants_per_day']} wants, {seeds} seeds each, "
         f"at {i['bci_accuracy']:.0%} interface accuracy, helped by each agent in turn on the "
         "same wants and the same "
-        "errors. The learning agent is GLAS learning the routine from the last 14 days, once "
-        "a day, its prediction entering the thesis' network as goal energy for the predicted "
+        "errors. The learning agent is GLAS learning the routine from the last 14 days and the "
+        "day so far, its prediction entering the thesis' network as goal energy for the predicted "
         "want's DO behaviors; the network deliberates along the path to it. No profile has "
         f"an agenda. At {i['bci_accuracy']:.0%} accuracy each selection on a "
         f"{i['menu_options']}-option menu carries {i['bits_per_selection']:.2f} bits (Wolpaw's "
@@ -326,9 +326,12 @@ def _findings(
         )
     parts.append(
         "The thesis' agent suggests only what the user's room offers, and with no agenda it "
-        "has nothing to tell one want from another. Where the want depends on the two before, "
-        "GLAS's search, which grows or shrinks the day before's tree by one node and climbs "
-        "from there, does not always find the tree that tells the two histories apart; on the "
-        "seeds where it keeps a first-order tree it does no better than markov1."
+        "has nothing to tell one want from another."
     )
+    if level.get("two-history"):
+        parts.append(
+            "Where the want depends on the two before, GLAS's local search does not always "
+            "find the tree that tells the two histories apart; on the seeds where it keeps a "
+            "first-order tree it does no better than markov1."
+        )
     return " ".join(parts)

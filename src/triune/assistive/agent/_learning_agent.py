@@ -19,8 +19,8 @@ on, the network wanders: in 50 steps from each of five rooms it selected only GO
 unadvised, and advised to RADIO reached a DO behavior from one room of the five.
 
 At the start of each day the learner learns from the day before, and before each want from
-the day's wants so far (on generated users of order 2 this foresaw 0.545 of the wants where
-learning once a day foresaw 0.504, on four users). Nothing in the agent is drawn
+the day's wants so far (on four generated users of order 2 this foresaw 0.540 of the wants
+where learning once a day foresaw 0.504). Nothing in the agent is drawn
 at random.
 """
 
