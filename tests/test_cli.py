@@ -197,7 +197,8 @@ def test_reproduce_rejects_unknown_names(
     code, _, err = run(capsys, "reproduce", "nope", "-o", str(tmp_path / "r"))
     assert (
         code == 2
-        and "no experiment called 'nope'; registered: assistive, assistive-learning, "
+        and "no experiment called 'nope'; registered: assistive, assistive-generalization, "
+        "assistive-learning, "
         "cognitive-cycle, continuous-explorer, explorer"
         in err
     )

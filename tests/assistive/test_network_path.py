@@ -10,8 +10,8 @@ from triune.assistive.users import (
     NgramAgent,
     NoAgent,
     ThroughNetwork,
-    on_path,
     parse_profile,
+    routed,
     simulate_days,
 )
 from triune.assistive.world import load_building
@@ -47,15 +47,15 @@ def test_the_network_path_keeps_the_agents_confidence_and_what_it_learns() -> No
 
 def test_a_path_is_chosen_for_predicting_agents_only() -> None:
     learning = LearningAgent(BUILDING)
-    assert on_path(learning, "direct", BUILDING, None) is learning
+    assert routed(learning, "direct", BUILDING, None) is learning
     assert not learning.through_network
-    assert isinstance(on_path(Markov1Agent(), "network", BUILDING, None), ThroughNetwork)
+    assert isinstance(routed(Markov1Agent(), "network", BUILDING, None), ThroughNetwork)
     markov = Markov1Agent()
-    assert on_path(markov, "direct", BUILDING, None) is markov
+    assert routed(markov, "direct", BUILDING, None) is markov
     with pytest.raises(ValidationError, match="--path must be one of direct, network"):
-        on_path(markov, "sideways", BUILDING, None)
+        routed(markov, "sideways", BUILDING, None)
     with pytest.raises(ValidationError, match="the agent none makes no prediction"):
-        on_path(NoAgent(), "network", BUILDING, None)
+        routed(NoAgent(), "network", BUILDING, None)
     with pytest.raises(ValidationError, match="learning advises the network already"):
         ThroughNetwork(LearningAgent(BUILDING), BUILDING)
 

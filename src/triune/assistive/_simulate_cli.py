@@ -23,7 +23,7 @@ from triune.assistive.users import (
     load_activity_log,
     load_mapping,
     load_profile,
-    on_path,
+    routed,
     shipped_profile,
     simulate_days,
     summary,
@@ -165,7 +165,7 @@ def _simulate(args: argparse.Namespace) -> int:
     if isinstance(agent, PomdpAgent):
         agent.wrong_cost = args.wrong_cost
     if args.path is not None:
-        agent = on_path(agent, args.path, building, agenda)
+        agent = routed(agent, args.path, building, agenda)
     if args.min_confidence is not None:
         agent = ConfidenceGate(agent, args.min_confidence)
     sweeping = args.sweep is not None

@@ -56,7 +56,7 @@ from triune.assistive.users._user_simulation import LAST_DAYS, Day, simulate_day
 
 from triune.assistive.users._pomdp_agent import WRONG_COST, PomdpAgent  # isort: skip
 from triune.assistive.users._confidence import ConfidenceGate  # isort: skip
-from triune.assistive.users._network_path import PATHS, ThroughNetwork, on_path  # isort: skip
+from triune.assistive.users._network_path import PATHS, ThroughNetwork, routed  # isort: skip
 
 register_user_agent(PomdpAgent)
 
@@ -105,10 +105,10 @@ __all__ = [
     "load_activity_log",
     "load_mapping",
     "load_profile",
-    "on_path",
     "parse_profile",
     "reach",
     "register_user_agent",
+    "routed",
     "shipped_profile",
     "simulate",
     "simulate_days",

@@ -96,7 +96,7 @@ PATHS = ("direct", "network")
 advice into the thesis' network."""
 
 
-def on_path(agent: UserAgent, path: str, building: Building, agenda: Agenda | None) -> UserAgent:
+def routed(agent: UserAgent, path: str, building: Building, agenda: Agenda | None) -> UserAgent:
     """``agent`` with its prediction reaching the user by ``path`` (one of :data:`PATHS`).
 
     ``learning`` takes the network's path of itself, and on the direct path suggests GLAS'
