@@ -13,6 +13,7 @@ nav:
       - The behavior network: bn.md
       - GLAS: glas.md
       - The assistive agent: assistive.md
+      - MiniGrid: minigrid.md
       - The inspector: inspector.md
       - Reliability: reliability.md
       - Reproduction: reproduction.md
@@ -25,6 +26,7 @@ nav:
       - triune.glas: api/glas.md
       - triune.envs: api/envs.md
       - triune.assistive: api/assistive.md
+      - triune.minigrid: api/minigrid.md
       - triune.inspector: api/inspector.md
       - triune.baselines: api/baselines.md
       - triune.experiments: api/experiments.md

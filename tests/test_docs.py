@@ -121,6 +121,7 @@ PUBLIC_MODULES = [
     "triune.assistive.users",
     "triune.baselines",
     "triune.inspector",
+    "triune.minigrid",
     "triune.experiments",
     "triune.errors",
 ]

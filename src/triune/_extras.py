@@ -20,6 +20,7 @@ EXTRAS: dict[str, tuple[str, ...]] = {
     "dask": ("distributed",),
     "popgym": ("popgym", "gymnasium"),
     "pomdp": ("pomdp_py",),
+    "minigrid": ("minigrid", "gymnasium"),
 }
 """Each extra of ``pip install 'triune[...]'`` and the modules it installs."""
 

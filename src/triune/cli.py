@@ -358,13 +358,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.set_defaults(handler=_cmd_run)
 
-    from triune.assistive.cli import add_parser as add_assistive
-    from triune.bn.cli import add_parser as add_bn
-    from triune.glas.cli import add_parser as add_glas
-
-    add_bn(sub)
-    add_glas(sub)
-    add_assistive(sub)
+    for package in ("bn", "glas", "assistive", "minigrid"):  # each adds its own commands
+        importlib.import_module(f"triune.{package}.cli").add_parser(sub)
     _add_inspect(sub)
     return parser
 

@@ -1,0 +1,114 @@
+"""The behavior network for a mission and what the agent has seen, as Algorithm 1 assembles one.
+
+The thesis assembles the assistive network from a description of the building; here the
+description is the mission and the things on the agent's map, and the network is assembled
+again whenever a new thing is seen. Its behaviors:
+
+- ``EXPLORE``: needs ``frontier_reachable``; may make the goal (or the mission's thing)
+  reachable;
+- ``GO_TO_GOAL`` (a mission to reach the goal): needs ``goal_reachable``; adds ``at_goal``;
+- ``PICK_UP(kind,color)`` for the mission's thing and for each key of a locked door seen:
+  needs it reachable and ``hands_free``; adds carrying it, deletes ``hands_free``;
+- ``DROP(kind,color)``, on a mission to pick something up, for each other thing seen: needs
+  carrying it; adds ``hands_free`` (on a mission to reach the goal nothing needs free
+  hands). A thing of no use has no behavior that picks it up, so that an executable
+  behavior with nothing to do cannot fire for want of a better one, and a drop is never
+  undone.
+- ``OPEN(color)`` for each closed door seen, ``UNLOCK(color)`` for each locked one (needs
+  carrying the key of its colour): either may make the frontier and the goal reachable.
+
+The goal is the mission's proposition, permanent.
+"""
+
+from __future__ import annotations
+
+from triune.bn import Behavior, BehaviorNetwork, Goals, Parameters
+from triune.minigrid._map import GridMap
+from triune.minigrid._mission import AT_GOAL, Mission, carrying_of
+from triune.minigrid._perception import (
+    FRONTIER_REACHABLE,
+    GOAL_REACHABLE,
+    HANDS_FREE,
+    door_of,
+    reachable_of,
+    things,
+)
+
+EXPLORE = "EXPLORE"
+GO_TO_GOAL = "GO_TO_GOAL"
+
+
+def wanted(mission: Mission, kind: str, color: str | None) -> bool:
+    """Whether the mission asks for a ``kind`` of ``color``."""
+    return mission.kind == kind and mission.color in (None, color)
+
+
+def pick_up_behavior(kind: str, color: str | None) -> str:
+    return f"PICK_UP({kind},{color})"
+
+
+def drop_behavior(kind: str, color: str | None) -> str:
+    return f"DROP({kind},{color})"
+
+
+def open_behavior(color: str | None) -> str:
+    return f"OPEN({color})"
+
+
+def unlock_behavior(color: str | None) -> str:
+    return f"UNLOCK({color})"
+
+
+def mission_effects(mission: Mission) -> list[str]:
+    """What finding more of the world may make true toward the mission."""
+    if mission.goal == AT_GOAL:
+        return [GOAL_REACHABLE]
+    assert mission.kind is not None
+    return [reachable_of(mission.kind, mission.color)] if mission.color else []
+
+
+def behaviors(mission: Mission, grid: GridMap) -> list[Behavior]:
+    """The network's behaviors for ``mission`` and what ``grid`` shows, in a fixed order."""
+    opens = [FRONTIER_REACHABLE, *mission_effects(mission)]
+    out = [Behavior(EXPLORE, [FRONTIER_REACHABLE], [], mission_effects(mission))]
+    if mission.goal == AT_GOAL:
+        out.append(Behavior(GO_TO_GOAL, [GOAL_REACHABLE], [], [AT_GOAL]))
+    portable: set[tuple[str, str | None]] = set()
+    doors: set[tuple[str | None, str | None]] = set()
+    for _, thing in things(grid):
+        if thing.kind == "door":
+            doors.add((thing.color, thing.state))
+        else:
+            portable.add((thing.kind, thing.color))
+    if grid.carrying is not None:
+        portable.add((grid.carrying.kind, grid.carrying.color))
+    needed = {color for color, state in doors if state == "locked"}
+    for kind, color in sorted(portable, key=str):
+        held = carrying_of(kind, color)
+        useful = wanted(mission, kind, color) or (kind == "key" and color in needed)
+        if useful:
+            adds = [held]
+            if wanted(mission, kind, color) and mission.color is None:
+                adds.append(carrying_of(kind, None))
+            needs = [reachable_of(kind, color), HANDS_FREE]
+            out.append(Behavior(pick_up_behavior(kind, color), needs, [], adds, [HANDS_FREE]))
+        elif mission.kind is not None:
+            out.append(Behavior(drop_behavior(kind, color), [held], [], [HANDS_FREE], [held]))
+    for color, state in sorted(doors, key=str):
+        if state == "closed":
+            out.append(Behavior(open_behavior(color), [door_of(color, "closed")], [], opens))
+        elif state == "locked":
+            needs = [door_of(color, "locked"), carrying_of("key", color)]
+            out.append(Behavior(unlock_behavior(color), needs, [], opens))
+    return out
+
+
+def assemble(
+    mission: Mission, grid: GridMap, parameters: Parameters | None = None
+) -> BehaviorNetwork:
+    """The network for ``mission`` and what ``grid`` shows (see the module)."""
+    return BehaviorNetwork(
+        behaviors(mission, grid),
+        parameters or Parameters(),
+        goals=Goals(permanent=[mission.goal]),
+    )

@@ -1,0 +1,60 @@
+"""What a MiniGrid mission asks for, as the proposition the network's goal is.
+
+The worlds' missions name what ends an episode with a reward: "get to the green goal square",
+"use the key to open the door and then get to the goal", "avoid the lava and get to the
+green goal square", "traverse the rooms to get to the goal", "pick up the purple ball",
+"pick up the box". A mission outside these is refused, naming it: a plan for a mission not
+understood would be a wrong plan.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from triune.errors import ValidationError
+from triune.minigrid._things import COLORS
+
+AT_GOAL = "at_goal"
+"""The proposition that the agent stands on the goal (the episode ends there)."""
+_PICK_UP = re.compile(
+    rf"^pick up (?:the|a) (?:(?P<color>{'|'.join(COLORS)}) )?(?P<kind>ball|box|key)$"
+)
+
+
+@dataclass(frozen=True)
+class Mission:
+    """The mission's text and the goal it sets.
+
+    Attributes:
+        text: The mission as the observation gives it.
+        goal: The proposition to make true (:data:`AT_GOAL`, or ``carrying(kind,color)``).
+        kind: For a pick-up mission, what to pick up (else ``None``).
+        color: Its colour, when the mission names one.
+    """
+
+    text: str
+    goal: str
+    kind: str | None = None
+    color: str | None = None
+
+
+def carrying_of(kind: str, color: str | None) -> str:
+    """The proposition that the agent carries a ``kind`` of ``color`` (``any``: unnamed)."""
+    return f"carrying({kind},{color or 'any'})"
+
+
+def parse_mission(text: str) -> Mission:
+    """The goal ``text`` sets.
+
+    Raises:
+        ValidationError: a mission this agent does not understand (naming it).
+    """
+    words = " ".join(str(text).lower().split())
+    picked = _PICK_UP.match(words)
+    if picked is not None:
+        kind, color = picked["kind"], picked["color"]
+        return Mission(text, carrying_of(kind, color), kind, color)
+    if words.endswith("goal") or words.endswith("goal square"):
+        return Mission(text, AT_GOAL)
+    raise ValidationError(f"minigrid: mission {text!r} is not one this agent understands")

@@ -1,0 +1,71 @@
+"""Perception: from the agent's map to the propositions its behavior network reads.
+
+- ``hands_free``, or ``carrying(kind,color)`` (also ``carrying(kind,any)``);
+- ``goal_reachable``: a goal seen, and a path through safe cells seen to stand on it;
+- ``reachable(kind,color)``: a key, ball or box seen that the agent can reach to face;
+- ``door(color,state)``: a closed or locked door of ``color`` the agent can reach to face;
+- ``frontier_reachable``: a cell never seen, beside a cell the agent can reach.
+
+Reachability is one breadth-first search of the map a step (:class:`~triune.minigrid._reach.Reach`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from triune.minigrid._map import GridMap, Pos
+from triune.minigrid._mission import carrying_of
+from triune.minigrid._reach import Reach
+from triune.minigrid._things import PORTABLE, Thing
+
+HANDS_FREE = "hands_free"
+GOAL_REACHABLE = "goal_reachable"
+FRONTIER_REACHABLE = "frontier_reachable"
+
+
+def reachable_of(kind: str, color: str | None) -> str:
+    """The proposition that a ``kind`` of ``color`` can be reached and faced."""
+    return f"reachable({kind},{color})"
+
+
+def door_of(color: str | None, state: str | None) -> str:
+    """The proposition that a ``state`` door of ``color`` can be reached and faced."""
+    return f"door({color},{state})"
+
+
+def unseen_edge(grid: GridMap, reach: Reach) -> list[Pos]:
+    """The cells never seen beside a cell the agent can reach, in a fixed order."""
+    return sorted(
+        {n for cell in reach.cells for n in grid.neighbors(cell) if grid.thing(n) is None}
+    )
+
+
+def things(grid: GridMap) -> Iterator[tuple[Pos, Thing]]:
+    """Every portable thing and door seen, in a fixed order."""
+    for cell in sorted(grid.cells):
+        thing = grid.cells[cell]
+        if thing.kind in PORTABLE or thing.kind == "door":
+            yield cell, thing
+
+
+def perceive(grid: GridMap, reach: Reach) -> frozenset[str]:
+    """What is true for the agent now (see the module's documentation)."""
+    out: set[str] = set()
+    held = grid.carrying
+    if held is None:
+        out.add(HANDS_FREE)
+    else:
+        out |= {carrying_of(held.kind, held.color), carrying_of(held.kind, None)}
+    if reach.toward_standing(grid.find("goal")) is not None:
+        out.add(GOAL_REACHABLE)
+    for cell, thing in things(grid):
+        if reach.toward_facing([cell]) is None:
+            continue
+        if thing.kind == "door":
+            if thing.state != "open":
+                out.add(door_of(thing.color, thing.state))
+        else:
+            out.add(reachable_of(thing.kind, thing.color))
+    if unseen_edge(grid, reach):
+        out.add(FRONTIER_REACHABLE)
+    return frozenset(out)
