@@ -12,6 +12,15 @@ from triune.minigrid._episode import make_env, run_episode
 from triune.minigrid._hidden import ObservationOnly, PastTheObservationError
 
 
+def chosen(behaviors: tuple[str, ...], *leave_out: str) -> list[str]:
+    """The behaviors selected, each run of the same one once, those named left out."""
+    out: list[str] = []
+    for b in behaviors:
+        if not b.startswith(leave_out) and (not out or out[-1] != b):
+            out.append(b)
+    return out
+
+
 @pytest.mark.parametrize(
     ("env_id", "steps", "size"),
     [
@@ -42,8 +51,8 @@ def test_whole_episodes_succeed_on_fixed_seeds(env_id: str) -> None:
 
 def test_on_doorkey_the_network_picks_up_the_key_then_unlocks_the_door() -> None:
     episode = run_episode(make_env("MiniGrid-DoorKey-8x8-v0"), 0)
-    chosen = [b for b in episode.behaviors if b != "EXPLORE"]
-    assert chosen[:2] == ["PICK_UP(key,yellow)", "UNLOCK(yellow)"] and chosen[-1] == "GO_TO_GOAL"
+    steps = chosen(episode.behaviors, "EXPLORE")
+    assert steps[:2] == ["PICK_UP(key,yellow)", "UNLOCK(yellow)"] and steps[-1] == "GO_TO_GOAL"
 
 
 def test_nothing_reaches_past_the_observation() -> None:
@@ -64,3 +73,24 @@ def test_the_command_runs_episodes(capsys: pytest.CaptureFixture[str]) -> None:
     assert capsys.readouterr().err.strip() == (
         "triune: error: minigrid: no environment called 'MiniGrid-Nope-v0'"
     )
+
+
+def test_a_key_that_blocks_the_only_way_is_cleared_first() -> None:
+    # DoorKey-16x16, seed 27: the first room is a corridor one cell wide, the key in it and the
+    # door beyond; the key is picked up to get past it, and then it opens the door
+    episode = run_episode(make_env("MiniGrid-DoorKey-16x16-v0"), 27)
+    assert episode.success
+    assert chosen(episode.behaviors, "EXPLORE")[:2] == ["CLEAR(key,yellow)", "UNLOCK(yellow)"]
+
+
+def test_a_ball_before_the_door_is_moved_before_the_key_is_taken() -> None:
+    episode = run_episode(make_env("MiniGrid-BlockedUnlockPickup-v0"), 0)
+    steps = chosen(episode.behaviors, "EXPLORE", "CLEAR")
+    assert episode.success and steps[0].startswith("UNBLOCK(")
+    assert steps[1].startswith("DROP(ball,") and steps[2].startswith("PICK_UP(key,")
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_the_red_door_is_opened_before_the_blue_one(seed: int) -> None:
+    episode = run_episode(make_env("MiniGrid-RedBlueDoors-8x8-v0"), seed)
+    assert episode.success and chosen(episode.behaviors, "EXPLORE") == ["OPEN(red)", "OPEN(blue)"]

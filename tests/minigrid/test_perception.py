@@ -74,8 +74,20 @@ def test_the_network_for_a_locked_door_and_its_key() -> None:
         ("GO_TO_GOAL", ("goal_reachable",), ("at_goal",), ()),
         (
             "PICK_UP(key,yellow)",
-            ("reachable(key,yellow)", "hands_free"),
+            ("reachable(key,yellow)", "hands_free", "door(yellow,locked)"),
             ("carrying(key,yellow)",),
+            ("hands_free",),
+        ),
+        (
+            "CLEAR(key,yellow)",
+            ("reachable(key,yellow)", "hands_free", "in_the_way(key,yellow)"),
+            ("frontier_reachable",),
+            ("hands_free",),
+        ),
+        (
+            "UNBLOCK(yellow,locked)",
+            ("blocked(yellow,locked)", "hands_free"),
+            ("door(yellow,locked)",),
             ("hands_free",),
         ),
         (
@@ -93,6 +105,8 @@ def test_missions_set_their_goal_or_are_refused() -> None:
     picked = parse_mission("pick up the purple ball")
     assert (picked.goal, picked.kind, picked.color) == ("carrying(ball,purple)", "ball", "purple")
     assert parse_mission("pick up the box").goal == "carrying(box,any)"
+    doors = parse_mission("open the red door then the blue door")
+    assert (doors.goal, doors.doors) == ("opened(blue)", ("red", "blue"))
     with pytest.raises(ValidationError, match="mission 'dance' is not one this agent"):
         parse_mission("dance")
 

@@ -8,14 +8,22 @@ again whenever a new thing is seen. Its behaviors:
   reachable;
 - ``GO_TO_GOAL`` (a mission to reach the goal): needs ``goal_reachable``; adds ``at_goal``;
 - ``PICK_UP(kind,color)`` for the mission's thing and for each key of a locked door seen:
-  needs it reachable and ``hands_free``; adds carrying it, deletes ``hands_free``;
+  needs it reachable and ``hands_free`` (and a key, its door reachable: with its door
+  blocked, a key in hand would have to be put down again to move what blocks it); adds
+  carrying it, deletes ``hands_free``;
 - ``DROP(kind,color)``, on a mission to pick something up, for each other thing seen: needs
   carrying it; adds ``hands_free`` (on a mission to reach the goal nothing needs free
   hands). A thing of no use has no behavior that picks it up, so that an executable
   behavior with nothing to do cannot fire for want of a better one, and a drop is never
   undone.
 - ``OPEN(color)`` for each closed door seen, ``UNLOCK(color)`` for each locked one (needs
-  carrying the key of its colour): either may make the frontier and the goal reachable.
+  carrying the key of its colour): either may make the frontier and the goal reachable; on a
+  mission to open doors in turn, opening one needs the doors before it ``opened``;
+- ``CLEAR(kind,color)`` for each thing seen the mission does not ask for: needs it
+  reachable, ``in_the_way`` and ``hands_free``; picks it up, so that the agent can look
+  past it;
+- ``UNBLOCK(color,state)`` for each closed or locked door: needs it ``blocked`` and
+  ``hands_free``; picks up what stands beside the door, so that the door can be reached.
 
 The goal is the mission's proposition, permanent.
 """
@@ -24,12 +32,14 @@ from __future__ import annotations
 
 from triune.bn import Behavior, BehaviorNetwork, Goals, Parameters
 from triune.minigrid._map import GridMap
-from triune.minigrid._mission import AT_GOAL, Mission, carrying_of
+from triune.minigrid._mission import AT_GOAL, Mission, carrying_of, opened_of
 from triune.minigrid._perception import (
     FRONTIER_REACHABLE,
     GOAL_REACHABLE,
     HANDS_FREE,
+    blocked_of,
     door_of,
+    in_the_way_of,
     reachable_of,
     things,
 )
@@ -55,6 +65,14 @@ def open_behavior(color: str | None) -> str:
     return f"OPEN({color})"
 
 
+def unblock_behavior(color: str | None, state: str | None) -> str:
+    return f"UNBLOCK({color},{state})"
+
+
+def clear_behavior(kind: str, color: str | None) -> str:
+    return f"CLEAR({kind},{color})"
+
+
 def unlock_behavior(color: str | None) -> str:
     return f"UNLOCK({color})"
 
@@ -63,6 +81,8 @@ def mission_effects(mission: Mission) -> list[str]:
     """What finding more of the world may make true toward the mission."""
     if mission.goal == AT_GOAL:
         return [GOAL_REACHABLE]
+    if mission.doors:
+        return []
     assert mission.kind is not None
     return [reachable_of(mission.kind, mission.color)] if mission.color else []
 
@@ -91,12 +111,33 @@ def behaviors(mission: Mission, grid: GridMap) -> list[Behavior]:
             if wanted(mission, kind, color) and mission.color is None:
                 adds.append(carrying_of(kind, None))
             needs = [reachable_of(kind, color), HANDS_FREE]
+            if not wanted(mission, kind, color):  # a key: only once its door can be reached
+                needs.append(door_of(color, "locked"))
             out.append(Behavior(pick_up_behavior(kind, color), needs, [], adds, [HANDS_FREE]))
         elif mission.kind is not None:
             out.append(Behavior(drop_behavior(kind, color), [held], [], [HANDS_FREE], [held]))
+        if not wanted(mission, kind, color):
+            moves = [reachable_of(kind, color), HANDS_FREE, in_the_way_of(kind, color)]
+            clears = Behavior(
+                clear_behavior(kind, color), moves, [], [FRONTIER_REACHABLE], [HANDS_FREE]
+            )
+            out.append(clears)
     for color, state in sorted(doors, key=str):
+        if state in ("closed", "locked"):
+            moves = [blocked_of(color, state), HANDS_FREE]
+            out.append(
+                Behavior(
+                    unblock_behavior(color, state), moves, [], [door_of(color, state)], [HANDS_FREE]
+                )
+            )
         if state == "closed":
-            out.append(Behavior(open_behavior(color), [door_of(color, "closed")], [], opens))
+            needs = [door_of(color, "closed")]
+            adds = list(opens)
+            if color in mission.doors:
+                adds.append(opened_of(color))
+                k = mission.doors.index(color)
+                needs += [opened_of(c) for c in mission.doors[:k]]  # the doors before it first
+            out.append(Behavior(open_behavior(color), needs, [], adds))
         elif state == "locked":
             needs = [door_of(color, "locked"), carrying_of("key", color)]
             out.append(Behavior(unlock_behavior(color), needs, [], opens))

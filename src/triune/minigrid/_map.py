@@ -107,6 +107,18 @@ class GridMap:
         """What ``cell`` held when last seen (``None``: never seen)."""
         return self.cells.get(cell)
 
+    def enterable(self, cell: Pos) -> bool:
+        """Whether a plan may go through ``cell``.
+
+        It may when the cell was safe when last seen, or held a thing that moves (a ball)
+        and is not in the latest view, since it may well have moved on: the cell ahead is
+        always in view, so the agent never steps onto one it sees.
+        """
+        thing = self.cells.get(cell)
+        if thing is None:
+            return False
+        return thing.safe or (thing.kind in MOVING and self.seen[cell] < self.steps)
+
     def front(self) -> Pos:
         """The cell ahead of the agent."""
         return ahead(self.position, self.direction)

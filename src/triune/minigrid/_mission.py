@@ -3,8 +3,8 @@
 The worlds' missions name what ends an episode with a reward: "get to the green goal square",
 "use the key to open the door and then get to the goal", "avoid the lava and get to the
 green goal square", "traverse the rooms to get to the goal", "pick up the purple ball",
-"pick up the box". A mission outside these is refused, naming it: a plan for a mission not
-understood would be a wrong plan.
+"pick up the box", "open the red door then the blue door". A mission outside these is
+refused, naming it: a plan for a mission not understood would be a wrong plan.
 """
 
 from __future__ import annotations
@@ -17,6 +17,9 @@ from triune.minigrid._things import COLORS
 
 AT_GOAL = "at_goal"
 """The proposition that the agent stands on the goal (the episode ends there)."""
+_DOORS = re.compile(
+    rf"^open the (?P<first>{'|'.join(COLORS)}) door then the (?P<second>{'|'.join(COLORS)}) door$"
+)
 _PICK_UP = re.compile(
     rf"^pick up (?:the|a) (?:(?P<color>{'|'.join(COLORS)}) )?(?P<kind>ball|box|key)$"
 )
@@ -31,12 +34,19 @@ class Mission:
         goal: The proposition to make true (:data:`AT_GOAL`, or ``carrying(kind,color)``).
         kind: For a pick-up mission, what to pick up (else ``None``).
         color: Its colour, when the mission names one.
+        doors: For a mission to open doors in turn, their colours in that order.
     """
 
     text: str
     goal: str
     kind: str | None = None
     color: str | None = None
+    doors: tuple[str, ...] = ()
+
+
+def opened_of(color: str) -> str:
+    """The proposition that a door of ``color`` is seen open."""
+    return f"opened({color})"
 
 
 def carrying_of(kind: str, color: str | None) -> str:
@@ -55,6 +65,10 @@ def parse_mission(text: str) -> Mission:
     if picked is not None:
         kind, color = picked["kind"], picked["color"]
         return Mission(text, carrying_of(kind, color), kind, color)
+    doors = _DOORS.match(words)
+    if doors is not None and doors["first"] != doors["second"]:
+        order = (doors["first"], doors["second"])
+        return Mission(text, opened_of(order[-1]), doors=order)
     if words.endswith("goal") or words.endswith("goal square"):
         return Mission(text, AT_GOAL)
     raise ValidationError(f"minigrid: mission {text!r} is not one this agent understands")

@@ -12,10 +12,10 @@ import re
 
 from triune.minigrid._assembly import EXPLORE, GO_TO_GOAL
 from triune.minigrid._map import DROP, PICKUP, TOGGLE, GridMap, Pos
-from triune.minigrid._perception import unseen_edge
+from triune.minigrid._perception import blockers, unseen_edge
 from triune.minigrid._reach import Reach
 
-_CALL = re.compile(r"^(?P<verb>PICK_UP|DROP|OPEN|UNLOCK)\((?P<args>[^)]*)\)$")
+_CALL = re.compile(r"^(?P<verb>PICK_UP|CLEAR|DROP|OPEN|UNLOCK|UNBLOCK)\((?P<args>[^)]*)\)$")
 
 
 def _cells(grid: GridMap, kind: str, color: str | None, state: str | None = None) -> list[Pos]:
@@ -24,12 +24,15 @@ def _cells(grid: GridMap, kind: str, color: str | None, state: str | None = None
     ]
 
 
-def _drop_spots(grid: GridMap, reach: Reach) -> list[Pos]:
-    """Empty cells the agent can face, where a dropped thing blocks no door."""
+def _drop_spots(grid: GridMap) -> list[Pos]:
+    """Empty cells where a dropped thing stands in the way of no door and no cell unseen."""
+    doors = {cell for cell, thing in grid.cells.items() if thing.kind == "door"}
     return [
         cell
         for cell, thing in sorted(grid.cells.items())
-        if thing.kind == "empty" and cell != grid.position
+        if thing.kind == "empty"
+        and cell != grid.position
+        and not any(n in doors or n not in grid.cells for n in grid.neighbors(cell))
     ]
 
 
@@ -45,10 +48,13 @@ def next_action(behavior: str, grid: GridMap, reach: Reach) -> int | None:
     if call is None:
         return None
     verb, args = call["verb"], call["args"].split(",")
-    if verb == "PICK_UP":
+    if verb in ("PICK_UP", "CLEAR"):
         targets, final = _cells(grid, args[0], args[1]), PICKUP
     elif verb == "DROP":
-        targets, final = _drop_spots(grid, reach), DROP
+        targets, final = _drop_spots(grid), DROP
+    elif verb == "UNBLOCK":
+        doors = _cells(grid, "door", args[0], args[1])
+        targets, final = [b for d in doors for b in blockers(grid, d)], PICKUP
     else:
         state = "closed" if verb == "OPEN" else "locked"
         targets, final = _cells(grid, "door", args[0], state), TOGGLE

@@ -4,6 +4,11 @@
 - ``goal_reachable``: a goal seen, and a path through safe cells seen to stand on it;
 - ``reachable(kind,color)``: a key, ball or box seen that the agent can reach to face;
 - ``door(color,state)``: a closed or locked door of ``color`` the agent can reach to face;
+- ``opened(color)``: a door of ``color`` seen open;
+- ``blocked(color,state)``: such a door the agent cannot face, but with a key, ball or box
+  beside it that the agent can reach to face (and so move away);
+- ``in_the_way(kind,color)``: such a thing beside ground the agent cannot get to (a cell
+  never seen, or a safe cell seen but out of reach);
 - ``frontier_reachable``: a cell never seen, beside a cell the agent can reach.
 
 Reachability is one breadth-first search of the map a step (:class:`~triune.minigrid._reach.Reach`).
@@ -14,7 +19,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from triune.minigrid._map import GridMap, Pos
-from triune.minigrid._mission import carrying_of
+from triune.minigrid._mission import carrying_of, opened_of
 from triune.minigrid._reach import Reach
 from triune.minigrid._things import PORTABLE, Thing
 
@@ -40,6 +45,31 @@ def unseen_edge(grid: GridMap, reach: Reach) -> list[Pos]:
     )
 
 
+def blocked_of(color: str | None, state: str | None) -> str:
+    """The proposition that a ``state`` door of ``color`` is blocked by a thing to move."""
+    return f"blocked({color},{state})"
+
+
+def blockers(grid: GridMap, door_cell: Pos) -> list[Pos]:
+    """The portable things on the cells beside a door, which stand in the way to it."""
+    return [
+        n
+        for n in grid.neighbors(door_cell)
+        if (t := grid.thing(n)) is not None and t.kind in PORTABLE
+    ]
+
+
+def in_the_way_of(kind: str, color: str | None) -> str:
+    """The proposition that a ``kind`` of ``color`` stands beside ground the agent cannot get to."""
+    return f"in_the_way({kind},{color})"
+
+
+def _beyond(grid: GridMap, reach: Reach, cell: Pos) -> bool:
+    """Whether ``cell`` is ground the agent cannot get to: never seen, or safe but not reached."""
+    thing = grid.thing(cell)
+    return thing is None or (thing.safe and cell not in reach.cells)
+
+
 def things(grid: GridMap) -> Iterator[tuple[Pos, Thing]]:
     """Every portable thing and door seen, in a fixed order."""
     for cell in sorted(grid.cells):
@@ -59,13 +89,20 @@ def perceive(grid: GridMap, reach: Reach) -> frozenset[str]:
     if reach.toward_standing(grid.find("goal")) is not None:
         out.add(GOAL_REACHABLE)
     for cell, thing in things(grid):
+        if thing.kind == "door" and thing.state == "open" and thing.color is not None:
+            out.add(opened_of(thing.color))
         if reach.toward_facing([cell]) is None:
+            movable = reach.toward_facing(blockers(grid, cell)) is not None
+            if thing.kind == "door" and thing.state != "open" and movable:
+                out.add(blocked_of(thing.color, thing.state))
             continue
         if thing.kind == "door":
             if thing.state != "open":
                 out.add(door_of(thing.color, thing.state))
         else:
             out.add(reachable_of(thing.kind, thing.color))
+            if any(_beyond(grid, reach, n) for n in grid.neighbors(cell)):
+                out.add(in_the_way_of(thing.kind, thing.color))
     if unseen_edge(grid, reach):
         out.add(FRONTIER_REACHABLE)
     return frozenset(out)

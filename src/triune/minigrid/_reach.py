@@ -36,8 +36,7 @@ class Reach:
             cell, direction = state = queue.popleft()
             moves = [(LEFT, (cell, (direction - 1) % 4)), (RIGHT, (cell, (direction + 1) % 4))]
             front = ahead(cell, direction)
-            thing = grid.thing(front)
-            if thing is not None and thing.safe and front not in blocked:
+            if grid.enterable(front) and front not in blocked:
                 moves.append((FORWARD, (front, direction)))
             for action, nxt in moves:
                 if nxt in self.first:
