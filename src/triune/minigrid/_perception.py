@@ -7,8 +7,9 @@
 - ``opened(color)``: a door of ``color`` seen open;
 - ``blocked(color,state)``: such a door the agent cannot face, but with a key, ball or box
   beside it that the agent can reach to face (and so move away);
-- ``in_the_way(kind,color)``: such a thing beside ground the agent cannot get to (a cell
-  never seen, or a safe cell seen but out of reach);
+- ``in_the_way(kind,color)``: when no cell never seen is within reach, such a thing whose
+  cell, were it empty, would bring one within reach, or a closed door, or the goal (one more
+  search, through that cell);
 - ``frontier_reachable``: a cell never seen, beside a cell the agent can reach.
 
 Reachability is one breadth-first search of the map a step (:class:`~triune.minigrid._reach.Reach`).
@@ -60,14 +61,8 @@ def blockers(grid: GridMap, door_cell: Pos) -> list[Pos]:
 
 
 def in_the_way_of(kind: str, color: str | None) -> str:
-    """The proposition that a ``kind`` of ``color`` stands beside ground the agent cannot get to."""
+    """The proposition that a ``kind`` of ``color`` stands between the agent and unseen ground."""
     return f"in_the_way({kind},{color})"
-
-
-def _beyond(grid: GridMap, reach: Reach, cell: Pos) -> bool:
-    """Whether ``cell`` is ground the agent cannot get to: never seen, or safe but not reached."""
-    thing = grid.thing(cell)
-    return thing is None or (thing.safe and cell not in reach.cells)
 
 
 def things(grid: GridMap) -> Iterator[tuple[Pos, Thing]]:
@@ -81,6 +76,7 @@ def things(grid: GridMap) -> Iterator[tuple[Pos, Thing]]:
 def perceive(grid: GridMap, reach: Reach) -> frozenset[str]:
     """What is true for the agent now (see the module's documentation)."""
     out: set[str] = set()
+    in_the_way: set[tuple[Pos, str]] = set()
     held = grid.carrying
     if held is None:
         out.add(HANDS_FREE)
@@ -101,8 +97,17 @@ def perceive(grid: GridMap, reach: Reach) -> frozenset[str]:
                 out.add(door_of(thing.color, thing.state))
         else:
             out.add(reachable_of(thing.kind, thing.color))
-            if any(_beyond(grid, reach, n) for n in grid.neighbors(cell)):
-                out.add(in_the_way_of(thing.kind, thing.color))
+            in_the_way.add((cell, in_the_way_of(thing.kind, thing.color)))
     if unseen_edge(grid, reach):
         out.add(FRONTIER_REACHABLE)
+    else:
+        now = _ahead_of(grid, reach)
+        out |= {n for cell, n in in_the_way if _ahead_of(grid, Reach(grid, through=[cell])) - now}
     return frozenset(out)
+
+
+def _ahead_of(grid: GridMap, reach: Reach) -> set[Pos]:
+    """What the agent could go on to within ``reach``: unseen cells, shut doors, goals."""
+    doors = [c for c, t in things(grid) if t.kind == "door" and t.state != "open"]
+    ahead = set(unseen_edge(grid, reach)) | set(grid.find("goal")) & reach.cells
+    return ahead | {d for d in doors if reach.toward_facing([d]) is not None}

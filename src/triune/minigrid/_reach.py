@@ -19,6 +19,9 @@ State = tuple[Pos, int]
 class Reach:
     """The states reachable from the agent's, through safe cells seen, nearest first.
 
+    ``avoid`` are cells not to enter; ``through`` cells to enter though they are not safe (to
+    ask what moving a thing out of the way would open).
+
     Attributes:
         order: Every reachable state, in the order the search reached them (nearest first;
             among equals, left before right before forward).
@@ -26,8 +29,11 @@ class Reach:
             agent's own state).
     """
 
-    def __init__(self, grid: GridMap, avoid: Iterable[Pos] = ()) -> None:
+    def __init__(
+        self, grid: GridMap, avoid: Iterable[Pos] = (), through: Iterable[Pos] = ()
+    ) -> None:
         blocked = frozenset(avoid)
+        opened = frozenset(through)
         start: State = (grid.position, grid.direction)
         self.order: list[State] = [start]
         self.first: dict[State, int | None] = {start: None}
@@ -36,7 +42,7 @@ class Reach:
             cell, direction = state = queue.popleft()
             moves = [(LEFT, (cell, (direction - 1) % 4)), (RIGHT, (cell, (direction + 1) % 4))]
             front = ahead(cell, direction)
-            if grid.enterable(front) and front not in blocked:
+            if (grid.enterable(front) or front in opened) and front not in blocked:
                 moves.append((FORWARD, (front, direction)))
             for action, nxt in moves:
                 if nxt in self.first:
