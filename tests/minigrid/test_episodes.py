@@ -94,3 +94,12 @@ def test_a_ball_before_the_door_is_moved_before_the_key_is_taken() -> None:
 def test_the_red_door_is_opened_before_the_blue_one(seed: int) -> None:
     episode = run_episode(make_env("MiniGrid-RedBlueDoors-8x8-v0"), seed)
     assert episode.success and chosen(episode.behaviors, "EXPLORE") == ["OPEN(red)", "OPEN(blue)"]
+
+
+def test_the_oracle_counts_the_fewest_actions() -> None:
+    from triune.minigrid._oracle import oracle_steps
+
+    # Empty-5x5: the same 5 actions the agent takes, since the goal is in view from the start
+    assert oracle_steps(make_env("MiniGrid-Empty-5x5-v0"), 0) == 5
+    # Empty-6x6: 3 forward, a right turn, 3 forward
+    assert oracle_steps(make_env("MiniGrid-Empty-6x6-v0"), 0) == 7
