@@ -6,6 +6,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from triune.assistive.users import ORDERS
+from triune.experiments._assistive_bounds import bounds_checks
 from triune.experiments._registry import Check
 
 NGRAM_SLACK = 0.02
@@ -55,21 +56,7 @@ def checks(
     none = [_rate(table, o, "none") for o in ORDERS]
     higher = (2, 3)
     return [
-        Check(
-            "the oracle's accept rate, every order",
-            1.0,
-            ", ".join(f"{v:.3f}" for v in oracle),
-            all(v == 1.0 for v in oracle),
-            "the simulation takes every right suggestion",
-            reference_source="ours",
-        ),
-        Check(
-            "the accept rate without an agent, every order",
-            0.0,
-            ", ".join(f"{v:.3f}" for v in none),
-            all(v == 0.0 for v in none),
-            reference_source="ours",
-        ),
+        *bounds_checks(oracle, none, "order"),
         _goal(
             "the generated users are of their order: bayes less markov1",
             f"at least {ORDER_GAP:g} on orders 2 and 3",

@@ -27,6 +27,7 @@ from triune.assistive.users import (
     wolpaw_bits,
 )
 from triune.assistive.world import load_building
+from triune.experiments._assistive_bounds import bounds_checks
 from triune.experiments._assistive_learning_figures import curves_figure
 from triune.experiments._registry import Check, Context, Outcome, register
 
@@ -203,21 +204,7 @@ def _checks(table: dict[str, dict[str, Any]], seeds: int, days: int) -> list[Che
     oracle = [table[p]["oracle"]["accept_rate"] for p in SHIPPED_PROFILES]
     none = [table[p]["none"]["accept_rate"] for p in SHIPPED_PROFILES]
     return [
-        Check(
-            "the oracle's accept rate, every profile",
-            1.0,
-            ", ".join(f"{v:.3f}" for v in oracle),
-            all(v == 1.0 for v in oracle),
-            "the simulation takes every right suggestion",
-            reference_source="ours",
-        ),
-        Check(
-            "the accept rate without an agent, every profile",
-            0.0,
-            ", ".join(f"{v:.3f}" for v in none),
-            all(v == 0.0 for v in none),
-            reference_source="ours",
-        ),
+        *bounds_checks(oracle, none, "profile"),
         Check(
             "two-want history: learning against markov1, accept rate of the last 7 days",
             "higher: GLAS's tree can tell WATER>COFFEE from RADIO>COFFEE",
