@@ -12,6 +12,7 @@ from triune.minigrid._episode import Episode, make_env, run_episode
 from triune.minigrid._hidden import ObservationOnly, PastTheObservationError
 from triune.minigrid._map import ACTION_NAMES, GridMap, view_cells
 from triune.minigrid._mission import AT_GOAL, Mission, parse_mission
+from triune.minigrid._oracle import oracle_steps
 from triune.minigrid._perception import perceive
 from triune.minigrid._reach import Reach
 from triune.minigrid._things import Thing, decode
@@ -33,6 +34,7 @@ __all__ = [
     "behaviors",
     "decode",
     "make_env",
+    "oracle_steps",
     "parse_mission",
     "perceive",
     "run_episode",
