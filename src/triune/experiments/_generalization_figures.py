@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from types import ModuleType
+from typing import Any
 
 import numpy as np
 
@@ -23,25 +24,37 @@ SOURCE = "our generated users of the suggestion agent of chapter 4"
 NOT_IN_THESIS = "Not in the thesis: it measured no users over days."
 
 
+def _per_order(plt: ModuleType, orders: list[str]) -> tuple[Any, list[Any]]:
+    """A figure of one panel an order, side by side, the panels titled and sharing y."""
+    fig, axes = plt.subplots(1, len(orders), figsize=(4.4 * len(orders), 3.6), sharey=True)
+    panels = list(np.atleast_1d(axes))
+    for axis, order in zip(panels, orders, strict=True):
+        axis.set_title(f"order {order}", fontsize=10)
+    return fig, panels
+
+
+def _saved(plt: ModuleType, fig: Any, path: Any) -> None:
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def by_day_figure(
     plt: ModuleType, context: Context, by_day: dict[str, dict[str, list[float]]]
 ) -> Figure:
     """The accept rate day by day, per order and agent (means over users and seeds)."""
     path, relative = context.figure_path("assistive-generalization-by-day")
     orders = list(by_day)
-    fig, axes = plt.subplots(1, len(orders), figsize=(4.4 * len(orders), 3.6), sharey=True)
-    for axis, order in zip(np.atleast_1d(axes), orders, strict=True):
+    fig, panels = _per_order(plt, orders)
+    for axis, order in zip(panels, orders, strict=True):
         for agent, rates in by_day[order].items():
             days = np.arange(1, len(rates) + 1)
             axis.plot(days, rates, color=COLORS[agent], label=agent, linewidth=1.2)
-        axis.set_title(f"order {order}", fontsize=10)
         axis.set_xlabel("day")
         axis.set_ylim(-0.05, 1.05)
-    np.atleast_1d(axes)[0].set_ylabel("suggestions accepted a want")
-    np.atleast_1d(axes)[-1].legend(fontsize=7, loc="center right")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    panels[0].set_ylabel("suggestions accepted a want")
+    panels[-1].legend(fontsize=7, loc="center right")
+    _saved(plt, fig, path)
     return Figure(
         relative,
         "The accept rate day by day, for users of each order: each agent's mean over the "
@@ -58,8 +71,8 @@ def gap_figure(
     path, relative = context.figure_path("assistive-generalization-gap")
     orders = list(per_user)
     agents = [a for a in ("markov1", "ngram", "pomdp", "learning") if a in per_user[orders[0]]]
-    fig, axes = plt.subplots(1, len(orders), figsize=(4.4 * len(orders), 3.6), sharey=True)
-    for axis, order in zip(np.atleast_1d(axes), orders, strict=True):
+    fig, panels = _per_order(plt, orders)
+    for axis, order in zip(panels, orders, strict=True):
         bayes = np.asarray(per_user[order]["bayes"])
         for k, agent in enumerate(agents):
             gaps = np.asarray(per_user[order][agent]) - bayes
@@ -68,11 +81,8 @@ def gap_figure(
             axis.hlines(gaps.mean(), k - 0.3, k + 0.3, color="#222222", linewidth=1.2)
         axis.axhline(0.0, color="#888888", linewidth=0.8)
         axis.set_xticks(range(len(agents)), agents, fontsize=8)
-        axis.set_title(f"order {order}", fontsize=10)
-    np.atleast_1d(axes)[0].set_ylabel("accept rate less bayes', last 7 days")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    panels[0].set_ylabel("accept rate less bayes', last 7 days")
+    _saved(plt, fig, path)
     return Figure(
         relative,
         "The gap to the ceiling, user by user: each predicting agent's accept rate in the last "
@@ -105,9 +115,7 @@ def confidence_figure(
     axis.set_xlabel("wrong suggestions shown a day")
     axis.set_ylabel("interactions saved a want (against none)")
     axis.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _saved(plt, fig, path)
     return Figure(
         relative,
         "What --min-confidence trades, over every user: interactions saved a want against "

@@ -11,6 +11,8 @@ again (no agent here changes its suggestions with what was accepted).
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import numpy as np
@@ -27,20 +29,47 @@ from triune.assistive.users import (
 )
 from triune.assistive.world import Agenda, Building, load_building
 
-AGENTS = (
-    "none",
-    "thesis",
-    "markov1",
-    "ngram",
-    "pomdp",
-    "learning",
-    "learning-network",
-    "bayes",
-    "oracle",
+
+@dataclass(frozen=True)
+class Contender:
+    """An agent of the study: how it is made for a user, and what it needs.
+
+    Attributes:
+        name: How the tables name it.
+        make: A fresh agent for a user of the building (its true profile given).
+        predicting: Whether it says how sure it is (so a threshold can hold it back).
+        extras: The extras it needs installed.
+    """
+
+    name: str
+    make: Callable[[Building, Any], UserAgent]
+    predicting: bool = False
+    extras: tuple[str, ...] = ()
+
+
+def _registered(name: str, predicting: bool = False) -> Contender:
+    agent = SIMULATED_AGENTS[name]
+    extras = tuple(getattr(agent, "extras", ()))
+    return Contender(name, lambda b, p: agent.for_user(b, None, p), predicting, extras)
+
+
+CONTENDERS = (
+    _registered("none"),
+    _registered("thesis"),
+    _registered("markov1", True),
+    _registered("ngram", True),
+    _registered("pomdp", True),
+    Contender("learning", lambda b, p: LearningAgent(b, through_network=False), True),
+    Contender("learning-network", lambda b, p: LearningAgent(b)),
+    _registered("bayes", True),
+    _registered("oracle"),
 )
-"""Every agent, in the tables' order."""
-PREDICTING = ("markov1", "ngram", "pomdp", "learning", "bayes")
-"""The agents with a confidence, whose suggestions a threshold can hold back."""
+"""Every agent, in the tables' order: the predicting ones on the direct path, and the triune
+agent through its network beside them."""
+AGENTS = tuple(c.name for c in CONTENDERS)
+"""Their names."""
+BY_NAME = {c.name: c for c in CONTENDERS}
+"""Each by its name (a run's task names its agent, so that it crosses to another process)."""
 THRESHOLDS = (0.0, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
 """The ``--min-confidence`` values of the curve."""
 FIELDS = ("accepted", "interactions", "suggested", "wants")
@@ -48,8 +77,8 @@ FIELDS = ("accepted", "interactions", "suggested", "wants")
 
 
 def available_agents() -> tuple[str, ...]:
-    """The agents this machine can run (``pomdp`` needs the extra ``pomdp``)."""
-    return tuple(a for a in AGENTS if a != "pomdp" or not missing(["pomdp"]))
+    """The agents this machine can run (those whose extras are installed)."""
+    return tuple(c.name for c in CONTENDERS if not missing(c.extras))
 
 
 class ReplayAgent:
@@ -104,15 +133,6 @@ class Recorder:
         self.agent.observe(moment, want, accepted)
 
 
-def make_agent(name: str, building: Building, profile: Any) -> UserAgent:
-    """The agent ``name`` for ``profile``: predicting agents on the direct path."""
-    if name == "learning":
-        return LearningAgent(building, through_network=False)
-    if name == "learning-network":
-        return LearningAgent(building)
-    return SIMULATED_AGENTS[name].for_user(building, None, profile)
-
-
 def days_array(days: list[Day]) -> np.ndarray:
     """Each day's :data:`FIELDS`, days × fields."""
     return np.asarray(
@@ -125,11 +145,12 @@ def run_one(task: tuple[dict[str, Any], str, int, int]) -> dict[str, Any]:
     data, name, seed, days = task
     building = load_building()
     profile = parse_profile(data, building, f"<generated user {data['name']}>")
-    recorder = Recorder(make_agent(name, building, profile))
+    contender = BY_NAME[name]
+    recorder = Recorder(contender.make(building, profile))
     out: dict[str, Any] = {
         "days": days_array(simulate_days(profile, building, recorder, days, seed))
     }
-    if name in PREDICTING:
+    if contender.predicting:
         curve = []
         for threshold in THRESHOLDS:
             gate = ConfidenceGate(ReplayAgent(recorder.suggestions), threshold)

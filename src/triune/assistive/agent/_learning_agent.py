@@ -56,6 +56,10 @@ class Adviser(Protocol):
         """What the learner predicted for the history, once the agent has stepped."""
         ...
 
+    def predict_without_network(self, room: str) -> Prediction | None:
+        """What the learner predicts for the history, the network left out of it."""
+        ...
+
 
 class DirectAdviser:
     """The learner called beside the network; its advice written into the network."""
@@ -76,11 +80,15 @@ class DirectAdviser:
     def prediction(self) -> Prediction | None:
         return self._prediction
 
+    def predict_without_network(self, room: str) -> Prediction | None:
+        return self._prediction  # the learner predicted beside the network already
+
 
 class CodeletAdviser:
     """The learner as a codelet of the agent's mind, before the network's codelets."""
 
     def __init__(self, agent: MindSuggestionAgent, learner: RoutineLearner) -> None:
+        self.agent = agent
         self.memories = RoutineCodelet.create_memories(agent.mind)
         self.routine = agent.mind.insert_codelet(
             RoutineCodelet(learner, agent.network.parameters), before=agent.binding.codelets[0]
@@ -95,6 +103,12 @@ class CodeletAdviser:
     def prediction(self) -> Prediction | None:
         prediction: Prediction | None = self.memories.prediction.info
         return prediction
+
+    def predict_without_network(self, room: str) -> Prediction | None:
+        """The learner's codelet predicts in a cycle of the mind."""
+        self.agent.controller.at(room)
+        self.agent.step()
+        return self.prediction()
 
 
 def _direct(
@@ -195,15 +209,16 @@ class LearningAgent:
         )
         return made
 
+    def take_path(self, through_network: bool) -> None:
+        """Give GLAS' prediction to the network as advice, or show it itself."""
+        self.through_network = through_network
+
     def predicted(self, room: str) -> str | None:
         """The learner's prediction itself, as the suggestion (the direct path).
 
         In a mind, the learner's codelet predicts in a step of the mind.
         """
-        if isinstance(self.adviser, CodeletAdviser):
-            self.agent.controller.at(room)
-            self.agent.step()
-        self.prediction = self.adviser.prediction()
+        self.prediction = self.adviser.predict_without_network(room)
         return None if self.prediction is None else self.prediction.want
 
     def deliberate(self, room: str) -> str | None:

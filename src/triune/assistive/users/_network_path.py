@@ -12,11 +12,12 @@ suggestion where the prediction was one, and one of the room's wants where there
 
 from __future__ import annotations
 
-from typing import ClassVar, cast
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import ClassVar, Protocol, cast, runtime_checkable
 
 from triune.assistive.agent import (
     EngineSuggestionAgent,
-    LearningAgent,
     Moment,
     travel_toward,
     want_advice,
@@ -54,9 +55,9 @@ class ThroughNetwork:
             raise ValidationError(
                 f"--through-network: the agent {agent.name} makes no prediction to advise with"
             )
-        if agent.name == "learning":
+        if isinstance(agent, RoutesItself):
             raise ValidationError(
-                "--through-network: the agent learning advises the network already"
+                f"--through-network: the agent {agent.name} advises the network already"
             )
         self.agent = cast(PredictingAgent, agent)
         self.building = building
@@ -91,25 +92,64 @@ class ThroughNetwork:
         self.agent.observe(moment, want, accepted)
 
 
-PATHS = ("direct", "network")
-"""How a predicting agent's prediction reaches the user: as the suggestion itself, or as
-advice into the thesis' network."""
+@runtime_checkable
+class RoutesItself(Protocol):
+    """An agent that takes a path of its own accord.
+
+    The triune agent is one: its prediction advises its own network.
+    """
+
+    name: ClassVar[str]
+
+    def take_path(self, through_network: bool) -> None:
+        """Show the prediction itself, or give it to the agent's network as advice."""
+        ...
+
+
+@dataclass(frozen=True)
+class PredictionPath:
+    """How a predicting agent's prediction reaches the user.
+
+    Attributes:
+        name: How ``--path`` names it.
+        through_network: Whether the prediction is advice into the thesis' network.
+        wrap: What the path makes of an agent that does not take a path itself.
+    """
+
+    name: str
+    through_network: bool
+    wrap: Callable[[UserAgent, Building, Agenda | None], UserAgent]
+
+    def route(self, agent: UserAgent, building: Building, agenda: Agenda | None) -> UserAgent:
+        """``agent`` with its prediction reaching the user by this path.
+
+        Raises:
+            ValidationError: an agent that makes no prediction.
+        """
+        if not hasattr(agent, "confidence"):
+            raise ValidationError(f"--path: the agent {agent.name} makes no prediction")
+        if isinstance(agent, RoutesItself):
+            agent.take_path(self.through_network)
+            return agent
+        return self.wrap(agent, building, agenda)
+
+
+DIRECT = PredictionPath("direct", False, lambda agent, building, agenda: agent)
+"""The prediction is the suggestion (the counting agents' own path)."""
+NETWORK = PredictionPath("network", True, ThroughNetwork)
+"""The prediction advises the thesis' network, which suggests (the triune agent's path)."""
+PREDICTION_PATHS = {p.name: p for p in (DIRECT, NETWORK)}
+"""Each path by its name."""
+PATHS = tuple(PREDICTION_PATHS)
+"""Their names, as ``--path`` takes them."""
 
 
 def routed(agent: UserAgent, path: str, building: Building, agenda: Agenda | None) -> UserAgent:
-    """``agent`` with its prediction reaching the user by ``path`` (one of :data:`PATHS`).
-
-    ``learning`` takes the network's path of itself, and on the direct path suggests GLAS'
-    prediction; the other predicting agents suggest theirs directly of themselves.
+    """``agent`` with its prediction reaching the user by the path named ``path``.
 
     Raises:
         ValidationError: an unknown path, or an agent that makes no prediction.
     """
-    if path not in PATHS:
+    if path not in PREDICTION_PATHS:
         raise ValidationError(f"--path must be one of {', '.join(PATHS)}, got {path!r}")
-    if not hasattr(agent, "confidence"):
-        raise ValidationError(f"--path: the agent {agent.name} makes no prediction")
-    if isinstance(agent, LearningAgent):
-        agent.through_network = path == "network"
-        return agent
-    return ThroughNetwork(agent, building, agenda) if path == "network" else agent
+    return PREDICTION_PATHS[path].route(agent, building, agenda)

@@ -46,6 +46,8 @@ class PomdpAgent(NgramAgent):
     """
 
     name: ClassVar[str] = "pomdp"
+    extras: ClassVar[tuple[str, ...]] = ("pomdp",)
+    """The extras it needs installed."""
 
     def __init__(
         self, building: Building, accuracy: float = 0.9, wrong_cost: float = WRONG_COST
