@@ -40,9 +40,9 @@ def test_stepping_from_the_page_updates_the_graph_and_the_tables(
     expect(tab.locator("#codelets tbody tr")).to_have_count(2)
     expect(tab.locator("#graph rect.codelet")).to_have_count(2)
     expect(tab.locator("#graph rect.memory")).to_have_count(2)
-    for _ in range(3):
+    for k in range(1, 4):
         tab.click("#one")
-    expect(tab.locator("#step")).to_have_text("3")
+        expect(tab.locator("#step")).to_have_text(str(k))
     expect(tab.locator('#memories tr[data-memory="x"] td.value')).to_have_text("3")
     expect(tab.locator('#codelets tr[data-codelet="inc"] td').nth(4)).to_have_text("ran")
     expect(tab.locator('#graph rect[data-codelet="inc"]')).to_have_class("codelet ran")
@@ -56,9 +56,9 @@ def test_stepping_from_the_page_updates_the_graph_and_the_tables(
 
 def test_scrubbing_shows_the_mind_as_it_was(page: tuple[InspectorServer, Page]) -> None:
     server, tab = page
-    for _ in range(4):
+    for k in range(1, 5):  # each step shown before the next is asked for
         tab.click("#one")
-    expect(tab.locator("#step")).to_have_text("4")
+        expect(tab.locator("#step")).to_have_text(str(k))
     assert server.log.at(2) is not None
     tab.locator("#scrubber").fill("2")
     expect(tab.locator("#shown")).to_have_text("step 2")
@@ -72,9 +72,9 @@ def test_a_codelets_and_a_memorys_history_are_charted(
     page: tuple[InspectorServer, Page],
 ) -> None:
     _, tab = page
-    for _ in range(3):
+    for k in range(1, 4):
         tab.click("#one")
-    expect(tab.locator("#step")).to_have_text("3")
+        expect(tab.locator("#step")).to_have_text(str(k))
     tab.click('#codelets tr[data-codelet="inc"]')
     chart = tab.locator("#codelet-chart")
     expect(chart).to_be_visible()
